@@ -1,0 +1,3 @@
+# Engine modules, dependencies pointing one way: core <- voxel <- octree <- {physics, render} <- ui.
+add_subdirectory(core)
+add_subdirectory(voxel)

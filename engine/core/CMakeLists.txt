@@ -1,0 +1,3 @@
+rubble_add_module(core
+  SOURCES assert.cpp file.cpp hash.cpp log.cpp profile.cpp
+  PRIVATE_DEPENDS PkgConfig::XXHASH)

@@ -1,0 +1,69 @@
+#pragma once
+// MagicaVoxel .vox import (format versions 150 and 200).
+//
+// Reads SIZE/XYZI model pairs (several with or without PACK), the RGBA palette (or MagicaVoxel's
+// default palette when absent), and the version-200 scene graph chunks nTRN/nGRP/nSHP/LAYR;
+// every other chunk (MATT, MATL, rOBJ, rCAM, NOTE, IMAP, ...) is skipped by its length.
+//
+// Axes: .vox is z-up. Rubble is y-up and right-handed, so a .vox voxel (x, y, z) in a model of
+// size (sx, sy, sz) lands at (x, z, sy - 1 - y) in a volume of dims (sx, sz, sy): x stays,
+// .vox's up (z) becomes our up (y), and .vox's y becomes our -z.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rubble/voxel/material_volume.hpp"
+
+namespace rubble::voxel {
+
+// Caps that keep a malicious file from allocating without bound. MagicaVoxel itself writes at
+// most 256 voxels per axis.
+struct VoxLimits {
+  int max_axis = 1024;
+  std::uint64_t max_total_voxels = 1ull << 28;  // dense voxels over all models
+  std::uint64_t max_file_bytes = 1ull << 30;
+};
+
+struct VoxModel {
+  Volume8 indices;              // our axes (see above)
+  glm::ivec3 vox_size{0};       // the SIZE chunk, in .vox axes
+  std::uint64_t voxel_count = 0;  // XYZI entries
+};
+
+// One node of the version-200 scene graph.
+struct VoxSceneNode {
+  enum class Kind { Transform, Group, Shape };
+  Kind kind = Kind::Transform;
+  int id = 0;
+  std::string name;              // the "_name" attribute, if any
+  std::vector<int> children;     // transform: its one child; group: its children
+  std::vector<int> model_ids;    // shape: the models it shows (one per animation frame)
+  glm::ivec3 translation{0};     // transform: "_t" of its first frame, .vox axes
+  int layer = -1;                // transform: layer id
+};
+
+struct VoxFile {
+  int version = 0;
+  std::vector<VoxModel> models;   // in file order; animation frames when from a PACK
+  Palette palette;                // RGBA chunk, or the default palette
+  bool has_palette = false;       // false: the default palette was used
+  int pack_models = -1;           // model count a PACK chunk declared, -1 without PACK
+  std::map<std::string, int> chunk_counts;  // every chunk id seen, MAIN included
+  std::vector<VoxSceneNode> scene;
+  int layer_count = 0;
+
+  // Model i as a material volume with the file's palette.
+  MaterialVolume material(std::size_t i, std::string_view name) const;
+};
+
+// Parses .vox bytes; `source` names the file in errors.
+Result<VoxFile> parse_vox(std::span<const std::uint8_t> bytes, std::string_view source,
+                          const VoxLimits& limits = {});
+Result<VoxFile> load_vox(const std::filesystem::path& path, const VoxLimits& limits = {});
+
+}  // namespace rubble::voxel

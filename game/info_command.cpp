@@ -1,0 +1,131 @@
+#include "info_command.hpp"
+
+#include <algorithm>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rubble/voxel/volume_stats.hpp"
+#include "rubble/voxel/vox_io.hpp"
+
+namespace rubble::game {
+namespace {
+
+using nlohmann::json;
+
+bool has_extension(const std::filesystem::path& p, std::string_view ext) {
+  std::string name = p.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  return name.size() >= ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+std::string percent(std::uint64_t part, std::uint64_t whole) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << (whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0) << " %";
+  return out.str();
+}
+
+Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json) {
+  RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
+  json j;
+  j["file"] = path.string();
+  j["format"] = "vox";
+  j["version"] = file.version;
+  j["has_palette"] = file.has_palette;
+  j["chunks"] = file.chunk_counts;
+  j["pack_models"] = file.pack_models;
+  j["layers"] = file.layer_count;
+  j["scene_nodes"] = file.scene.size();
+  json models = json::array();
+  std::ostringstream text;
+  text << "file:       " << path.string() << "\n"
+       << "format:     MagicaVoxel .vox, version " << file.version << "\n"
+       << "chunks:    ";
+  for (const auto& [id, n] : file.chunk_counts) text << " " << id << " x" << n;
+  text << "\npalette:    " << (file.has_palette ? "own (RGBA chunk)" : "MagicaVoxel default (no RGBA chunk)")
+       << "\nmodels:     " << file.models.size();
+  if (file.pack_models > 0) text << " (PACK: animation frames)";
+  text << "\n";
+  for (std::size_t i = 0; i < file.models.size(); ++i) {
+    const voxel::VoxModel& m = file.models[i];
+    const voxel::VolumeStats s = voxel::compute_stats(m.indices);
+    models.push_back({{"size", {m.vox_size.x, m.vox_size.y, m.vox_size.z}},
+                      {"dims", {m.indices.dims().x, m.indices.dims().y, m.indices.dims().z}},
+                      {"voxels", m.voxel_count},
+                      {"nonempty", s.nonzero},
+                      {"distinct_colour_indices", s.distinct_nonzero},
+                      {"index_range", {s.nonzero ? s.min : 0, s.max}}});
+    text << "  model " << i << ":  " << voxel::dims_string(m.vox_size) << " (.vox x,y,z) = "
+         << voxel::dims_string(m.indices.dims()) << " (ours, y up), 8-bit palette indices, "
+         << m.voxel_count << " voxels (" << percent(s.nonzero, s.voxels) << " of the box), "
+         << s.distinct_nonzero << " palette indices in use\n";
+  }
+  j["models"] = models;
+  if (!file.scene.empty() || file.layer_count > 0) {
+    int transforms = 0, groups = 0, shapes = 0;
+    for (const auto& n : file.scene) {
+      transforms += n.kind == voxel::VoxSceneNode::Kind::Transform;
+      groups += n.kind == voxel::VoxSceneNode::Kind::Group;
+      shapes += n.kind == voxel::VoxSceneNode::Kind::Shape;
+    }
+    text << "scene:      " << transforms << " transforms, " << groups << " groups, " << shapes
+         << " shapes, " << file.layer_count << " layers (models kept separate)\n";
+  }
+  if (as_json) return j.dump(2) + "\n";
+  return text.str();
+}
+
+Result<std::string> describe_raw(const std::filesystem::path& path, const RawOverrides& raw, bool as_json) {
+  RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
+  RUBBLE_TRY(const voxel::ScalarVolume volume, voxel::load_raw(path, format));
+  const voxel::VolumeStats s = voxel::compute_stats(volume);
+  const glm::ivec3 d = voxel::dims_of(volume);
+  const bool gz = format.compression == voxel::Compression::Gzip || has_extension(path, ".gz");
+  if (as_json) {
+    json j{{"file", path.string()},
+           {"format", "raw"},
+           {"bits", format.bits},
+           {"endian", format.endian == voxel::Endian::Little ? "little" : "big"},
+           {"gzip", gz},
+           {"dims", {d.x, d.y, d.z}},
+           {"spacing", {format.spacing.x, format.spacing.y, format.spacing.z}},
+           {"voxels", s.voxels},
+           {"nonzero", s.nonzero},
+           {"value_range", {s.min, s.max}},
+           {"distinct_nonzero_values", s.distinct_nonzero}};
+    return j.dump(2) + "\n";
+  }
+  std::ostringstream text;
+  text << "file:       " << path.string() << "\n"
+       << "format:     raw, " << format.bits << "-bit unsigned"
+       << (format.bits == 16 ? (format.endian == voxel::Endian::Little ? ", little endian" : ", big endian") : "")
+       << (gz ? ", gzip-compressed" : "") << "\n"
+       << "dimensions: " << voxel::dims_string(d) << ", spacing " << format.spacing.x << " x "
+       << format.spacing.y << " x " << format.spacing.z << "\n"
+       << "voxels:     " << s.voxels << ", non-zero " << s.nonzero << " (" << percent(s.nonzero, s.voxels) << ")\n"
+       << "values:     " << s.min << ".." << s.max << ", " << s.distinct_nonzero << " distinct non-zero\n";
+  return text.str();
+}
+
+}  // namespace
+
+Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw) {
+  voxel::RawFormat format;
+  if (!raw.dims) {
+    RUBBLE_TRY(format, voxel::resolve_raw_format(path));
+  } else if (auto found = voxel::resolve_raw_format(path)) {
+    format = found.value();  // keep what the sidecar says about the rest
+  }
+  if (raw.dims) format.dims = *raw.dims;
+  if (raw.spacing) format.spacing = *raw.spacing;
+  if (raw.bits) format.bits = *raw.bits;
+  if (raw.endian) format.endian = *raw.endian;
+  return format;
+}
+
+Result<std::string> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw, bool json) {
+  if (has_extension(path, ".vox")) return describe_vox(path, json);
+  return describe_raw(path, raw, json);
+}
+
+}  // namespace rubble::game

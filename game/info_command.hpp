@@ -1,0 +1,29 @@
+#pragma once
+// `rubble info FILE`: what a volume file holds, so a user can check an asset before using it.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "rubble/core/result.hpp"
+#include "rubble/voxel/raw_io.hpp"
+
+namespace rubble::game {
+
+// .raw options given on the command line; each overrides the sidecar or the file name.
+struct RawOverrides {
+  std::optional<glm::ivec3> dims;
+  std::optional<glm::vec3> spacing;
+  std::optional<int> bits;
+  std::optional<voxel::Endian> endian;
+};
+
+// Picks the format from the extension (.vox, else .raw) and describes the file as text, or
+// as JSON when `json` is set.
+Result<std::string> describe_volume_file(const std::filesystem::path& path,
+                                         const RawOverrides& raw, bool json);
+
+// The .raw format from overrides, sidecar and file name, in that order of precedence.
+Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw);
+
+}  // namespace rubble::game

@@ -1,0 +1,29 @@
+# Test suites, registered with ctest and labelled: unit, stability, render, integration, fuzz.
+# Benchmarks live under bench/ and are never timed by tests.
+
+if(RUBBLE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  set(RUBBLE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+  # rubble_add_test(NAME LABEL SOURCES ... DEPENDS ...): one gtest binary, its tests discovered
+  # one by one so ctest reports each.
+  function(rubble_add_test name label)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES} ${RUBBLE_TESTS_DIR}/test_main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest)
+    target_include_directories(${name} PRIVATE ${RUBBLE_TESTS_DIR})
+    target_compile_definitions(${name} PRIVATE
+      RUBBLE_TESTDATA_DIR="${RUBBLE_TESTDATA_DIR}"
+      RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    rubble_set_warnings(${name})
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  include(GoogleTest)
+  add_subdirectory(unit)
+  add_subdirectory(integration)
+endif()
+
+if(RUBBLE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,115 @@
+// Runs the real `rubble` binary the way a user would and checks what it prints and returns.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "rubble/core/file.hpp"
+#include "test_support.hpp"
+
+namespace rubble {
+namespace {
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandRun run_rubble(const std::string& args, const std::string& cwd = "") {
+  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "'" RUBBLE_BINARY "' " + args + " 2>&1";
+  CommandRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, HelpListsTheModes) {
+  const CommandRun r = run_rubble("--help");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("info"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownOptionsAndModesFailClearly) {
+  const CommandRun opt = run_rubble("--frobnicate");
+  EXPECT_NE(opt.exit_code, 0);
+  EXPECT_NE(opt.output.find("--frobnicate"), std::string::npos) << opt.output;
+  const CommandRun mode = run_rubble("info --dims 1 2");
+  EXPECT_NE(mode.exit_code, 0) << mode.output;
+}
+
+TEST(Cli, InfoOnEveryVoxFileMatchesTheManifest) {
+  const auto dir = test::testdata_dir() / "vox";
+  std::ifstream in(dir / "MANIFEST.json");
+  ASSERT_TRUE(in);
+  const auto manifest = nlohmann::json::parse(in);
+  for (const auto& [name, expect] : manifest.items()) {
+    SCOPED_TRACE(name);
+    const CommandRun r = run_rubble("info --json '" + (dir / name).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["version"], expect["version"]);
+    EXPECT_EQ(j["has_palette"], expect["has_palette"]);
+    ASSERT_EQ(j["models"].size(), expect["models"].size());
+    for (std::size_t i = 0; i < j["models"].size(); ++i) {
+      EXPECT_EQ(j["models"][i]["size"], expect["models"][i]["size"]);
+      if (expect["models"][i].contains("voxels")) {
+        EXPECT_EQ(j["models"][i]["voxels"], expect["models"][i]["voxels"]);
+      }
+      if (expect["models"][i].contains("distinct_colour_indices")) {
+        EXPECT_EQ(j["models"][i]["distinct_colour_indices"], expect["models"][i]["distinct_colour_indices"]);
+      }
+    }
+  }
+}
+
+TEST(Cli, InfoOnTheBrainVolumeAndAsText) {
+  const auto brain = test::testdata_dir() / "raw" / "mni152_gm_197x233x189_u8.raw.gz";
+  const CommandRun j = run_rubble("info --json '" + brain.string() + "'");
+  ASSERT_EQ(j.exit_code, 0) << j.output;
+  const auto info = nlohmann::json::parse(j.output);
+  EXPECT_EQ(info["dims"], nlohmann::json::array({197, 233, 189}));
+  EXPECT_EQ(info["bits"], 8);
+  EXPECT_EQ(info["gzip"], true);
+  EXPECT_EQ(info["value_range"], nlohmann::json::array({0, 255}));
+  const CommandRun text = run_rubble("info '" + brain.string() + "' '" + (test::testdata_dir() / "vox" / "deer.vox").string() + "'");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("dimensions: 197x233x189"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("models:     4 (PACK: animation frames)"), std::string::npos) << text.output;
+}
+
+TEST(Cli, BadFilesGiveAnErrorNamingTheFile) {
+  const auto dir = test::scratch_dir("cli");
+  ASSERT_TRUE(write_file_text(dir / "broken.vox", "VOX \x96\x00\x00\x00MAIN\x00\x00\x00\x00\xff\xff\x00\x00"));
+  const CommandRun vox = run_rubble("info '" + (dir / "broken.vox").string() + "'");
+  EXPECT_EQ(vox.exit_code, 1);
+  EXPECT_NE(vox.output.find("broken.vox: chunk 'MAIN'"), std::string::npos) << vox.output;
+  ASSERT_TRUE(write_file_text(dir / "plain.raw", std::string(100, 'x')));
+  const CommandRun nodims = run_rubble("info '" + (dir / "plain.raw").string() + "'");
+  EXPECT_EQ(nodims.exit_code, 1);
+  EXPECT_NE(nodims.output.find("--dims"), std::string::npos) << nodims.output;
+  const CommandRun wrong = run_rubble("info '" + (dir / "plain.raw").string() + "' --dims 10 10 2");
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.output.find("truncated: 100 bytes, 200 expected"), std::string::npos) << wrong.output;
+  const CommandRun right = run_rubble("info '" + (dir / "plain.raw").string() + "' --dims 10 5 2 --json");
+  EXPECT_EQ(right.exit_code, 0) << right.output;
+  const CommandRun missing = run_rubble("info /nonexistent.vox");
+  EXPECT_NE(missing.exit_code, 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, DefaultActionChecksTheDefaultAssets) {
+  const CommandRun r = run_rubble("", RUBBLE_SOURCE_DIR);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("monu1.vox"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace rubble

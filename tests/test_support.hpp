@@ -1,0 +1,35 @@
+#pragma once
+// Helpers shared by the test suites.
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace rubble::test {
+
+// Thrown by the test assert handler; EXPECT_THROW(..., AssertionFailure) checks an assert fires.
+struct AssertionFailure : std::logic_error {
+  using std::logic_error::logic_error;
+};
+
+// ../shared/testdata, or $RUBBLE_TESTDATA if set.
+inline std::filesystem::path testdata_dir() {
+  if (const char* env = std::getenv("RUBBLE_TESTDATA")) return env;
+  return RUBBLE_TESTDATA_DIR;
+}
+
+// A fresh empty directory under the system temp dir for one test.
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("rubble-test-" + name + "-" +
+                                                       std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace rubble::test
