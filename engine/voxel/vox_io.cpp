@@ -110,7 +110,8 @@ Result<std::vector<Chunk>> split_chunks(std::span<const std::uint8_t> bytes, std
 
 Result<glm::ivec3> parse_size(const Chunk& c, std::string_view source, const VoxLimits& limits) {
   ByteReader r(c.content, c.offset + 12);
-  const glm::ivec3 s(r.i32(), r.i32(), r.i32());
+  glm::ivec3 s;
+  for (int i = 0; i < 3; ++i) s[i] = r.i32();  // one by one: argument order is unspecified
   if (r.failed()) return make_error(source, ": SIZE chunk at byte ", c.offset, " is too short");
   if (s.x < 1 || s.y < 1 || s.z < 1 || s.x > limits.max_axis || s.y > limits.max_axis ||
       s.z > limits.max_axis)

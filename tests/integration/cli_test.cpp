@@ -87,7 +87,10 @@ TEST(Cli, InfoOnTheBrainVolumeAndAsText) {
 
 TEST(Cli, BadFilesGiveAnErrorNamingTheFile) {
   const auto dir = test::scratch_dir("cli");
-  ASSERT_TRUE(write_file_text(dir / "broken.vox", "VOX \x96\x00\x00\x00MAIN\x00\x00\x00\x00\xff\xff\x00\x00"));
+  // A MAIN chunk that claims 65535 bytes of children in a 20-byte file.
+  const std::vector<std::uint8_t> broken = {'V', 'O', 'X', ' ', 150, 0, 0, 0, 'M', 'A',
+                                            'I', 'N', 0,   0,   0,   0, 0xff, 0xff, 0, 0};
+  ASSERT_TRUE(write_file_bytes(dir / "broken.vox", broken));
   const CommandRun vox = run_rubble("info '" + (dir / "broken.vox").string() + "'");
   EXPECT_EQ(vox.exit_code, 1);
   EXPECT_NE(vox.output.find("broken.vox: chunk 'MAIN'"), std::string::npos) << vox.output;

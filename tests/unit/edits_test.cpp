@@ -71,7 +71,7 @@ TEST(Edits, SpheresOnBordersCornersAndOutside) {
 
 TEST(Edits, ClipAlongAxisEmptiesTheLeadingPercentage) {
   for (Axis axis : {Axis::X, Axis::Y, Axis::Z}) {
-    auto v = Volume8::create({10, 20, 40}).value();
+    auto v = Volume8::create({12, 20, 40}).value();
     set_box(v, DirtyBox{{0, 0, 0}, v.dims()}, std::uint8_t{1});
     const DirtyBox box = clip_along_axis(v, axis, 25.0f);
     const int a = static_cast<int>(axis);
