@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "json_text.hpp"
 #include "rubble/core/file.hpp"
 
 namespace rubble::voxel {
@@ -149,12 +150,7 @@ bool host_is(Endian e) {
 }  // namespace
 
 Result<RawFormat> parse_raw_sidecar(std::string_view json_text, std::string_view source) {
-  json root;
-  try {
-    root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    return make_error(source, ": not valid JSON (", e.what(), ")");
-  }
+  RUBBLE_TRY(const json root, parse_json_text(json_text, source));
   return parse_sidecar_json(root, source);
 }
 

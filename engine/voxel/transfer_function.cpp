@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
+#include "json_text.hpp"
 #include "rubble/core/file.hpp"
 
 namespace rubble::voxel {
@@ -137,21 +138,16 @@ std::array<Rgba8, 256> TransferFunction::to_rgba8() const {
 }
 
 Result<TransferFunction> parse_transfer_function(std::string_view json_text, std::string_view source) {
-  json root;
-  try {
-    root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    return make_error(source, ": not valid JSON (", e.what(), ")");
-  }
+  RUBBLE_TRY(const json root, parse_json_text(json_text, source));
   if (!root.is_object() || !root.contains("points"))
     return make_error(source, ": expected an object with \"points\"");
   for (const auto& [key, value] : root.items())
     if (key != "points" && key != "window")
       return make_error(source, ": unknown key \"", key, "\" (known: points, window)");
-  RUBBLE_TRY(auto points, read_points(root["points"], source));
+  RUBBLE_TRY(auto points, read_points(root.at("points"), source));
   IntensityWindow window;
   if (root.contains("window")) {
-    const json& w = root["window"];
+    const json& w = root.at("window");
     if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number())
       return make_error(source, ": \"window\" must be [lo, hi]");
     window = {static_cast<float>(w[0].get<double>()), static_cast<float>(w[1].get<double>())};

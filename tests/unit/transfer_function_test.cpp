@@ -93,6 +93,7 @@ TEST(TransferFunction, JsonRoundTripAndParseErrors) {
 
   const std::pair<const char*, const char*> bad[] = {
       {"nope", "not valid JSON"},
+      {"2e1111111111111111111111111111", "not valid JSON"},  // found by fuzz_transfer_function
       {R"({"pts": []})", "\"points\""},
       {R"({"points": []})", "non-empty"},
       {R"({"points": [{"x": 0}]})", "point 0 must be"},
