@@ -1,6 +1,8 @@
 #include "info_command.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -61,6 +63,28 @@ Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json
          << s.distinct_nonzero << " palette indices in use\n";
   }
   j["models"] = models;
+
+  // Which palette entries the voxels use, most used first.
+  std::array<std::uint64_t, 256> uses{};
+  for (const voxel::VoxModel& m : file.models)
+    for (std::uint8_t v : m.indices.data()) ++uses[v];
+  std::vector<int> used;
+  for (int i = 1; i < 256; ++i)
+    if (uses[static_cast<std::size_t>(i)] > 0) used.push_back(i);
+  std::stable_sort(used.begin(), used.end(), [&](int a, int b) { return uses[a] > uses[b]; });
+  json palette_used = json::array();
+  std::uint64_t total = 0;
+  for (int i : used) total += uses[static_cast<std::size_t>(i)];
+  text << "colours:    " << used.size() << " palette entries in use; most used:";
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    const voxel::Rgba8 c = file.palette.colours[static_cast<std::size_t>(used[k])];
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "#%02x%02x%02x%02x", c.r, c.g, c.b, c.a);
+    palette_used.push_back({{"index", used[k]}, {"rgba", hex}, {"voxels", uses[static_cast<std::size_t>(used[k])]}});
+    if (k < 6) text << " " << used[k] << "=" << hex << " (" << percent(uses[static_cast<std::size_t>(used[k])], total) << ")";
+  }
+  text << "\n";
+  j["palette_used"] = palette_used;
   if (!file.scene.empty() || file.layer_count > 0) {
     int transforms = 0, groups = 0, shapes = 0;
     for (const auto& n : file.scene) {

@@ -3,12 +3,12 @@
 #include <zlib.h>
 
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "json_text.hpp"
 #include "rubble/core/file.hpp"
@@ -171,18 +171,46 @@ std::filesystem::path raw_sidecar_path(const std::filesystem::path& raw_path) {
   return p;
 }
 
-std::optional<RawFormat> raw_format_from_name(std::string_view file_name) {
-  static const std::regex dims_re(R"((\d{1,5})x(\d{1,5})x(\d{1,5}))");
-  static const std::regex bits_re(R"((?:^|[_\-.])(?:u|uint)?(8|16)(?:bit)?(?:[_\-.]|$))");
-  const std::string name(file_name);
-  std::smatch m;
-  if (!std::regex_search(name, m, dims_re)) return std::nullopt;
-  RawFormat f;
-  f.dims = {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
-  std::smatch b;
-  const std::string rest = m.suffix();
-  if (std::regex_search(rest, b, bits_re)) f.bits = std::stoi(b[1]);
-  return f;
+std::optional<RawFormat> raw_format_from_name(std::string_view name) {
+  auto digits_at = [&](std::size_t pos, int& value) -> std::size_t {  // returns chars read
+    std::size_t n = 0;
+    value = 0;
+    while (pos + n < name.size() && n < 5 && std::isdigit(static_cast<unsigned char>(name[pos + n])))
+      value = value * 10 + (name[pos + n++] - '0');
+    return n;
+  };
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(name[i])) ||
+        (i > 0 && std::isdigit(static_cast<unsigned char>(name[i - 1]))))
+      continue;
+    glm::ivec3 d;
+    std::size_t pos = i, n = 0;
+    int axis = 0;
+    for (; axis < 3; ++axis) {
+      if (axis > 0) {
+        if (pos >= name.size() || name[pos] != 'x') break;
+        ++pos;
+      }
+      if ((n = digits_at(pos, d[axis])) == 0) break;
+      pos += n;
+    }
+    if (axis < 3) continue;
+    RawFormat f;
+    f.dims = d;
+    // The bit depth is a token after the dims: u8, u16, uint8, uint16, 8bit, 16bit, 8, 16.
+    std::size_t t = pos;
+    while (t < name.size()) {
+      while (t < name.size() && (name[t] == '_' || name[t] == '-' || name[t] == '.')) ++t;
+      std::size_t e = t;
+      while (e < name.size() && name[e] != '_' && name[e] != '-' && name[e] != '.') ++e;
+      const std::string_view token = name.substr(t, e - t);
+      if (token == "u8" || token == "uint8" || token == "8bit" || token == "8") f.bits = 8;
+      if (token == "u16" || token == "uint16" || token == "16bit" || token == "16") f.bits = 16;
+      t = e;
+    }
+    return f;
+  }
+  return std::nullopt;
 }
 
 Result<RawFormat> resolve_raw_format(const std::filesystem::path& raw_path) {

@@ -58,6 +58,9 @@ TEST(Cli, InfoOnEveryVoxFileMatchesTheManifest) {
     EXPECT_EQ(j["version"], expect["version"]);
     EXPECT_EQ(j["has_palette"], expect["has_palette"]);
     ASSERT_EQ(j["models"].size(), expect["models"].size());
+    if (expect["models"].size() == 1 && expect["models"][0].contains("distinct_colour_indices")) {
+      EXPECT_EQ(j["palette_used"].size(), expect["models"][0]["distinct_colour_indices"]);
+    }
     for (std::size_t i = 0; i < j["models"].size(); ++i) {
       EXPECT_EQ(j["models"][i]["size"], expect["models"][i]["size"]);
       if (expect["models"][i].contains("voxels")) {
