@@ -1,5 +1,10 @@
 #include "info_command.hpp"
 
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -150,6 +155,52 @@ Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const
 Result<std::string> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw, bool json) {
   if (has_extension(path, ".vox")) return describe_vox(path, json);
   return describe_raw(path, raw, json);
+}
+
+int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json) {
+  int failures = 0;
+  for (const std::string& f : files) {
+    auto text = describe_volume_file(f, raw, json);
+    if (!text) {
+      std::fprintf(stderr, "rubble info: %s\n", text.error().message.c_str());
+      ++failures;
+      continue;
+    }
+    std::cout << text.value() << (files.size() > 1 && !json ? "\n" : "");
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+std::vector<std::string> default_scene_assets() {
+  return {"../shared/testdata/vox/chr_knight.vox", "../shared/testdata/vox/teapot.vox",
+          "../shared/testdata/vox/monu1.vox", "../shared/testdata/raw/mni152_gm_197x233x189_u8.raw.gz"};
+}
+
+void register_info_command(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> files;
+    std::vector<int> dims;
+    std::vector<float> spacing;
+    int bits = 0;
+    std::string endian;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* info = app.add_subcommand("info", "Print what a volume file (.vox, .raw, .raw.gz) holds");
+  info->add_option("files", opt->files, "Volume files")->required()->check(CLI::ExistingFile);
+  info->add_option("--dims", opt->dims, ".raw: dimensions X Y Z")->expected(3);
+  info->add_option("--spacing", opt->spacing, ".raw: voxel spacing X Y Z")->expected(3);
+  info->add_option("--bits", opt->bits, ".raw: bits per voxel")->check(CLI::IsMember({8, 16}));
+  info->add_option("--endian", opt->endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
+  info->add_flag("--json", opt->json, "Print JSON instead of text");
+  info->callback([opt] {
+    RawOverrides raw;
+    if (!opt->dims.empty()) raw.dims = glm::ivec3(opt->dims[0], opt->dims[1], opt->dims[2]);
+    if (!opt->spacing.empty()) raw.spacing = glm::vec3(opt->spacing[0], opt->spacing[1], opt->spacing[2]);
+    if (opt->bits != 0) raw.bits = opt->bits;
+    if (!opt->endian.empty()) raw.endian = opt->endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+    exit_code() = run_info(opt->files, raw, opt->json);
+  });
 }
 
 }  // namespace rubble::game

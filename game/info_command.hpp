@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rubble/core/result.hpp"
 #include "rubble/voxel/raw_io.hpp"
@@ -22,6 +23,12 @@ struct RawOverrides {
 // as JSON when `json` is set.
 Result<std::string> describe_volume_file(const std::filesystem::path& path,
                                          const RawOverrides& raw, bool json);
+
+// Describes each file to stdout (errors to stderr); 0 if all could be read, else 1.
+int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json);
+
+// The assets of the default scene, relative to the repository root.
+std::vector<std::string> default_scene_assets();
 
 // The .raw format from overrides, sidecar and file name, in that order of precedence.
 Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw);

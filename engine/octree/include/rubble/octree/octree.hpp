@@ -1,0 +1,76 @@
+#pragma once
+// The production octree: linear, pointer-free and GPU-ready. The GPU ray caster reads these
+// arrays as they are (docs/octree-layout.md).
+//
+// Geometry. A volume of dims (X, Y, Z) sits in the cube of side P = 2^L, L = ceil(log2(max
+// dim)), anchored at voxel (0, 0, 0); voxels outside the volume are empty. Level d has cells of
+// P / 2^d voxels; level L cells are single voxels.
+//
+// Meaning (identical to the 2011 study's octree, which the seed builders implement): the root
+// always exists. A node at level d < depth looks at its 8 would-be children; if all 8 have the
+// same average alpha it is not subdivided (a leaf); otherwise it is subdivided and a child
+// exists only if its average alpha is above the threshold. Nodes at the requested depth are
+// leaves. Average alpha is the mean, over the cell's P^3/8^d voxels (padding counts as 0), of
+// the transfer function's 8-bit alpha of each voxel.
+//
+// Layout. `nodes` holds levels 0..node_levels-1 contiguously in breadth-first order
+// (`level_begin[d]` is the first node of level d); the children of a node are stored together,
+// in octant order (bit i = x | y << 1 | z << 2), and only those that exist. When the tree
+// reaches the bottom two levels (depth >= L - 1 and L >= 2), they are packed as bit bricks: a
+// node of level L-2 (a 4^3 cell) keeps its child and leaf masks for level L-1, and, if it has
+// any subdivided child, `first_child` indexes `bricks`, a 64-bit word with one bit per voxel
+// (bit = x | y << 2 | z << 4 within the 4^3 cell) for the level-L nodes that exist.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace rubble::octree {
+
+// 8 bytes: the GPU reads it as a uvec2.
+struct Node {
+  std::uint32_t first_child = 0;  // index of the first child in `nodes` (or in `bricks`, at level L-2)
+  std::uint8_t child_mask = 0;    // bit i: child i exists
+  std::uint8_t leaf_mask = 0;     // bit i: child i exists and is not subdivided
+  std::uint16_t average = 0;      // average alpha as unorm16 (0..65535 = 0..1)
+  bool operator==(const Node&) const = default;
+};
+static_assert(sizeof(Node) == 8, "Node must stay 8 bytes: the GPU reads it as a uvec2");
+
+inline constexpr std::uint32_t kNoBrick = 0xffffffffu;
+
+struct Octree {
+  glm::ivec3 dims{0};        // the volume's dims
+  int max_level = 0;         // L: levels 0..L exist in principle, P = 1 << L
+  int depth = 0;             // the requested depth, 0..L (nodes at this level are leaves)
+  float threshold = 0.0f;    // child exists if average alpha > threshold (alpha in 0..1)
+  bool root_subdivided = false;
+  std::uint64_t volume_version = 0;  // the edit version of the volume this was built from
+  int node_levels = 0;       // levels held in `nodes` (min(depth, L-2) + 1, or depth + 1 without bricks)
+  std::vector<std::uint32_t> level_begin;  // node_levels + 1 entries
+  std::vector<Node> nodes;
+  std::vector<std::uint64_t> bricks;
+
+  int side() const { return 1 << max_level; }
+  bool uses_bricks() const { return max_level >= 2 && depth >= max_level - 1; }
+  std::size_t bytes() const {
+    return nodes.size() * sizeof(Node) + bricks.size() * sizeof(std::uint64_t) +
+           level_begin.size() * sizeof(std::uint32_t);
+  }
+};
+
+// L for a volume: ceil(log2(largest dim)), 0 for 1x1x1.
+int max_level_for(glm::ivec3 dims);
+
+// Alpha as unorm16 from a sum of 8-bit alphas over `count` voxels (rounded to nearest).
+std::uint16_t average_unorm16(std::uint64_t alpha_sum, std::uint64_t count);
+
+// Whether a cell with this alpha sum over `count` voxels exists at this threshold. Shared by
+// every builder, so that they agree bit for bit.
+inline bool exists_at(std::uint64_t alpha_sum, std::uint64_t count, float threshold) {
+  return static_cast<double>(alpha_sum) > static_cast<double>(threshold) * 255.0 * static_cast<double>(count);
+}
+
+}  // namespace rubble::octree

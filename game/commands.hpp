@@ -1,0 +1,16 @@
+#pragma once
+// Each mode of the `rubble` program registers itself here; main.cpp only wires them up.
+// A command adds its CLI11 subcommand and a callback that sets the exit code.
+
+#include <CLI/CLI.hpp>
+
+namespace rubble::game {
+
+// Where a command's callback leaves the program's exit status.
+int& exit_code();
+
+void register_info_command(CLI::App& app);
+// `rubble bench ...`: each benchmark is a subcommand of `bench`.
+// (bench commands are added as their modules arrive.)
+
+}  // namespace rubble::game
