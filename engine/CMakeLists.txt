@@ -1,3 +1,4 @@
 # Engine modules, dependencies pointing one way: core <- voxel <- octree <- {physics, render} <- ui.
 add_subdirectory(core)
 add_subdirectory(voxel)
+add_subdirectory(octree)

@@ -22,6 +22,7 @@ if(RUBBLE_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(unit)
   add_subdirectory(integration)
+  add_subdirectory(octree)
 endif()
 
 if(RUBBLE_BUILD_FUZZERS)

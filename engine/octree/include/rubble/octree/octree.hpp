@@ -49,6 +49,11 @@ struct Octree {
   bool root_subdivided = false;
   std::uint64_t volume_version = 0;  // the edit version of the volume this was built from
   int node_levels = 0;       // levels held in `nodes` (min(depth, L-2) + 1, or depth + 1 without bricks)
+  // Progress of a progressive build: nodes of levels 0..ready_level are present; those above
+  // ready_level also have their child masks. Draw a node of level ready_level as a block of
+  // its average. `complete` means every level and brick is there.
+  int ready_level = -1;
+  bool complete = false;
   std::vector<std::uint32_t> level_begin;  // node_levels + 1 entries
   std::vector<Node> nodes;
   std::vector<std::uint64_t> bricks;

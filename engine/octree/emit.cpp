@@ -1,0 +1,126 @@
+// Top-down, breadth-first emission of the octree's nodes from the builder's pyramid.
+
+#include <algorithm>
+#include <array>
+
+#include "rubble/core/profile.hpp"
+#include "octree_math.hpp"
+#include "rubble/octree/octree_builder.hpp"
+
+namespace rubble::octree {
+namespace {
+
+using namespace detail;
+
+
+
+}  // namespace
+
+void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) const {
+  Octree& out = e.octree;
+  out = Octree{};
+  out.dims = dims_;
+  out.max_level = max_level_;
+  out.depth = depth_;
+  out.threshold = threshold_;
+  out.volume_version = volume_version;
+  out.node_levels = out.uses_bricks() ? max_level_ - 1 : depth_ + 1;
+  Node root;
+  root.average = average_unorm16(cell_sum(0, glm::ivec3(0)), cell_voxels(max_level_, 0));
+  out.nodes.push_back(root);
+  out.level_begin = {0, 1};
+  out.ready_level = 0;
+  out.complete = false;
+  e.cells.assign(1, glm::ivec3(0));
+  e.parents.assign(1, 0);
+  e.octants.assign(1, 0);
+}
+
+bool OctreeBuilder::emit_next_level(OctreeEmission& e) const {
+  RUBBLE_PROFILE_SCOPE("octree.emit_level");
+  Octree& out = e.octree;
+  if (out.complete) return false;
+  const int d = out.ready_level;
+  const bool brick_level = out.uses_bricks() && d == max_level_ - 2;
+  const bool last_level = brick_level || d + 1 >= out.node_levels;
+  const std::uint32_t begin = out.level_begin[static_cast<std::size_t>(d)];
+  const std::uint32_t end = out.level_begin[static_cast<std::size_t>(d) + 1];
+  const std::uint64_t child_voxels = d < max_level_ ? cell_voxels(max_level_, d + 1) : 1;
+
+  std::vector<glm::ivec3> next_cells;
+  std::vector<std::uint32_t> next_parents;
+  std::vector<std::uint8_t> next_octants;
+  for (std::uint32_t j = begin; j < end; ++j) {
+    const glm::ivec3 cell = e.cells[j - begin];
+    std::array<std::uint64_t, 8> sums{};
+    if (d < depth_)
+      for (int i = 0; i < 8; ++i) sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, cell * 2 + octant_offset(i));
+    const bool subdivided =
+        d < depth_ && !std::all_of(sums.begin(), sums.end(), [&](std::uint64_t s) { return s == sums[0]; });
+    Node& node = out.nodes[j];
+    node.child_mask = 0;
+    node.leaf_mask = 0;
+    node.first_child = brick_level ? kNoBrick : 0;
+    if (d == 0) {
+      out.root_subdivided = subdivided;
+    } else if (!subdivided) {
+      Node& parent = out.nodes[e.parents[j - begin]];
+      parent.leaf_mask = static_cast<std::uint8_t>(parent.leaf_mask | bit8(e.octants[j - begin]));
+    }
+    if (!subdivided) continue;
+    for (int i = 0; i < 8; ++i)
+      if (exists_at(sums[static_cast<std::size_t>(i)], child_voxels, threshold_))
+        node.child_mask = static_cast<std::uint8_t>(node.child_mask | bit8(i));
+
+    if (brick_level) {
+      // The children are the brick's 2^3 sub-cells (level L-1); theirs are its voxels.
+      const std::size_t bi = brick_index(cell.x, cell.y, cell.z);
+      std::uint64_t bits = 0;
+      for (int i = 0; i < 8; ++i) {
+        if (!(node.child_mask & bit8(i))) continue;
+        const bool child_subdivided = depth_ >= max_level_ && !(uniform_mask_[bi] & bit8(i));
+        if (child_subdivided)
+          bits |= voxel_bits_[bi] & kSubCellMask[static_cast<std::size_t>(i)];
+        else
+          node.leaf_mask = static_cast<std::uint8_t>(node.leaf_mask | bit8(i));
+      }
+      if (node.leaf_mask != node.child_mask) {
+        node.first_child = static_cast<std::uint32_t>(out.bricks.size());
+        out.bricks.push_back(bits);
+      }
+      continue;
+    }
+    // Level d + 1 follows level d in the array, children in octant order.
+    node.first_child = static_cast<std::uint32_t>(out.nodes.size());
+    const std::uint8_t child_mask = node.child_mask;  // `node` dangles once children are pushed
+    for (int i = 0; i < 8; ++i) {
+      if (!(child_mask & bit8(i))) continue;
+      Node child;
+      child.average = average_unorm16(sums[static_cast<std::size_t>(i)], child_voxels);
+      out.nodes.push_back(child);
+      next_cells.push_back(cell * 2 + octant_offset(i));
+      next_parents.push_back(j);
+      next_octants.push_back(static_cast<std::uint8_t>(i));
+    }
+  }
+  if (last_level) {
+    out.complete = true;
+    return false;
+  }
+  out.level_begin.push_back(static_cast<std::uint32_t>(out.nodes.size()));
+  out.ready_level = d + 1;
+  e.cells = std::move(next_cells);
+  e.parents = std::move(next_parents);
+  e.octants = std::move(next_octants);
+  return true;
+}
+
+Octree OctreeBuilder::emit(std::uint64_t volume_version) const {
+  OctreeEmission e;
+  begin_emit(e, volume_version);
+  while (emit_next_level(e)) {
+  }
+  return std::move(e.octree);
+}
+
+}  // namespace rubble::octree

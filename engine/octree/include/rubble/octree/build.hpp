@@ -1,0 +1,20 @@
+#pragma once
+// Full octree builds: bottom-up in one pass over the voxels (an alpha-sum pyramid), parallel
+// over bricks with oneTBB; the result has the same nodes and averages as the seed builders.
+
+#include "rubble/octree/alpha_lut.hpp"
+#include "rubble/octree/octree.hpp"
+#include "rubble/voxel/dense_volume.hpp"
+
+namespace rubble::octree {
+
+struct BuildSettings {
+  int depth = -1;          // -1: the full depth L; otherwise 0..L (clamped to L)
+  float threshold = 0.0f;  // 0..1: a child exists if its average alpha is above it
+};
+
+template <class T>
+Octree build_octree(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha,
+                    const BuildSettings& settings = {});
+
+}  // namespace rubble::octree

@@ -1,0 +1,42 @@
+#pragma once
+// Node-by-node views of octrees, so the production octree can be compared with the seed
+// baseline and walked by tests, error metrics and the CPU ray caster.
+
+#include <compare>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "rubble/octree/octree.hpp"
+#include "rubble/octree/seed_octree.hpp"
+
+namespace rubble::octree {
+
+// One node: its level, its cell at that level, whether it is subdivided, and its average
+// alpha as unorm16, or -1 where the layout keeps none (the two bit-brick levels).
+struct NodeRecord {
+  int level = 0;
+  glm::ivec3 cell{0};
+  bool subdivided = false;
+  int average = -1;
+  auto operator<=>(const NodeRecord& o) const {
+    if (auto c = level <=> o.level; c != 0) return c;
+    if (auto c = cell.z <=> o.cell.z; c != 0) return c;
+    if (auto c = cell.y <=> o.cell.y; c != 0) return c;
+    if (auto c = cell.x <=> o.cell.x; c != 0) return c;
+    if (auto c = subdivided <=> o.subdivided; c != 0) return c;
+    return average <=> o.average;
+  }
+  bool operator==(const NodeRecord& o) const { return (*this <=> o) == 0; }
+};
+
+// Calls `visit` for every node present, parents before children.
+void for_each_node(const Octree& tree, const std::function<void(const NodeRecord&)>& visit);
+
+// Sorted records of every node.
+std::vector<NodeRecord> node_records(const Octree& tree);
+// Sorted records of the seed octree; averages of levels >= blank_from_level become -1 (pass
+// L - 1 to compare with a bricked production octree).
+std::vector<NodeRecord> node_records(const SeedOctree& tree, int blank_from_level);
+
+}  // namespace rubble::octree

@@ -1,0 +1,92 @@
+#pragma once
+// OctreeBuilder: the production builder's state, kept between builds so that an edit only
+// recomputes what it touched. It holds an alpha-sum pyramid: per 4^3 brick (level L-2) the
+// 64 voxel bits, the 8 sums of its 2^3 sub-cells (level L-1) and which of those are uniform;
+// per coarser level, dense sums over the cells that overlap the volume. Nodes are then
+// emitted top-down in breadth-first order from the pyramid.
+//
+// Work is cut into bounded units (brick rows, pyramid levels, emitted levels) so a
+// progressive build can stop and resume between any two of them.
+
+#include <cstdint>
+#include <vector>
+
+#include "rubble/octree/alpha_reader.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/octree/octree.hpp"
+#include "rubble/voxel/dirty_box.hpp"
+
+namespace rubble::octree {
+
+// An octree being emitted level by level, with what the emitter needs for the next level: the
+// cell of each node of the newest level, its parent and its octant (nodes hold no coordinates).
+struct OctreeEmission {
+  Octree octree;
+  std::vector<glm::ivec3> cells;
+  std::vector<std::uint32_t> parents;
+  std::vector<std::uint8_t> octants;
+};
+
+class OctreeBuilder {
+ public:
+  OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings);
+
+  glm::ivec3 dims() const { return dims_; }
+  int max_level() const { return max_level_; }
+  int depth() const { return depth_; }
+  float threshold() const { return threshold_; }
+
+  // --- the pyramid -------------------------------------------------------------------------
+  // Brick rows are the units of the voxel pass: row r is (by, bz) = (r % rows_y, r / rows_y).
+  int brick_rows() const { return brick_counts_.y * brick_counts_.z; }
+  // Reads the voxels of brick rows [first, end) (x range [bx0, bx1) of each row).
+  void compute_brick_rows(const AlphaReader& reader, int first, int end);
+  void compute_brick_rows(const AlphaReader& reader, int first, int end, int bx0, int bx1);
+  // Recomputes level k's sums from level k + 1 over cells [lo, hi) (default: all); k < L-2.
+  void reduce_level(int k);
+  void reduce_level(int k, glm::ivec3 lo, glm::ivec3 hi);
+  // The whole pyramid from scratch, in parallel over brick rows and cells.
+  void compute_all(const AlphaReader& reader);
+  // Recomputes only the bricks `box` touches and their ancestors.
+  void update(const AlphaReader& reader, const voxel::DirtyBox& box);
+
+  // --- emission ----------------------------------------------------------------------------
+  // Starts a new octree: level 0 present.
+  void begin_emit(OctreeEmission& out, std::uint64_t volume_version) const;
+  // Processes level ready_level: fills its child masks (and its parents' leaf bits) and
+  // appends level ready_level + 1 (or the bricks). Returns false once the octree is complete.
+  bool emit_next_level(OctreeEmission& out) const;
+  // begin_emit + emit_next_level until done.
+  Octree emit(std::uint64_t volume_version) const;
+
+  // Sum of 8-bit alphas over the cell of level k at `cell` (0 outside the volume); k <= L.
+  std::uint64_t cell_sum(int k, glm::ivec3 cell) const;
+
+ private:
+  bool bricked() const { return max_level_ >= 2; }
+  std::size_t brick_index(int bx, int by, int bz) const {
+    return (static_cast<std::size_t>(bz) * brick_counts_.y + by) * brick_counts_.x + bx;
+  }
+  std::size_t cell_index(int k, glm::ivec3 c) const {
+    const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
+    return (static_cast<std::size_t>(c.z) * n.y + c.y) * n.x + c.x;
+  }
+  bool in_level(int k, glm::ivec3 c) const {
+    const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
+    return c.x < n.x && c.y < n.y && c.z < n.z;
+  }
+
+  glm::ivec3 dims_;
+  int max_level_;
+  int depth_;
+  float threshold_;
+  glm::ivec3 brick_counts_{0};                 // bricks (level L-2 cells) overlapping the volume
+  std::vector<glm::ivec3> level_counts_;       // cells per axis overlapping the volume, levels 0..L-2
+  std::vector<std::vector<std::uint64_t>> level_sums_;  // levels 0..L-2 (L-2 = the bricks' sums)
+  std::vector<std::uint16_t> sub_sums_;        // 8 per brick: level L-1
+  std::vector<std::uint8_t> uniform_mask_;     // per brick: bit i = sub-cell i's 8 alphas equal
+  std::vector<std::uint64_t> voxel_bits_;      // per brick: voxel alpha above the threshold
+  std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
+};
+
+}  // namespace rubble::octree

@@ -1,0 +1,68 @@
+#include "octree_math.hpp"
+#include "rubble/octree/inspect.hpp"
+
+#include <algorithm>
+
+namespace rubble::octree {
+namespace {
+
+using namespace detail;
+
+
+void visit_node(const Octree& t, std::uint32_t index, int level, glm::ivec3 cell, bool subdivided,
+                const std::function<void(const NodeRecord&)>& visit) {
+  const Node& n = t.nodes[index];
+  visit({level, cell, subdivided, n.average});
+  if (!subdivided || (!t.complete && level >= t.ready_level)) return;
+  const bool brick_level = t.uses_bricks() && level == t.max_level - 2;
+  std::uint32_t child = n.first_child;
+  for (int i = 0; i < 8; ++i) {
+    if (!(n.child_mask & (1u << i))) continue;
+    const glm::ivec3 c = cell * 2 + octant_offset(i);
+    const bool child_sub = !(n.leaf_mask & (1u << i));
+    if (!brick_level) {
+      visit_node(t, child++, level + 1, c, child_sub, visit);
+      continue;
+    }
+    visit({level + 1, c, child_sub, -1});
+    if (!child_sub) continue;
+    const std::uint64_t bits = t.bricks[n.first_child];
+    for (int v = 0; v < 8; ++v) {
+      const glm::ivec3 o = octant_offset(v);
+      const glm::ivec3 local = octant_offset(i) * 2 + o;  // voxel within the 4^3 brick
+      if (bits & (std::uint64_t{1} << (local.x | (local.y << 2) | (local.z << 4))))
+        visit({level + 2, c * 2 + o, false, -1});
+    }
+  }
+}
+
+void collect_seed(const SeedNode& n, glm::ivec3 cell, int blank_from, std::vector<NodeRecord>& out) {
+  const int avg = n.level >= blank_from ? -1 : average_unorm16(n.alpha_sum, static_cast<std::uint64_t>(n.width) * static_cast<std::uint64_t>(n.width) * static_cast<std::uint64_t>(n.width));
+  out.push_back({n.level, cell, n.subdivided, avg});
+  for (int i = 0; i < 8; ++i)
+    if (n.children[static_cast<std::size_t>(i)])
+      collect_seed(*n.children[static_cast<std::size_t>(i)], cell * 2 + octant_offset(i), blank_from, out);
+}
+
+}  // namespace
+
+void for_each_node(const Octree& tree, const std::function<void(const NodeRecord&)>& visit) {
+  if (tree.nodes.empty()) return;
+  visit_node(tree, 0, 0, glm::ivec3(0), tree.root_subdivided, visit);
+}
+
+std::vector<NodeRecord> node_records(const Octree& tree) {
+  std::vector<NodeRecord> out;
+  for_each_node(tree, [&](const NodeRecord& r) { out.push_back(r); });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<NodeRecord> node_records(const SeedOctree& tree, int blank_from_level) {
+  std::vector<NodeRecord> out;
+  if (tree.root) collect_seed(*tree.root, glm::ivec3(0), blank_from_level, out);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace rubble::octree
