@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include <glm/common.hpp>
+
 namespace rubble::octree {
 
 template <class T>
@@ -12,26 +14,39 @@ VolumeAlphaReader<T>::VolumeAlphaReader(const voxel::DenseVolume<T>& volume, con
 }
 
 template <class T>
-void VolumeAlphaReader<T>::read_bricks(int bx0, int bx1, int by, int bz, std::uint8_t* out) const {
+void VolumeAlphaReader<T>::brick_sums(int bx0, int bx1, int by, int bz, std::uint32_t* out) const {
   const glm::ivec3 d = volume_.dims();
-  const std::size_t bytes = static_cast<std::size_t>(bx1 - bx0) * 64;
+  std::fill(out, out + (bx1 - bx0), 0u);
   const int x0 = bx0 * 4;
   const int x1 = std::min(bx1 * 4, d.x);
-  if (x1 < bx1 * 4 || by * 4 + 4 > d.y || bz * 4 + 4 > d.z) std::memset(out, 0, bytes);
-  const auto data = volume_.data();
+  const T* data = volume_.data().data();
   const std::uint8_t* lut = alpha_.table().data();
-  for (int z = 0; z < 4; ++z) {
-    const int vz = bz * 4 + z;
-    if (vz >= d.z) break;
-    for (int y = 0; y < 4; ++y) {
-      const int vy = by * 4 + y;
-      if (vy >= d.y) break;
-      const T* row = data.data() + volume_.index(0, vy, vz);
-      std::uint8_t* o = out + 4 * y + 16 * z;
-      // Rows are contiguous along x: read them in order, scatter into the bricks.
-      for (int x = x0; x < x1; ++x) o[((x - x0) >> 2) * 64 + (x & 3)] = lut[row[x]];
+  const int y1 = std::min(by * 4 + 4, d.y), z1 = std::min(bz * 4 + 4, d.z);
+  for (int z = bz * 4; z < z1; ++z)
+    for (int y = by * 4; y < y1; ++y) {
+      // Rows are contiguous along x: one pass, four voxels to a brick.
+      const T* row = data + volume_.index(0, y, z);
+      std::uint32_t* o = out - bx0;
+      int x = x0;
+      for (; x + 4 <= x1; x += 4)
+        o[x >> 2] += static_cast<std::uint32_t>(lut[row[x]]) + lut[row[x + 1]] + lut[row[x + 2]] + lut[row[x + 3]];
+      for (; x < x1; ++x) o[x >> 2] += lut[row[x]];
     }
-  }
+}
+
+template <class T>
+void VolumeAlphaReader<T>::read_brick(glm::ivec3 brick, std::uint8_t* out) const {
+  const glm::ivec3 d = volume_.dims();
+  const glm::ivec3 o = brick * 4;
+  std::memset(out, 0, 64);
+  const T* data = volume_.data().data();
+  const std::uint8_t* lut = alpha_.table().data();
+  const glm::ivec3 hi = glm::min(o + 4, d);
+  for (int z = o.z; z < hi.z; ++z)
+    for (int y = o.y; y < hi.y; ++y) {
+      const T* row = data + volume_.index(0, y, z);
+      for (int x = o.x; x < hi.x; ++x) out[(x - o.x) + 4 * (y - o.y) + 16 * (z - o.z)] = lut[row[x]];
+    }
 }
 
 template class VolumeAlphaReader<std::uint8_t>;

@@ -9,8 +9,9 @@ template <class T>
 Octree build_octree(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, const BuildSettings& settings) {
   RUBBLE_PROFILE_SCOPE("octree.build");
   OctreeBuilder builder(volume.dims(), settings);
-  builder.compute_all(VolumeAlphaReader<T>(volume, alpha));
-  return builder.emit(volume.version());
+  const VolumeAlphaReader<T> reader(volume, alpha);
+  builder.compute_all(reader);
+  return builder.emit(reader);
 }
 
 template Octree build_octree(const voxel::Volume8&, const AlphaLut&, const BuildSettings&);

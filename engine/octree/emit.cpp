@@ -12,6 +12,35 @@ namespace {
 
 using namespace detail;
 
+// The bottom two levels of one 4^3 brick, from its 64 alphas.
+struct BrickDetail {
+  std::array<std::uint64_t, 8> sub_sums{};  // the 2^3 sub-cells (level L-1)
+  std::uint8_t uniform = 0xff;              // bit i: sub-cell i's 8 alphas are equal
+  std::uint64_t voxel_bits = 0;             // bit = voxel above the threshold
+};
+
+BrickDetail brick_detail(const AlphaReader& reader, glm::ivec3 brick, float threshold) {
+  std::array<std::uint8_t, 64> a;
+  reader.read_brick(brick, a.data());
+  BrickDetail b;
+  for (int i = 0; i < 64; ++i) {
+    const int sub = ((i >> 1) & 1) | (((i >> 3) & 1) << 1) | (((i >> 5) & 1) << 2);
+    b.sub_sums[static_cast<std::size_t>(sub)] += a[static_cast<std::size_t>(i)];
+    if (exists_at(a[static_cast<std::size_t>(i)], 1, threshold)) b.voxel_bits |= std::uint64_t{1} << i;
+  }
+  for (int s = 0; s < 8; ++s) {
+    const int base = (s & 1) * 2 + ((s >> 1) & 1) * 8 + ((s >> 2) & 1) * 32;
+    for (int v = 1; v < 8; ++v) {
+      const int idx = base + (v & 1) + ((v >> 1) & 1) * 4 + ((v >> 2) & 1) * 16;
+      if (a[static_cast<std::size_t>(idx)] != a[static_cast<std::size_t>(base)]) {
+        b.uniform = static_cast<std::uint8_t>(b.uniform & ~(1u << s));
+        break;
+      }
+    }
+  }
+  return b;
+}
+
 
 
 }  // namespace
@@ -36,7 +65,7 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) 
   e.octants.assign(1, 0);
 }
 
-bool OctreeBuilder::emit_next_level(OctreeEmission& e) const {
+bool OctreeBuilder::emit_next_level(OctreeEmission& e, const AlphaReader& reader) const {
   RUBBLE_PROFILE_SCOPE("octree.emit_level");
   Octree& out = e.octree;
   if (out.complete) return false;
@@ -53,8 +82,13 @@ bool OctreeBuilder::emit_next_level(OctreeEmission& e) const {
   for (std::uint32_t j = begin; j < end; ++j) {
     const glm::ivec3 cell = e.cells[j - begin];
     std::array<std::uint64_t, 8> sums{};
-    if (d < depth_)
+    BrickDetail detail;
+    if (brick_level && d < depth_) {
+      detail = brick_detail(reader, cell, threshold_);
+      sums = detail.sub_sums;
+    } else if (d < depth_) {
       for (int i = 0; i < 8; ++i) sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, cell * 2 + octant_offset(i));
+    }
     const bool subdivided =
         d < depth_ && !std::all_of(sums.begin(), sums.end(), [&](std::uint64_t s) { return s == sums[0]; });
     Node& node = out.nodes[j];
@@ -74,13 +108,12 @@ bool OctreeBuilder::emit_next_level(OctreeEmission& e) const {
 
     if (brick_level) {
       // The children are the brick's 2^3 sub-cells (level L-1); theirs are its voxels.
-      const std::size_t bi = brick_index(cell.x, cell.y, cell.z);
       std::uint64_t bits = 0;
       for (int i = 0; i < 8; ++i) {
         if (!(node.child_mask & bit8(i))) continue;
-        const bool child_subdivided = depth_ >= max_level_ && !(uniform_mask_[bi] & bit8(i));
+        const bool child_subdivided = depth_ >= max_level_ && !(detail.uniform & bit8(i));
         if (child_subdivided)
-          bits |= voxel_bits_[bi] & kSubCellMask[static_cast<std::size_t>(i)];
+          bits |= detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)];
         else
           node.leaf_mask = static_cast<std::uint8_t>(node.leaf_mask | bit8(i));
       }
@@ -115,10 +148,10 @@ bool OctreeBuilder::emit_next_level(OctreeEmission& e) const {
   return true;
 }
 
-Octree OctreeBuilder::emit(std::uint64_t volume_version) const {
+Octree OctreeBuilder::emit(const AlphaReader& reader) const {
   OctreeEmission e;
-  begin_emit(e, volume_version);
-  while (emit_next_level(e)) {
+  begin_emit(e, reader.version());
+  while (emit_next_level(e, reader)) {
   }
   return std::move(e.octree);
 }

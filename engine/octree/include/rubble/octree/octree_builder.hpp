@@ -1,9 +1,10 @@
 #pragma once
 // OctreeBuilder: the production builder's state, kept between builds so that an edit only
-// recomputes what it touched. It holds an alpha-sum pyramid: per 4^3 brick (level L-2) the
-// 64 voxel bits, the 8 sums of its 2^3 sub-cells (level L-1) and which of those are uniform;
-// per coarser level, dense sums over the cells that overlap the volume. Nodes are then
-// emitted top-down in breadth-first order from the pyramid.
+// recomputes what it touched. It holds an alpha-sum pyramid: dense sums over the cells that
+// overlap the volume for levels 0..L-2 (2 bytes per 4^3 brick at level L-2, so even a
+// 1024^3 volume needs only ~38 MB). Nodes are then emitted top-down in breadth-first order
+// from the pyramid; the two bottom levels of a brick are re-read from its 64 voxels when its
+// node is emitted, which touches only the bricks the tree reaches.
 //
 // Work is cut into bounded units (brick rows, pyramid levels, emitted levels) so a
 // progressive build can stop and resume between any two of them.
@@ -38,7 +39,9 @@ class OctreeBuilder {
 
   // --- the pyramid -------------------------------------------------------------------------
   // Brick rows are the units of the voxel pass: row r is (by, bz) = (r % rows_y, r / rows_y).
-  int brick_rows() const { return brick_counts_.y * brick_counts_.z; }
+  int brick_rows() const { return bricked() ? brick_counts_.y * brick_counts_.z : 1; }
+  // Pyramid levels to reduce after the voxel pass: L-3 down to 0.
+  int reduce_levels() const { return bricked() ? max_level_ - 2 : 0; }
   // Reads the voxels of brick rows [first, end) (x range [bx0, bx1) of each row).
   void compute_brick_rows(const AlphaReader& reader, int first, int end);
   void compute_brick_rows(const AlphaReader& reader, int first, int end, int bx0, int bx1);
@@ -53,13 +56,15 @@ class OctreeBuilder {
   // --- emission ----------------------------------------------------------------------------
   // Starts a new octree: level 0 present.
   void begin_emit(OctreeEmission& out, std::uint64_t volume_version) const;
+  // `reader` must read the same voxels the pyramid was computed from.
   // Processes level ready_level: fills its child masks (and its parents' leaf bits) and
   // appends level ready_level + 1 (or the bricks). Returns false once the octree is complete.
-  bool emit_next_level(OctreeEmission& out) const;
+  bool emit_next_level(OctreeEmission& out, const AlphaReader& reader) const;
   // begin_emit + emit_next_level until done.
-  Octree emit(std::uint64_t volume_version) const;
+  Octree emit(const AlphaReader& reader) const;
 
-  // Sum of 8-bit alphas over the cell of level k at `cell` (0 outside the volume); k <= L.
+  // Sum of 8-bit alphas over the cell of level k at `cell` (0 outside the volume); k <= L-2,
+  // or any k when L < 2.
   std::uint64_t cell_sum(int k, glm::ivec3 cell) const;
 
  private:
@@ -82,10 +87,8 @@ class OctreeBuilder {
   float threshold_;
   glm::ivec3 brick_counts_{0};                 // bricks (level L-2 cells) overlapping the volume
   std::vector<glm::ivec3> level_counts_;       // cells per axis overlapping the volume, levels 0..L-2
-  std::vector<std::vector<std::uint64_t>> level_sums_;  // levels 0..L-2 (L-2 = the bricks' sums)
-  std::vector<std::uint16_t> sub_sums_;        // 8 per brick: level L-1
-  std::vector<std::uint8_t> uniform_mask_;     // per brick: bit i = sub-cell i's 8 alphas equal
-  std::vector<std::uint64_t> voxel_bits_;      // per brick: voxel alpha above the threshold
+  std::vector<std::vector<std::uint64_t>> level_sums_;  // levels 0..L-3
+  std::vector<std::uint16_t> brick_sums_;      // level L-2: at most 64 * 255
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
 
