@@ -63,12 +63,23 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) 
   e.cells.assign(1, glm::ivec3(0));
   e.parents.assign(1, 0);
   e.octants.assign(1, 0);
+  e.cursor = 0;
+  e.next_cells.clear();
+  e.next_parents.clear();
+  e.next_octants.clear();
 }
 
 bool OctreeBuilder::emit_next_level(OctreeEmission& e, const AlphaReader& reader) const {
-  RUBBLE_PROFILE_SCOPE("octree.emit_level");
+  EmitStep step;
+  while ((step = emit_step(e, reader, 0xffffffffu)) == EmitStep::Partial) {
+  }
+  return step == EmitStep::LevelDone;
+}
+
+EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, std::uint32_t max_nodes) const {
+  RUBBLE_PROFILE_SCOPE("octree.emit");
   Octree& out = e.octree;
-  if (out.complete) return false;
+  if (out.complete) return EmitStep::Complete;
   const int d = out.ready_level;
   const bool brick_level = out.uses_bricks() && d == max_level_ - 2;
   const bool last_level = brick_level || d + 1 >= out.node_levels;
@@ -76,10 +87,11 @@ bool OctreeBuilder::emit_next_level(OctreeEmission& e, const AlphaReader& reader
   const std::uint32_t end = out.level_begin[static_cast<std::size_t>(d) + 1];
   const std::uint64_t child_voxels = d < max_level_ ? cell_voxels(max_level_, d + 1) : 1;
 
-  std::vector<glm::ivec3> next_cells;
-  std::vector<std::uint32_t> next_parents;
-  std::vector<std::uint8_t> next_octants;
-  for (std::uint32_t j = begin; j < end; ++j) {
+  std::vector<glm::ivec3>& next_cells = e.next_cells;
+  std::vector<std::uint32_t>& next_parents = e.next_parents;
+  std::vector<std::uint8_t>& next_octants = e.next_octants;
+  const std::uint32_t stop = end - begin - e.cursor > max_nodes ? begin + e.cursor + max_nodes : end;
+  for (std::uint32_t j = begin + e.cursor; j < stop; ++j) {
     const glm::ivec3 cell = e.cells[j - begin];
     std::array<std::uint64_t, 8> sums{};
     BrickDetail detail;
@@ -136,16 +148,22 @@ bool OctreeBuilder::emit_next_level(OctreeEmission& e, const AlphaReader& reader
       next_octants.push_back(static_cast<std::uint8_t>(i));
     }
   }
+  e.cursor = stop - begin;
+  if (stop < end) return EmitStep::Partial;
+  e.cursor = 0;
   if (last_level) {
     out.complete = true;
-    return false;
+    return EmitStep::Complete;
   }
   out.level_begin.push_back(static_cast<std::uint32_t>(out.nodes.size()));
   out.ready_level = d + 1;
-  e.cells = std::move(next_cells);
-  e.parents = std::move(next_parents);
-  e.octants = std::move(next_octants);
-  return true;
+  std::swap(e.cells, next_cells);
+  std::swap(e.parents, next_parents);
+  std::swap(e.octants, next_octants);
+  next_cells.clear();
+  next_parents.clear();
+  next_octants.clear();
+  return EmitStep::LevelDone;
 }
 
 Octree OctreeBuilder::emit(const AlphaReader& reader) const {

@@ -26,7 +26,13 @@ struct OctreeEmission {
   std::vector<glm::ivec3> cells;
   std::vector<std::uint32_t> parents;
   std::vector<std::uint8_t> octants;
+  std::uint32_t cursor = 0;  // next node of level ready_level to process
+  std::vector<glm::ivec3> next_cells;
+  std::vector<std::uint32_t> next_parents;
+  std::vector<std::uint8_t> next_octants;
 };
+
+enum class EmitStep { Partial, LevelDone, Complete };
 
 class OctreeBuilder {
  public:
@@ -36,6 +42,11 @@ class OctreeBuilder {
   int max_level() const { return max_level_; }
   int depth() const { return depth_; }
   float threshold() const { return threshold_; }
+
+  // Cells per axis that overlap the volume at level k (0..L-2); bricks are level L-2.
+  glm::ivec3 cells_at(int k) const { return level_counts_[static_cast<std::size_t>(k)]; }
+  glm::ivec3 brick_counts() const { return brick_counts_; }
+  bool bricked() const { return max_level_ >= 2; }
 
   // --- the pyramid -------------------------------------------------------------------------
   // Brick rows are the units of the voxel pass: row r is (by, bz) = (r % rows_y, r / rows_y).
@@ -60,6 +71,9 @@ class OctreeBuilder {
   // Processes level ready_level: fills its child masks (and its parents' leaf bits) and
   // appends level ready_level + 1 (or the bricks). Returns false once the octree is complete.
   bool emit_next_level(OctreeEmission& out, const AlphaReader& reader) const;
+  // Processes at most `max_nodes` nodes of level ready_level: the bounded unit of progressive
+  // builds. LevelDone: level ready_level + 1 is now present (ready_level was advanced).
+  EmitStep emit_step(OctreeEmission& out, const AlphaReader& reader, std::uint32_t max_nodes) const;
   // begin_emit + emit_next_level until done.
   Octree emit(const AlphaReader& reader) const;
 
@@ -68,7 +82,6 @@ class OctreeBuilder {
   std::uint64_t cell_sum(int k, glm::ivec3 cell) const;
 
  private:
-  bool bricked() const { return max_level_ >= 2; }
   std::size_t brick_index(int bx, int by, int bz) const {
     return (static_cast<std::size_t>(bz) * brick_counts_.y + by) * brick_counts_.x + bx;
   }

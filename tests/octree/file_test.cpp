@@ -1,0 +1,61 @@
+// Saving and loading octrees: round trip, and clear errors for corrupt files or files made
+// for another volume or transfer function.
+
+#include <gtest/gtest.h>
+
+#include "octree_test_volumes.hpp"
+#include "rubble/core/file.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/octree/octree_file.hpp"
+#include "test_support.hpp"
+
+namespace rubble::octree {
+namespace {
+
+TEST(OctreeFile, RoundTripKeepsEveryNodeAndChecksTheSource) {
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  const auto v = test::random_blobs({45, 30, 60}, 12);
+  const Octree t = build_octree(v, lut, {-1, 0.1f});
+  const OctreeSource source{volume_hash(v), lut.hash()};
+  const auto dir = test::scratch_dir("octree-file");
+  ASSERT_TRUE(save_octree(dir / "a.rbo", t, source));
+  auto back = load_octree(dir / "a.rbo", source);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_TRUE(back->nodes == t.nodes);
+  EXPECT_TRUE(back->bricks == t.bricks);
+  EXPECT_EQ(back->level_begin, t.level_begin);
+  EXPECT_EQ(back->threshold, 0.1f);
+  EXPECT_EQ(back->dims, t.dims);
+
+  auto other_volume = load_octree(dir / "a.rbo", OctreeSource{source.volume_hash ^ 1, source.alpha_hash});
+  ASSERT_FALSE(other_volume);
+  EXPECT_NE(other_volume.error().message.find("another volume"), std::string::npos);
+  auto other_tf = load_octree(dir / "a.rbo", OctreeSource{source.volume_hash, AlphaLut::solid8().hash()});
+  ASSERT_FALSE(other_tf);
+  EXPECT_NE(other_tf.error().message.find("another transfer function"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OctreeFile, CorruptFilesAreRefused) {
+  const auto v = test::random_blobs({20, 20, 20}, 1);
+  const auto bytes = serialize_octree(build_octree(v, AlphaLut::solid8(), {}), {});
+  ASSERT_TRUE(parse_octree(bytes, "ok.rbo"));
+  for (std::size_t n : {std::size_t{0}, std::size_t{10}, bytes.size() / 2, bytes.size() - 1}) {
+    auto cut = parse_octree(std::span(bytes.data(), n), "cut.rbo");
+    ASSERT_FALSE(cut);
+    EXPECT_NE(cut.error().message.find("cut.rbo"), std::string::npos);
+  }
+  // Every single flipped byte is caught (by the checksum at least).
+  for (std::size_t i = 0; i < bytes.size(); i += 7) {
+    auto flipped = bytes;
+    flipped[i] ^= 0x40;
+    EXPECT_FALSE(parse_octree(flipped, "flip.rbo")) << "byte " << i;
+  }
+  auto magic = bytes;
+  magic[0] = 'X';
+  EXPECT_NE(parse_octree(magic, "m.rbo").error().message.find("bad magic"), std::string::npos);
+  EXPECT_NE(load_octree("/nonexistent/x.rbo").error().message.find("no such file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rubble::octree

@@ -1,0 +1,91 @@
+// Incremental updates give exactly the octree a full rebuild gives, over random edit sequences.
+
+#include <gtest/gtest.h>
+
+#include "octree_test_volumes.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/progressive_build.hpp"
+
+namespace rubble::octree {
+namespace {
+
+void expect_identical(const Octree& a, const Octree& b) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_TRUE(a.nodes == b.nodes);
+  EXPECT_TRUE(a.bricks == b.bricks);
+  EXPECT_EQ(a.level_begin, b.level_begin);
+  EXPECT_EQ(a.root_subdivided, b.root_subdivided);
+  EXPECT_EQ(a.volume_version, b.volume_version);
+}
+
+// One random edit: carve, fill or clip; returns its dirty box.
+voxel::DirtyBox random_edit(voxel::Volume8& v, Rng& rng) {
+  const glm::ivec3 d = v.dims();
+  const glm::vec3 c(rng.uniform(-3, static_cast<float>(d.x) + 3), rng.uniform(-3, static_cast<float>(d.y) + 3),
+                    rng.uniform(-3, static_cast<float>(d.z) + 3));
+  switch (rng.uniform_int(0, 3)) {
+    case 0: return voxel::carve_sphere(v, c, rng.uniform(0.5f, 9.0f));
+    case 1: return voxel::set_sphere(v, c, rng.uniform(0.5f, 6.0f), static_cast<std::uint8_t>(rng.uniform_int(1, 255)));
+    case 2: {
+      const glm::ivec3 lo(c);
+      const glm::ivec3 size(static_cast<int>(rng.uniform_int(1, 12)), static_cast<int>(rng.uniform_int(1, 12)),
+                            static_cast<int>(rng.uniform_int(1, 12)));
+      return voxel::set_box(v, voxel::DirtyBox{lo, lo + size}, static_cast<std::uint8_t>(rng.uniform_int(0, 255)));
+    }
+    default:
+      return voxel::clip_along_axis(v, static_cast<voxel::Axis>(rng.uniform_int(0, 2)), rng.uniform(0, 30));
+  }
+}
+
+TEST(OctreeIncremental, RandomEditSequencesMatchFullRebuilds) {
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  for (glm::ivec3 dims : {glm::ivec3(40, 33, 50), glm::ivec3(64), glm::ivec3(1, 1, 70), glm::ivec3(2), glm::ivec3(9, 3, 5)}) {
+    for (float threshold : {0.0f, 0.3f}) {
+      Rng rng(static_cast<std::uint64_t>(dims.x * 1000 + dims.y + static_cast<int>(threshold * 10)));
+      auto v = test::random_blobs(dims, 42, 8);
+      const BuildSettings s{-1, threshold};
+      OctreeBuilder builder(dims, s);
+      const VolumeAlphaReader<std::uint8_t> reader(v, lut);
+      builder.compute_all(reader);
+      for (int step = 0; step < 40; ++step) {
+        SCOPED_TRACE(testing::Message() << voxel::dims_string(dims) << " step " << step);
+        const voxel::DirtyBox box = random_edit(v, rng);
+        builder.update(reader, box);
+        expect_identical(builder.emit(reader), build_octree(v, lut, s));
+      }
+    }
+  }
+}
+
+TEST(OctreeIncremental, EditsOnBordersAndCorners) {
+  const AlphaLut lut = AlphaLut::solid8();
+  auto v = test::filled({37, 37, 37}, 3);
+  OctreeBuilder builder(v.dims(), {});
+  const VolumeAlphaReader<std::uint8_t> reader(v, lut);
+  builder.compute_all(reader);
+  for (glm::vec3 corner : {glm::vec3(0), glm::vec3(37), glm::vec3(0, 37, 0), glm::vec3(37, 0, 18.5f)}) {
+    builder.update(reader, voxel::carve_sphere(v, corner, 5.0f));
+    expect_identical(builder.emit(reader), build_octree(v, lut, {}));
+  }
+}
+
+TEST(OctreeIncremental, ProgressiveIncrementalBuildMatches) {
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  auto v = test::random_blobs({48, 48, 48}, 9);
+  auto reader = std::make_shared<VolumeAlphaReader<std::uint8_t>>(v, lut);
+  ProgressiveBuild first(reader, BuildSettings{});
+  first.run_to_completion();
+  auto builder = first.builder();
+  Rng rng(5);
+  for (int step = 0; step < 10; ++step) {
+    const voxel::DirtyBox box = random_edit(v, rng);
+    ProgressiveBuild next(reader, builder, box, ProgressiveSettings{512, 64, 16});
+    next.run_to_completion();
+    ASSERT_TRUE(next.done());
+    expect_identical(*next.latest(), build_octree(v, lut, {}));
+  }
+}
+
+}  // namespace
+}  // namespace rubble::octree
