@@ -2,3 +2,4 @@
 add_subdirectory(core)
 add_subdirectory(voxel)
 add_subdirectory(octree)
+add_subdirectory(render)

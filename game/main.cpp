@@ -19,9 +19,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   rubble::game::register_info_command(app);
+  rubble::game::register_render_command(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print tables and write JSON");
   bench->require_subcommand(1);
   (void)bench;  // benchmarks register here as their modules arrive
+  rubble::game::register_bench_render_command(*bench);
 
   try {
     app.parse(argc, argv);

@@ -23,6 +23,7 @@ if(RUBBLE_BUILD_TESTS)
   add_subdirectory(unit)
   add_subdirectory(integration)
   add_subdirectory(octree)
+  add_subdirectory(render)
 endif()
 
 if(RUBBLE_BUILD_FUZZERS)

@@ -1,0 +1,48 @@
+#include "rubble/render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace rubble::render {
+
+glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  return glm::perspective(glm::radians(fov_y_degrees), aspect, near_plane, far_plane);
+}
+
+Camera Camera::orbit(glm::vec3 center, float radius, float azimuth_degrees, float elevation_degrees,
+                     float distance, float fov_y_degrees) {
+  const float az = glm::radians(azimuth_degrees);
+  const float el = glm::radians(elevation_degrees);
+  Camera c;
+  c.target = center;
+  c.eye = center + distance * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  // Straight up or down: any up vector not parallel to the view direction.
+  c.up = std::abs(std::sin(el)) > 0.999f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  c.fov_y_degrees = fov_y_degrees;
+  // The casters write their own depth, so the planes only have to keep the box from being
+  // clipped: near small enough for a camera inside it, far beyond its back.
+  c.near_plane = std::max(1e-3f, std::min(0.05f * radius, 0.5f * (distance - radius)));
+  c.far_plane = distance + 4.0f * radius + 1.0f;
+  return c;
+}
+
+Ray pixel_ray(const Camera& camera, int width, int height, int px, int py) {
+  const float aspect = float(width) / float(height);
+  const glm::mat4 inv = glm::inverse(camera.projection(aspect) * camera.view());
+  const float nx = (float(px) + 0.5f) / float(width) * 2.0f - 1.0f;
+  const float ny = 1.0f - (float(py) + 0.5f) / float(height) * 2.0f;
+  glm::vec4 far = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
+  far /= far.w;
+  Ray r;
+  r.origin = camera.eye;
+  r.direction = glm::normalize(glm::vec3(far) - camera.eye);
+  return r;
+}
+
+}  // namespace rubble::render

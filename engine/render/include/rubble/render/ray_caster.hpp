@@ -1,0 +1,81 @@
+#pragma once
+// RayCaster: draws volume objects by rasterising each object's box and casting one ray per
+// pixel in a fragment shader. Two traversals of the same shading: the 2011 study's brute-force
+// marcher over the 3D texture, and the octree traversal with empty-space skipping. Only the
+// shader variants a frame uses are compiled (on first use).
+
+#include <map>
+#include <span>
+#include <utility>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "rubble/core/result.hpp"
+#include "rubble/render/camera.hpp"
+#include "rubble/render/shader_program.hpp"
+
+namespace rubble::render {
+
+class GpuVolume;
+class GpuOctree;
+class RenderTarget;
+
+enum class RenderMode { Solid, Volume, Isosurface };
+enum class Traversal { BruteForce, Octree };
+
+const char* render_mode_name(RenderMode mode);      // "solid", "volume", "iso"
+const char* traversal_name(Traversal traversal);    // "bruteforce", "octree"
+
+struct RenderSettings {
+  RenderMode mode = RenderMode::Solid;
+  Traversal traversal = Traversal::BruteForce;
+  int max_steps = 4096;        // per ray; steps = cells visited (solid) or samples + lookups
+  float step = 0.5f;           // volume / iso sample spacing in voxels
+  float iso_value = 0.5f;      // iso: normalised value (raw / 255 or raw / 65535)
+  int draw_level = 1 << 20;    // octree: deepest level to descend to (clamped to its depth)
+  glm::vec3 light_dir{0.4f, 0.8f, 0.45f};  // towards the light, world space
+  float ambient = 0.3f;
+  glm::vec4 background{0.08f, 0.09f, 0.11f, 1.0f};
+  glm::vec3 iso_colour{0.85f, 0.8f, 0.7f};
+  glm::vec3 block_colour{0.6f, 0.6f, 0.6f};
+};
+
+// One object: its volume, its octree (needed for Traversal::Octree) and its placement.
+struct RenderObject {
+  const GpuVolume* volume = nullptr;
+  const GpuOctree* octree = nullptr;
+  glm::mat4 model{1.0f};  // voxel coordinates -> world
+};
+
+// Voxel coordinates -> world for an object centred on `position`: scaled by spacing, then
+// rotated by Euler angles in degrees (x, then y, then z).
+glm::mat4 object_model(glm::ivec3 dims, glm::vec3 spacing, glm::vec3 rotation_degrees = glm::vec3(0.0f),
+                       glm::vec3 position = glm::vec3(0.0f));
+
+class RayCaster {
+ public:
+  static Result<RayCaster> create();
+  ~RayCaster();
+  RayCaster(RayCaster&& other) noexcept;
+  RayCaster& operator=(RayCaster&& other) noexcept;
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  // Clears `target` and draws the objects. Errors: a shader that does not build, a mode the
+  // volume's kind cannot show (solid needs palette indices, volume/iso need scalars), an
+  // octree traversal without an octree.
+  Result<void> render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
+                      const RenderSettings& settings);
+  // Builds the variant now (so that a benchmark does not time the compile).
+  Result<void> prepare(RenderMode mode, Traversal traversal);
+
+ private:
+  RayCaster() = default;
+  Result<ShaderProgram*> program(RenderMode mode, Traversal traversal);
+  std::uint32_t vao_ = 0;
+  std::map<std::pair<int, int>, ShaderProgram> programs_;
+};
+
+}  // namespace rubble::render

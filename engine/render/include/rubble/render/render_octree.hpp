@@ -1,0 +1,19 @@
+#pragma once
+// The octree each mode traverses, so that empty-space skipping never skips what the marcher
+// would draw: solid mode skips empty voxels (palette index 0), volume mode skips voxels whose
+// transfer-function alpha is 0, iso mode skips voxels below the iso value.
+
+#include "rubble/octree/octree.hpp"
+#include "rubble/render/ray_caster.hpp"
+#include "rubble/voxel/dense_volume.hpp"
+#include "rubble/voxel/transfer_function.hpp"
+
+namespace rubble::render {
+
+// Solid mode: occupancy of a material volume's palette indices.
+octree::Octree build_solid_octree(const voxel::Volume8& indices);
+// Volume or iso mode over scalar data; `iso_value` is normalised (raw / 255 or raw / 65535).
+octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode mode,
+                                   const voxel::TransferFunction& tf, float iso_value);
+
+}  // namespace rubble::render

@@ -1,0 +1,237 @@
+#include "render_command.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "commands.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/render/camera.hpp"
+#include "rubble/render/cpu_ray_caster.hpp"
+#include "rubble/render/gl_context.hpp"
+#include "rubble/render/gpu_octree.hpp"
+#include "rubble/render/gpu_timer.hpp"
+#include "rubble/render/gpu_volume.hpp"
+#include "rubble/render/image.hpp"
+#include "rubble/render/render_octree.hpp"
+#include "rubble/render/render_target.hpp"
+#include "rubble/voxel/raw_io.hpp"
+#include "rubble/voxel/vox_io.hpp"
+
+namespace rubble::game {
+
+glm::ivec3 LoadedVolume::dims() const {
+  return material ? material->indices.dims() : voxel::dims_of(*scalar);
+}
+
+glm::vec3 LoadedVolume::spacing() const {
+  if (material) return material->indices.spacing();
+  return std::visit([](const auto& v) { return v.spacing(); }, *scalar);
+}
+
+Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const RawOverrides& raw, int model_index) {
+  LoadedVolume out;
+  const std::string name = path.filename().string();
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".vox") == 0) {
+    RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
+    if (model_index < 0 || static_cast<std::size_t>(model_index) >= file.models.size())
+      return make_error(path.string(), ": has ", file.models.size(), " models, no model ", model_index);
+    out.material = file.material(static_cast<std::size_t>(model_index), name);
+    return out;
+  }
+  RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
+  RUBBLE_TRY(voxel::ScalarVolume volume, voxel::load_raw(path, format));
+  out.scalar = std::move(volume);
+  return out;
+}
+
+voxel::TransferFunction default_scan_transfer_function(int bits) {
+  const voxel::IntensityWindow window = bits == 16 ? voxel::IntensityWindow{0.0f, 65535.0f} : voxel::IntensityWindow{};
+  return voxel::TransferFunction::from_points({{0.0f, {0, 0, 0, 0}},
+                                               {40.0f, {0.6f, 0.4f, 0.3f, 0.0f}},
+                                               {160.0f, {0.9f, 0.7f, 0.55f, 0.15f}},
+                                               {255.0f, {1.0f, 0.95f, 0.9f, 0.6f}}},
+                                              window)
+      .value();
+}
+
+namespace {
+
+struct RenderOptions {
+  std::string file;
+  std::vector<int> dims;
+  std::vector<float> spacing;
+  int bits = 0;
+  std::string endian;
+  std::string mode = "solid";
+  std::string renderer = "octree";
+  std::string camera = "35,20,2.2";
+  std::string rotate = "0,0,0";
+  std::string size = "320x240";
+  std::string out = "render.png";
+  std::string tf_file;
+  double iso = -1.0;
+  int model = 0;
+  int level = -1;
+  int max_steps = 4096;
+  float step = 0.5f;
+};
+
+Result<std::vector<float>> parse_floats(const std::string& text, std::size_t count, const char* what) {
+  std::vector<float> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      values.push_back(std::stof(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      return make_error(what, ": '", text, "' is not ", count, " comma-separated numbers");
+    }
+  }
+  if (values.size() != count) return make_error(what, ": '", text, "' is not ", count, " comma-separated numbers");
+  return values;
+}
+
+Result<glm::ivec2> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    const glm::ivec2 s(std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1)));
+    if (s.x < 1 || s.y < 1 || s.x > 8192 || s.y > 8192) throw std::out_of_range(text);
+    return s;
+  } catch (const std::exception&) {
+    return make_error("--size: '", text, "' is not WIDTHxHEIGHT (1..8192 each)");
+  }
+}
+
+int run_render(const RenderOptions& o) {
+  auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "rubble render: %s\n", message.c_str());
+    return 1;
+  };
+  RawOverrides raw;
+  if (o.dims.size() == 3) raw.dims = glm::ivec3(o.dims[0], o.dims[1], o.dims[2]);
+  if (o.spacing.size() == 3) raw.spacing = glm::vec3(o.spacing[0], o.spacing[1], o.spacing[2]);
+  if (o.bits) raw.bits = o.bits;
+  if (!o.endian.empty()) raw.endian = o.endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+  auto camera_args = parse_floats(o.camera, 3, "--camera");
+  if (!camera_args) return fail(camera_args.error().message);
+  auto rotation = parse_floats(o.rotate, 3, "--rotate");
+  if (!rotation) return fail(rotation.error().message);
+  auto size = parse_size(o.size);
+  if (!size) return fail(size.error().message);
+
+  render::RenderSettings settings;
+  settings.mode = o.mode == "solid" ? render::RenderMode::Solid
+                  : o.mode == "volume" ? render::RenderMode::Volume
+                                       : render::RenderMode::Isosurface;
+  settings.traversal = o.renderer == "bruteforce" ? render::Traversal::BruteForce : render::Traversal::Octree;
+  settings.max_steps = o.max_steps;
+  settings.step = o.step;
+  if (o.level >= 0) settings.draw_level = o.level;
+
+  auto loaded = load_volume_file(o.file, raw, o.model);
+  if (!loaded) return fail(loaded.error().message);
+  LoadedVolume& volume = loaded.value();
+  if (settings.mode == render::RenderMode::Solid && !volume.material)
+    return fail("solid mode draws palette-indexed models (.vox); use --mode volume or iso for " + o.file);
+  if (settings.mode != render::RenderMode::Solid && !volume.scalar)
+    return fail(std::string("--mode ") + o.mode + " draws scalar volumes (.raw); use --mode solid for " + o.file);
+  if (o.renderer == "cpu" && settings.mode != render::RenderMode::Solid)
+    return fail("the CPU ray caster draws solid mode only");
+
+  const int bits = volume.scalar ? voxel::bit_depth(*volume.scalar) : 8;
+  voxel::TransferFunction tf = default_scan_transfer_function(bits);
+  if (!o.tf_file.empty()) {
+    auto loaded_tf = voxel::load_transfer_function(o.tf_file);
+    if (!loaded_tf) return fail(loaded_tf.error().message);
+    tf = loaded_tf.value();
+  }
+  const double range = bits == 16 ? 65535.0 : 255.0;
+  settings.iso_value = static_cast<float>((o.iso >= 0.0 ? o.iso : 0.5 * range) / range);
+
+  const glm::ivec3 dims = volume.dims();
+  const glm::vec3 extent = glm::vec3(dims) * volume.spacing();
+  const float radius = 0.5f * glm::length(extent);
+  const render::Camera camera = render::Camera::orbit(glm::vec3(0.0f), radius, camera_args.value()[0], camera_args.value()[1],
+                                                      camera_args.value()[2] * radius);
+  const glm::mat4 model =
+      render::object_model(dims, volume.spacing(), {rotation.value()[0], rotation.value()[1], rotation.value()[2]});
+
+  const std::int64_t build_start = now_ns();
+  octree::Octree tree = volume.material ? render::build_solid_octree(volume.material->indices)
+                                        : render::build_scalar_octree(*volume.scalar, settings.mode, tf, settings.iso_value);
+  const double build_ms = ns_to_ms(now_ns() - build_start);
+
+  render::Image image;
+  std::string timing;
+  render::StepStats steps;
+  if (o.renderer == "cpu") {
+    const render::CpuRenderObject object{&*volume.material, &tree, model};
+    const std::int64_t start = now_ns();
+    image = render::cpu_render_solid(camera, size->x, size->y, {&object, 1}, settings, 0, &steps);
+    timing = str(ns_to_ms(now_ns() - start), " ms CPU wall time");
+  } else {
+    auto context = render::GlContext::create({.width = size->x, .height = size->y, .headless = true});
+    if (!context) return fail(context.error().message);
+    auto caster = render::RayCaster::create();
+    if (!caster) return fail(caster.error().message);
+    if (auto ok = caster->prepare(settings.mode, settings.traversal); !ok) return fail(ok.error().message);
+    const render::GpuVolume gpu_volume = volume.material ? render::GpuVolume::from_material(*volume.material)
+                                                         : render::GpuVolume::from_scalar(*volume.scalar, tf);
+    const render::GpuOctree gpu_tree(tree);
+    render::RenderTarget target(size->x, size->y);
+    const render::RenderObject object{&gpu_volume, &gpu_tree, model};
+    render::GpuTimer timer(render::timing_method_for(*context.value()));
+    timer.begin();
+    if (auto ok = caster->render(target, camera, {&object, 1}, settings); !ok) return fail(ok.error().message);
+    const double ms = timer.end_ms();
+    timing = str(ms, " ms (", render::timing_method_name(timer.method()), ", ", context.value()->renderer(), ")");
+    image = target.read_color();
+    steps = target.step_stats(static_cast<std::uint32_t>(settings.max_steps));
+  }
+  if (auto ok = render::write_png(o.out, image); !ok) return fail(ok.error().message);
+  std::printf("rendered %s (%s) in %s mode with the %s ray caster, %dx%d -> %s\n", o.file.c_str(),
+              voxel::dims_string(dims).c_str(), o.mode.c_str(), o.renderer.c_str(), size->x, size->y, o.out.c_str());
+  std::printf("octree: %d levels, %zu nodes, %zu bricks, built in %.2f ms\n", tree.max_level + 1, tree.nodes.size(),
+              tree.bricks.size(), build_ms);
+  std::printf("time: %s\n", timing.c_str());
+  std::printf("steps per ray: mean %.2f, max %u, rays %llu, capped %llu\n", steps.mean, steps.max,
+              static_cast<unsigned long long>(steps.rays), static_cast<unsigned long long>(steps.capped));
+  return 0;
+}
+
+}  // namespace
+
+void register_render_command(CLI::App& app) {
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render one volume file headless to a PNG");
+  cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--dims", opt->dims, ".raw: dimensions X Y Z")->expected(3);
+  cmd->add_option("--spacing", opt->spacing, ".raw: voxel spacing X Y Z")->expected(3);
+  cmd->add_option("--bits", opt->bits, ".raw: bits per voxel")->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--endian", opt->endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
+  cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw)")
+      ->check(CLI::IsMember({"solid", "volume", "iso"}))
+      ->capture_default_str();
+  cmd->add_option("--renderer", opt->renderer, "octree (GPU), bruteforce (GPU marcher), cpu (CPU octree caster)")
+      ->check(CLI::IsMember({"octree", "bruteforce", "cpu"}))
+      ->capture_default_str();
+  cmd->add_option("--camera", opt->camera, "AZIMUTH,ELEVATION,DISTANCE: degrees, degrees, bounding radii")
+      ->capture_default_str();
+  cmd->add_option("--rotate", opt->rotate, "object rotation X,Y,Z in degrees")->capture_default_str();
+  cmd->add_option("--size", opt->size, "image WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--out", opt->out, "PNG to write")->capture_default_str();
+  cmd->add_option("--tf", opt->tf_file, "transfer function JSON (volume mode)");
+  cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: half the range)");
+  cmd->add_option("--model", opt->model, ".vox: model index")->capture_default_str();
+  cmd->add_option("--level", opt->level, "octree: deepest level to draw (coarser levels as blocks)");
+  cmd->add_option("--max-steps", opt->max_steps, "step cap per ray")->check(CLI::Range(1, 1 << 20))->capture_default_str();
+  cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(CLI::Range(0.05f, 8.0f))->capture_default_str();
+  cmd->callback([opt] { exit_code() = run_render(*opt); });
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,82 @@
+// Shared by every ray-casting fragment shader: the ray in object (voxel) space, the box test,
+// depth, lighting and the per-pixel step counter.
+
+uniform mat4 u_model;          // voxel coordinates -> world
+uniform mat4 u_inv_model;
+uniform mat4 u_view_proj;
+uniform mat3 u_normal_matrix;  // object-space normals -> world
+uniform vec3 u_camera_world;
+uniform ivec3 u_dims;
+uniform int u_max_steps;       // every ray stops after this many steps (no infinite loops)
+uniform vec3 u_light_dir;      // world space, unit, towards the light
+uniform float u_ambient;
+
+layout(r32ui, binding = 0) uniform coherent uimage2D u_step_image;  // steps summed per pixel
+
+in vec3 v_obj;
+layout(location = 0) out vec4 o_color;
+
+const float kBig = 3.0e38;
+
+struct Ray {
+  vec3 o;  // voxel coordinates
+  vec3 d;  // unit length in voxel coordinates: t counts voxels
+};
+
+Ray object_ray() {
+  vec3 o = (u_inv_model * vec4(u_camera_world, 1.0)).xyz;
+  return Ray(o, normalize(v_obj - o));
+}
+
+// Slab test against [bmin, bmax]. Axis-parallel rays (d[i] == 0) are tested by position, so no
+// 0 * inf NaN can arise. t_enter < 0 when the origin is inside.
+bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_exit, out int enter_axis) {
+  t_enter = -kBig;
+  t_exit = kBig;
+  enter_axis = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (r.d[i] == 0.0) {
+      if (r.o[i] < bmin[i] || r.o[i] > bmax[i]) return false;
+      continue;
+    }
+    float ta = (bmin[i] - r.o[i]) / r.d[i];
+    float tb = (bmax[i] - r.o[i]) / r.d[i];
+    float tn = min(ta, tb);
+    if (tn > t_enter) {
+      t_enter = tn;
+      enter_axis = i;
+    }
+    t_exit = min(t_exit, max(ta, tb));
+  }
+  return t_exit >= max(t_enter, 0.0);
+}
+
+// The t at which the ray leaves the box [bmin, bmax] it is in.
+float exit_t(Ray r, vec3 bmin, vec3 bmax) {
+  float t = kBig;
+  for (int i = 0; i < 3; ++i) {
+    if (r.d[i] > 0.0) t = min(t, (bmax[i] - r.o[i]) / r.d[i]);
+    else if (r.d[i] < 0.0) t = min(t, (bmin[i] - r.o[i]) / r.d[i]);
+  }
+  return t;
+}
+
+// Window depth of a point; 0 for a point at or behind the eye (camera inside a filled cell),
+// where clip.w <= 0 would give NaN.
+float depth_at(vec3 p_obj) {
+  vec4 clip = u_view_proj * (u_model * vec4(p_obj, 1.0));
+  if (clip.w <= 1e-6) return 0.0;
+  return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+}
+
+// Diffuse + ambient; two-sided for volume data, whose gradients point either way.
+vec3 shade(vec3 albedo, vec3 n_obj, bool two_sided) {
+  vec3 n = normalize(u_normal_matrix * n_obj);
+  float d = dot(n, u_light_dir);
+  float diffuse = two_sided ? abs(d) : max(d, 0.0);
+  return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+}
+
+void record_steps(int steps) {
+  if (steps > 0) imageAtomicAdd(u_step_image, ivec2(gl_FragCoord.xy), uint(steps));
+}

@@ -1,0 +1,56 @@
+// Sampling scanned scalar volumes: trilinear value, transfer function, gradient, and the
+// octree's empty-space skipping shared by the volume and isosurface programs.
+
+layout(binding = 0) uniform sampler3D u_volume;  // normalised 8- or 16-bit scalars
+layout(binding = 1) uniform sampler1D u_transfer;
+uniform float u_step;        // sample spacing in voxels
+uniform float u_window_lo;   // 16-bit intensity window as fractions of 65535 (0, 1 for 8-bit)
+uniform float u_window_hi;
+
+float sample_value(vec3 p) { return texture(u_volume, p / vec3(u_dims)).r; }
+
+vec4 classify(float value) {
+  float x = clamp((value - u_window_lo) / max(u_window_hi - u_window_lo, 1e-9), 0.0, 1.0);
+  return texture(u_transfer, (x * 255.0 + 0.5) / 256.0);
+}
+
+// Central differences, one voxel apart: points from low to high values.
+vec3 gradient(vec3 p) {
+  return vec3(sample_value(p + vec3(1, 0, 0)) - sample_value(p - vec3(1, 0, 0)),
+              sample_value(p + vec3(0, 1, 0)) - sample_value(p - vec3(0, 1, 0)),
+              sample_value(p + vec3(0, 0, 1)) - sample_value(p - vec3(0, 0, 1)));
+}
+
+// The position of sample k on a ray that starts sampling at t_start.
+float sample_t(float t_start, int k) { return t_start + (float(k) + 0.5) * u_step; }
+
+#ifdef USE_OCTREE
+#include "octree_lookup.glsl"
+
+// Empty-space skipping. `known_min/max` is the last cell looked up in which samples are taken
+// as they are (a filled one, or an empty one too small or too near its faces to skip). An empty
+// cell is skipped only inside its interior shrunk by one voxel: trilinear samples within a
+// voxel of its faces blend in neighbouring voxels. Returns the index of the next sample to
+// take (> k) when it skipped, or k when sample k is to be taken.
+int skip_empty(Ray r, float t_start, int k, inout ivec3 known_min, inout ivec3 known_max, inout int steps) {
+  vec3 p = r.o + r.d * sample_t(t_start, k);
+  ivec3 v = clamp(ivec3(floor(p)), ivec3(0), u_dims - 1);
+  if (all(greaterThanEqual(v, known_min)) && all(lessThan(v, known_max))) return k;
+  ++steps;
+  int size_log2;
+  bool filled = octree_lookup(v, size_log2);
+  ivec3 cmin = (v >> size_log2) << size_log2;
+  ivec3 cmax = cmin + (1 << size_log2);
+  if (!filled && size_log2 >= 2) {
+    vec3 smin = vec3(cmin + 1);
+    vec3 smax = vec3(cmax - 1);
+    if (all(greaterThanEqual(p, smin)) && all(lessThan(p, smax))) {
+      float te = exit_t(r, smin, smax);
+      return max(k + 1, int(ceil((te - t_start) / u_step - 0.5)));
+    }
+  }
+  known_min = cmin;
+  known_max = cmax;
+  return k;
+}
+#endif

@@ -1,0 +1,60 @@
+#version 450 core
+// Isosurface mode (a separate program, as in the 2011 study): the first crossing of u_iso from
+// below along the ray, refined linearly between the two samples around it, gradient normal,
+// diffuse + ambient. USE_OCTREE skips cells whose voxels are all below the value (its octree
+// is built with alpha = value >= iso).
+
+#include "include/ray_common.glsl"
+#include "include/scalar_sampling.glsl"
+
+uniform float u_iso;         // normalised like the texture (value / 255 or / 65535)
+uniform vec3 u_iso_colour;
+
+void main() {
+  Ray r = object_ray();
+  float t_enter, t_exit;
+  int axis;
+  if (!intersect_box(r, vec3(0.0), vec3(u_dims), t_enter, t_exit, axis)) discard;
+  float t_start = max(t_enter, 0.0);
+  int steps = 0;
+  bool have_prev = false;
+  float prev = 0.0;
+  float t_prev = 0.0;
+  bool hit = false;
+  float t_hit = 0.0;
+#ifdef USE_OCTREE
+  ivec3 known_min = ivec3(0), known_max = ivec3(0);
+#endif
+  for (int k = 0; steps < u_max_steps; ++k) {
+#ifdef USE_OCTREE
+    int next = skip_empty(r, t_start, k, known_min, known_max, steps);
+    if (next != k) {
+      // The sample before the next one is what the brute-force marcher compares with.
+      k = next - 1;
+      t_prev = sample_t(t_start, k);
+      prev = sample_value(r.o + r.d * t_prev);
+      have_prev = true;
+      continue;
+    }
+#endif
+    float t = sample_t(t_start, k);
+    if (t >= t_exit) break;
+    ++steps;
+    float f = sample_value(r.o + r.d * t);
+    if (f >= u_iso) {
+      hit = true;
+      t_hit = have_prev ? mix(t_prev, t, (u_iso - prev) / max(f - prev, 1e-9)) : t;
+      break;
+    }
+    prev = f;
+    t_prev = t;
+    have_prev = true;
+  }
+  record_steps(steps);
+  if (!hit) discard;
+  vec3 p = r.o + r.d * t_hit;
+  vec3 g = gradient(p);
+  vec3 n = dot(g, g) > 1e-12 ? -g : -r.d;
+  o_color = vec4(shade(u_iso_colour, n, true), 1.0);
+  gl_FragDepth = depth_at(p);
+}

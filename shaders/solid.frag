@@ -1,0 +1,59 @@
+#version 450 core
+// Solid mode for palette-indexed game objects: the first filled voxel along the ray, its
+// palette colour, the normal of the face the ray entered through, diffuse + ambient.
+// USE_OCTREE: walk the octree's cells (empty space skipped a node at a time) instead of every
+// voxel; a node at the deepest published level is drawn as a block.
+
+#include "include/ray_common.glsl"
+#include "include/cell_walk.glsl"
+#ifdef USE_OCTREE
+#include "include/octree_lookup.glsl"
+#endif
+
+layout(binding = 0) uniform usampler3D u_volume;  // palette indices, 0 = empty
+layout(binding = 1) uniform sampler1D u_palette;
+uniform vec3 u_block_colour;  // a coarse block over empty voxels has no palette colour
+
+void main() {
+  Ray r = object_ray();
+  float t_enter, t_exit;
+  int axis;
+  if (!intersect_box(r, vec3(0.0), vec3(u_dims), t_enter, t_exit, axis)) discard;
+  bool started_inside = t_enter < 0.0;
+  float t = max(t_enter, 0.0);
+  ivec3 v = clamp(ivec3(floor(r.o + r.d * t)), ivec3(0), u_dims - 1);
+  int steps = 0;
+  bool hit = false;
+  while (steps < u_max_steps && inside_dims(v)) {
+    ++steps;
+#ifdef USE_OCTREE
+    int size_log2;
+    bool filled = octree_lookup(v, size_log2);
+    ivec3 cmin = (v >> size_log2) << size_log2;
+    ivec3 cmax = cmin + (1 << size_log2);
+#else
+    bool filled = texelFetch(u_volume, v, 0).r != 0u;
+    ivec3 cmin = v;
+    ivec3 cmax = v + 1;
+#endif
+    if (filled) {
+      hit = true;
+      break;
+    }
+    started_inside = false;
+    t = leave_cell(r, cmin, cmax, v, axis);
+  }
+  record_steps(steps);
+  if (!hit) discard;
+
+  uint index = texelFetch(u_volume, v, 0).r;
+  vec3 albedo = index != 0u ? texelFetch(u_palette, int(index), 0).rgb : u_block_colour;
+  vec3 n = vec3(0.0);
+  if (started_inside) {
+    n = -r.d;  // the camera is inside a filled cell: face the viewer
+  } else {
+    n[axis] = r.d[axis] > 0.0 ? -1.0 : 1.0;
+  }
+  o_color = vec4(shade(albedo, n, false), 1.0);
+  gl_FragDepth = depth_at(r.o + r.d * t);
+}

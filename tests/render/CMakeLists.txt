@@ -1,0 +1,17 @@
+# Headless render tests (label `render`): golden images on Mesa llvmpipe through SDL2's
+# offscreen driver (EGL, no X server), edge-case rays, octree vs brute-force vs CPU agreement.
+# RUBBLE_UPDATE_GOLDENS=1 rewrites tests/render/golden/*.png from the current renders.
+rubble_add_test(rubble_render_tests render
+  SOURCES render_support.cpp shader_test.cpp golden_test.cpp edge_case_test.cpp agreement_test.cpp
+          upload_test.cpp
+  DEPENDS rubble::render rubble::octree)
+target_compile_definitions(rubble_render_tests PRIVATE
+  RUBBLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# No display here: SDL's offscreen driver. Mesa and LLVM keep a few allocations until exit,
+# which LeakSanitizer would report as ours; they are suppressed by library, not disabled.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/render_test_env.cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_test_env.cmake
+  "foreach(t IN LISTS rubble_render_tests_TESTS)\n"
+  "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0\")\n"
+  "endforeach()\n")

@@ -1,0 +1,142 @@
+// The octree ray caster, the brute-force marcher and the CPU ray caster draw the same picture
+// (within the golden tolerance), and the octree takes fewer steps where there is empty space.
+
+#include <gtest/gtest.h>
+
+#include "render_support.hpp"
+#include "rubble/octree/alpha_lut.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/render/cpu_ray_caster.hpp"
+#include "rubble/voxel/vox_io.hpp"
+#include "test_support.hpp"
+
+namespace rubble::test {
+namespace {
+
+using render::RenderMode;
+using render::RenderSettings;
+using render::Traversal;
+
+RenderSettings settings(RenderMode mode, Traversal t) {
+  RenderSettings s;
+  s.mode = mode;
+  s.traversal = t;
+  return s;
+}
+
+void expect_solid_agreement(const voxel::MaterialVolume& m, const char* name) {
+  const auto vol = render::GpuVolume::from_material(m);
+  const auto tree = solid_octree(m);
+  const render::GpuOctree gpu_tree(tree);
+  const glm::ivec3 dims = m.indices.dims();
+  for (glm::vec3 rotation : {glm::vec3(0.0f), glm::vec3(45.0f, 45.0f, 0.0f)}) {
+    const glm::mat4 model = render::object_model(dims, glm::vec3(1), rotation);
+    const auto camera = orbit_camera(dims, 35.0f, 20.0f, 2.0f);
+    const auto brute = render_gpu(vol, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
+    const auto oct = render_gpu(vol, &gpu_tree, {model}, camera, settings(RenderMode::Solid, Traversal::Octree));
+    const double gpu_rmse = render::compare_images(brute.image, oct.image).rmse;
+    EXPECT_LE(gpu_rmse, kGoldenRmse) << name << ": octree vs brute force";
+    EXPECT_LT(oct.steps.mean, brute.steps.mean) << name << ": octree should skip empty space";
+    const render::CpuRenderObject cpu_object{&m, &tree, model};
+    render::StepStats cpu_steps;
+    const auto cpu = render::cpu_render_solid(camera, kWidth, kHeight, {&cpu_object, 1},
+                                              settings(RenderMode::Solid, Traversal::Octree), 2, &cpu_steps);
+    const double cpu_rmse = render::compare_images(oct.image, cpu).rmse;
+    EXPECT_LE(cpu_rmse, kGoldenRmse) << name << ": CPU vs GPU octree";
+    std::printf("%s rot %.0f: octree vs brute RMSE %.3f, CPU vs GPU RMSE %.3f, steps/ray brute %.2f octree %.2f cpu %.2f\n",
+                name, rotation.x, gpu_rmse, cpu_rmse, brute.steps.mean, oct.steps.mean, cpu_steps.mean);
+  }
+}
+
+TEST(Agreement, SolidSphere) {
+  gl();
+  expect_solid_agreement(make_sphere(32, 13.0f), "sphere32");
+}
+
+TEST(Agreement, SolidTestdataModels) {
+  gl();
+  for (const char* name : {"deer.vox", "chr_knight.vox"}) {
+    auto file = voxel::load_vox(testdata_dir() / "vox" / name);
+    ASSERT_TRUE(file.ok()) << file.error().message;
+    expect_solid_agreement(file->material(0, name), name);
+  }
+}
+
+// While only coarse levels are published, each node is drawn as a block: every pixel the full
+// tree covers is covered by the coarse blocks that contain its voxels.
+TEST(Agreement, CoarseLevelsCoverWhatFineLevelsCover) {
+  gl();
+  const auto m = make_sphere(32, 13.0f);
+  const auto vol = render::GpuVolume::from_material(m);
+  const auto tree = solid_octree(m);
+  const render::GpuOctree gpu_tree(tree);
+  const glm::mat4 model = render::object_model(m.indices.dims(), glm::vec3(1), {20.0f, 30.0f, 0.0f});
+  const auto camera = orbit_camera(m.indices.dims(), 35.0f, 20.0f);
+  RenderSettings s = settings(RenderMode::Solid, Traversal::Octree);
+  const auto fine = render_gpu(vol, &gpu_tree, {model}, camera, s);
+  for (int level = 1; level < tree.max_level; ++level) {
+    s.draw_level = level;
+    const auto coarse = render_gpu(vol, &gpu_tree, {model}, camera, s);
+    int lost = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        render::Image a = render::Image::filled(1, 1, 0, 0, 0), b = a;
+        std::copy_n(fine.image.pixel(x, y), 4, a.pixel(0, 0));
+        std::copy_n(coarse.image.pixel(x, y), 4, b.pixel(0, 0));
+        if (covered_pixels(a, s) == 1 && covered_pixels(b, s) == 0) ++lost;
+      }
+    EXPECT_EQ(lost, 0) << "level " << level;
+    EXPECT_GE(covered_pixels(coarse.image, s), covered_pixels(fine.image, s));
+    if (level == 2) expect_matches_golden("solid_sphere_level2", coarse.image);
+  }
+}
+
+voxel::Volume8 shell_field(int n) {
+  // A blob off-centre, so much of the box is empty.
+  auto v = voxel::Volume8::create(glm::ivec3(n)).value();
+  const glm::vec3 c(0.35f * float(n), 0.5f * float(n), 0.6f * float(n));
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const float d = glm::length(glm::vec3(x, y, z) + 0.5f - c) / (0.3f * float(n));
+        v.set(x, y, z, static_cast<std::uint8_t>(255.0f * std::max(0.0f, 1.0f - d)));
+      }
+  return v;
+}
+
+TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
+  gl();
+  const auto field = shell_field(48);
+  const auto tf = voxel::TransferFunction::from_points({{0.0f, {0, 0, 0, 0}},
+                                                        {50.0f, {0.2f, 0.4f, 0.9f, 0.0f}},
+                                                        {150.0f, {0.9f, 0.7f, 0.3f, 0.2f}},
+                                                        {255.0f, {1, 1, 1, 0.8f}}})
+                      .value();
+  const voxel::ScalarVolume scalar = field;
+  const auto vol = render::GpuVolume::from_scalar(scalar, tf);
+  const glm::mat4 model = render::object_model(field.dims(), glm::vec3(1), {10.0f, 25.0f, 0.0f});
+  const auto camera = orbit_camera(field.dims(), 30.0f, 20.0f);
+  // Volume mode skips cells whose alpha is 0; iso mode cells whose values are all below it.
+  const render::GpuOctree alpha_tree(octree::build_octree(field, octree::AlphaLut::from_transfer_function8(tf)));
+  const std::uint8_t iso = 120;
+  auto step = voxel::TransferFunction::from_points({{0.0f, {0, 0, 0, 0}}, {float(iso) - 1.0f, {0, 0, 0, 0}},
+                                                    {float(iso), {1, 1, 1, 1}}, {255.0f, {1, 1, 1, 1}}})
+                  .value();
+  const render::GpuOctree iso_tree(octree::build_octree(field, octree::AlphaLut::from_transfer_function8(step)));
+  for (RenderMode mode : {RenderMode::Volume, RenderMode::Isosurface}) {
+    RenderSettings s = settings(mode, Traversal::BruteForce);
+    s.iso_value = float(iso) / 255.0f;
+    const auto brute = render_gpu(vol, nullptr, {model}, camera, s);
+    s.traversal = Traversal::Octree;
+    const auto oct = render_gpu(vol, mode == RenderMode::Volume ? &alpha_tree : &iso_tree, {model}, camera, s);
+    const double rmse = render::compare_images(brute.image, oct.image).rmse;
+    EXPECT_LE(rmse, kGoldenRmse) << render::render_mode_name(mode);
+    EXPECT_LT(oct.steps.mean, brute.steps.mean) << render::render_mode_name(mode);
+    EXPECT_EQ(oct.steps.capped, 0u);
+    std::printf("%s: octree vs brute RMSE %.3f, steps/ray brute %.2f octree %.2f\n", render::render_mode_name(mode),
+                rmse, brute.steps.mean, oct.steps.mean);
+  }
+}
+
+}  // namespace
+}  // namespace rubble::test
