@@ -1,6 +1,323 @@
-// `rubble bench render --json OUT` (filled in below).
+// `rubble bench render --json OUT`: the ray casters on fixed camera paths around a 64^3 and a
+// 256^3 solid object, the real brain volume in volume and isosurface modes, and a scene of 100
+// props. Per case: octree, brute-force and CPU ray caster time per frame, their speed-up, the
+// octree image's RMSE against the brute-force image, and steps per ray. GPU times are
+// glFinish-fenced CPU times on software renderers and timer queries on hardware; the JSON says
+// which (`timing_method`).
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
+#include "render_command.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/core/rng.hpp"
+#include "rubble/render/camera.hpp"
+#include "rubble/render/cpu_ray_caster.hpp"
+#include "rubble/render/gl_context.hpp"
+#include "rubble/render/gpu_octree.hpp"
+#include "rubble/render/gpu_timer.hpp"
+#include "rubble/render/gpu_volume.hpp"
+#include "rubble/render/image.hpp"
+#include "rubble/render/render_octree.hpp"
+#include "rubble/render/render_target.hpp"
+#include "rubble/voxel/vox_io.hpp"
 
 namespace rubble::game {
-void register_bench_render_command(CLI::App& bench) { (void)bench; }
+namespace {
+
+using nlohmann::json;
+
+struct BenchOptions {
+  std::string json_path;
+  std::string images_dir;
+  int width = 320;
+  int height = 240;
+  int frames = 4;
+  bool skip_cpu = false;
+  std::string testdata = std::getenv("RUBBLE_TESTDATA") ? std::getenv("RUBBLE_TESTDATA") : "../shared/testdata";
+};
+
+// A lumpy rock with craters: a deterministic solid object of side n with empty space around and
+// inside its box, coloured in bands by height.
+voxel::MaterialVolume make_rock(int n, std::uint64_t seed) {
+  voxel::MaterialVolume m;
+  m.indices = voxel::Volume8::create(glm::ivec3(n)).value();
+  m.palette.colours[1] = {120, 110, 100, 255};
+  m.palette.colours[2] = {150, 135, 115, 255};
+  m.palette.colours[3] = {175, 160, 130, 255};
+  m.palette.colours[4] = {200, 190, 160, 255};
+  Rng rng(seed);
+  struct Crater { glm::vec3 c; float r; };
+  std::vector<Crater> craters;
+  for (int i = 0; i < 12; ++i) {
+    const glm::vec3 dir = glm::normalize(glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3f);
+    craters.push_back({glm::vec3(0.5f * float(n)) + dir * (0.42f * float(n)), rng.uniform(0.06f, 0.16f) * float(n)});
+  }
+  const float phase = rng.uniform(0.0f, 6.28f);
+  auto data = m.indices.mutable_data();
+  const float c = 0.5f * float(n);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const glm::vec3 p = glm::vec3(x, y, z) + 0.5f;
+        const glm::vec3 q = (p - c) / float(n);
+        const float lumps = 0.035f * std::sin(11.0f * q.x + phase) * std::sin(9.0f * q.y + 1.3f) +
+                            0.03f * std::sin(13.0f * q.z + 2.0f * phase);
+        if (glm::length(q) > 0.4f + lumps) continue;
+        bool carved = false;
+        for (const Crater& k : craters) carved = carved || glm::length(p - k.c) < k.r;
+        if (carved) continue;
+        data[m.indices.index(x, y, z)] = static_cast<std::uint8_t>(1 + std::min(3, int(4.0f * float(y) / float(n))));
+      }
+  return m;
+}
+
+// One case: the objects of a scene in the form each renderer takes.
+struct BenchCase {
+  std::string name;
+  render::RenderMode mode = render::RenderMode::Solid;
+  std::vector<voxel::MaterialVolume> materials;   // solid cases
+  std::optional<voxel::ScalarVolume> scalar;      // volume / iso cases
+  voxel::TransferFunction tf = voxel::TransferFunction::ramp();
+  float iso = 0.5f;
+  std::vector<std::size_t> object_volume;  // object i draws volume object_volume[i]
+  std::vector<glm::mat4> models;
+  float scene_radius = 1.0f;
+};
+
+struct CaseResult {
+  double octree_ms = 0, bruteforce_ms = 0, cpu_ms = -1;
+  double rmse = 0;
+  double steps_octree = 0, steps_bruteforce = 0, steps_cpu = -1;
+};
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / double(v.size());
+}
+
+Result<CaseResult> run_case(const BenchCase& bc, const BenchOptions& o, render::RayCaster& caster,
+                            render::TimingMethod method) {
+  // Per-volume GPU data and octrees, built before anything is timed.
+  std::vector<render::GpuVolume> volumes;
+  std::vector<octree::Octree> trees;
+  if (bc.scalar) {
+    volumes.push_back(render::GpuVolume::from_scalar(*bc.scalar, bc.tf));
+    trees.push_back(render::build_scalar_octree(*bc.scalar, bc.mode, bc.tf, bc.iso));
+  } else {
+    for (const auto& m : bc.materials) {
+      volumes.push_back(render::GpuVolume::from_material(m));
+      trees.push_back(render::build_solid_octree(m.indices));
+    }
+  }
+  std::vector<render::GpuOctree> gpu_trees;
+  for (const auto& t : trees) gpu_trees.emplace_back(t);
+  std::vector<render::RenderObject> objects;
+  std::vector<render::CpuRenderObject> cpu_objects;
+  for (std::size_t i = 0; i < bc.models.size(); ++i) {
+    const std::size_t v = bc.object_volume[i];
+    objects.push_back({&volumes[v], &gpu_trees[v], bc.models[i]});
+    if (!bc.scalar) cpu_objects.push_back({&bc.materials[v], &trees[v], bc.models[i]});
+  }
+
+  render::RenderSettings s;
+  s.mode = bc.mode;
+  s.iso_value = bc.iso;
+  s.step = bc.mode == render::RenderMode::Solid ? 0.5f : 1.0f;
+  render::RenderTarget target(o.width, o.height);
+  render::GpuTimer timer(method);
+  std::vector<double> t_oct, t_brute, t_cpu, rmse, st_oct, st_brute, st_cpu;
+  for (render::Traversal tr : {render::Traversal::BruteForce, render::Traversal::Octree}) {
+    s.traversal = tr;
+    // Compile and first-touch outside the timing.
+    if (auto ok = caster.render(target, render::Camera{}, objects, s); !ok) return ok.error();
+  }
+  for (int f = 0; f < o.frames; ++f) {
+    const float az = 360.0f * float(f) / float(o.frames) + 20.0f;
+    const render::Camera camera =
+        render::Camera::orbit(glm::vec3(0.0f), bc.scene_radius, az, 20.0f + 10.0f * std::sin(float(f)), 2.0f * bc.scene_radius);
+    render::Image images[2];
+    for (int k = 0; k < 2; ++k) {
+      s.traversal = k == 0 ? render::Traversal::Octree : render::Traversal::BruteForce;
+      timer.begin();
+      if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
+      (k == 0 ? t_oct : t_brute).push_back(timer.end_ms());
+      images[k] = target.read_color();
+      (k == 0 ? st_oct : st_brute).push_back(target.step_stats(static_cast<std::uint32_t>(s.max_steps)).mean);
+    }
+    rmse.push_back(render::compare_images(images[0], images[1]).rmse);
+    render::Image cpu_image;
+    if (!bc.scalar && !o.skip_cpu) {
+      render::StepStats cpu_steps;
+      const std::int64_t start = now_ns();
+      cpu_image = render::cpu_render_solid(camera, o.width, o.height, cpu_objects, s, 0, &cpu_steps);
+      t_cpu.push_back(ns_to_ms(now_ns() - start));
+      st_cpu.push_back(cpu_steps.mean);
+    }
+    if (f == 0 && !o.images_dir.empty()) {
+      const std::filesystem::path dir(o.images_dir);
+      (void)render::write_png(dir / (bc.name + "_octree.png"), images[0]);
+      (void)render::write_png(dir / (bc.name + "_bruteforce.png"), images[1]);
+      if (!cpu_image.rgba.empty()) (void)render::write_png(dir / (bc.name + "_cpu.png"), cpu_image);
+    }
+  }
+  CaseResult r;
+  r.octree_ms = mean(t_oct);
+  r.bruteforce_ms = mean(t_brute);
+  r.rmse = mean(rmse);
+  r.steps_octree = mean(st_oct);
+  r.steps_bruteforce = mean(st_brute);
+  if (!t_cpu.empty()) {
+    r.cpu_ms = mean(t_cpu);
+    r.steps_cpu = mean(st_cpu);
+  }
+  return r;
+}
+
+BenchCase solid_case(const std::string& name, voxel::MaterialVolume m) {
+  BenchCase bc;
+  bc.name = name;
+  const glm::ivec3 dims = m.indices.dims();
+  bc.scene_radius = 0.5f * glm::length(glm::vec3(dims));
+  bc.materials.push_back(std::move(m));
+  bc.object_volume = {0};
+  bc.models = {render::object_model(dims, glm::vec3(1.0f))};
+  return bc;
+}
+
+Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
+  std::vector<BenchCase> cases;
+  cases.push_back(solid_case("solid_64", make_rock(64, 64)));
+  cases.push_back(solid_case("solid_256", make_rock(256, 256)));
+
+  const std::filesystem::path data(o.testdata);
+  RUBBLE_TRY(LoadedVolume brain, load_volume_file(data / "raw" / "mni152_gm_197x233x189_u8.raw.gz", {}));
+  for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
+    BenchCase bc;
+    bc.name = mode == render::RenderMode::Volume ? "brain_volume" : "brain_iso";
+    bc.mode = mode;
+    bc.scalar = *brain.scalar;
+    bc.tf = default_scan_transfer_function(8);
+    bc.iso = 128.0f / 255.0f;
+    bc.scene_radius = 0.5f * glm::length(glm::vec3(brain.dims()));
+    bc.object_volume = {0};
+    bc.models = {render::object_model(brain.dims(), glm::vec3(1.0f))};
+    cases.push_back(std::move(bc));
+  }
+
+  // 100 props on a 10 x 10 grid, the testdata models turned every which way.
+  BenchCase props;
+  props.name = "props_100";
+  for (const char* file : {"chr_knight.vox", "chr_sword.vox", "deer.vox", "teapot.vox", "monu0.vox"}) {
+    RUBBLE_TRY(LoadedVolume v, load_volume_file(data / "vox" / file, {}));
+    props.materials.push_back(std::move(*v.material));
+  }
+  Rng rng(100);
+  const float pitch = 40.0f;
+  for (int i = 0; i < 100; ++i) {
+    const std::size_t v = static_cast<std::size_t>(i) % props.materials.size();
+    const glm::ivec3 dims = props.materials[v].indices.dims();
+    const float scale = 30.0f / float(std::max({dims.x, dims.y, dims.z}));
+    const glm::vec3 pos((float(i % 10) - 4.5f) * pitch, rng.uniform(-5.0f, 5.0f), (float(i / 10) - 4.5f) * pitch);
+    props.object_volume.push_back(v);
+    props.models.push_back(render::object_model(dims, glm::vec3(scale), {rng.uniform(0, 360), rng.uniform(0, 360), 0.0f}, pos));
+  }
+  props.scene_radius = 5.0f * pitch * 1.3f;
+  cases.push_back(std::move(props));
+  return cases;
+}
+
+int run_bench(const BenchOptions& o) {
+  auto context = render::GlContext::create({.width = o.width, .height = o.height, .headless = true});
+  if (!context) {
+    std::fprintf(stderr, "rubble bench render: %s\n", context.error().message.c_str());
+    return 1;
+  }
+  auto caster = render::RayCaster::create();
+  if (!caster) return 1;
+  const render::TimingMethod method = render::timing_method_for(*context.value());
+  auto cases = make_cases(o);
+  if (!cases) {
+    std::fprintf(stderr, "rubble bench render: %s\n", cases.error().message.c_str());
+    return 1;
+  }
+  json out;
+  out["renderer"] = context.value()->renderer();
+  out["gl_version"] = context.value()->version();
+  out["timing_method"] = render::timing_method_name(method);
+  out["cpu_timing_method"] = "wall time of the multi-threaded CPU ray caster";
+  out["width"] = o.width;
+  out["height"] = o.height;
+  out["frames"] = o.frames;
+  out["cases"] = json::array();
+  std::printf("renderer: %s; GPU times: %s; %dx%d, %d frames per case\n", context.value()->renderer().c_str(),
+              render::timing_method_name(method), o.width, o.height, o.frames);
+  std::printf("%-13s %-7s %10s %14s %9s %8s %8s %13s %13s %9s\n", "case", "mode", "octree_ms", "bruteforce_ms", "cpu_ms",
+              "speedup", "rmse", "steps_octree", "steps_brute", "steps_cpu");
+  for (const BenchCase& bc : cases.value()) {
+    auto r = run_case(bc, o, caster.value(), method);
+    if (!r) {
+      std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
+      return 1;
+    }
+    const CaseResult& c = r.value();
+    const double speedup = c.octree_ms > 0 ? c.bruteforce_ms / c.octree_ms : 0.0;
+    json j;
+    j["name"] = bc.name;
+    j["mode"] = render::render_mode_name(bc.mode);
+    j["width"] = o.width;
+    j["height"] = o.height;
+    j["objects"] = bc.models.size();
+    j["octree_ms"] = c.octree_ms;
+    j["bruteforce_ms"] = c.bruteforce_ms;
+    j["cpu_ms"] = c.cpu_ms >= 0 ? json(c.cpu_ms) : json(nullptr);
+    j["speedup"] = speedup;
+    j["image_rmse"] = c.rmse;
+    j["steps_per_ray"] = {{"octree", c.steps_octree},
+                          {"bruteforce", c.steps_bruteforce},
+                          {"cpu", c.steps_cpu >= 0 ? json(c.steps_cpu) : json(nullptr)}};
+    out["cases"].push_back(j);
+    std::printf("%-13s %-7s %10.2f %14.2f %9s %8.2f %8.3f %13.2f %13.2f %9s\n", bc.name.c_str(),
+                render::render_mode_name(bc.mode), c.octree_ms, c.bruteforce_ms,
+                c.cpu_ms >= 0 ? str(c.cpu_ms).substr(0, 8).c_str() : "-", speedup, c.rmse, c.steps_octree,
+                c.steps_bruteforce, c.steps_cpu >= 0 ? str(c.steps_cpu).substr(0, 8).c_str() : "-");
+    std::fflush(stdout);
+  }
+  if (!o.json_path.empty()) {
+    std::ofstream f(o.json_path);
+    f << out.dump(2) << "\n";
+    if (!f) {
+      std::fprintf(stderr, "rubble bench render: cannot write %s\n", o.json_path.c_str());
+      return 1;
+    }
+    std::printf("wrote %s\n", o.json_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_bench_render_command(CLI::App& bench) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = bench.add_subcommand("render", "Octree vs brute-force vs CPU ray casting on fixed camera paths");
+  cmd->add_option("--json", opt->json_path, "write the results as JSON here");
+  cmd->add_option("--images", opt->images_dir, "write each case's first-frame images here");
+  cmd->add_option("--width", opt->width, "image width")->check(CLI::Range(16, 4096))->capture_default_str();
+  cmd->add_option("--height", opt->height, "image height")->check(CLI::Range(16, 4096))->capture_default_str();
+  cmd->add_option("--frames", opt->frames, "camera positions per case")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_flag("--no-cpu", opt->skip_cpu, "skip the CPU ray caster");
+  cmd->add_option("--testdata", opt->testdata, "the shared test data directory")->capture_default_str();
+  cmd->callback([opt] { exit_code() = run_bench(*opt); });
+}
+
 }  // namespace rubble::game

@@ -186,6 +186,8 @@ int run_render(const RenderOptions& o) {
     render::RenderTarget target(size->x, size->y);
     const render::RenderObject object{&gpu_volume, &gpu_tree, model};
     render::GpuTimer timer(render::timing_method_for(*context.value()));
+    // One untimed frame first: drivers finish compiling a program at its first draw.
+    if (auto ok = caster->render(target, camera, {&object, 1}, settings); !ok) return fail(ok.error().message);
     timer.begin();
     if (auto ok = caster->render(target, camera, {&object, 1}, settings); !ok) return fail(ok.error().message);
     const double ms = timer.end_ms();

@@ -1,8 +1,8 @@
 #version 450 core
 // Isosurface mode (a separate program, as in the 2011 study): the first crossing of u_iso from
 // below along the ray, refined linearly between the two samples around it, gradient normal,
-// diffuse + ambient. USE_OCTREE skips cells whose voxels are all below the value (its octree
-// is built with alpha = value >= iso).
+// diffuse + ambient. USE_OCTREE skips cells whose voxels and their neighbours are all below
+// the value (render_octree.hpp builds that octree).
 
 #include "include/ray_common.glsl"
 #include "include/scalar_sampling.glsl"
@@ -26,6 +26,8 @@ void main() {
   ivec3 known_min = ivec3(0), known_max = ivec3(0);
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
+    float t = sample_t(t_start, k);
+    if (t >= t_exit) break;
 #ifdef USE_OCTREE
     int next = skip_empty(r, t_start, k, known_min, known_max, steps);
     if (next != k) {
@@ -37,8 +39,6 @@ void main() {
       continue;
     }
 #endif
-    float t = sample_t(t_start, k);
-    if (t >= t_exit) break;
     ++steps;
     float f = sample_value(r.o + r.d * t);
     if (f >= u_iso) {

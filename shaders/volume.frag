@@ -21,6 +21,8 @@ void main() {
   ivec3 known_min = ivec3(0), known_max = ivec3(0);
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
+    float t = sample_t(t_start, k);
+    if (t >= t_exit) break;
 #ifdef USE_OCTREE
     int next = skip_empty(r, t_start, k, known_min, known_max, steps);
     if (next != k) {
@@ -28,8 +30,6 @@ void main() {
       continue;
     }
 #endif
-    float t = sample_t(t_start, k);
-    if (t >= t_exit) break;
     ++steps;
     vec3 p = r.o + r.d * t;
     vec4 c = classify(sample_value(p));

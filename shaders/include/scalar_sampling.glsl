@@ -27,11 +27,10 @@ float sample_t(float t_start, int k) { return t_start + (float(k) + 0.5) * u_ste
 #ifdef USE_OCTREE
 #include "octree_lookup.glsl"
 
-// Empty-space skipping. `known_min/max` is the last cell looked up in which samples are taken
-// as they are (a filled one, or an empty one too small or too near its faces to skip). An empty
-// cell is skipped only inside its interior shrunk by one voxel: trilinear samples within a
-// voxel of its faces blend in neighbouring voxels. Returns the index of the next sample to
-// take (> k) when it skipped, or k when sample k is to be taken.
+// Empty-space skipping over the octree of the dilated visible voxels (render_octree.hpp): a
+// sample in an empty node reads only invisible voxels, so the whole node is skipped.
+// `known_min/max` is the last filled cell looked up, inside which samples are taken without
+// another lookup. Returns the index of the next sample to take (> k) after a skip, or k.
 int skip_empty(Ray r, float t_start, int k, inout ivec3 known_min, inout ivec3 known_max, inout int steps) {
   vec3 p = r.o + r.d * sample_t(t_start, k);
   ivec3 v = clamp(ivec3(floor(p)), ivec3(0), u_dims - 1);
@@ -41,16 +40,12 @@ int skip_empty(Ray r, float t_start, int k, inout ivec3 known_min, inout ivec3 k
   bool filled = octree_lookup(v, size_log2);
   ivec3 cmin = (v >> size_log2) << size_log2;
   ivec3 cmax = cmin + (1 << size_log2);
-  if (!filled && size_log2 >= 2) {
-    vec3 smin = vec3(cmin + 1);
-    vec3 smax = vec3(cmax - 1);
-    if (all(greaterThanEqual(p, smin)) && all(lessThan(p, smax))) {
-      float te = exit_t(r, smin, smax);
-      return max(k + 1, int(ceil((te - t_start) / u_step - 0.5)));
-    }
+  if (filled) {
+    known_min = cmin;
+    known_max = cmax;
+    return k;
   }
-  known_min = cmin;
-  known_max = cmax;
-  return k;
+  float te = exit_t(r, vec3(cmin), vec3(cmax));
+  return max(k + 1, int(ceil((te - t_start) / u_step - 0.5)));
 }
 #endif

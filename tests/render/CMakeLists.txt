@@ -15,3 +15,19 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_test_env.cmake
   "foreach(t IN LISTS rubble_render_tests_TESTS)\n"
   "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0\")\n"
   "endforeach()\n")
+
+# The `rubble render` and `rubble bench render` commands run headless end to end.
+add_test(NAME render_cli_solid_vox
+  COMMAND rubble render ${RUBBLE_TESTDATA_DIR}/vox/deer.vox --size 160x120 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_deer.png)
+add_test(NAME render_cli_iso_raw
+  COMMAND rubble render ${RUBBLE_TESTDATA_DIR}/raw/mni152_gm_197x233x189_u8.raw.gz --mode iso --iso 128
+          --size 160x120 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_brain_iso.png)
+add_test(NAME render_cli_rejects_solid_raw
+  COMMAND rubble render ${RUBBLE_TESTDATA_DIR}/raw/mni152_gm_197x233x189_u8.raw.gz --mode solid --out x.png)
+set_tests_properties(render_cli_rejects_solid_raw PROPERTIES WILL_FAIL TRUE)
+add_test(NAME render_bench_smoke
+  COMMAND rubble bench render --width 64 --height 48 --frames 1 --testdata ${RUBBLE_TESTDATA_DIR}
+          --json ${CMAKE_CURRENT_BINARY_DIR}/bench_render_smoke.json)
+set_tests_properties(render_cli_solid_vox render_cli_iso_raw render_cli_rejects_solid_raw render_bench_smoke
+  PROPERTIES LABELS render ENVIRONMENT
+  "SDL_VIDEODRIVER=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")

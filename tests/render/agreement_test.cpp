@@ -7,6 +7,7 @@
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
+#include "rubble/render/render_octree.hpp"
 #include "rubble/voxel/vox_io.hpp"
 #include "test_support.hpp"
 
@@ -117,12 +118,9 @@ TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
   const glm::mat4 model = render::object_model(field.dims(), glm::vec3(1), {10.0f, 25.0f, 0.0f});
   const auto camera = orbit_camera(field.dims(), 30.0f, 20.0f);
   // Volume mode skips cells whose alpha is 0; iso mode cells whose values are all below it.
-  const render::GpuOctree alpha_tree(octree::build_octree(field, octree::AlphaLut::from_transfer_function8(tf)));
   const std::uint8_t iso = 120;
-  auto step = voxel::TransferFunction::from_points({{0.0f, {0, 0, 0, 0}}, {float(iso) - 1.0f, {0, 0, 0, 0}},
-                                                    {float(iso), {1, 1, 1, 1}}, {255.0f, {1, 1, 1, 1}}})
-                  .value();
-  const render::GpuOctree iso_tree(octree::build_octree(field, octree::AlphaLut::from_transfer_function8(step)));
+  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
+  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
   for (RenderMode mode : {RenderMode::Volume, RenderMode::Isosurface}) {
     RenderSettings s = settings(mode, Traversal::BruteForce);
     s.iso_value = float(iso) / 255.0f;

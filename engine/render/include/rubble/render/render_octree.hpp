@@ -1,7 +1,9 @@
 #pragma once
 // The octree each mode traverses, so that empty-space skipping never skips what the marcher
-// would draw: solid mode skips empty voxels (palette index 0), volume mode skips voxels whose
-// transfer-function alpha is 0, iso mode skips voxels below the iso value.
+// would draw. Solid mode: occupancy of the palette indices (the object's own octree). Volume and
+// iso modes: the voxels whose alpha is above 0 (volume) or whose value reaches the iso value
+// (iso), dilated by one voxel, because a trilinear sample reads its 2^3 neighbours; an empty node
+// of that octree is skipped whole.
 
 #include "rubble/octree/octree.hpp"
 #include "rubble/render/ray_caster.hpp"
