@@ -2,4 +2,5 @@
 add_subdirectory(core)
 add_subdirectory(voxel)
 add_subdirectory(octree)
+add_subdirectory(physics)
 add_subdirectory(render)

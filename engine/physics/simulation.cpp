@@ -1,0 +1,50 @@
+#include "rubble/physics/simulation.hpp"
+
+#include "rubble/core/profile.hpp"
+
+namespace rubble::physics {
+
+Simulation::Simulation(const SimulationSettings& settings)
+    : settings_(settings), loop_([&] {
+        FixedStepSettings s = settings.loop;
+        s.step_seconds = settings.world.step_seconds;  // one clock for loop and world
+        return s;
+      }()) {}
+
+PhysicsWorld& Simulation::world() {
+  if (!world_) world_.emplace(settings_.world);
+  return *world_;
+}
+
+SimulationFrame Simulation::frame(double frame_seconds) {
+  SimulationFrame out;
+  out.steps = loop_.advance(frame_seconds);
+  for (int i = 0; i < out.steps.steps; ++i) {
+    if (!world_) continue;  // nothing moves: no physics to run
+    {
+      RUBBLE_PROFILE_SCOPE("sim.physics");
+      world_->step();
+    }
+    RUBBLE_PROFILE_SCOPE("sim.damage");
+    applying_.swap(pending_damage_);
+    pending_damage_.clear();
+    if (settings_.projectile_hits_damage) {
+      for (const ProjectileHit& hit : world_->projectile_hits()) {
+        if (!world_->alive(hit.projectile)) continue;
+        const float mass = static_cast<float>(world_->state(hit.projectile).mass);
+        applying_.push_back({hit.target, hit.point, settings_.projectile_damage_radius,
+                             hit.velocity * mass});
+        world_->remove_body(hit.projectile);
+      }
+    }
+    for (const DamageEvent& e : applying_) {
+      const FractureReport r = world_->apply_damage(e);
+      out.new_bodies += r.new_bodies.size();
+      ++out.damage_events;
+    }
+    applying_.clear();
+  }
+  return out;
+}
+
+}  // namespace rubble::physics

@@ -1,0 +1,309 @@
+#include "bench_physics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/physics/scenarios.hpp"
+#include "rubble/voxel/edits.hpp"
+
+namespace rubble::game {
+namespace {
+
+using namespace rubble::physics;
+using nlohmann::json;
+
+struct BenchOptions {
+  std::string json_path;
+  double seconds = 2.0;      // simulated time per scenario and setting
+  std::uint64_t seed = 1;
+  bool quick = false;        // 60/240 Hz x 10 iterations only
+  std::vector<int> rates{60, 120, 240, 480};
+  std::vector<int> iterations{5, 10, 20};
+  std::vector<int> scenarios{1, 2, 3, 7};
+  bool table_only = false;   // skip targets, fracture and peers
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+// What one scenario run under one setting measured.
+struct Measure {
+  int scenario = 0;
+  int bodies = 0;
+  double median_ms = 0, p99_ms = 0;
+  double max_penetration = 0;
+  std::optional<double> drift;  // scenarios with a resting structure
+  double energy_gain = 0;       // (max energy - start) / |start|
+  std::uint64_t tunnels = 0;
+};
+
+Measure run_scenario(int scenario, const WorldSettings& base, const BenchOptions& opt) {
+  WorldSettings s = base;
+  s.sleeping = scenario == 7;  // stacks are judged awake, as in the suite
+  PhysicsWorld world(s);
+  world.add_ground_plane(0.0);
+  Rng rng(opt.seed);
+  SceneBodies scene;
+  switch (scenario) {
+    case 1: scene = build_crate_stack(world, 10, glm::dvec3(0.0), rng); break;
+    case 2: scene = build_box_pyramid(world, 15, rng); break;
+    case 3: scene = build_heavy_on_light(world, 100.0, rng); break;
+    default: scene = build_blast(world, 300, rng); break;
+  }
+  Measure m;
+  m.scenario = scenario;
+  m.bodies = static_cast<int>(scene.bodies.size());
+  const double e0 = world.total_energy();
+  double e_max = e0;
+  std::vector<double> ms;
+  const int steps = std::max(1, static_cast<int>(std::lround(opt.seconds / s.step_seconds)));
+  ms.reserve(static_cast<std::size_t>(steps));
+  for (int i = 0; i < steps; ++i) {
+    const std::int64_t t0 = now_ns();
+    world.step();
+    ms.push_back(ns_to_ms(now_ns() - t0));
+    e_max = std::max(e_max, world.total_energy());
+  }
+  m.median_ms = percentile(ms, 50);
+  m.p99_ms = percentile(ms, 99);
+  m.max_penetration = world.counters().max_penetration_ever_m;
+  m.energy_gain = (e_max - e0) / std::max(1e-9, std::abs(e0));
+  m.tunnels = world.counters().tunnelling_events;
+  if (scenario != 7) {
+    if (scenario == 1) {  // the top crate
+      const glm::dvec3 d = world.state(scene.bodies.back()).position - scene.start.back();
+      m.drift = glm::length(d);
+    } else {
+      m.drift = measure_drift(world, scene).max_move;
+    }
+  }
+  return m;
+}
+
+// Steps `world` `steps` times and returns per-step milliseconds.
+std::vector<double> time_steps(PhysicsWorld& world, int steps) {
+  std::vector<double> ms;
+  ms.reserve(static_cast<std::size_t>(steps));
+  for (int i = 0; i < steps; ++i) {
+    const std::int64_t t0 = now_ns();
+    world.step();
+    ms.push_back(ns_to_ms(now_ns() - t0));
+  }
+  return ms;
+}
+
+// A wall of `dims` voxels (5 cm) pitted by craters so its shape has many boxes, then split
+// through the middle by one big crater.
+json fracture_case(glm::ivec3 dims, std::uint64_t seed) {
+  PhysicsWorld world;
+  world.add_ground_plane(0.0);
+  Rng rng(seed);
+  VoxelBodyDesc d;
+  d.volume = solid_volume(dims);
+  for (int i = 0; i < 12; ++i)
+    (void)voxel::carve_sphere(d.volume.indices,
+                              glm::vec3(rng.uniform(0.0f, static_cast<float>(dims.x)),
+                                        rng.uniform(0.0f, static_cast<float>(dims.y)),
+                                        0.0f),
+                              rng.uniform(1.0f, 2.5f));
+  d.voxel_size = 0.05f;
+  d.density = 2000.0f;
+  std::uint64_t voxels = 0;
+  for (auto v : d.volume.indices.data()) voxels += v != 0;
+  auto wall = world.add_voxel_body(std::move(d));
+  RUBBLE_ASSERT(wall.ok(), "fracture bench wall refused");
+  const std::size_t boxes = world.shape_box_count(wall.value());
+  const glm::dvec3 corner = world.volume_corner(wall.value());
+  const float radius = 0.05f * (0.5f * static_cast<float>(std::max(dims.y, dims.z)) + 1.5f);
+  const glm::dvec3 centre = corner + 0.05 * (glm::dvec3(dims) * 0.5);
+  const FractureReport r = world.apply_damage({wall.value(), centre, radius, glm::vec3(0.0f)});
+  return {{"voxels", voxels},
+          {"dims", {dims.x, dims.y, dims.z}},
+          {"shape_boxes", boxes},
+          {"voxels_removed", r.voxels_removed},
+          {"pieces", r.new_bodies.size() + (r.target_destroyed ? 0 : 1)},
+          {"connectivity_ms", r.connectivity_ms},
+          {"shape_rebuild_ms", r.shape_rebuild_ms},
+          {"carve_ms", r.carve_ms}};
+}
+
+// A shape rebuild alone: the time to merge and build a compound for a `n`^3 prop (4096 for 16).
+double shape_build_ms(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<double> ms;
+  for (int rep = 0; rep < 20; ++rep) {
+    VoxelBodyDesc d;
+    d.volume = solid_volume(glm::ivec3(n));
+    for (int i = 0; i < 6; ++i)
+      (void)voxel::carve_sphere(d.volume.indices,
+                                glm::vec3(rng.uniform(0.0f, static_cast<float>(n)),
+                                          rng.uniform(0.0f, static_cast<float>(n)),
+                                          rng.uniform(0.0f, static_cast<float>(n))),
+                                rng.uniform(1.0f, 3.0f));
+    PhysicsWorld world;
+    const std::int64_t t0 = now_ns();
+    auto h = world.add_voxel_body(std::move(d));
+    ms.push_back(ns_to_ms(now_ns() - t0));
+    RUBBLE_ASSERT(h.ok(), "shape bench prop refused");
+  }
+  return percentile(ms, 50);
+}
+
+int write_json(const json& out, const std::string& path) {
+  if (path.empty()) return 0;
+  std::ofstream f(path);
+  if (!f) {
+    std::cerr << "rubble bench physics: cannot write " << path << "\n";
+    return 1;
+  }
+  f << out.dump(2) << "\n";
+  std::printf("\nwrote %s\n", path.c_str());
+  return 0;
+}
+
+int run(const BenchOptions& opt) {
+  json out;
+  out["seconds_per_scenario"] = opt.seconds;
+  out["seed"] = opt.seed;
+  out["bullet"] = "Debian libbullet 3.24, single precision";
+
+  std::vector<int> rates = opt.rates, iterations = opt.iterations;
+  if (opt.quick) {
+    rates = {60, 240};
+    iterations = {10};
+  }
+  std::printf("Work-precision table (%.1f s simulated per scenario; step = one 1/60 s fixed step)\n",
+              opt.seconds);
+  std::printf("%5s %5s %4s %6s | %9s %9s | %12s %10s %11s %7s\n", "hz", "iters", "scen", "bodies",
+              "median_ms", "p99_ms", "max_pen_m", "drift_m", "energy_gain", "tunnels");
+  json settings = json::array();
+  for (int hz : rates)
+    for (int it : iterations) {
+      WorldSettings s;
+      s.substeps = hz / 60;
+      s.solver_iterations = it;
+      for (int scenario : opt.scenarios) {
+        const Measure m = run_scenario(scenario, s, opt);
+        std::printf("%5d %5d %4d %6d | %9.3f %9.3f | %12.6f %10s %11.5f %7llu\n", hz, it, scenario,
+                    m.bodies, m.median_ms, m.p99_ms, m.max_penetration,
+                    m.drift ? std::to_string(*m.drift).substr(0, 8).c_str() : "-", m.energy_gain,
+                    static_cast<unsigned long long>(m.tunnels));
+        settings.push_back({{"hz", hz},
+                            {"iterations", it},
+                            {"scenario", scenario},
+                            {"bodies", m.bodies},
+                            {"step_ms_median", m.median_ms},
+                            {"step_ms_p99", m.p99_ms},
+                            {"max_penetration_m", m.max_penetration},
+                            {"stack_drift_m", m.drift ? json(*m.drift) : json(nullptr)},
+                            {"energy_gain", m.energy_gain},
+                            {"tunnels", m.tunnels}});
+      }
+      std::fflush(stdout);
+    }
+  out["settings"] = settings;
+  if (opt.table_only) return write_json(out, opt.json_path);
+
+  // Targets from the issue.
+  {
+    WorldSettings s;
+    s.substeps = 2;  // 120 Hz internal
+    PhysicsWorld world(s);
+    world.add_ground_plane(0.0);
+    Rng rng(opt.seed);
+    (void)build_blast(world, 200, rng);
+    const std::vector<double> ms = time_steps(world, 60);
+    out["target_200_bodies_120hz"] = {{"step_ms_median", percentile(ms, 50)},
+                                      {"step_ms_p99", percentile(ms, 99)},
+                                      {"target_ms_p99", 2.0}};
+    std::printf("\n200 active voxel bodies (blast), 120 Hz x 10: median %.3f ms, p99 %.3f ms per step (target p99 <= 2 ms)\n",
+                percentile(ms, 50), percentile(ms, 99));
+  }
+  const double build4096 = shape_build_ms(16, opt.seed);
+  out["shape_build_4096_ms"] = build4096;
+  std::printf("Shape build of a pitted 16^3 (4096-voxel) prop: median %.3f ms (target <= 0.5 ms)\n", build4096);
+
+  std::printf("\nFracture (pitted wall split in two by one crater)\n%10s %12s %8s %16s %17s\n", "voxels",
+              "dims", "boxes", "connectivity_ms", "shape_rebuild_ms");
+  json fracture = json::array();
+  for (glm::ivec3 dims : {glm::ivec3(60, 10, 6), glm::ivec3(64, 16, 4), glm::ivec3(128, 32, 8),
+                          glm::ivec3(256, 64, 8)}) {
+    const json f = fracture_case(dims, opt.seed);
+    std::printf("%10llu %12s %8llu %16.3f %17.3f  (pieces %llu)\n",
+                static_cast<unsigned long long>(f["voxels"].get<std::uint64_t>()),
+                (std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" + std::to_string(dims.z)).c_str(),
+                static_cast<unsigned long long>(f["shape_boxes"].get<std::uint64_t>()),
+                f["connectivity_ms"].get<double>(), f["shape_rebuild_ms"].get<double>(),
+                static_cast<unsigned long long>(f["pieces"].get<std::uint64_t>()));
+    fracture.push_back(f);
+  }
+  out["fracture"] = fracture;
+
+  // Peer anchors: Bullet's BenchmarkDemo scenes, with its settings (60 Hz, 5 iterations) and ours.
+  std::printf("\nPeer anchors (Bullet BenchmarkDemo scenes, same run)\n%-28s %6s %5s %5s %9s %9s\n",
+              "scene", "bodies", "hz", "iters", "median_ms", "p99_ms");
+  json peers = json::array();
+  struct PeerSetting { int hz, it; };
+  for (const char* name : {"bullet_pyramid_1240", "bullet_3008_boxes"})
+    for (PeerSetting ps : {PeerSetting{60, 5}, PeerSetting{240, 10}}) {
+      WorldSettings s;
+      s.substeps = ps.hz / 60;
+      s.solver_iterations = ps.it;
+      PhysicsWorld world(s);
+      BoxDesc ground;  // Bullet's demo ground: a 500 x 100 x 500 box, top at y = 0
+      ground.half_extents = glm::vec3(250.0f, 50.0f, 250.0f);
+      ground.mass = 0.0f;
+      ground.position = glm::dvec3(0, -50, 0);
+      world.add_box(ground);
+      const SceneBodies scene = std::string(name) == "bullet_pyramid_1240" ? build_bullet_pyramid(world, 15)
+                                                                            : build_bullet_3008(world);
+      const std::vector<double> ms = time_steps(world, static_cast<int>(std::lround(opt.seconds * 60)));
+      std::printf("%-28s %6zu %5d %5d %9.3f %9.3f\n", name, scene.bodies.size(), ps.hz, ps.it,
+                  percentile(ms, 50), percentile(ms, 99));
+      peers.push_back({{"scene", name}, {"bodies", scene.bodies.size()}, {"hz", ps.hz},
+                       {"iterations", ps.it}, {"step_ms_median", percentile(ms, 50)},
+                       {"step_ms_p99", percentile(ms, 99)}});
+      std::fflush(stdout);
+    }
+  out["peers"] = peers;
+
+  return write_json(out, opt.json_path);
+}
+
+}  // namespace
+
+void register_bench_physics_command(CLI::App& bench) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "physics", "Physics work-precision table, fracture costs and Bullet peer scenes");
+  cmd->add_option("--json", opt->json_path, "Write the results as JSON to this file");
+  cmd->add_option("--seconds", opt->seconds, "Simulated seconds per scenario and setting")
+      ->check(CLI::Range(0.1, 60.0));
+  cmd->add_option("--seed", opt->seed, "Scene seed");
+  cmd->add_flag("--quick", opt->quick, "Only 60 and 240 Hz at 10 iterations");
+  cmd->add_option("--rates", opt->rates, "Internal rates in Hz (multiples of 60)")
+      ->check(CLI::IsMember({60, 120, 180, 240, 300, 360, 420, 480, 600, 960}));
+  cmd->add_option("--iterations", opt->iterations, "Solver iterations")->check(CLI::Range(1, 200));
+  cmd->add_option("--scenarios", opt->scenarios, "Stability scenarios for the table")
+      ->check(CLI::IsMember({1, 2, 3, 7}));
+  cmd->add_flag("--table-only", opt->table_only, "Only the work-precision table");
+  cmd->callback([opt] { exit_code() = run(*opt); });
+}
+
+}  // namespace rubble::game
