@@ -13,6 +13,8 @@ PhysicsWorld::Impl::Impl(const WorldSettings& s) : settings(s) {
                 "WorldSettings: substeps, solver_iterations and step_seconds must be positive");
   world.setGravity(bt(s.gravity));
   world.getSolverInfo().m_numIterations = s.solver_iterations;
+  if (s.randomize_solver_order) world.getSolverInfo().m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  world.getSolverInfo().m_splitImpulse = s.split_impulse ? 1 : 0;
   // Bullet's CCD clamp is a time-of-impact stop; allow it only the margin-sized overlap.
   world.getDispatchInfo().m_allowedCcdPenetration = 0.001f;
 }
@@ -77,6 +79,7 @@ void PhysicsWorld::Impl::add_rigid(Body& body, std::uint32_t slot, int group, in
   btRigidBody& r = *body.rigid;
   r.setUserIndex(static_cast<int>(slot));
   r.setSleepingThresholds(settings.linear_sleep_threshold, settings.angular_sleep_threshold);
+  r.setDamping(settings.linear_damping, settings.angular_damping);
   if (!settings.sleeping && body.mass > 0.0) r.setActivationState(DISABLE_DEACTIVATION);
   world.addRigidBody(&r, group, mask);
   body.last_good = r.getWorldTransform();

@@ -11,7 +11,9 @@ target_include_directories(rubble_stability_slow_tests PRIVATE ${RUBBLE_TESTS_DI
 target_compile_definitions(rubble_stability_slow_tests PRIVATE
   RUBBLE_TESTDATA_DIR="${RUBBLE_TESTDATA_DIR}" RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rubble_set_warnings(rubble_stability_slow_tests)
-gtest_discover_tests(rubble_stability_slow_tests PROPERTIES LABELS "stability;slow" DISCOVERY_TIMEOUT 60)
+# One ctest test for the whole binary: gtest_discover_tests cannot pass a two-label list.
+add_test(NAME StabilityPyramid.Pyramid1240Boxes COMMAND rubble_stability_slow_tests)
+set_tests_properties(StabilityPyramid.Pyramid1240Boxes PROPERTIES LABELS "stability;slow")
 
 # Unit tests of the physics module and the fixed-step loop (label `unit`).
 rubble_add_test(rubble_physics_unit_tests unit

@@ -1,4 +1,7 @@
-// Case 2: Bullet's 1240-box pyramid, sleeping off, 10 s. Slow (label `slow` too).
+// Case 2: a 1240-box pyramid (Bullet's 15-layer 3D pyramid of 2 m boxes, laid flush), sleeping
+// off, 10 s. Slow (label `slow` too): judged at 120 Hz x 10 iterations, not the world's default
+// 240 Hz, because this one 1240-body island costs ~40-80 ms per fixed step on the 2-core test
+// machine at 120 Hz (and passes there with margin: top drop 1.4 mm, worst box 2.5 mm, seed 1).
 
 #include "stability_support.hpp"
 
@@ -10,7 +13,9 @@ using namespace rubble::physics;
 TEST(StabilityPyramid, Pyramid1240BoxesTenSecondsTopDropUnder1cmNoBoxMovesOver5cm) {
   std::vector<double> top_drop, worst_move;
   for (std::uint64_t seed : {1u, 2u}) {
-    PhysicsWorld world(no_sleep());
+    WorldSettings settings = no_sleep();
+    settings.substeps = 2;  // 120 Hz
+    PhysicsWorld world(settings);
     world.add_ground_plane(0.0);
     Rng rng(seed);
     const SceneBodies pyramid = build_box_pyramid(world, 15, rng);
