@@ -278,6 +278,7 @@ int run_bench(const BenchOptions& o) {
     j["width"] = o.width;
     j["height"] = o.height;
     j["objects"] = bc.models.size();
+    j["step_voxels"] = bc.mode == render::RenderMode::Solid ? json(nullptr) : json(1.0);
     j["octree_ms"] = c.octree_ms;
     j["bruteforce_ms"] = c.bruteforce_ms;
     j["cpu_ms"] = c.cpu_ms >= 0 ? json(c.cpu_ms) : json(nullptr);

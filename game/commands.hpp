@@ -10,6 +10,7 @@ namespace rubble::game {
 int& exit_code();
 
 void register_info_command(CLI::App& app);
+void register_render_command(CLI::App& app);
 void register_bench_physics_command(CLI::App& bench);
 void register_render_command(CLI::App& app);
 // `rubble bench ...`: each benchmark is a subcommand of `bench`.

@@ -30,6 +30,11 @@ RenderTarget::~RenderTarget() {
   glDeleteRenderbuffers(1, &depth_);
 }
 
+void RenderTarget::bind() {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
 void RenderTarget::bind_and_clear(glm::vec4 background) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);

@@ -6,6 +6,7 @@
 #include "render_support.hpp"
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/build.hpp"
+#include "rubble/render/debug_lines.hpp"
 #include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/vox_io.hpp"
 #include "test_support.hpp"
@@ -133,6 +134,29 @@ TEST(Golden, TestdataBrainVolumeAndIso) {
   s.mode = RenderMode::Isosurface;
   s.iso_value = 128.0f / 255.0f;
   expect_matches_golden("testdata_brain_iso", render_gpu(vol, nullptr, {model}, camera, s).image);
+}
+
+// The study's wire-frame of one octree level, drawn over the object and depth-tested against
+// the depth the ray caster wrote.
+TEST(Golden, OctreeLevelWireFrame) {
+  gl();
+  const auto m = make_sphere(32, 13.0f);
+  const auto vol = render::GpuVolume::from_material(m);
+  const auto tree = solid_octree(m);
+  const glm::mat4 model = render::object_model(m.indices.dims(), glm::vec3(1));
+  const auto camera = orbit_camera(m.indices.dims(), 30.0f, 25.0f);
+  render::RenderTarget target(kWidth, kHeight);
+  const render::RenderObject object{&vol, nullptr, model};
+  ASSERT_TRUE(caster().render(target, camera, {&object, 1}, solid()).ok());
+  auto lines = render::DebugLines::create();
+  ASSERT_TRUE(lines.ok()) << lines.error().message;
+  // Level 2 of a 32^3 sphere: 8^3 cells; every one that holds part of the sphere exists.
+  const std::size_t boxes = render::add_octree_level(lines.value(), tree, 2, model);
+  EXPECT_GT(boxes, 8u);
+  EXPECT_LE(boxes, 64u);
+  EXPECT_EQ(lines->line_count(), boxes * 12);
+  lines->draw(target, camera);
+  expect_matches_golden("solid_sphere_wireframe_level2", target.read_color());
 }
 
 // The tolerance means something: moving the object by one voxel breaks it.

@@ -29,6 +29,8 @@ class RenderTarget {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  // Binds it for drawing (keeping what it holds).
+  void bind();
   // Binds it for drawing and clears colour, depth and steps.
   void bind_and_clear(glm::vec4 background);
   Image read_color() const;
