@@ -88,6 +88,12 @@ TEST(Agreement, CoarseLevelsCoverWhatFineLevelsCover) {
       }
     EXPECT_EQ(lost, 0) << "level " << level;
     EXPECT_GE(covered_pixels(coarse.image, s), covered_pixels(fine.image, s));
+    // A tree built (or published) only to this level draws the same blocks.
+    const render::GpuOctree shallow(octree::build_octree(m.indices, octree::AlphaLut::solid8(), {.depth = level}));
+    RenderSettings deepest = s;
+    deepest.draw_level = 1 << 20;
+    const auto published = render_gpu(vol, &shallow, {model}, camera, deepest);
+    EXPECT_EQ(render::compare_images(published.image, coarse.image).rmse, 0.0) << "level " << level;
     if (level == 2) expect_matches_golden("solid_sphere_level2", coarse.image);
   }
 }
