@@ -103,7 +103,9 @@ struct PhysicsWorld::Impl {
   // Stepping (world_step.cpp).
   void pre_substep(btScalar dt);
   void sweep_ahead(Body& b, btRigidBody& r, const btVector3& from, btScalar dt);
-  void sweep_path(Body& b, btRigidBody& r, const btVector3& from, const btVector3& to,
+  // Sweeps the body's proxy sphere from -> to against static geometry, stopping it at a hit;
+  // false when the sweep met nothing at all.
+  bool sweep_path(Body& b, btRigidBody& r, const btVector3& from, const btVector3& to,
                   bool from_contact);
   void post_substep();
   void monitor_after_step();

@@ -68,10 +68,10 @@ void PhysicsWorld::Impl::sweep_ahead(Body& b, btRigidBody& r, const btVector3& f
   if (b.kind != BodyKind::Projectile || radius <= 0.0f || !r.isActive()) return;
   const btVector3 motion = (r.getLinearVelocity() + r.getGravity() * dt) * dt;
   if (motion.length() < settings.proxy_ccd_fraction * radius) return;
-  sweep_path(b, r, from, from + motion, false);
+  (void)sweep_path(b, r, from, from + motion, false);
 }
 
-void PhysicsWorld::Impl::sweep_path(Body& b, btRigidBody& r, const btVector3& from, const btVector3& to,
+bool PhysicsWorld::Impl::sweep_path(Body& b, btRigidBody& r, const btVector3& from, const btVector3& to,
                                     bool from_contact) {
   btSphereShape proxy(b.proxy_radius);
   const btTransform a(btQuaternion::getIdentity(), from), c(btQuaternion::getIdentity(), to);
@@ -81,9 +81,9 @@ void PhysicsWorld::Impl::sweep_path(Body& b, btRigidBody& r, const btVector3& fr
   world.convexSweepTest(&proxy, a, c, sweep);
   // A hit at fraction 0 starts in contact. Ahead of the step that is left to the solver; after
   // it, the body went on into the surface it touched, so it is stopped there too.
-  if (!sweep.hasHit() || sweep.m_closestHitFraction >= 1.0f ||
-      (!from_contact && sweep.m_closestHitFraction <= 0.0f))
-    return;
+  if (!sweep.hasHit()) return false;
+  if (sweep.m_closestHitFraction >= 1.0f || (!from_contact && sweep.m_closestHitFraction <= 0.0f))
+    return true;
   btTransform t = r.getWorldTransform();
   t.setOrigin(from.lerp(to, sweep.m_closestHitFraction));
   r.setWorldTransform(t);
@@ -95,6 +95,7 @@ void PhysicsWorld::Impl::sweep_path(Body& b, btRigidBody& r, const btVector3& fr
   r.setInterpolationLinearVelocity(r.getLinearVelocity());
   world.updateSingleAabb(&r);
   ++counters.proxy_ccd_clamps;
+  return true;
 }
 
 void PhysicsWorld::Impl::post_substep() {
@@ -110,13 +111,15 @@ void PhysicsWorld::Impl::post_substep() {
     const btVector3 from = b.substep_start;
     // Every fast body's actual motion is swept as its inscribed sphere (the convex proxy that
     // gives compounds CCD), also catching velocity the solver changed after the sweep ahead.
+    bool near_static = true;
     if (b.proxy_radius > 0.0f &&
         (r.getWorldTransform().getOrigin() - from).length() >= settings.proxy_ccd_fraction * b.proxy_radius)
-      sweep_path(b, r, from, r.getWorldTransform().getOrigin(), true);
+      near_static = sweep_path(b, r, from, r.getWorldTransform().getOrigin(), true);
     const btVector3 to = r.getWorldTransform().getOrigin();
     const btScalar moved = (to - from).length();
     // Only motion longer than the body's own size can skip over geometry.
-    if (b.proxy_radius <= 0.0f || moved < b.proxy_radius) continue;
+    // A sphere swept along the path that met nothing means the centre's ray meets nothing.
+    if (b.proxy_radius <= 0.0f || moved < b.proxy_radius || !near_static) continue;
 
     // Tunnelling: the centre's path went through static geometry, in at one side and out at the
     // other (a centre that only ends up inside is penetration, which the solver resolves).

@@ -138,6 +138,10 @@ TEST(StabilityTunnelling, CompoundDebrisAt30To100MetresPerSecondNeverPassesA10cm
   s.proxy_ccd_fraction = 1e9f;
   const ShotResult raw = fire_debris(1, 100, s);
   report("case5.without_proxy.through_wall", raw.through, "");
+  report("case5.without_proxy.tunnel_events", static_cast<double>(raw.tunnel_events), "");
+  // The detector is independent of the proxy: it sees the tunnels the proxy would have stopped.
+  EXPECT_GT(raw.through, 0);
+  EXPECT_GT(raw.tunnel_events, 0u);
 }
 
 }  // namespace
