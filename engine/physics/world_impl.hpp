@@ -109,6 +109,8 @@ struct PhysicsWorld::Impl {
                   bool from_contact);
   void post_substep();
   void monitor_after_step();
+  void note_hit(std::uint32_t projectile, std::uint32_t target, const btVector3& point,
+                const btVector3& velocity);
   void freeze(std::uint32_t slot, IncidentKind why);
   void rebase(glm::dvec3 new_origin);
 };

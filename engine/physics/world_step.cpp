@@ -84,6 +84,14 @@ bool PhysicsWorld::Impl::sweep_path(Body& b, btRigidBody& r, const btVector3& fr
   if (!sweep.hasHit()) return false;
   if (sweep.m_closestHitFraction >= 1.0f || (!from_contact && sweep.m_closestHitFraction <= 0.0f))
     return true;
+  // A projectile stopped by the sweep never quite touches (the sweep halts a hair short of
+  // contact), so its hit on a voxel object is recorded here rather than from the manifolds.
+  if (b.kind == BodyKind::Projectile && sweep.m_hitCollisionObject) {
+    const int target = sweep.m_hitCollisionObject->getUserIndex();
+    if (target >= 0 && bodies[static_cast<std::size_t>(target)].voxels)
+      note_hit(static_cast<std::uint32_t>(r.getUserIndex()), static_cast<std::uint32_t>(target),
+               sweep.m_hitPointWorld, r.getLinearVelocity());
+  }
   btTransform t = r.getWorldTransform();
   t.setOrigin(from.lerp(to, sweep.m_closestHitFraction));
   r.setWorldTransform(t);
@@ -137,6 +145,14 @@ void PhysicsWorld::Impl::post_substep() {
   }
 }
 
+void PhysicsWorld::Impl::note_hit(std::uint32_t projectile, std::uint32_t target,
+                                  const btVector3& point, const btVector3& velocity) {
+  const BodyHandle ph = handle_of(projectile);
+  for (const ProjectileHit& h : hits)
+    if (h.projectile == ph) return;  // one hit per projectile per step
+  hits.push_back({ph, handle_of(target), to_world(point), gl(velocity)});
+}
+
 void PhysicsWorld::Impl::monitor_after_step() {
   int active = 0, asleep = 0;
   for (std::uint32_t slot : dynamic_slots) {
@@ -174,12 +190,9 @@ void PhysicsWorld::Impl::monitor_after_step() {
     const std::uint32_t proj = static_cast<std::uint32_t>(a_proj ? a : c);
     const std::uint32_t target = static_cast<std::uint32_t>(a_proj ? c : a);
     if (!bodies[target].voxels || bodies[proj].frozen) continue;
-    const BodyHandle ph = handle_of(proj);
-    if (std::any_of(hits.begin(), hits.end(), [&](const ProjectileHit& h) { return h.projectile == ph; }))
-      continue;
     const btManifoldPoint& cp = m->getContactPoint(0);
-    hits.push_back({ph, handle_of(target), to_world(a_proj ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA()),
-                    gl(bodies[proj].rigid->getLinearVelocity())});
+    note_hit(proj, target, a_proj ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA(),
+             bodies[proj].rigid->getLinearVelocity());
   }
   counters.max_penetration_m = deepest;
   counters.max_penetration_ever_m = std::max(counters.max_penetration_ever_m, deepest);

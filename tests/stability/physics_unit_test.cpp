@@ -7,6 +7,8 @@
 
 #include "rubble/core/fixed_step.hpp"
 #include "rubble/core/hash.hpp"
+#include "rubble/core/profile.hpp"
+#include "rubble/physics/simulation.hpp"
 #include "rubble/physics/islands.hpp"
 #include "rubble/physics/mass_properties.hpp"
 #include "rubble/physics/physics_world.hpp"
@@ -217,6 +219,44 @@ std::uint64_t blast_hash(std::uint64_t seed) {
 TEST(PhysicsDeterminism, SameSeedSameStateHash) {
   EXPECT_EQ(blast_hash(5), blast_hash(5));
   EXPECT_NE(blast_hash(5), blast_hash(6));
+}
+
+TEST(PhysicsSimulation, ProjectileHitCarvesTheWallAndEveryPhaseIsTimed) {
+  FrameProfiler profiler;
+  profiler.make_current();
+  Simulation sim;
+  EXPECT_FALSE(sim.has_world());  // nothing moves yet: no physics world
+  sim.frame(1.0 / 60.0);
+  EXPECT_FALSE(sim.has_world());
+  PhysicsWorld& world = sim.world();
+  VoxelBodyDesc d;
+  d.volume = solid_volume({2, 20, 20});
+  d.voxel_size = 0.05f;
+  d.is_static = true;
+  auto wall = world.add_voxel_body(std::move(d));
+  ASSERT_TRUE(wall.ok());
+  ProjectileDesc p;
+  p.position = glm::dvec3(-1.0, 0.5, 0.5);
+  p.linear_velocity = glm::vec3(300.0f, 0.0f, 0.0f);
+  const BodyHandle shot = world.add_projectile(p);
+  world.clear_volume_events();
+  std::size_t damage = 0;
+  for (int i = 0; i < 10; ++i) {
+    profiler.begin_frame();
+    damage += sim.frame(1.0 / 60.0).damage_events;
+    profiler.end_frame();
+  }
+  EXPECT_EQ(damage, 1u);
+  EXPECT_FALSE(world.alive(shot));  // a projectile is spent on its hit
+  ASSERT_FALSE(world.volume_events().empty());
+  EXPECT_EQ(world.volume_events()[0].kind, VolumeEvent::Kind::Edited);
+  EXPECT_FALSE(world.volume_events()[0].dirty.empty());
+  bool timed = false;
+  for (std::size_t age = 0; age < profiler.frame_count(); ++age)
+    timed = timed || (profiler.frame(age).total_ms("sim.physics") > 0.0 &&
+                      profiler.frame(age).total_ms("physics.step") > 0.0);
+  EXPECT_TRUE(timed);
+  FrameProfiler::clear_current();
 }
 
 }  // namespace
