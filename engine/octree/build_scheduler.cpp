@@ -8,7 +8,8 @@
 namespace rubble::octree {
 
 struct BuildScheduler::Impl {
-  explicit Impl(int threads) : arena(threads) {}
+  // No slot reserved for the main thread: it only submits and collects, the workers build.
+  explicit Impl(int threads) : arena(threads, 0) {}
   tbb::task_arena arena;
   tbb::task_group group;
 };

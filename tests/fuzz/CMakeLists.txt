@@ -22,3 +22,4 @@ rubble_add_fuzzer(fuzz_vox SOURCES fuzz_vox.cpp DEPENDS rubble::voxel CORPUS vox
 rubble_add_fuzzer(fuzz_raw_sidecar SOURCES fuzz_raw_sidecar.cpp DEPENDS rubble::voxel CORPUS raw_sidecar)
 rubble_add_fuzzer(fuzz_transfer_function SOURCES fuzz_transfer_function.cpp DEPENDS rubble::voxel
                   CORPUS transfer_function)
+rubble_add_fuzzer(fuzz_octree_file SOURCES fuzz_octree_file.cpp DEPENDS rubble::octree CORPUS octree_file)

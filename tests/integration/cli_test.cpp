@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "rubble/core/file.hpp"
 #include "test_support.hpp"
@@ -115,6 +116,39 @@ TEST(Cli, DefaultActionChecksTheDefaultAssets) {
   const CommandRun r = run_rubble("", RUBBLE_SOURCE_DIR);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("monu1.vox"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace rubble
+
+namespace rubble {
+namespace {
+
+TEST(Cli, BenchOctreeWritesTheDocumentedJson) {
+  const auto dir = test::scratch_dir("bench-octree");
+  const std::string out = (dir / "octree.json").string();
+  const CommandRun r = run_rubble("bench octree --only nucleon --quick --repeats 1 --json '" + out + "'", RUBBLE_SOURCE_DIR);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("seed-bfs-recursive"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["volumes"].size(), 1u);
+  const auto& v = j["volumes"][0];
+  EXPECT_EQ(v["name"], "nucleon");
+  EXPECT_EQ(v["dims"], nlohmann::json::array({41, 41, 41}));
+  for (const char* key : {"builders", "per_depth", "crater", "progressive", "rotation"}) EXPECT_FALSE(v[key].empty()) << key;
+  std::set<std::string> names;
+  for (const auto& b : v["builders"]) {
+    names.insert(b["name"].get<std::string>());
+    for (const char* key : {"threads", "depth", "median_ms", "nodes", "bytes"}) EXPECT_TRUE(b.contains(key)) << key;
+  }
+  for (const char* n : {"seed-bfs-recursive", "seed-bfs-queue", "seed-dfs", "seed-octants", "rubble",
+                        "nanovdb-gridbuilder", "openvdb-copyfromdense"})
+    EXPECT_TRUE(names.count(n)) << n;
+  EXPECT_EQ(v["per_depth"].size(), 7u);  // depths 0..6 for a 64^3 cube
+  for (const auto& c : v["crater"]) EXPECT_TRUE(c["identical"].get<bool>());
+  EXPECT_NEAR(v["per_depth"].back()["alpha_mae"].get<double>(), 0.0, 1e-9);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

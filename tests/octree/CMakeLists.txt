@@ -1,3 +1,3 @@
 rubble_add_test(rubble_octree_tests unit
-  SOURCES equivalence_test.cpp file_test.cpp incremental_test.cpp metrics_test.cpp progressive_test.cpp
+  SOURCES equivalence_test.cpp file_test.cpp incremental_test.cpp metrics_test.cpp progressive_test.cpp stiff_test.cpp
   DEPENDS rubble::octree)

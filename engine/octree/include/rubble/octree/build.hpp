@@ -17,4 +17,10 @@ template <class T>
 Octree build_octree(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha,
                     const BuildSettings& settings = {});
 
+// The same octree with the 2011 study's threading instead of the pool: one std::thread per
+// root octant for the voxel pass (8 workers), then the calling thread reduces and emits.
+template <class T>
+Octree build_octree_octants(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha,
+                            const BuildSettings& settings = {});
+
 }  // namespace rubble::octree

@@ -21,7 +21,7 @@ namespace rubble::octree {
 struct ProgressiveSettings {
   std::uint32_t voxels_per_unit = 8192;  // voxel-pass unit: whole brick rows, about this many voxels
   std::uint32_t cells_per_unit = 4096;   // pyramid-reduction unit
-  std::uint32_t nodes_per_unit = 1024;   // emission unit
+  std::uint32_t nodes_per_unit = 256;    // emission unit
 };
 
 class ProgressiveBuild {

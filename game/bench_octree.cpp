@@ -1,0 +1,391 @@
+// `rubble bench octree`: the octree engine against the 2011 study's builders (the seed
+// baseline) and NanoVDB/OpenVDB, measured in the same run on the same volumes. Prints a
+// table and writes JSON (docs/octree.md lists the fields).
+
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "bench_stats.hpp"
+#include "commands.hpp"
+#include "info_command.hpp"
+#include "rubble/core/rng.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/octree/build_scheduler.hpp"
+#include "rubble/octree/error_metrics.hpp"
+#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/progressive_build.hpp"
+#include "rubble/octree/rotation.hpp"
+#include "rubble/octree/seed_octree.hpp"
+#include "rubble/voxel/edits.hpp"
+#include "rubble/voxel/procedural.hpp"
+#include "rubble/voxel/vox_io.hpp"
+#include "vdb_peers.hpp"
+
+namespace rubble::game {
+namespace {
+
+using nlohmann::json;
+using namespace rubble::octree;
+
+struct BenchOptions {
+  std::string json_path;
+  std::vector<std::string> inputs;
+  std::vector<int> dims;
+  int bits = 0;
+  std::string endian;
+  int repeats = 5;
+  int threads = 0;
+  bool quick = false;
+  std::vector<std::string> only;
+};
+
+constexpr double kFrameMs = 1000.0 / 60.0;
+
+struct Context {
+  const BenchOptions& opt;
+  int threads;
+};
+
+template <class T>
+std::vector<std::uint8_t> alpha_of(const voxel::DenseVolume<T>& v, const AlphaLut& lut) {
+  std::vector<std::uint8_t> a(v.voxel_count());
+  const auto d = v.data();
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = lut(d[i]);
+  return a;
+}
+
+// A non-empty voxel near the middle of the volume's content, for craters.
+template <class T>
+glm::ivec3 surface_point(const voxel::DenseVolume<T>& v, const AlphaLut& lut, Rng& rng) {
+  const glm::ivec3 d = v.dims();
+  for (int tries = 0; tries < 100000; ++tries) {
+    const glm::ivec3 p(static_cast<int>(rng.uniform_int(0, d.x - 1)), static_cast<int>(rng.uniform_int(0, d.y - 1)),
+                       static_cast<int>(rng.uniform_int(0, d.z - 1)));
+    if (lut(v.get(p.x, p.y, p.z)) > 0) return p;
+  }
+  return d / 2;
+}
+
+json builder_row(const std::string& name, int threads, int depth, double ms, std::size_t nodes, std::size_t bytes) {
+  return {{"name", name}, {"threads", threads}, {"depth", depth}, {"median_ms", ms}, {"nodes", nodes}, {"bytes", bytes}};
+}
+
+template <class T>
+json bench_volume(const Context& ctx, const std::string& name, const voxel::DenseVolume<T>& volume, const AlphaLut& lut) {
+  const glm::ivec3 dims = volume.dims();
+  const int L = max_level_for(dims);
+  const bool big = volume.voxel_count() > (1u << 22);
+  const int repeats = ctx.opt.repeats;
+  const int seed_repeats = big ? 1 : std::max(1, repeats / 2);
+  json out;
+  out["name"] = name;
+  out["dims"] = {dims.x, dims.y, dims.z};
+  const auto alpha = alpha_of(volume, lut);
+  std::size_t nonempty = 0;
+  for (auto a : alpha) nonempty += a > 0 ? 1 : 0;
+  out["nonempty_fraction"] = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
+  std::fprintf(stderr, "bench octree: %s %s ...\n", name.c_str(), voxel::dims_string(dims).c_str());
+
+  // --- builders ------------------------------------------------------------------------------
+  json builders = json::array();
+  const BuildSettings full{-1, 0.0f};
+  for (SeedBuilder b : {SeedBuilder::BfsRecursive, SeedBuilder::BfsQueue, SeedBuilder::Dfs, SeedBuilder::Octants}) {
+    SeedOctree seed;
+    const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, full, b); });
+    builders.push_back(builder_row(seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes()));
+  }
+  Octree tree;
+  const double rubble_ms = median_ms(repeats, [&] { tree = build_octree(volume, lut, full); });
+  builders.push_back(builder_row("rubble", ctx.threads, tree.depth, rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes()));
+  builders.back()["bytes_per_voxel"] = static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count());
+  builders.back()["bricks"] = tree.bricks.size();
+  Octree octants_tree;
+  const double octants_ms = median_ms(repeats, [&] { octants_tree = build_octree_octants(volume, lut, full); });
+  builders.push_back(builder_row("rubble-octants", 8, octants_tree.depth, octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(), octants_tree.bytes()));
+  {
+    std::vector<double> nano_ms, vdb_ms;
+    PeerBuild nano, vdb;
+    for (int i = 0; i < std::max(1, big ? 1 : repeats / 2); ++i) {
+      nano = nanovdb_grid_builder(alpha, dims);
+      nano_ms.push_back(nano.ms);
+      vdb = openvdb_copy_from_dense(alpha, dims);
+      vdb_ms.push_back(vdb.ms);
+    }
+    builders.push_back(builder_row("nanovdb-gridbuilder", 1, 0, median(nano_ms), nano.nodes, nano.bytes));
+    builders.push_back(builder_row("openvdb-copyfromdense", ctx.threads, 0, median(vdb_ms), vdb.nodes, vdb.bytes));
+  }
+  out["builders"] = builders;
+
+  // --- error and time per depth ----------------------------------------------------------------
+  json per_depth = json::array();
+  const auto errors = error_per_depth(volume, lut, tree);
+  for (int d = 0; d <= L; ++d) {
+    Octree t;
+    const double ms = median_ms(repeats, [&] { t = build_octree(volume, lut, {d, 0.0f}); });
+    SeedOctree s;
+    const double seed_ms = median_ms(1, [&] { s = build_seed_octree(volume, lut, {d, 0.0f}, SeedBuilder::Dfs); });
+    per_depth.push_back({{"depth", d}, {"ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
+                         {"alpha_mae", errors[static_cast<std::size_t>(d)].alpha_mae},
+                         {"misclassified_fraction", errors[static_cast<std::size_t>(d)].misclassified_fraction},
+                         {"seed_dfs_ms", seed_ms}, {"seed_nodes", s.node_count}});
+  }
+  out["per_depth"] = per_depth;
+
+  // --- craters: incremental update against a full rebuild --------------------------------------
+  json craters = json::array();
+  Rng rng(77);
+  for (float radius : {4.0f, 8.0f}) {
+    std::vector<double> pyramid_ms, emit_ms, rebuild_ms;
+    bool identical = true;
+    for (int rep = 0; rep < std::max(3, repeats); ++rep) {
+      voxel::DenseVolume<T> v = volume;
+      OctreeBuilder builder(dims, full);
+      const VolumeAlphaReader<T> reader(v, lut);
+      builder.compute_all(reader);
+      const voxel::DirtyBox box = voxel::carve_sphere(v, glm::vec3(surface_point(v, lut, rng)) + 0.5f, radius);
+      const std::int64_t t0 = now_ns();
+      builder.update(reader, box);
+      const std::int64_t t1 = now_ns();
+      const Octree updated = builder.emit(reader);
+      const std::int64_t t2 = now_ns();
+      pyramid_ms.push_back(ns_to_ms(t1 - t0));
+      emit_ms.push_back(ns_to_ms(t2 - t1));
+      Octree rebuilt;
+      rebuild_ms.push_back(median_ms(1, [&] { rebuilt = build_octree(v, lut, full); }));
+      identical = identical && updated.nodes == rebuilt.nodes && updated.bricks == rebuilt.bricks;
+    }
+    craters.push_back({{"radius", radius}, {"update_ms", median(pyramid_ms) + median(emit_ms)},
+                       {"pyramid_update_ms", median(pyramid_ms)}, {"emit_ms", median(emit_ms)},
+                       {"full_rebuild_ms", median(rebuild_ms)}, {"identical", identical}});
+  }
+  out["crater"] = craters;
+
+  // --- progressive builds ------------------------------------------------------------------------
+  json progressive = json::array();
+  auto snapshot = std::make_shared<const voxel::DenseVolume<T>>(volume);
+  auto lut_ptr = std::make_shared<const AlphaLut>(lut);
+  auto make_reader = [&] { return std::make_shared<SnapshotAlphaReader<T>>(snapshot, lut_ptr); };
+  for (double budget : {1.0, 4.0}) {
+    // Main thread: each frame gives the build `budget` ms; measure how far past it a frame runs.
+    ProgressiveBuild build(make_reader(), full);
+    std::vector<double> overruns;
+    double game_ms = 0.0, first_level = -1.0, work_ms = 0.0;
+    for (int frame = 0; frame < 100000; ++frame) {
+      const std::int64_t start = now_ns();
+      const std::int64_t deadline = start + static_cast<std::int64_t>(budget * 1e6);
+      const bool done = build.run_until(deadline);
+      const std::int64_t end = now_ns();
+      work_ms += ns_to_ms(end - start);
+      if (!done || end > deadline) overruns.push_back(std::max(0.0, ns_to_ms(end - deadline)));
+      if (first_level < 0 && build.latest()) first_level = game_ms + ns_to_ms(end - start);
+      if (done) {
+        game_ms += ns_to_ms(end - start);
+        break;
+      }
+      game_ms += kFrameMs;  // the rest of the frame goes to the game
+    }
+    progressive.push_back({{"mode", "main-thread"}, {"budget_ms", budget}, {"first_level_ms", first_level},
+                           {"full_ms", game_ms}, {"work_ms", work_ms}, {"frames", overruns.size()},
+                           {"p99_overrun_ms", percentile(overruns, 99.0)},
+                           {"max_overrun_ms", overruns.empty() ? 0.0 : *std::max_element(overruns.begin(), overruns.end())}});
+  }
+  for (auto backend : {BuildScheduler::Backend::DedicatedThread, BuildScheduler::Backend::Pool}) {
+    BuildScheduler scheduler(backend, ctx.threads > 1 ? ctx.threads - 1 : 1);
+    auto build = std::make_shared<ProgressiveBuild>(make_reader(), full);
+    const std::int64_t t0 = now_ns();
+    scheduler.submit(1, build, 1.0f, t0);
+    double first_level = -1.0;
+    while (!build->done()) {
+      if (first_level < 0 && build->latest()) first_level = ns_to_ms(now_ns() - t0);
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    const double full_ms = ns_to_ms(now_ns() - t0);
+    if (first_level < 0) first_level = full_ms;
+    scheduler.wait_idle();
+    progressive.push_back({{"mode", backend == BuildScheduler::Backend::Pool ? "pool" : "dedicated-worker"},
+                           {"threads", scheduler.threads()}, {"budget_ms", nullptr}, {"first_level_ms", first_level},
+                           {"full_ms", full_ms}, {"p99_overrun_ms", nullptr}, {"max_overrun_ms", nullptr}});
+  }
+  progressive.push_back({{"mode", "octants"}, {"threads", 8}, {"budget_ms", nullptr}, {"first_level_ms", octants_ms},
+                         {"full_ms", octants_ms}, {"p99_overrun_ms", nullptr}, {"max_overrun_ms", nullptr}});
+  out["progressive"] = progressive;
+
+  // --- rotation adaptation -----------------------------------------------------------------------
+  json rotation = json::array();
+  if (!big || ctx.opt.quick) {
+    const std::vector<float> angles = ctx.opt.quick ? std::vector<float>{5, 45} : std::vector<float>{1, 5, 10, 15, 30, 45, 60, 90};
+    for (float a : angles) {
+      const RotationError r = measure_rotation(volume, lut, full, a);
+      rotation.push_back({{"angle_deg", a}, {"rotate_ms", r.rotate_ms}, {"rebuild_ms", r.rebuild_ms},
+                          {"gap_fraction", r.gap_fraction}, {"overlap_fraction", r.overlap_fraction}, {"leaves", r.leaves}});
+    }
+  }
+  out["rotation"] = rotation;
+  return out;
+}
+
+void print_volume(const json& v) {
+  std::printf("\n== %s %dx%dx%d, %.1f %% non-empty\n", v["name"].get<std::string>().c_str(), v["dims"][0].get<int>(),
+              v["dims"][1].get<int>(), v["dims"][2].get<int>(), 100.0 * v["nonempty_fraction"].get<double>());
+  double seed_ms = 0, nano_ms = 0, vdb_ms = 0, rubble_ms = 0;
+  for (const auto& b : v["builders"]) {
+    const std::string n = b["name"];
+    if (n == "seed-bfs-recursive") seed_ms = b["median_ms"];
+    if (n == "nanovdb-gridbuilder") nano_ms = b["median_ms"];
+    if (n == "openvdb-copyfromdense") vdb_ms = b["median_ms"];
+    if (n == "rubble") rubble_ms = b["median_ms"];
+  }
+  std::printf("%-22s %7s %5s %11s %10s %12s %11s\n", "builder", "threads", "depth", "median ms", "nodes", "bytes", "vs seed");
+  for (const auto& b : v["builders"]) {
+    const double ms = b["median_ms"];
+    std::printf("%-22s %7d %5d %11.3f %10zu %12zu %10.1fx\n", b["name"].get<std::string>().c_str(), b["threads"].get<int>(),
+                b["depth"].get<int>(), ms, b["nodes"].get<std::size_t>(), b["bytes"].get<std::size_t>(), ms > 0 ? seed_ms / ms : 0.0);
+  }
+  std::printf("rubble: %.0fx faster than seed-bfs-recursive, %.1fx than NanoVDB GridBuilder, %.1fx than OpenVDB copyFromDense\n",
+              seed_ms / rubble_ms, nano_ms / rubble_ms, vdb_ms / rubble_ms);
+  std::printf("%5s %10s %10s %9s %12s %14s\n", "depth", "ms", "seed ms", "nodes", "alpha MAE", "misclassified");
+  for (const auto& d : v["per_depth"])
+    std::printf("%5d %10.3f %10.3f %9zu %12.5f %14.5f\n", d["depth"].get<int>(), d["ms"].get<double>(), d["seed_dfs_ms"].get<double>(),
+                d["nodes"].get<std::size_t>(), d["alpha_mae"].get<double>(), d["misclassified_fraction"].get<double>());
+  for (const auto& c : v["crater"])
+    std::printf("crater r=%-2.0f update %.4f ms (pyramid %.4f + emit %.4f), full rebuild %.3f ms, identical: %s\n",
+                c["radius"].get<double>(), c["update_ms"].get<double>(), c["pyramid_update_ms"].get<double>(),
+                c["emit_ms"].get<double>(), c["full_rebuild_ms"].get<double>(), c["identical"].get<bool>() ? "yes" : "NO");
+  for (const auto& p : v["progressive"]) {
+    std::printf("progressive %-16s", p["mode"].get<std::string>().c_str());
+    if (!p["budget_ms"].is_null()) std::printf(" budget %.1f ms", p["budget_ms"].get<double>());
+    std::printf(" first level %.3f ms, full %.3f ms", p["first_level_ms"].get<double>(), p["full_ms"].get<double>());
+    if (!p["p99_overrun_ms"].is_null())
+      std::printf(", overrun p99 %.4f ms max %.4f ms", p["p99_overrun_ms"].get<double>(), p["max_overrun_ms"].get<double>());
+    std::printf("\n");
+  }
+  for (const auto& r : v["rotation"])
+    std::printf("rotation %4.0f deg: rotate %.3f ms vs rebuild %.3f ms, gaps %.4f, overlaps %.4f\n", r["angle_deg"].get<double>(),
+                r["rotate_ms"].get<double>(), r["rebuild_ms"].get<double>(), r["gap_fraction"].get<double>(),
+                r["overlap_fraction"].get<double>());
+}
+
+int run_bench_octree(const BenchOptions& opt) {
+  const int hw = static_cast<int>(std::thread::hardware_concurrency());
+  const int threads = opt.threads > 0 ? opt.threads : std::max(1, hw);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  Context ctx{opt, threads};
+  auto wanted = [&](const std::string& n) {
+    return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), n) != opt.only.end();
+  };
+  json root;
+  root["benchmark"] = "octree";
+  root["threads"] = threads;
+  root["hardware_threads"] = hw;
+  root["repeats"] = opt.repeats;
+  json volumes = json::array();
+  const AlphaLut ramp = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  const AlphaLut solid = AlphaLut::solid8();
+  auto run = [&](const std::string& name, auto make) {
+    if (!wanted(name)) return;
+    const auto v = make();
+    volumes.push_back(bench_volume(ctx, name, v, ramp));
+    print_volume(volumes.back());
+  };
+  run("nucleon", [] { return voxel::make_nucleon(41); });
+  run("fuel", [] { return voxel::make_fuel(64); });
+  if (!opt.quick) {
+    run("bonsai", [] { return voxel::make_bonsai(256); });
+    run("sphere", [] { return voxel::make_solid_sphere(256); });
+  }
+  const auto testdata = std::filesystem::path("../shared/testdata");
+  auto vox_model = [&](const std::string& name, const std::string& file) {
+    if (!wanted(name)) return true;
+    auto vox = voxel::load_vox(testdata / "vox" / file);
+    if (!vox) {
+      std::fprintf(stderr, "rubble bench octree: %s\n", vox.error().message.c_str());
+      return false;
+    }
+    volumes.push_back(bench_volume(ctx, name, vox->models[0].indices, solid));
+    print_volume(volumes.back());
+    return true;
+  };
+  if (!vox_model("menger", "menger.vox")) return 1;
+  if (!opt.quick) {
+    if (!vox_model("monu1", "monu1.vox")) return 1;
+    if (wanted("brain")) {
+      const auto path = testdata / "raw" / "mni152_gm_197x233x189_u8.raw.gz";
+      auto brain = voxel::load_raw(path, {{197, 233, 189}, glm::vec3(1.0f), 8, voxel::Endian::Little, voxel::Compression::Auto});
+      if (!brain) {
+        std::fprintf(stderr, "rubble bench octree: %s\n", brain.error().message.c_str());
+        return 1;
+      }
+      volumes.push_back(bench_volume(ctx, "brain", std::get<voxel::Volume8>(brain.value()), ramp));
+      print_volume(volumes.back());
+    }
+  }
+  for (const std::string& input : opt.inputs) {
+    RawOverrides raw;
+    if (!opt.dims.empty()) raw.dims = glm::ivec3(opt.dims[0], opt.dims[1], opt.dims[2]);
+    if (opt.bits) raw.bits = opt.bits;
+    if (!opt.endian.empty()) raw.endian = opt.endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+    const std::string name = std::filesystem::path(input).filename().string();
+    if (input.size() > 4 && input.substr(input.size() - 4) == ".vox") {
+      auto vox = voxel::load_vox(input);
+      if (!vox) {
+        std::fprintf(stderr, "rubble bench octree: %s\n", vox.error().message.c_str());
+        return 1;
+      }
+      volumes.push_back(bench_volume(ctx, name, vox->models[0].indices, solid));
+    } else {
+      auto format = raw_format_for(input, raw);
+      if (!format) {
+        std::fprintf(stderr, "rubble bench octree: %s\n", format.error().message.c_str());
+        return 1;
+      }
+      auto vol = voxel::load_raw(input, format.value());
+      if (!vol) {
+        std::fprintf(stderr, "rubble bench octree: %s\n", vol.error().message.c_str());
+        return 1;
+      }
+      if (auto* v8 = std::get_if<voxel::Volume8>(&vol.value())) {
+        volumes.push_back(bench_volume(ctx, name, *v8, ramp));
+      } else {
+        const AlphaLut lut16 = AlphaLut::from_transfer_function16(voxel::TransferFunction::ramp());
+        volumes.push_back(bench_volume(ctx, name, std::get<voxel::Volume16>(vol.value()), lut16));
+      }
+    }
+    print_volume(volumes.back());
+  }
+  root["volumes"] = volumes;
+  if (!opt.json_path.empty()) {
+    std::ofstream out(opt.json_path);
+    out << root.dump(2) << "\n";
+    if (!out) {
+      std::fprintf(stderr, "rubble bench octree: cannot write %s\n", opt.json_path.c_str());
+      return 1;
+    }
+    std::printf("\nbench octree: wrote %s (plot: tools/plot_octree.py %s)\n", opt.json_path.c_str(), opt.json_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_bench_octree_command(CLI::App& bench) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = bench.add_subcommand("octree", "Octree builds against the 2011 builders and NanoVDB/OpenVDB");
+  cmd->add_option("--json", opt->json_path, "Write the results as JSON here");
+  cmd->add_option("--input", opt->inputs, "Also benchmark this volume (.vox or .raw)")->check(CLI::ExistingFile);
+  cmd->add_option("--dims", opt->dims, ".raw input: dimensions X Y Z")->expected(3);
+  cmd->add_option("--bits", opt->bits, ".raw input: bits per voxel")->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--endian", opt->endian, ".raw input: byte order")->check(CLI::IsMember({"little", "big"}));
+  cmd->add_option("--repeats", opt->repeats, "Repeats per timing (median reported)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(CLI::Range(1, 256));
+  cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)");
+  cmd->add_flag("--quick", opt->quick, "Small volumes only (for tests)");
+  cmd->callback([opt] { exit_code() = run_bench_octree(*opt); });
+}
+
+}  // namespace rubble::game

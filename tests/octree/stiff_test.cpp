@@ -1,0 +1,76 @@
+// Stiff and extreme cases: a huge declared volume with tiny content, the study's octant
+// threading, and 1000 edits while builds run.
+
+#include <gtest/gtest.h>
+
+#include "octree_test_volumes.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/octree/inspect.hpp"
+#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/progressive_build.hpp"
+
+namespace rubble::octree {
+namespace {
+
+TEST(OctreeStiff, HugeDeclaredVolumeWithTinyContent) {
+  // 1024^3 voxels declared (1 GiB), three voxels of content: the tree stays tiny and the
+  // builder's scratch stays small (2 bytes per 4^3 brick).
+  auto v = voxel::Volume8::create(glm::ivec3(1024)).value();
+  v.set(0, 0, 0, 255);
+  v.set(1023, 1023, 1023, 255);
+  v.set(511, 600, 17, 128);
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  const Octree t = build_octree(v, lut, {});
+  EXPECT_EQ(t.max_level, 10);
+  EXPECT_LT(t.nodes.size(), 40u);
+  EXPECT_EQ(t.bricks.size(), 3u);
+  std::size_t voxels = 0;
+  for_each_node(t, [&](const NodeRecord& r) { voxels += r.level == 10 ? 1 : 0; });
+  EXPECT_EQ(voxels, 3u);
+  EXPECT_LT(t.bytes(), 1024u);
+}
+
+TEST(OctreeStiff, StudysOctantThreadingBuildsTheSameTree) {
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  for (glm::ivec3 dims : {glm::ivec3(64), glm::ivec3(33, 70, 9), glm::ivec3(2), glm::ivec3(5, 1, 1)}) {
+    const auto v = test::random_blobs(dims, 31);
+    const Octree a = build_octree(v, lut, {});
+    const Octree b = build_octree_octants(v, lut, {});
+    EXPECT_TRUE(a.nodes == b.nodes) << voxel::dims_string(dims);
+    EXPECT_TRUE(a.bricks == b.bricks);
+  }
+}
+
+TEST(OctreeStiff, AnEditEveryFrameFor1000FramesOnTheMainThread) {
+  // The main-thread mode: a budget per frame, an edit every frame that restarts the build
+  // incrementally; the last build matches a full rebuild.
+  const AlphaLut lut = AlphaLut::solid8();
+  auto v = test::filled({48, 40, 48}, 1);
+  auto reader = std::make_shared<VolumeAlphaReader<std::uint8_t>>(v, lut);
+  ProgressiveBuild first(reader, BuildSettings{});
+  first.run_to_completion();
+  std::shared_ptr<OctreeBuilder> pyramid = first.builder();
+  Rng rng(8);
+  std::unique_ptr<ProgressiveBuild> build;
+  voxel::DirtyBox pending;
+  int published = 0;
+  for (int frame = 0; frame < 1000; ++frame) {
+    const voxel::DirtyBox box = voxel::carve_sphere(v, glm::vec3(rng.uniform(0, 48), rng.uniform(0, 40), rng.uniform(0, 48)), rng.uniform(1, 3));
+    // A new edit interrupts the running build; its pyramid is brought up to date with every
+    // box since the last finished build.
+    pending = pending.merged(box);
+    build = std::make_unique<ProgressiveBuild>(reader, pyramid, pending, ProgressiveSettings{2048, 512, 64});
+    if (build->run_until(now_ns() + 100'000)) {
+      EXPECT_EQ(build->latest()->volume_version, v.version());
+      pending = {};
+      ++published;
+    }
+  }
+  build->run_to_completion();
+  EXPECT_TRUE(build->latest()->nodes == build_octree(v, lut, {}).nodes);
+  EXPECT_GT(published, 0);
+}
+
+}  // namespace
+}  // namespace rubble::octree

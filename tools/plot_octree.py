@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Turns `rubble bench octree --json OUT` into PNG plots (Debian's python3-matplotlib).
+
+For each volume, as the 2011 study's Figures 5.2-5.6: build time against depth for the
+production octree and the seed baseline, error against run time per depth, and the rotation
+adaptation's gaps and overlaps against the angle. Usage:
+    tools/plot_octree.py results.json [--out DIR]     (writes DIR/octree-<volume>.png)
+"""
+import argparse
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def plot_volume(v, out_dir):
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    name = v["name"]
+    dims = "x".join(str(d) for d in v["dims"])
+    fig.suptitle(f"{name} {dims} ({100 * v['nonempty_fraction']:.1f} % non-empty)")
+
+    depth = [d["depth"] for d in v["per_depth"]]
+    ax = axes[0]
+    ax.plot(depth, [d["ms"] for d in v["per_depth"]], "o-", label="rubble (pyramid + emit)")
+    ax.plot(depth, [d["seed_dfs_ms"] for d in v["per_depth"]], "s--", label="seed-dfs (2011 builder)")
+    ax.set_yscale("log")
+    ax.set_xlabel("octree depth")
+    ax.set_ylabel("build time (ms, log)")
+    ax.set_title("build time against depth")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+
+    ax = axes[1]
+    ms = [max(d["ms"], 1e-4) for d in v["per_depth"]]
+    ax.plot(ms, [d["alpha_mae"] for d in v["per_depth"]], "o-", label="alpha MAE")
+    ax.plot(ms, [d["misclassified_fraction"] for d in v["per_depth"]], "s-", label="misclassified fraction")
+    for d, x in zip(v["per_depth"], ms):
+        ax.annotate(str(d["depth"]), (x, d["alpha_mae"]), textcoords="offset points", xytext=(3, 3), fontsize=8)
+    ax.set_xscale("log")
+    ax.set_xlabel("time to build to that depth (ms, log)")
+    ax.set_ylabel("error against the full-resolution volume")
+    ax.set_title("error against run time (labels: depth)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+
+    ax = axes[2]
+    if v["rotation"]:
+        angle = [r["angle_deg"] for r in v["rotation"]]
+        ax.plot(angle, [r["gap_fraction"] for r in v["rotation"]], "o-", label="gaps")
+        ax.plot(angle, [r["overlap_fraction"] for r in v["rotation"]], "s-", label="overlaps")
+        ax2 = ax.twinx()
+        ax2.plot(angle, [r["rebuild_ms"] / max(r["rotate_ms"], 1e-6) for r in v["rotation"]], "k:", label="rebuild / rotate time")
+        ax2.set_ylabel("rebuild time / rotate time")
+        ax.legend(loc="upper left")
+    else:
+        ax.text(0.5, 0.5, "rotation not measured\n(volume above 4M voxels)", ha="center", va="center")
+    ax.set_xlabel("rotation (degrees)")
+    ax.set_ylabel("fraction of the rebuilt octree's voxels")
+    ax.set_title("rotating node centres instead of rebuilding")
+    ax.grid(True, alpha=0.3)
+
+    fig.tight_layout()
+    path = os.path.join(out_dir, f"octree-{name}.png")
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("json", help="output of rubble bench octree --json")
+    parser.add_argument("--out", default=None, help="directory for the PNGs (default: beside the JSON)")
+    args = parser.parse_args()
+    try:
+        with open(args.json) as f:
+            data = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        sys.exit(f"plot_octree: cannot read {args.json}: {e}")
+    out_dir = args.out or os.path.dirname(os.path.abspath(args.json))
+    os.makedirs(out_dir, exist_ok=True)
+    for v in data.get("volumes", []):
+        print(f"plot_octree: wrote {plot_volume(v, out_dir)}")
+
+
+if __name__ == "__main__":
+    main()
