@@ -11,11 +11,10 @@ int& exit_code();
 
 void register_info_command(CLI::App& app);
 void register_render_command(CLI::App& app);
-void register_bench_physics_command(CLI::App& bench);
-void register_render_command(CLI::App& app);
-// `rubble bench ...`: each benchmark is a subcommand of `bench`.
-// (bench commands are added as their modules arrive.)
 
+// `rubble bench ...`: each benchmark is a subcommand of `bench`.
+void register_bench_octree_command(CLI::App& bench);
+void register_bench_physics_command(CLI::App& bench);
 void register_bench_render_command(CLI::App& bench);
 
 }  // namespace rubble::game

@@ -22,9 +22,9 @@ int main(int argc, char** argv) {
   rubble::game::register_render_command(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print tables and write JSON");
   bench->require_subcommand(1);
-  (void)bench;  // benchmarks register here as their modules arrive
   rubble::game::register_bench_physics_command(*bench);
   rubble::game::register_bench_render_command(*bench);
+  rubble::game::register_bench_octree_command(*bench);
 
   try {
     app.parse(argc, argv);
