@@ -148,11 +148,13 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
       OctreeBuilder builder(dims, full);
       const VolumeAlphaReader<T> reader(v, lut);
       builder.compute_all(reader);
+      const auto before = std::make_shared<const Octree>(builder.emit(reader));
       const voxel::DirtyBox box = voxel::carve_sphere(v, glm::vec3(surface_point(v, lut, rng)) + 0.5f, radius);
       const std::int64_t t0 = now_ns();
       builder.update(reader, box);
       const std::int64_t t1 = now_ns();
-      const Octree updated = builder.emit(reader);
+      // Re-emission copies every node whose cell the crater missed from the octree before it.
+      const Octree updated = builder.emit(reader, before, box);
       const std::int64_t t2 = now_ns();
       pyramid_ms.push_back(ns_to_ms(t1 - t0));
       emit_ms.push_back(ns_to_ms(t2 - t1));

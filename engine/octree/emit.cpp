@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include <glm/vector_relational.hpp>
+
 #include "rubble/core/profile.hpp"
 #include "octree_math.hpp"
 #include "rubble/octree/octree_builder.hpp"
@@ -67,6 +69,25 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) 
   e.next_cells.clear();
   e.next_parents.clear();
   e.next_octants.clear();
+  e.previous = nullptr;
+  e.dirty = {};
+  e.old_index.clear();
+  e.old_leaf.clear();
+  e.next_old_index.clear();
+  e.next_old_leaf.clear();
+}
+
+void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version, std::shared_ptr<const Octree> previous,
+                               const voxel::DirtyBox& dirty) const {
+  begin_emit(e, volume_version);
+  if (!previous) return;
+  RUBBLE_ASSERT(previous->complete && previous->dims == dims_ && previous->depth == depth_ &&
+                    previous->threshold == threshold_,
+                "begin_emit: the previous octree must be complete and built with the same settings");
+  e.previous = std::move(previous);
+  e.dirty = dirty.clamped(dims_);
+  e.old_index.assign(1, 0);
+  e.old_leaf.assign(1, e.previous->root_subdivided ? 0 : 1);
 }
 
 bool OctreeBuilder::emit_next_level(OctreeEmission& e, const AlphaReader& reader) const {
@@ -91,8 +112,50 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   std::vector<std::uint32_t>& next_parents = e.next_parents;
   std::vector<std::uint8_t>& next_octants = e.next_octants;
   const std::uint32_t stop = end - begin - e.cursor > max_nodes ? begin + e.cursor + max_nodes : end;
+  const Octree* prev = e.previous.get();
+  const int cell_size = 1 << (max_level_ - d);
   for (std::uint32_t j = begin + e.cursor; j < stop; ++j) {
     const glm::ivec3 cell = e.cells[j - begin];
+    const std::uint32_t old = prev ? e.old_index[j - begin] : OctreeEmission::kNoOld;
+    if (old != OctreeEmission::kNoOld) {
+      const glm::ivec3 lo = cell * cell_size;
+      const bool clean = e.dirty.empty() || glm::any(glm::greaterThanEqual(lo, e.dirty.max)) ||
+                         glm::any(glm::lessThanEqual(lo + cell_size, e.dirty.min));
+      if (clean) {
+        // Nothing under this cell changed: copy the node and queue its old children.
+        const Node& o = prev->nodes[old];
+        const bool leaf = e.old_leaf[j - begin] != 0;
+        Node& node = out.nodes[j];
+        node.child_mask = o.child_mask;
+        node.leaf_mask = o.leaf_mask;
+        node.first_child = brick_level ? kNoBrick : 0;
+        if (d == 0) out.root_subdivided = !leaf;
+        else if (leaf) out.nodes[e.parents[j - begin]].leaf_mask |= bit8(e.octants[j - begin]);
+        if (leaf) continue;
+        if (brick_level) {
+          if (o.first_child != kNoBrick) {
+            node.first_child = static_cast<std::uint32_t>(out.bricks.size());
+            out.bricks.push_back(prev->bricks[o.first_child]);
+          }
+          continue;
+        }
+        node.first_child = static_cast<std::uint32_t>(out.nodes.size());
+        const std::uint8_t mask = o.child_mask, leaves = o.leaf_mask;
+        std::uint32_t oc = o.first_child;
+        for (int i = 0; i < 8; ++i) {
+          if (!(mask & bit8(i))) continue;
+          Node child;
+          child.average = prev->nodes[oc].average;
+          out.nodes.push_back(child);
+          next_cells.push_back(cell * 2 + octant_offset(i));
+          next_parents.push_back(j);
+          next_octants.push_back(static_cast<std::uint8_t>(i));
+          e.next_old_index.push_back(oc++);
+          e.next_old_leaf.push_back((leaves & bit8(i)) ? 1 : 0);
+        }
+        continue;
+      }
+    }
     std::array<std::uint64_t, 8> sums{};
     BrickDetail detail;
     if (brick_level && d < depth_) {
@@ -138,6 +201,8 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     // Level d + 1 follows level d in the array, children in octant order.
     node.first_child = static_cast<std::uint32_t>(out.nodes.size());
     const std::uint8_t child_mask = node.child_mask;  // `node` dangles once children are pushed
+    // The same children in the previous octree, if this node existed there and was subdivided.
+    const Node* old_node = (prev && old != OctreeEmission::kNoOld && !e.old_leaf[j - begin]) ? &prev->nodes[old] : nullptr;
     for (int i = 0; i < 8; ++i) {
       if (!(child_mask & bit8(i))) continue;
       Node child;
@@ -146,6 +211,16 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
       next_cells.push_back(cell * 2 + octant_offset(i));
       next_parents.push_back(j);
       next_octants.push_back(static_cast<std::uint8_t>(i));
+      if (prev) {
+        if (old_node && (old_node->child_mask & bit8(i))) {
+          const int rank = __builtin_popcount(old_node->child_mask & (bit8(i) - 1u));
+          e.next_old_index.push_back(old_node->first_child + static_cast<std::uint32_t>(rank));
+          e.next_old_leaf.push_back((old_node->leaf_mask & bit8(i)) ? 1 : 0);
+        } else {
+          e.next_old_index.push_back(OctreeEmission::kNoOld);
+          e.next_old_leaf.push_back(0);
+        }
+      }
     }
   }
   e.cursor = stop - begin;
@@ -160,15 +235,22 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   std::swap(e.cells, next_cells);
   std::swap(e.parents, next_parents);
   std::swap(e.octants, next_octants);
+  std::swap(e.old_index, e.next_old_index);
+  std::swap(e.old_leaf, e.next_old_leaf);
   next_cells.clear();
   next_parents.clear();
   next_octants.clear();
+  e.next_old_index.clear();
+  e.next_old_leaf.clear();
   return EmitStep::LevelDone;
 }
 
-Octree OctreeBuilder::emit(const AlphaReader& reader) const {
+Octree OctreeBuilder::emit(const AlphaReader& reader) const { return emit(reader, nullptr, {}); }
+
+Octree OctreeBuilder::emit(const AlphaReader& reader, std::shared_ptr<const Octree> previous,
+                           const voxel::DirtyBox& dirty) const {
   OctreeEmission e;
-  begin_emit(e, reader.version());
+  begin_emit(e, reader.version(), std::move(previous), dirty);
   while (emit_next_level(e, reader)) {
   }
   return std::move(e.octree);

@@ -22,12 +22,14 @@ ProgressiveBuild::ProgressiveBuild(std::shared_ptr<const AlphaReader> reader, co
 }
 
 ProgressiveBuild::ProgressiveBuild(std::shared_ptr<const AlphaReader> reader, std::shared_ptr<OctreeBuilder> builder,
-                                   const voxel::DirtyBox& dirty, const ProgressiveSettings& units)
-    : reader_(std::move(reader)), builder_(std::move(builder)), units_cfg_(units) {
+                                   const voxel::DirtyBox& dirty, const ProgressiveSettings& units,
+                                   std::shared_ptr<const Octree> previous)
+    : reader_(std::move(reader)), builder_(std::move(builder)), units_cfg_(units), previous_(std::move(previous)) {
   RUBBLE_ASSERT(reader_ != nullptr && builder_ != nullptr, "ProgressiveBuild needs a reader and a builder");
   RUBBLE_ASSERT(reader_->dims() == builder_->dims(), "incremental build of a volume of other dims");
   version_ = reader_->version();
   const voxel::DirtyBox box = dirty.clamped(builder_->dims());
+  dirty_ = box;
   if (builder_->bricked() && !box.empty()) {
     brick_lo_ = box.min / 4;
     brick_hi_ = ceil_div(box.max, 4);
@@ -85,7 +87,7 @@ bool ProgressiveBuild::step() {
     case Phase::Reduce: {
       if (reduce_level_ < 0) {
         phase_ = Phase::Emit;
-        builder_->begin_emit(emission_, version_);
+        builder_->begin_emit(emission_, version_, previous_, dirty_);
         publish();
         break;
       }
@@ -106,7 +108,7 @@ bool ProgressiveBuild::step() {
     }
     case Phase::Emit: {
       if (emission_.octree.nodes.empty()) {  // incremental build with nothing to recompute
-        builder_->begin_emit(emission_, version_);
+        builder_->begin_emit(emission_, version_, previous_, dirty_);
         publish();
         break;
       }

@@ -1,3 +1,7 @@
 rubble_add_test(rubble_octree_tests unit
   SOURCES equivalence_test.cpp file_test.cpp incremental_test.cpp metrics_test.cpp progressive_test.cpp stiff_test.cpp
   DEPENDS rubble::octree)
+
+rubble_add_test(rubble_octree_slow_tests slow
+  SOURCES huge_volume_test.cpp
+  DEPENDS rubble::octree)

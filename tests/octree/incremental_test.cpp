@@ -48,11 +48,17 @@ TEST(OctreeIncremental, RandomEditSequencesMatchFullRebuilds) {
       OctreeBuilder builder(dims, s);
       const VolumeAlphaReader<std::uint8_t> reader(v, lut);
       builder.compute_all(reader);
+      auto previous = std::make_shared<const Octree>(builder.emit(reader));
       for (int step = 0; step < 40; ++step) {
         SCOPED_TRACE(testing::Message() << voxel::dims_string(dims) << " step " << step);
         const voxel::DirtyBox box = random_edit(v, rng);
         builder.update(reader, box);
-        expect_identical(builder.emit(reader), build_octree(v, lut, s));
+        const Octree full = build_octree(v, lut, s);
+        expect_identical(builder.emit(reader), full);
+        // Re-emission that copies every node whose cell the edit missed.
+        auto reused = std::make_shared<const Octree>(builder.emit(reader, previous, box));
+        expect_identical(*reused, full);
+        previous = reused;
       }
     }
   }

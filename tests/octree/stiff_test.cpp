@@ -13,24 +13,6 @@
 namespace rubble::octree {
 namespace {
 
-TEST(OctreeStiff, HugeDeclaredVolumeWithTinyContent) {
-  // 1024^3 voxels declared (1 GiB), three voxels of content: the tree stays tiny and the
-  // builder's scratch stays small (2 bytes per 4^3 brick).
-  auto v = voxel::Volume8::create(glm::ivec3(1024)).value();
-  v.set(0, 0, 0, 255);
-  v.set(1023, 1023, 1023, 255);
-  v.set(511, 600, 17, 128);
-  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
-  const Octree t = build_octree(v, lut, {});
-  EXPECT_EQ(t.max_level, 10);
-  EXPECT_LT(t.nodes.size(), 40u);
-  EXPECT_EQ(t.bricks.size(), 3u);
-  std::size_t voxels = 0;
-  for_each_node(t, [&](const NodeRecord& r) { voxels += r.level == 10 ? 1 : 0; });
-  EXPECT_EQ(voxels, 3u);
-  EXPECT_LT(t.bytes(), 1024u);
-}
-
 TEST(OctreeStiff, StudysOctantThreadingBuildsTheSameTree) {
   const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
   for (glm::ivec3 dims : {glm::ivec3(64), glm::ivec3(33, 70, 9), glm::ivec3(2), glm::ivec3(5, 1, 1)}) {
@@ -53,6 +35,7 @@ TEST(OctreeStiff, AnEditEveryFrameFor1000FramesOnTheMainThread) {
   std::shared_ptr<OctreeBuilder> pyramid = first.builder();
   Rng rng(8);
   std::unique_ptr<ProgressiveBuild> build;
+  std::shared_ptr<const Octree> last = first.latest();
   voxel::DirtyBox pending;
   int published = 0;
   for (int frame = 0; frame < 1000; ++frame) {
@@ -60,9 +43,10 @@ TEST(OctreeStiff, AnEditEveryFrameFor1000FramesOnTheMainThread) {
     // A new edit interrupts the running build; its pyramid is brought up to date with every
     // box since the last finished build.
     pending = pending.merged(box);
-    build = std::make_unique<ProgressiveBuild>(reader, pyramid, pending, ProgressiveSettings{2048, 512, 64});
+    build = std::make_unique<ProgressiveBuild>(reader, pyramid, pending, ProgressiveSettings{2048, 512, 64}, last);
     if (build->run_until(now_ns() + 100'000)) {
       EXPECT_EQ(build->latest()->volume_version, v.version());
+      last = build->latest();
       pending = {};
       ++published;
     }

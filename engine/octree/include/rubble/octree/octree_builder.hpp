@@ -10,6 +10,7 @@
 // progressive build can stop and resume between any two of them.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "rubble/octree/alpha_reader.hpp"
@@ -30,6 +31,14 @@ struct OctreeEmission {
   std::vector<glm::ivec3> next_cells;
   std::vector<std::uint32_t> next_parents;
   std::vector<std::uint8_t> next_octants;
+  // Re-emission after an edit: the previous octree, the voxels changed since it was built, and
+  // for each node of the current (next) level the same node in the previous octree (kNoOld if
+  // none) and whether it was a leaf there. Nodes whose cell misses `dirty` are copied.
+  static constexpr std::uint32_t kNoOld = 0xffffffffu;
+  std::shared_ptr<const Octree> previous;
+  voxel::DirtyBox dirty;
+  std::vector<std::uint32_t> old_index, next_old_index;
+  std::vector<std::uint8_t> old_leaf, next_old_leaf;
 };
 
 enum class EmitStep { Partial, LevelDone, Complete };
@@ -67,6 +76,10 @@ class OctreeBuilder {
   // --- emission ----------------------------------------------------------------------------
   // Starts a new octree: level 0 present.
   void begin_emit(OctreeEmission& out, std::uint64_t volume_version) const;
+  // Same, reusing `previous` (complete, same dims and settings) for every node whose cell
+  // misses `dirty`, which must hold every voxel changed since `previous` was built.
+  void begin_emit(OctreeEmission& out, std::uint64_t volume_version, std::shared_ptr<const Octree> previous,
+                  const voxel::DirtyBox& dirty) const;
   // `reader` must read the same voxels the pyramid was computed from.
   // Processes level ready_level: fills its child masks (and its parents' leaf bits) and
   // appends level ready_level + 1 (or the bricks). Returns false once the octree is complete.
@@ -76,6 +89,7 @@ class OctreeBuilder {
   EmitStep emit_step(OctreeEmission& out, const AlphaReader& reader, std::uint32_t max_nodes) const;
   // begin_emit + emit_next_level until done.
   Octree emit(const AlphaReader& reader) const;
+  Octree emit(const AlphaReader& reader, std::shared_ptr<const Octree> previous, const voxel::DirtyBox& dirty) const;
 
   // Sum of 8-bit alphas over the cell of level k at `cell` (0 outside the volume); k <= L-2,
   // or any k when L < 2.

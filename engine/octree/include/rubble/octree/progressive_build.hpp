@@ -32,8 +32,11 @@ class ProgressiveBuild {
   // An incremental build: `builder` holds the pyramid of an earlier version of the same volume;
   // only the bricks `dirty` touches and their ancestors are recomputed, then all levels are
   // emitted again. The builder is taken over (do not share it with another running build).
+  // With `previous` (the octree of the version the builder last finished, complete), nodes
+  // whose cells miss `dirty` are copied from it instead of recomputed.
   ProgressiveBuild(std::shared_ptr<const AlphaReader> reader, std::shared_ptr<OctreeBuilder> builder,
-                   const voxel::DirtyBox& dirty, const ProgressiveSettings& units = {});
+                   const voxel::DirtyBox& dirty, const ProgressiveSettings& units = {},
+                   std::shared_ptr<const Octree> previous = nullptr);
 
   // Runs one unit. Returns false once the build is complete or cancelled.
   bool step();
@@ -74,6 +77,8 @@ class ProgressiveBuild {
   glm::ivec3 reduce_lo_{0}, reduce_hi_{0};
 
   OctreeEmission emission_;
+  std::shared_ptr<const Octree> previous_;
+  voxel::DirtyBox dirty_;
   std::atomic<bool> cancelled_{false};
   std::atomic<bool> done_{false};
   std::atomic<std::uint64_t> units_{0};
