@@ -16,7 +16,7 @@ Volume8 make_fuel(int size = 64);
 // A branching tree in a pot in a 256^3 box (trunk 220, branches 180, leaves 90, pot 140):
 // thin features and lots of empty space, like the bonsai CT scan.
 Volume8 make_bonsai(int size = 256, std::uint64_t seed = 2011);
-// A solid sphere of value `value` filling the box (radius 0.47 of the size).
+// A solid sphere of value `value`, radius 0.44 of the size, a little off the box's centre.
 Volume8 make_solid_sphere(int size, std::uint8_t value = 200);
 
 }  // namespace rubble::voxel
