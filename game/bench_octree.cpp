@@ -362,6 +362,9 @@ int run_bench_octree(const BenchOptions& opt) {
   }
   root["volumes"] = volumes;
   if (!opt.json_path.empty()) {
+    const auto parent = std::filesystem::path(opt.json_path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     std::ofstream out(opt.json_path);
     out << root.dump(2) << "\n";
     if (!out) {
