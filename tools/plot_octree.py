@@ -70,16 +70,50 @@ def plot_volume(v, out_dir):
     return path
 
 
+def markdown(data):
+    """A summary table per volume, for docs/results.md."""
+    lines = []
+    for v in data.get("volumes", []):
+        dims = "x".join(str(d) for d in v["dims"])
+        b = {x["name"]: x for x in v["builders"]}
+        r = b["rubble"]
+        lines.append(f"### {v['name']} {dims} ({100 * v['nonempty_fraction']:.1f} % non-empty)\n")
+        lines.append("| builder | threads | median ms | nodes | bytes | rubble is faster by |")
+        lines.append("| --- | ---: | ---: | ---: | ---: | ---: |")
+        for x in v["builders"]:
+            ratio = x["median_ms"] / r["median_ms"] if r["median_ms"] > 0 else 0
+            lines.append(f"| {x['name']} | {x['threads']} | {x['median_ms']:.3f} | {x['nodes']} | {x['bytes']} | {ratio:.1f}x |")
+        bpv = r["bytes"] / (v["dims"][0] * v["dims"][1] * v["dims"][2])
+        lines.append(f"\nOctree overhead: {bpv:.4f} bytes per voxel.")
+        for c in v["crater"]:
+            lines.append(f"Crater r={c['radius']:.0f}: update {c['update_ms']:.4f} ms (pyramid {c['pyramid_update_ms']:.4f} ms"
+                         f" + re-emission {c['emit_ms']:.4f} ms) vs full rebuild {c['full_rebuild_ms']:.3f} ms,"
+                         f" identical: {'yes' if c['identical'] else 'NO'}.")
+        for p in v["progressive"]:
+            if p["mode"] == "main-thread":
+                lines.append(f"Main thread, {p['budget_ms']:.0f} ms budget: first level {p['first_level_ms']:.2f} ms,"
+                             f" complete {p['full_ms']:.2f} ms (game time), overrun p99 {p['p99_overrun_ms']:.3f} ms,"
+                             f" max {p['max_overrun_ms']:.3f} ms.")
+            else:
+                lines.append(f"{p['mode']}: first level {p['first_level_ms']:.2f} ms, complete {p['full_ms']:.2f} ms.")
+        lines.append("")
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("json", help="output of rubble bench octree --json")
     parser.add_argument("--out", default=None, help="directory for the PNGs (default: beside the JSON)")
+    parser.add_argument("--markdown", action="store_true", help="print a Markdown summary instead of plotting")
     args = parser.parse_args()
     try:
         with open(args.json) as f:
             data = json.load(f)
     except (OSError, json.JSONDecodeError) as e:
         sys.exit(f"plot_octree: cannot read {args.json}: {e}")
+    if args.markdown:
+        print(markdown(data))
+        return
     out_dir = args.out or os.path.dirname(os.path.abspath(args.json))
     os.makedirs(out_dir, exist_ok=True)
     for v in data.get("volumes", []):
