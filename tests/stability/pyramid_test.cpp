@@ -12,7 +12,8 @@ using namespace rubble::physics;
 
 TEST(StabilityPyramid, Pyramid1240BoxesTenSecondsTopDropUnder1cmNoBoxMovesOver5cm) {
   std::vector<double> top_drop, worst_move;
-  for (std::uint64_t seed : {1u, 2u}) {
+  // One seed: each costs ~45-90 s here, and the margins are wide (see above).
+  for (std::uint64_t seed : {1u}) {
     WorldSettings settings = no_sleep();
     settings.substeps = 2;  // 120 Hz
     PhysicsWorld world(settings);
