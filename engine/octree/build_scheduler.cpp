@@ -1,27 +1,37 @@
 #include "rubble/octree/build_scheduler.hpp"
 
+#include <algorithm>
+
+#include "rubble/core/parallel.hpp"
+
+#if !defined(__SANITIZE_THREAD__)
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
-
-#include <algorithm>
+#endif
 
 namespace rubble::octree {
 
+#if defined(__SANITIZE_THREAD__)
+// Under ThreadSanitizer the pool is plain worker threads (see rubble/core/parallel.hpp).
+struct BuildScheduler::Impl {
+  explicit Impl(int) {}
+};
+#else
 struct BuildScheduler::Impl {
   // No slot reserved for the main thread: it only submits and collects, the workers build.
   explicit Impl(int threads) : arena(threads, 0) {}
   tbb::task_arena arena;
   tbb::task_group group;
 };
+#endif
 
 BuildScheduler::BuildScheduler(Backend backend, int threads) : backend_(backend) {
-  if (backend_ == Backend::DedicatedThread) {
-    threads_ = 1;
-    dedicated_ = std::thread([this] { dedicated_loop(); });
+  const int hw = static_cast<int>(std::thread::hardware_concurrency());
+  threads_ = backend_ == Backend::DedicatedThread ? 1 : (threads > 0 ? threads : std::max(1, hw - 1));
+  if (backend_ == Backend::DedicatedThread || parallel_uses_std_threads()) {
+    for (int i = 0; i < threads_; ++i) workers_.emplace_back([this] { dedicated_loop(); });
     return;
   }
-  const int hw = static_cast<int>(std::thread::hardware_concurrency());
-  threads_ = threads > 0 ? threads : std::max(1, hw - 1);
   impl_ = std::make_unique<Impl>(threads_);
 }
 
@@ -33,8 +43,10 @@ BuildScheduler::~BuildScheduler() {
     for (Job& j : running_) j.build->cancel();
   }
   changed_.notify_all();
-  if (dedicated_.joinable()) dedicated_.join();
+  for (auto& w : workers_) w.join();
+#if !defined(__SANITIZE_THREAD__)
   if (impl_) impl_->arena.execute([this] { impl_->group.wait(); });
+#endif
 }
 
 void BuildScheduler::submit(std::uint64_t object_id, std::shared_ptr<ProgressiveBuild> build, float screen_size,
@@ -58,11 +70,13 @@ void BuildScheduler::submit(std::uint64_t object_id, std::shared_ptr<Progressive
     queue_.push_back({object_id, std::move(build), screen_size, edit_time_ns});
     ++in_flight_;
   }
-  if (backend_ == Backend::DedicatedThread) {
+  if (!impl_) {
     changed_.notify_all();
     return;
   }
+#if !defined(__SANITIZE_THREAD__)
   impl_->arena.execute([this] { impl_->group.run([this] { run_one(); }); });
+#endif
 }
 
 void BuildScheduler::run_one() {
@@ -111,7 +125,9 @@ std::vector<BuildScheduler::Finished> BuildScheduler::collect() {
 }
 
 void BuildScheduler::wait_idle() {
+#if !defined(__SANITIZE_THREAD__)
   if (impl_) impl_->arena.execute([this] { impl_->group.wait(); });
+#endif
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return in_flight_ == 0; });
 }

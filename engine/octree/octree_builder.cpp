@@ -1,14 +1,12 @@
 #include "rubble/octree/octree_builder.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <array>
 
 #include <glm/common.hpp>
 
 #include "octree_math.hpp"
+#include "rubble/core/parallel.hpp"
 #include "rubble/core/profile.hpp"
 
 namespace rubble::octree {
@@ -90,13 +88,11 @@ void OctreeBuilder::compute_all(const AlphaReader& reader) {
     compute_brick_rows(reader, 0, 1);
     return;
   }
-  tbb::parallel_for(tbb::blocked_range<int>(0, brick_rows(), 8), [&](const tbb::blocked_range<int>& r) {
-    compute_brick_rows(reader, r.begin(), r.end());
-  });
+  parallel_for(0, brick_rows(), 8, [&](int first, int end) { compute_brick_rows(reader, first, end); });
   for (int k = max_level_ - 3; k >= 0; --k) {
     const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
-    tbb::parallel_for(tbb::blocked_range<int>(0, n.z), [&](const tbb::blocked_range<int>& r) {
-      reduce_level(k, glm::ivec3(0, 0, r.begin()), glm::ivec3(n.x, n.y, r.end()));
+    parallel_for(0, n.z, 1, [&](int z0, int z1) {
+      reduce_level(k, glm::ivec3(0, 0, z0), glm::ivec3(n.x, n.y, z1));
     });
   }
 }

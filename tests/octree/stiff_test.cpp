@@ -44,7 +44,11 @@ TEST(OctreeStiff, AnEditEveryFrameFor1000FramesOnTheMainThread) {
     // box since the last finished build.
     pending = pending.merged(box);
     build = std::make_unique<ProgressiveBuild>(reader, pyramid, pending, ProgressiveSettings{2048, 512, 64}, last);
-    if (build->run_until(now_ns() + 100'000)) {
+    // A fixed number of work units per frame (as replays do), so the test means the same on a
+    // slow sanitizer build as on a release build.
+    for (int unit = 0; unit < 40 && build->step(); ++unit) {
+    }
+    if (build->done()) {
       EXPECT_EQ(build->latest()->volume_version, v.version());
       last = build->latest();
       pending = {};

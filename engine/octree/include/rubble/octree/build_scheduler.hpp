@@ -65,7 +65,7 @@ class BuildScheduler {
   std::size_t cancelled_ = 0;
   int in_flight_ = 0;  // queued + running
   bool stopping_ = false;
-  std::thread dedicated_;
+  std::vector<std::thread> workers_;  // the dedicated thread, or the pool under ThreadSanitizer
 };
 
 }  // namespace rubble::octree
