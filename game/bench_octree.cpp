@@ -328,10 +328,7 @@ int run_bench_octree(const BenchOptions& opt) {
     }
   }
   for (const std::string& input : opt.inputs) {
-    RawOverrides raw;
-    if (!opt.dims.empty()) raw.dims = glm::ivec3(opt.dims[0], opt.dims[1], opt.dims[2]);
-    if (opt.bits) raw.bits = opt.bits;
-    if (!opt.endian.empty()) raw.endian = opt.endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+    const RawOverrides raw = raw_overrides_from(opt.dims, {}, opt.bits, opt.endian);
     const std::string name = std::filesystem::path(input).filename().string();
     if (input.size() > 4 && input.substr(input.size() - 4) == ".vox") {
       auto vox = voxel::load_vox(input);

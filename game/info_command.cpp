@@ -157,6 +157,16 @@ Result<std::string> describe_volume_file(const std::filesystem::path& path, cons
   return describe_raw(path, raw, json);
 }
 
+RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
+                                const std::string& endian) {
+  RawOverrides raw;
+  if (dims.size() == 3) raw.dims = glm::ivec3(dims[0], dims[1], dims[2]);
+  if (spacing.size() == 3) raw.spacing = glm::vec3(spacing[0], spacing[1], spacing[2]);
+  if (bits != 0) raw.bits = bits;
+  if (!endian.empty()) raw.endian = endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+  return raw;
+}
+
 int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json) {
   int failures = 0;
   for (const std::string& f : files) {
@@ -194,11 +204,7 @@ void register_info_command(CLI::App& app) {
   info->add_option("--endian", opt->endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
   info->add_flag("--json", opt->json, "Print JSON instead of text");
   info->callback([opt] {
-    RawOverrides raw;
-    if (!opt->dims.empty()) raw.dims = glm::ivec3(opt->dims[0], opt->dims[1], opt->dims[2]);
-    if (!opt->spacing.empty()) raw.spacing = glm::vec3(opt->spacing[0], opt->spacing[1], opt->spacing[2]);
-    if (opt->bits != 0) raw.bits = opt->bits;
-    if (!opt->endian.empty()) raw.endian = opt->endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+    const RawOverrides raw = raw_overrides_from(opt->dims, opt->spacing, opt->bits, opt->endian);
     exit_code() = run_info(opt->files, raw, opt->json);
   });
 }

@@ -19,6 +19,10 @@ struct RawOverrides {
   std::optional<voxel::Endian> endian;
 };
 
+// The overrides from command-line values as CLI11 collects them (empty / 0 = not given).
+RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
+                                const std::string& endian);
+
 // Picks the format from the extension (.vox, else .raw) and describes the file as text, or
 // as JSON when `json` is set.
 Result<std::string> describe_volume_file(const std::filesystem::path& path,

@@ -112,11 +112,7 @@ int run_render(const RenderOptions& o) {
     std::fprintf(stderr, "rubble render: %s\n", message.c_str());
     return 1;
   };
-  RawOverrides raw;
-  if (o.dims.size() == 3) raw.dims = glm::ivec3(o.dims[0], o.dims[1], o.dims[2]);
-  if (o.spacing.size() == 3) raw.spacing = glm::vec3(o.spacing[0], o.spacing[1], o.spacing[2]);
-  if (o.bits) raw.bits = o.bits;
-  if (!o.endian.empty()) raw.endian = o.endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+  const RawOverrides raw = raw_overrides_from(o.dims, o.spacing, o.bits, o.endian);
   auto camera_args = parse_floats(o.camera, 3, "--camera");
   if (!camera_args) return fail(camera_args.error().message);
   auto rotation = parse_floats(o.rotate, 3, "--rotate");
