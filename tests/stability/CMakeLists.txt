@@ -3,6 +3,7 @@
 # (ctest -L stability -LE slow).
 rubble_add_test(rubble_stability_tests stability
   SOURCES stack_test.cpp tunnelling_test.cpp extreme_test.cpp fracture_test.cpp
+          local_islands_test.cpp
   DEPENDS rubble::physics)
 
 add_executable(rubble_stability_slow_tests pyramid_test.cpp ${RUBBLE_TESTS_DIR}/test_main.cpp)
