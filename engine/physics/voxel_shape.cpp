@@ -22,6 +22,21 @@ PrincipalFrame principal_frame(const MassProperties& mass) {
   return frame;
 }
 
+std::unique_ptr<btBoxShape> make_box_shape(const VoxelBox& b, float voxel_size, float margin) {
+  const glm::vec3 half = glm::vec3(b.size()) * (0.5f * voxel_size);
+  auto box = std::make_unique<btBoxShape>(btVector3(half.x, half.y, half.z));
+  box->setMargin(std::min(margin, 0.25f * std::min({half.x, half.y, half.z})));
+  return box;
+}
+
+btTransform box_in_volume(const VoxelBox& b, float voxel_size) {
+  const glm::vec3 centre = (glm::vec3(b.min) + glm::vec3(b.max)) * (0.5f * voxel_size);
+  btTransform local;
+  local.setIdentity();
+  local.setOrigin(btVector3(centre.x, centre.y, centre.z));
+  return local;
+}
+
 VoxelCompound build_voxel_compound(std::span<const VoxelBox> boxes, float voxel_size,
                                    const btTransform& volume_from_body, float margin) {
   VoxelCompound out;
@@ -30,14 +45,8 @@ VoxelCompound build_voxel_compound(std::span<const VoxelBox> boxes, float voxel_
   out.boxes.reserve(boxes.size());
   const btTransform body_from_volume = volume_from_body.inverse();
   for (const VoxelBox& b : boxes) {
-    const glm::vec3 half = glm::vec3(b.size()) * (0.5f * voxel_size);
-    const glm::vec3 centre = (glm::vec3(b.min) + glm::vec3(b.max)) * (0.5f * voxel_size);
-    auto box = std::make_unique<btBoxShape>(btVector3(half.x, half.y, half.z));
-    box->setMargin(std::min(margin, 0.25f * std::min({half.x, half.y, half.z})));
-    btTransform local;
-    local.setIdentity();
-    local.setOrigin(btVector3(centre.x, centre.y, centre.z));
-    out.shape->addChildShape(body_from_volume * local, box.get());
+    auto box = make_box_shape(b, voxel_size, margin);
+    out.shape->addChildShape(body_from_volume * box_in_volume(b, voxel_size), box.get());
     out.boxes.push_back(std::move(box));
   }
   out.shape->recalculateLocalAabb();

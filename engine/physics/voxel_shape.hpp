@@ -27,6 +27,11 @@ struct PrincipalFrame {
 
 PrincipalFrame principal_frame(const MassProperties& mass);
 
+// One merged box as a Bullet box (half extents in metres, margin capped at a quarter of the
+// smallest half extent) and where its centre sits in the volume's metres.
+std::unique_ptr<btBoxShape> make_box_shape(const VoxelBox& box, float voxel_size, float margin);
+btTransform box_in_volume(const VoxelBox& box, float voxel_size);
+
 // Children are placed so that body coordinates = volume_from_body^-1 * volume coordinates.
 VoxelCompound build_voxel_compound(std::span<const VoxelBox> boxes, float voxel_size,
                                    const btTransform& volume_from_body, float margin);

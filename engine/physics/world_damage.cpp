@@ -2,6 +2,7 @@
 // breaks off islands into new bodies.
 
 #include <algorithm>
+#include <optional>
 
 #include "rubble/core/clock.hpp"
 #include "rubble/core/profile.hpp"
@@ -28,6 +29,28 @@ std::uint64_t count_solid(const voxel::Volume8& v, const voxel::DirtyBox& box_in
   return n;
 }
 
+// Cuts a prop's volume into chunks of c^3 voxels (the last ones cut to the volume).
+void init_prop_chunks(VoxelData& data, int c_in) {
+  const int c = std::max(1, c_in);
+  const glm::ivec3 dims = data.volume.indices.dims();
+  data.prop_chunks.clear();
+  for (int z = 0; z < dims.z; z += c)
+    for (int y = 0; y < dims.y; y += c)
+      for (int x = 0; x < dims.x; x += c) {
+        PropChunk chunk;
+        chunk.region = voxel::DirtyBox{glm::ivec3(x, y, z), glm::ivec3(x, y, z) + c}.clamped(dims);
+        data.prop_chunks.push_back(std::move(chunk));
+      }
+}
+
+// Whether the object meets what the local connectivity pass assumes (VoxelData::connected):
+// every island anchored (walls), one island (props). Once, when the object is created.
+bool check_connected(const voxel::Volume8& v, const voxel::DirtyBox* anchor, IslandMap& map) {
+  find_islands(v, anchor ? *anchor : voxel::DirtyBox{}, map);
+  if (!anchor) return map.islands.size() <= 1;
+  return std::all_of(map.islands.begin(), map.islands.end(), [](const Island& i) { return i.anchored; });
+}
+
 // Half the smallest extent of the volume: the sphere that stands in for a fast compound.
 float proxy_radius_of(const voxel::Volume8& v, float voxel_size) {
   const glm::ivec3 d = v.dims();
@@ -45,8 +68,7 @@ static void make_dynamic_voxel(PhysicsWorld::Impl& w, std::uint32_t slot,
   Body& body = w.bodies[slot];
   const PrincipalFrame frame = principal_frame(mass);
   data->volume_from_body = frame.volume_from_body;
-  data->compound = build_voxel_compound(w.boxes_scratch, data->voxel_size, frame.volume_from_body,
-                                        w.settings.box_margin);
+  data->compound = w.compound_from_chunks(*data, frame.volume_from_body);
   body.proxy_radius = proxy_radius_of(data->volume.indices, data->voxel_size);
   const btScalar m = static_cast<btScalar>(mass.mass);
   btRigidBody::btRigidBodyConstructionInfo info(m, nullptr, data->compound.shape.get(),
@@ -70,22 +92,22 @@ Result<BodyHandle> PhysicsWorld::add_voxel_body(VoxelBodyDesc desc) {
   if (!(desc.voxel_size > 0.0f) || !(desc.density > 0.0f))
     return make_error(name, ": voxel size and density must be positive (got ", desc.voxel_size,
                       " m, ", desc.density, " kg/m^3)");
-  w.boxes_scratch.clear();
-  merge_voxel_boxes(desc.volume.indices, {glm::ivec3(0), desc.volume.indices.dims()},
-                    w.boxes_scratch, w.merge_scratch);
-  if (w.boxes_scratch.empty()) return make_error(name, ": the volume holds no solid voxels");
-  const MassProperties mass = mass_from_boxes(w.boxes_scratch, desc.voxel_size, desc.density);
-  if (!desc.is_static) {
-    if (auto ok = w.check_mass(mass.mass); !ok) return make_error(name, ": ", ok.error().message);
-  }
+  const voxel::DirtyBox whole{glm::ivec3(0), desc.volume.indices.dims()};
+  const std::uint64_t solid = count_solid(desc.volume.indices, whole);
+  if (solid == 0) return make_error(name, ": the volume holds no solid voxels");
 
   auto data = std::make_unique<VoxelData>();
   data->volume = std::move(desc.volume);
   data->voxel_size = desc.voxel_size;
   data->density = desc.density;
+  data->solid_voxels = solid;
   const btTransform volume_to_world(bt(desc.orientation), w.to_bullet(desc.position));
 
   if (!desc.is_static) {
+    init_prop_chunks(*data, w.settings.prop_chunk_voxels);
+    const MassProperties mass = w.remerge_prop_chunks(*data, whole).finish();
+    if (auto ok = w.check_mass(mass.mass); !ok) return make_error(name, ": ", ok.error().message);
+    data->connected = check_connected(data->volume.indices, nullptr, w.islands);
     w.note_mass(mass.mass);
     const BodyHandle h = w.allocate(BodyKind::VoxelProp);
     make_dynamic_voxel(w, h.index, std::move(data), mass, volume_to_world,
@@ -98,6 +120,7 @@ Result<BodyHandle> PhysicsWorld::add_voxel_body(VoxelBodyDesc desc) {
   const glm::ivec3 dims = data->volume.indices.dims();
   data->anchor = desc.anchor.empty() ? voxel::DirtyBox{glm::ivec3(0), glm::ivec3(dims.x, 1, dims.z)}
                                      : desc.anchor;
+  data->connected = check_connected(data->volume.indices, &data->anchor, w.islands);
   data->volume_from_body.setIdentity();
   data->wall_transform = volume_to_world;
   const int c = std::max(1, w.settings.static_chunk_voxels);
@@ -140,20 +163,65 @@ void PhysicsWorld::Impl::rebuild_wall_chunks(VoxelData& data, std::uint32_t slot
   }
 }
 
-void PhysicsWorld::Impl::rebuild_dynamic_shape(std::uint32_t slot, const btTransform& vol_to_world) {
+MassSums PhysicsWorld::Impl::remerge_prop_chunks(VoxelData& data, const voxel::DirtyBox& dirty) {
+  MassSums total;
+  for (PropChunk& chunk : data.prop_chunks) {
+    const voxel::DirtyBox overlap{glm::max(chunk.region.min, dirty.min),
+                                  glm::min(chunk.region.max, dirty.max)};
+    if (!overlap.empty()) {
+      chunk.boxes.clear();
+      merge_voxel_boxes(data.volume.indices, chunk.region, chunk.boxes, merge_scratch);
+      chunk.sums = {};
+      for (const VoxelBox& b : chunk.boxes) chunk.sums.add_box(b, data.voxel_size, data.density);
+      chunk.touched = true;
+    }
+    total += chunk.sums;
+  }
+  return total;
+}
+
+VoxelCompound PhysicsWorld::Impl::compound_from_chunks(VoxelData& data,
+                                                       const btTransform& volume_from_body) const {
+  std::size_t n = 0;
+  for (const PropChunk& chunk : data.prop_chunks) n += chunk.boxes.size();
+  VoxelCompound out;
+  // Every child moves with the centre of mass, so the compound and its AABB tree are built
+  // anew; only the Bullet boxes of untouched chunks are kept. The dynamic tree pays off only
+  // with many children.
+  out.shape = std::make_unique<btCompoundShape>(n > 8, static_cast<int>(n));
+  out.boxes.reserve(n);
+  const btTransform body_from_volume = volume_from_body.inverse();
+  for (PropChunk& chunk : data.prop_chunks) {
+    const std::size_t first = out.boxes.size();
+    for (std::size_t k = 0; k < chunk.boxes.size(); ++k) {
+      const VoxelBox& b = chunk.boxes[k];
+      std::unique_ptr<btBoxShape> box =
+          chunk.touched ? make_box_shape(b, data.voxel_size, settings.box_margin)
+                        : std::move(data.compound.boxes[chunk.first_shape + k]);
+      out.shape->addChildShape(body_from_volume * box_in_volume(b, data.voxel_size), box.get());
+      out.boxes.push_back(std::move(box));
+    }
+    chunk.first_shape = first;
+    chunk.touched = false;
+  }
+  out.shape->recalculateLocalAabb();
+  return out;
+}
+
+void PhysicsWorld::Impl::rebuild_dynamic_shape(std::uint32_t slot, const btTransform& vol_to_world,
+                                               const voxel::DirtyBox& dirty) {
   Body& body = bodies[slot];
   VoxelData& data = *body.voxels;
-  boxes_scratch.clear();
-  merge_voxel_boxes(data.volume.indices, {glm::ivec3(0), data.volume.indices.dims()},
-                    boxes_scratch, merge_scratch);
-  if (boxes_scratch.empty()) {
+  const voxel::DirtyBox region =
+      settings.local_fracture ? dirty : voxel::DirtyBox{glm::ivec3(0), data.volume.indices.dims()};
+  const MassSums sums = remerge_prop_chunks(data, region);
+  if (sums.voxels == 0) {
     release(slot);
     return;
   }
-  const MassProperties mass = mass_from_boxes(boxes_scratch, data.voxel_size, data.density);
+  const MassProperties mass = sums.finish();
   const PrincipalFrame frame = principal_frame(mass);
-  VoxelCompound compound =
-      build_voxel_compound(boxes_scratch, data.voxel_size, frame.volume_from_body, settings.box_margin);
+  VoxelCompound compound = compound_from_chunks(data, frame.volume_from_body);
   btRigidBody& r = *body.rigid;
   const btVector3 old_com = r.getWorldTransform().getOrigin();
   const btVector3 v = r.getLinearVelocity(), om = r.getAngularVelocity();
@@ -184,10 +252,11 @@ BodyHandle PhysicsWorld::Impl::spawn_piece(voxel::MaterialVolume piece, const Vo
   data->volume = std::move(piece);
   data->voxel_size = parent.voxel_size;
   data->density = parent.density;
-  boxes_scratch.clear();
-  merge_voxel_boxes(data->volume.indices, {glm::ivec3(0), data->volume.indices.dims()},
-                    boxes_scratch, merge_scratch);
-  const MassProperties mass = mass_from_boxes(boxes_scratch, data->voxel_size, data->density);
+  data->solid_voxels = island.voxels;
+  data->connected = true;  // one island by construction
+  init_prop_chunks(*data, settings.prop_chunk_voxels);
+  const MassProperties mass =
+      remerge_prop_chunks(*data, {glm::ivec3(0), data->volume.indices.dims()}).finish();
   const glm::vec3 corner = glm::vec3(island.bounds.min) * parent.voxel_size;
   const btTransform vol_to_world = parent_volume_to_world * translation(bt(corner));
   const btVector3 com = vol_to_world(btVector3(static_cast<btScalar>(mass.centre.x),
@@ -231,21 +300,30 @@ FractureReport PhysicsWorld::apply_damage(const DamageEvent& event) {
     return report;
   }
 
-  // Connectivity over the object: what still holds on, what breaks off.
+  // Connectivity: what breaks off. Local to the carve where the object was whole before it
+  // (VoxelData::connected), else over the whole object.
   t0 = now_ns();
   {
     RUBBLE_PROFILE_SCOPE("physics.connectivity");
-    find_islands(data.volume.indices, is_static ? data.anchor : voxel::DirtyBox{}, w.islands);
-  }
-  std::size_t keep = w.islands.islands.size();  // dynamic: the largest island stays the body
-  if (!is_static) {
-    for (std::size_t i = 0; i < w.islands.islands.size(); ++i)
-      if (keep == w.islands.islands.size() ||
-          w.islands.islands[i].voxels > w.islands.islands[keep].voxels)
-        keep = i;
+    if (w.settings.local_fracture && data.connected) {
+      (void)find_detached_islands(data.volume.indices, dirty,
+                                  is_static ? std::optional(data.anchor) : std::nullopt, w.islands);
+    } else {
+      find_islands(data.volume.indices, is_static ? data.anchor : voxel::DirtyBox{}, w.islands);
+      std::vector<Island>& all = w.islands.islands;
+      std::size_t keep = all.size();  // dynamic: the largest island stays the body
+      if (!is_static)
+        for (std::size_t i = 0; i < all.size(); ++i)
+          if (keep == all.size() || all[i].voxels > all[keep].voxels) keep = i;
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < all.size(); ++i)
+        if (!(is_static ? all[i].anchored : i == keep)) all[n++] = all[i];
+      all.resize(n);
+    }
   }
   report.connectivity_ms = ns_to_ms(now_ns() - t0);
 
+  // Everything in w.islands now breaks off; the rest stays the body.
   t0 = now_ns();
   btVector3 lin(0, 0, 0), ang(0, 0, 0), com = vol_to_world.getOrigin();
   if (!is_static) {
@@ -253,16 +331,10 @@ FractureReport PhysicsWorld::apply_damage(const DamageEvent& event) {
     ang = body->rigid->getAngularVelocity();
     com = body->rigid->getWorldTransform().getOrigin();
   }
-  bool any_kept = false;
+  data.solid_voxels -= std::min(data.solid_voxels, report.voxels_removed);
   {
     RUBBLE_PROFILE_SCOPE("physics.shape_rebuild");
-    for (std::size_t i = 0; i < w.islands.islands.size(); ++i) {
-      const Island island = w.islands.islands[i];
-      const bool stays = is_static ? island.anchored : i == keep;
-      if (stays) {
-        any_kept = true;
-        continue;
-      }
+    for (const Island& island : w.islands.islands) {
       if (island.voxels < static_cast<std::uint64_t>(std::max(0, w.settings.min_island_voxels))) {
         ++report.debris_islands;
         report.debris_voxels += island.voxels;
@@ -272,16 +344,18 @@ FractureReport PhysicsWorld::apply_damage(const DamageEvent& event) {
             w.spawn_piece(std::move(piece), data, vol_to_world, island, lin, ang, com));
       }
       dirty = dirty.merged(erase_island(data.volume.indices, w.islands, island));
+      data.solid_voxels -= std::min(data.solid_voxels, island.voxels);
     }
+    data.connected = true;  // what stays is whole again
     w.counters.debris_islands += report.debris_islands;
     w.counters.debris_voxels += report.debris_voxels;
-    if (!any_kept) {
+    if (data.solid_voxels == 0) {
       w.release(slot);
       report.target_destroyed = true;
     } else if (is_static) {
       w.rebuild_wall_chunks(data, slot, dirty);
     } else {
-      w.rebuild_dynamic_shape(slot, vol_to_world);
+      w.rebuild_dynamic_shape(slot, vol_to_world, dirty);
     }
   }
   report.shape_rebuild_ms = ns_to_ms(now_ns() - t0);

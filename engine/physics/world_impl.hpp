@@ -26,6 +26,17 @@ struct StaticChunk {
   std::unique_ptr<btRigidBody> object;  // null when the chunk holds no voxels
 };
 
+// A chunk of a dynamic prop: its merged boxes and their mass sums, kept so that a carve
+// re-merges only the chunks it touched. Its Bullet boxes are
+// VoxelData::compound.boxes[first_shape, first_shape + boxes.size()).
+struct PropChunk {
+  voxel::DirtyBox region;
+  std::vector<VoxelBox> boxes;
+  MassSums sums;
+  std::size_t first_shape = 0;
+  bool touched = true;  // re-merged since the compound was last built
+};
+
 struct VoxelData {
   voxel::MaterialVolume volume;
   float voxel_size = 0.1f;
@@ -35,6 +46,11 @@ struct VoxelData {
   btTransform volume_from_body;
   VoxelCompound compound;            // dynamic props
   std::vector<StaticChunk> chunks;   // static walls
+  std::vector<PropChunk> prop_chunks;  // dynamic props
+  // Every island reaches the anchor (walls) or there is one island (props): what the local
+  // connectivity pass assumes before a carve. Checked at creation, kept by every fracture.
+  bool connected = false;
+  std::uint64_t solid_voxels = 0;
   btTransform wall_transform;        // static walls: volume -> Bullet world
 };
 
@@ -92,7 +108,12 @@ struct PhysicsWorld::Impl {
   glm::dvec3 to_world(const btVector3& local) const;
 
   // Voxel bodies (world_damage.cpp).
-  void rebuild_dynamic_shape(std::uint32_t slot, const btTransform& volume_to_world_old);
+  // Re-merges the prop chunks that `dirty` touches (marking them touched); the summed mass.
+  MassSums remerge_prop_chunks(VoxelData& data, const voxel::DirtyBox& dirty);
+  // The compound from the chunks' boxes: untouched chunks reuse their Bullet boxes.
+  VoxelCompound compound_from_chunks(VoxelData& data, const btTransform& volume_from_body) const;
+  void rebuild_dynamic_shape(std::uint32_t slot, const btTransform& volume_to_world_old,
+                             const voxel::DirtyBox& dirty);
   void rebuild_wall_chunks(VoxelData& data, std::uint32_t slot, const voxel::DirtyBox& dirty);
   BodyHandle spawn_piece(voxel::MaterialVolume volume, const VoxelData& parent,
                          const btTransform& parent_volume_to_world, const Island& island,

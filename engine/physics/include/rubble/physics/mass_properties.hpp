@@ -20,6 +20,23 @@ struct MassProperties {
   std::uint64_t voxels = 0;
 };
 
+// First and second moments of uniform cuboids about the volume's origin: sums of parts add up,
+// so a prop keeps one per chunk of its volume and re-sums only the chunks a carve touched.
+struct MassSums {
+  double mass = 0.0;
+  glm::dvec3 first{0.0};   // sum m c
+  glm::dmat3 second{0.0};  // sum of m c c^T + each cuboid's own covariance
+  std::uint64_t voxels = 0;
+
+  // A uniform cuboid of mass m, centre c and side lengths s.
+  void add(double m, glm::dvec3 c, glm::dvec3 s);
+  // A merged box of voxels (density in kg/m^3).
+  void add_box(const VoxelBox& box, double voxel_size, double density);
+  MassSums& operator+=(const MassSums& other);
+  // Mass, centre and the inertia tensor about the centre.
+  MassProperties finish() const;
+};
+
 // Direct sum over every solid voxel: the reference the box form is tested against.
 MassProperties mass_from_voxels(const voxel::Volume8& volume, double voxel_size, double density);
 

@@ -34,6 +34,13 @@ struct WorldSettings {
   // Static walls are cut into chunks of this many voxels per axis, each its own static
   // compound, so a crater rebuilds only the chunks it touched.
   int static_chunk_voxels = 16;
+  // Dynamic props keep their merged boxes and mass sums per chunk of this many voxels per axis,
+  // so a carve re-merges only the chunks it touched (boxes never cross a chunk border).
+  int prop_chunk_voxels = 16;
+  // After a carve: the local connectivity pass (find_detached_islands) and re-merging only the
+  // chunks a prop's carve touched. false: the whole-object island pass (find_islands) and every
+  // chunk re-merged, the reference that `rubble bench physics` times beside it.
+  bool local_fracture = true;
   // A dynamic body moving more than this fraction of its CCD proxy radius (inscribed sphere) in
   // one internal step is swept as that sphere against static geometry and stopped at the hit:
   // Bullet has no CCD for compounds, and its own sphere CCD skips objects already touched.
