@@ -10,6 +10,8 @@
 
 #include "rubble/core/rng.hpp"
 #include "rubble/physics/islands.hpp"
+#include "rubble/physics/mass_properties.hpp"
+#include "rubble/physics/physics_world.hpp"
 #include "rubble/physics/scenarios.hpp"
 #include "rubble/voxel/edits.hpp"
 
@@ -183,6 +185,69 @@ TEST(LocalIslands, SmallCraterInALargeWallVisitsLittle) {
   std::printf("[ figure   ] crater in 128x64x8 wall: %llu seeds, %llu groups, %llu voxels visited\n",
               static_cast<unsigned long long>(stats.seeds), static_cast<unsigned long long>(stats.groups),
               static_cast<unsigned long long>(stats.visited));
+}
+
+// The same damage sequence in a world with the local pass and incremental shapes and in one
+// with the whole-object reference: the same pieces, voxel for voxel, and the same shapes; every
+// prop's mass and centre of mass equal to its voxel sums.
+TEST(LocalFracture, SameResultAsWholeObjectPassAndShapesMatchVoxelSums) {
+  for (const bool wall : {true, false}) {
+    Rng rng(wall ? 11 : 12);
+    WorldSettings local_settings, ref_settings;
+    ref_settings.local_fracture = false;
+    PhysicsWorld local(local_settings), ref(ref_settings);
+    const glm::ivec3 dims = wall ? glm::ivec3(48, 40, 6) : glm::ivec3(40, 36, 20);
+    voxel::MaterialVolume m = solid_volume(dims);
+    pit(m.indices, rng, 8);
+    settle(m.indices, wall ? std::optional(voxel::DirtyBox{glm::ivec3(0), glm::ivec3(dims.x, 1, dims.z)})
+                           : std::nullopt);
+    VoxelBodyDesc d;
+    d.volume = m;
+    d.voxel_size = 0.05f;
+    d.density = 1500.0f;
+    d.is_static = wall;
+    auto a = local.add_voxel_body(d);
+    auto b = ref.add_voxel_body(std::move(d));
+    ASSERT_TRUE(a.ok() && b.ok());
+    int pieces = 0;
+    for (int hit = 0; hit < 25 && local.alive(a.value()); ++hit) {
+      const glm::dvec3 at = glm::dvec3(rng.uniform(0.0f, static_cast<float>(dims.x)),
+                                       rng.uniform(0.0f, static_cast<float>(dims.y)),
+                                       rng.uniform(0.0f, static_cast<float>(dims.z))) * 0.05;
+      const float radius = rng.uniform(0.1f, 0.8f);
+      const FractureReport ra = local.apply_damage({a.value(), local.volume_corner(a.value()) + at, radius, glm::vec3(0.0f)});
+      const FractureReport rb = ref.apply_damage({b.value(), ref.volume_corner(b.value()) + at, radius, glm::vec3(0.0f)});
+      ASSERT_EQ(ra.voxels_removed, rb.voxels_removed);
+      ASSERT_EQ(ra.new_bodies.size(), rb.new_bodies.size()) << "hit " << hit;
+      ASSERT_EQ(ra.debris_voxels, rb.debris_voxels);
+      ASSERT_EQ(ra.target_destroyed, rb.target_destroyed);
+      pieces += static_cast<int>(ra.new_bodies.size());
+      std::vector<std::pair<BodyHandle, BodyHandle>> pairs;
+      for (std::size_t k = 0; k < ra.new_bodies.size(); ++k) pairs.emplace_back(ra.new_bodies[k], rb.new_bodies[k]);
+      if (!ra.target_destroyed) pairs.emplace_back(a.value(), b.value());
+      for (const auto& [pa, pb] : pairs) {
+        const voxel::MaterialVolume* va = local.volume(pa);
+        const voxel::MaterialVolume* vb = ref.volume(pb);
+        ASSERT_TRUE(va && vb);
+        ASSERT_EQ(va->indices.dims(), vb->indices.dims());
+        ASSERT_TRUE(std::equal(va->indices.data().begin(), va->indices.data().end(), vb->indices.data().begin()));
+        EXPECT_EQ(local.shape_box_count(pa), ref.shape_box_count(pb));
+        if (pa == a.value() && wall) continue;
+        const MassProperties sums = mass_from_voxels(va->indices, 0.05, 1500.0);
+        const BodyState s = local.state(pa);
+        EXPECT_NEAR(s.mass, sums.mass, 1e-6 * sums.mass);
+        // No step has run: every volume is still axis-aligned (the body frame is the principal one).
+        const glm::dvec3 com = local.volume_corner(pa) + sums.centre;
+        EXPECT_LT(glm::length(com - s.position), 1e-4 * 0.05 * glm::length(glm::dvec3(va->indices.dims())))
+            << "hit " << hit << (pa == a.value() ? " target" : " piece") << " voxels " << sums.voxels;
+        const BodyState sr = ref.state(pb);
+        const glm::dvec3 com_r = ref.volume_corner(pb) + sums.centre;
+        EXPECT_LT(glm::length(com_r - sr.position), 1e-4 * 0.05 * glm::length(glm::dvec3(va->indices.dims()))) << "ref";
+      }
+    }
+    std::printf("[ figure   ] %s: %d pieces broke off, same in both worlds\n", wall ? "wall" : "prop", pieces);
+    EXPECT_GT(pieces, 0) << (wall ? "wall" : "prop");
+  }
 }
 
 }  // namespace
