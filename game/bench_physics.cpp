@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/physics/islands.hpp"
 #include "rubble/physics/scenarios.hpp"
 #include "rubble/voxel/edits.hpp"
 
@@ -143,6 +144,106 @@ json fracture_case(glm::ivec3 dims, std::uint64_t seed) {
           {"carve_ms", r.carve_ms}};
 }
 
+// A large object hit once, with the local connectivity pass and incremental shapes and with
+// the whole-object reference (WorldSettings::local_fracture = false), in the same run.
+struct LocalFractureCase {
+  const char* name;
+  bool wall;
+  glm::ivec3 dims;
+  glm::vec3 hit;   // voxel coordinates
+  float radius;    // voxels
+  std::vector<voxel::DirtyBox> slots;  // emptied before the object is made: the piece to knock out
+};
+
+json local_fracture_case(const LocalFractureCase& c, std::uint64_t seed) {
+  voxel::MaterialVolume base = solid_volume(c.dims);
+  Rng rng(seed);
+  for (int i = 0; i < 12; ++i)  // pits on the front face, so the shape has a few more boxes
+    (void)voxel::carve_sphere(base.indices,
+                              glm::vec3(rng.uniform(0.0f, static_cast<float>(c.dims.x)),
+                                        rng.uniform(0.0f, static_cast<float>(c.dims.y)), 0.0f),
+                              rng.uniform(1.0f, 2.5f));
+  for (const voxel::DirtyBox& slot : c.slots) (void)voxel::set_box(base.indices, slot, std::uint8_t{0});
+  std::uint64_t voxels = 0;
+  for (auto v : base.indices.data()) voxels += v != 0;
+
+  // Connectivity alone on the carved volume: the whole-object pass beside the local one.
+  voxel::Volume8 carved = base.indices;
+  const voxel::DirtyBox dirty = voxel::carve_sphere(carved, c.hit, c.radius);
+  std::optional<voxel::DirtyBox> anchor;
+  if (c.wall) anchor = voxel::DirtyBox{glm::ivec3(0), glm::ivec3(c.dims.x, 1, c.dims.z)};
+  IslandMap map;
+  std::vector<double> whole_ms, local_ms;
+  DetachStats stats;
+  for (int rep = 0; rep < 21; ++rep) {
+    std::int64_t t0 = now_ns();
+    find_islands(carved, anchor ? *anchor : voxel::DirtyBox{}, map);
+    whole_ms.push_back(ns_to_ms(now_ns() - t0));
+    t0 = now_ns();
+    stats = find_detached_islands(carved, dirty, anchor, map);
+    local_ms.push_back(ns_to_ms(now_ns() - t0));
+  }
+
+  json out = {{"case", c.name},
+              {"kind", c.wall ? "wall" : "prop"},
+              {"dims", {c.dims.x, c.dims.y, c.dims.z}},
+              {"voxels", voxels},
+              {"find_islands_ms", percentile(whole_ms, 50)},
+              {"find_detached_islands_ms", percentile(local_ms, 50)},
+              {"detached_seeds", stats.seeds},
+              {"detached_visited", stats.visited}};
+  // The whole damage in a world, both ways; median of 5 fresh worlds each.
+  for (const bool local : {true, false}) {
+    std::vector<double> conn, shape;
+    FractureReport last;
+    std::size_t boxes = 0, boxes_after = 0;
+    for (int rep = 0; rep < 5; ++rep) {
+      WorldSettings s;
+      s.local_fracture = local;
+      PhysicsWorld world(s);
+      VoxelBodyDesc d;
+      d.volume = base;
+      d.voxel_size = 0.05f;
+      d.density = 2000.0f;
+      d.is_static = c.wall;
+      auto h = world.add_voxel_body(std::move(d));
+      RUBBLE_ASSERT(h.ok(), "local fracture bench object refused");
+      boxes = world.shape_box_count(h.value());
+      const glm::dvec3 at = world.volume_corner(h.value()) + 0.05 * glm::dvec3(c.hit);
+      last = world.apply_damage({h.value(), at, 0.05f * c.radius, glm::vec3(0.0f)});
+      boxes_after = world.shape_box_count(h.value());
+      conn.push_back(last.connectivity_ms);
+      shape.push_back(last.shape_rebuild_ms);
+    }
+    out[local ? "local" : "whole"] = {{"connectivity_ms", percentile(conn, 50)},
+                                       {"shape_rebuild_ms", percentile(shape, 50)},
+                                       {"shape_boxes_after", boxes_after}};
+    out["shape_boxes"] = boxes;
+    out["voxels_removed"] = last.voxels_removed;
+    out["pieces"] = last.new_bodies.size() + (last.target_destroyed ? 0 : 1);
+    out["debris_voxels"] = last.debris_voxels;
+  }
+  return out;
+}
+
+std::vector<LocalFractureCase> local_fracture_cases() {
+  std::vector<LocalFractureCase> cases;
+  const glm::ivec3 wall(256, 128, 16), prop(64);
+  cases.push_back({"wall crater at the top edge, nothing breaks", true, wall, {200.3f, 126.2f, 8.1f}, 3.0f, {}});
+  // A 24x16 corner block held by a 2x6 bridge that the crater cuts.
+  cases.push_back({"wall corner knocked out", true, wall, {231.0f, 119.0f, 8.0f}, 9.0f,
+                   {{{230, 112, 0}, {232, 116, 16}}, {{230, 122, 0}, {232, 128, 16}},
+                    {{230, 110, 0}, {256, 112, 16}}}});
+  cases.push_back({"prop crater on a face, nothing breaks", false, prop, {32.2f, 63.5f, 31.7f}, 3.0f, {}});
+  // A 12^3 corner held by a 4x4 bridge in the x slot.
+  cases.push_back({"prop corner knocked off", false, prop, {51.0f, 57.0f, 57.0f}, 4.0f,
+                   {{{50, 50, 50}, {52, 55, 64}}, {{50, 59, 50}, {52, 64, 64}},
+                    {{50, 55, 50}, {52, 59, 55}}, {{50, 55, 59}, {52, 59, 64}},
+                    {{52, 50, 50}, {64, 52, 64}}, {{52, 52, 50}, {64, 64, 52}}}});
+  cases.push_back({"prop 16^3 (4096 voxels) crater", false, glm::ivec3(16), {8.2f, 15.5f, 7.9f}, 2.5f, {}});
+  return cases;
+}
+
 // A shape rebuild alone: the time to merge and build a compound for a `n`^3 prop (4096 for 16).
 double shape_build_ms(int n, std::uint64_t seed) {
   Rng rng(seed);
@@ -254,6 +355,26 @@ int run(const BenchOptions& opt) {
     fracture.push_back(f);
   }
   out["fracture"] = fracture;
+
+  std::printf("\nLocal vs whole-object fracture (same run; connectivity alone: median of 21; apply_damage: median of 5 worlds)\n"
+              "%-44s %8s %6s %6s | %13s %11s %8s | %9s %9s | %9s %9s\n",
+              "case", "voxels", "boxes", "pieces", "find_islands", "local_pass", "visited", "conn_loc", "conn_all",
+              "shape_inc", "shape_all");
+  json local_cases = json::array();
+  for (const LocalFractureCase& c : local_fracture_cases()) {
+    const json f = local_fracture_case(c, opt.seed);
+    std::printf("%-44s %8llu %6llu %6llu | %13.3f %11.4f %8llu | %9.4f %9.3f | %9.3f %9.3f\n", c.name,
+                static_cast<unsigned long long>(f["voxels"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(f["shape_boxes"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(f["pieces"].get<std::uint64_t>()),
+                f["find_islands_ms"].get<double>(), f["find_detached_islands_ms"].get<double>(),
+                static_cast<unsigned long long>(f["detached_visited"].get<std::uint64_t>()),
+                f["local"]["connectivity_ms"].get<double>(), f["whole"]["connectivity_ms"].get<double>(),
+                f["local"]["shape_rebuild_ms"].get<double>(), f["whole"]["shape_rebuild_ms"].get<double>());
+    std::fflush(stdout);
+    local_cases.push_back(f);
+  }
+  out["fracture_local"] = local_cases;
 
   // Peer anchors: Bullet's BenchmarkDemo scenes, with its settings (60 Hz, 5 iterations) and ours.
   std::printf("\nPeer anchors (Bullet BenchmarkDemo scenes, same run)\n%-28s %6s %5s %5s %9s %9s\n",

@@ -9,6 +9,7 @@ namespace rubble::game {
 // Where a command's callback leaves the program's exit status.
 int& exit_code();
 
+void register_play_command(CLI::App& app);
 void register_info_command(CLI::App& app);
 void register_render_command(CLI::App& app);
 

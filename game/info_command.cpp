@@ -181,11 +181,6 @@ int run_info(const std::vector<std::string>& files, const RawOverrides& raw, boo
   return failures == 0 ? 0 : 1;
 }
 
-std::vector<std::string> default_scene_assets() {
-  return {"../shared/testdata/vox/chr_knight.vox", "../shared/testdata/vox/teapot.vox",
-          "../shared/testdata/vox/monu1.vox", "../shared/testdata/raw/mni152_gm_197x233x189_u8.raw.gz"};
-}
-
 void register_info_command(CLI::App& app) {
   struct Options {
     std::vector<std::string> files;

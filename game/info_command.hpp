@@ -31,8 +31,6 @@ Result<std::string> describe_volume_file(const std::filesystem::path& path,
 // Describes each file to stdout (errors to stderr); 0 if all could be read, else 1.
 int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json);
 
-// The assets of the default scene, relative to the repository root.
-std::vector<std::string> default_scene_assets();
 
 // The .raw format from overrides, sidecar and file name, in that order of precedence.
 Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw);

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "info_command.hpp"
+#include "play_command.hpp"
 
 namespace rubble::game {
 int& exit_code() {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "rubble 0.1.0");
   app.require_subcommand(0, 1);
 
+  rubble::game::register_play_command(app);
   rubble::game::register_info_command(app);
   rubble::game::register_render_command(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print tables and write JSON");
@@ -32,10 +34,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (app.get_subcommands().empty()) {
-    // No mode: the main job. Until the demo scene exists, it checks the default scene's
-    // assets and says what they hold.
-    std::cout << "rubble: no mode given; checking the default scene's assets (rubble --help lists the modes)\n\n";
-    return rubble::game::run_info(rubble::game::default_scene_assets(), {}, false);
+    // No mode: the main job, `rubble play` with its defaults: the demo in a window when there
+    // is a display, else a headless run of the demo that writes a screenshot and a cost report.
+    std::cout << "rubble: no mode given; running `rubble play` (rubble --help lists the modes)\n";
+    return rubble::game::run_play({});
   }
   return rubble::game::exit_code();
 }

@@ -95,18 +95,6 @@ Result<std::vector<float>> parse_floats(const std::string& text, std::size_t cou
   return values;
 }
 
-Result<glm::ivec2> parse_size(const std::string& text) {
-  const auto x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument(text);
-    const glm::ivec2 s(std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1)));
-    if (s.x < 1 || s.y < 1 || s.x > 8192 || s.y > 8192) throw std::out_of_range(text);
-    return s;
-  } catch (const std::exception&) {
-    return make_error("--size: '", text, "' is not WIDTHxHEIGHT (1..8192 each)");
-  }
-}
-
 int run_render(const RenderOptions& o) {
   auto fail = [](const std::string& message) {
     std::fprintf(stderr, "rubble render: %s\n", message.c_str());
@@ -203,6 +191,18 @@ int run_render(const RenderOptions& o) {
 }
 
 }  // namespace
+
+Result<glm::ivec2> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    const glm::ivec2 s(std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1)));
+    if (s.x < 1 || s.y < 1 || s.x > 8192 || s.y > 8192) throw std::out_of_range(text);
+    return s;
+  } catch (const std::exception&) {
+    return make_error("--size: '", text, "' is not WIDTHxHEIGHT (1..8192 each)");
+  }
+}
 
 void register_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();

@@ -30,4 +30,7 @@ Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const R
 // the range, then warm and increasingly opaque.
 voxel::TransferFunction default_scan_transfer_function(int bits);
 
+// "WIDTHxHEIGHT" (1..8192 each), as --size takes it.
+Result<glm::ivec2> parse_size(const std::string& text);
+
 }  // namespace rubble::game

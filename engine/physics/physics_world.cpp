@@ -280,6 +280,11 @@ glm::dvec3 PhysicsWorld::volume_corner(BodyHandle h) const {
   RUBBLE_ASSERT(b && b->voxels, "volume_corner needs a voxel body");
   return impl_->to_world(impl_->volume_to_world(*b).getOrigin());
 }
+glm::dquat PhysicsWorld::volume_orientation(BodyHandle h) const {
+  const Body* b = impl_->get(h);
+  RUBBLE_ASSERT(b && b->voxels, "volume_orientation needs a voxel body");
+  return gl(impl_->volume_to_world(*b).getRotation());
+}
 std::size_t PhysicsWorld::shape_box_count(BodyHandle h) const {
   const Body* b = impl_->get(h);
   if (!b || !b->voxels) return 0;

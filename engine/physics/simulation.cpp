@@ -2,6 +2,8 @@
 
 #include "rubble/core/profile.hpp"
 
+#include <glm/geometric.hpp>
+
 namespace rubble::physics {
 
 Simulation::Simulation(const SimulationSettings& settings)
@@ -32,8 +34,10 @@ SimulationFrame Simulation::frame(double frame_seconds) {
       for (const ProjectileHit& hit : world_->projectile_hits()) {
         if (!world_->alive(hit.projectile)) continue;
         const float mass = static_cast<float>(world_->state(hit.projectile).mass);
-        applying_.push_back({hit.target, hit.point, settings_.projectile_damage_radius,
-                             hit.velocity * mass});
+        const float speed = glm::length(hit.velocity);
+        const glm::dvec3 centre =
+            speed > 0.0f ? hit.point + glm::dvec3(hit.velocity / speed * settings_.projectile_penetration) : hit.point;
+        applying_.push_back({hit.target, centre, settings_.projectile_damage_radius, hit.velocity * mass});
         world_->remove_body(hit.projectile);
       }
     }

@@ -1,5 +1,7 @@
 #include "rubble/render/ray_caster.hpp"
 
+#include <algorithm>
+
 #include <utility>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -123,7 +125,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       RUBBLE_ASSERT(t.dims() == o.volume->dims(), "octree and volume of an object differ in dims");
       prog->set("u_oct_max_level", t.max_level());
       prog->set("u_oct_depth", t.depth());
-      prog->set("u_oct_draw_level", settings.draw_level);
+      prog->set("u_oct_draw_level", std::min(settings.draw_level, o.draw_level));
       prog->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
       prog->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
       glProgramUniform1ui(prog->id(), glGetUniformLocation(prog->id(), "u_oct_root_threshold"),

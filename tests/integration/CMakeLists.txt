@@ -3,3 +3,15 @@ rubble_add_test(rubble_cli_tests integration
   DEPENDS rubble::core nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_cli_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_cli_tests rubble)
+
+rubble_add_test(rubble_game_tests integration
+  SOURCES game_test.cpp
+  DEPENDS rubble_game)
+
+# The main job exactly as `tools/play` runs it without a display: `rubble` with no mode plays the
+# whole demo headless and writes out/play/{screenshot.png,cost.json,cost.txt}. Slow (the full
+# replay, ray cast in software every frame).
+add_test(NAME cli_default_action_plays_the_demo COMMAND rubble WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_default_action_plays_the_demo PROPERTIES LABELS "integration;slow"
+  ENVIRONMENT "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0"
+  PASS_REGULAR_EXPRESSION "wrote out/play/cost.json")

@@ -112,10 +112,56 @@ TEST(Cli, BadFilesGiveAnErrorNamingTheFile) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Cli, DefaultActionChecksTheDefaultAssets) {
-  const CommandRun r = run_rubble("", RUBBLE_SOURCE_DIR);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("monu1.vox"), std::string::npos) << r.output;
+// `rubble play` headless: GL through SDL's offscreen driver; Mesa keeps a few blocks until
+// exit that LeakSanitizer would blame on us (see tests/render/lsan.supp), so leak checks are
+// off for these child processes.
+CommandRun run_headless(const std::string& args) {
+  ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
+  return run_rubble(args, RUBBLE_SOURCE_DIR);
+}
+
+TEST(Cli, PlayHeadlessWritesAScreenshotAndACostReport) {
+  const auto dir = test::scratch_dir("play");
+  const CommandRun r = run_headless("play --frames 40 --size 64x48 --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("CPU frame"), std::string::npos) << r.output;
+  EXPECT_GT(std::filesystem::file_size(dir / "screenshot.png"), 100u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "cost.txt"));
+  auto text = read_file_text(dir / "cost.json", 1 << 24);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  const auto j = nlohmann::json::parse(text.value());
+  EXPECT_EQ(j["scene"], "demo");
+  EXPECT_EQ(j["frames"], 40);
+  EXPECT_TRUE(j["physics"].get<bool>());
+  EXPECT_TRUE(j["renderer"].is_string());
+  std::set<std::string> phases;
+  for (const auto& p : j["costs"]["phases"]) phases.insert(p["name"].get<std::string>());
+  for (const char* name : {"input", "simulation", "sim.physics", "octree.schedule", "octree.collect", "gpu.upload",
+                           "render", "render.submit", "render.gpu"})
+    EXPECT_TRUE(phases.count(name)) << name;
+  EXPECT_DOUBLE_EQ(j["costs"]["budget_ms"].get<double>(), 1000.0 / 60.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, PlayWithoutARendererOrOnABadSceneSaysSo) {
+  const auto dir = test::scratch_dir("play-norender");
+  const CommandRun r = run_headless("play --no-render --frames 20 --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "screenshot.png"));
+  auto text = read_file_text(dir / "cost.json", 1 << 24);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  EXPECT_TRUE(nlohmann::json::parse(text.value())["renderer"].is_null());
+  const CommandRun gallery = run_headless("play --scene gallery --no-render --frames 5 --out '" + dir.string() + "'");
+  ASSERT_EQ(gallery.exit_code, 0) << gallery.output;
+  EXPECT_NE(gallery.output.find("no physics"), std::string::npos) << gallery.output;
+  const CommandRun bad = run_headless("play --scene castle");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("unknown scene 'castle'"), std::string::npos) << bad.output;
+  const CommandRun list = run_headless("play --list-scenes");
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.output.find("gallery"), std::string::npos) << list.output;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -145,6 +145,8 @@ class PhysicsWorld {
   const voxel::MaterialVolume* volume(BodyHandle body) const;
   float voxel_size(BodyHandle body) const;
   glm::dvec3 volume_corner(BodyHandle body) const;
+  // The rotation from the volume's axes to the world's (the renderer places objects with it).
+  glm::dquat volume_orientation(BodyHandle body) const;
   // Children of the body's compound shape(s): the greedy-merged box count.
   std::size_t shape_box_count(BodyHandle body) const;
 

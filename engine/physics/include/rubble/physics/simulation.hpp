@@ -18,6 +18,9 @@ struct SimulationSettings {
   WorldSettings world;
   // Projectile hits on voxel objects become damage of this radius, and the projectile goes.
   float projectile_damage_radius = 0.15f;
+  // The carve is centred this far past the hit point along the projectile's path: a shot
+  // goes into a wall rather than scooping a hemisphere from its face.
+  float projectile_penetration = 0.0f;
   bool projectile_hits_damage = true;
 };
 
@@ -35,6 +38,8 @@ class Simulation {
   // The world, created on first use.
   PhysicsWorld& world();
   bool has_world() const { return world_.has_value(); }
+  // The world if one was made, else null (never creates one).
+  const PhysicsWorld* existing_world() const { return world_ ? &*world_ : nullptr; }
 
   // Damage applied at the next step (after that step's physics).
   void queue_damage(const DamageEvent& event) { pending_damage_.push_back(event); }

@@ -36,6 +36,10 @@ class GlContext {
   bool headless() const { return headless_; }
   // Shows the default framebuffer (window mode); nothing to do headless.
   void swap();
+  // The SDL_Window* and SDL_GLContext behind it, for UI back-ends that need them (null
+  // window when headless).
+  void* sdl_window() const { return headless_ ? nullptr : window_; }
+  void* sdl_gl_context() const { return context_; }
   // Debug messages of severity high seen since the last call (0 without debug output).
   int take_error_count();
 

@@ -47,6 +47,9 @@ struct RenderObject {
   const GpuVolume* volume = nullptr;
   const GpuOctree* octree = nullptr;
   glm::mat4 model{1.0f};  // voxel coordinates -> world
+  // Octree: the deepest level published for this object (a progressive build's ready level);
+  // the frame's RenderSettings::draw_level still caps it.
+  int draw_level = 1 << 20;
 };
 
 // Voxel coordinates -> world for an object centred on `position`: scaled by spacing, then

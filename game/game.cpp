@@ -1,0 +1,343 @@
+#include "game.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "bench_stats.hpp"
+#include "renderer.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/render/gpu_timer.hpp"
+
+namespace rubble::game {
+namespace {
+
+physics::SimulationSettings simulation_settings(const Scene& scene, const GameSettings& settings) {
+  physics::SimulationSettings s;
+  s.loop.policy = settings.overrun;
+  s.projectile_damage_radius = scene.damage_radius;
+  s.projectile_penetration = scene.penetration;
+  return s;
+}
+
+glm::dquat yaw(double degrees) { return glm::angleAxis(glm::radians(degrees), glm::dvec3(0.0, 1.0, 0.0)); }
+
+constexpr double kProjectileLifetime = 1.5;  // s: a shot that hit nothing by then is gone
+
+}  // namespace
+
+Game::Game(Scene scene, const GameSettings& settings)
+    : scene_(std::move(scene)),
+      settings_(settings),
+      profiler_(240, 512),
+      simulation_(simulation_settings(scene_, settings)),
+      octrees_(settings.octree_backend, settings.octree_threads) {
+  const SceneCamera& c = scene_.camera;
+  camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
+}
+
+Game::~Game() {
+  // Builds still in flight read only their snapshots; stop them before the world goes.
+  octrees_.wait_idle();
+}
+
+Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& settings) {
+  std::unique_ptr<Game> g(new Game(std::move(scene), settings));
+  if (settings.render) {
+    render::GlContextSettings gs;
+    gs.width = settings.width;
+    gs.height = settings.height;
+    gs.headless = !settings.window;
+    gs.title = "Rubble: " + g->scene_.name;
+    RUBBLE_TRY(g->renderer_, Renderer::create(gs));
+  }
+  if (auto ok = g->load(); !ok) return ok.error();
+  return g;
+}
+
+Result<void> Game::load() {
+  if (!scene_.needs_physics()) {
+    // Nothing moves: the objects live here and no physics world is ever made.
+    for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+      statics_.push_back({std::move(scene_.objects[i])});
+      const auto& vol = statics_.back().desc.volume.indices;
+      static_events_.push_back({physics::VolumeEvent::Kind::Created,
+                                {static_cast<std::uint32_t>(i), 1}, {glm::ivec3(0), vol.dims()}, vol.version()});
+    }
+    scene_.objects.clear();
+    return success();
+  }
+  physics::PhysicsWorld& w = simulation_.world();
+  if (scene_.ground) w.add_ground_plane(0.0);
+  for (SceneObject& o : scene_.objects) {
+    physics::VoxelBodyDesc d;
+    const std::string name = o.volume.name;
+    d.volume = std::move(o.volume);
+    d.voxel_size = o.voxel_size;
+    d.density = o.density;
+    d.orientation = yaw(o.yaw_degrees);
+    d.position = o.position;
+    d.is_static = o.is_static;
+    auto h = w.add_voxel_body(std::move(d));
+    if (!h) return make_error("scene '", scene_.name, "': ", h.error().message);
+  }
+  scene_.objects.clear();
+  w.set_focus(glm::dvec3(scene_.camera.target));
+  return success();
+}
+
+double Game::scene_time() const {
+  return static_cast<double>(simulation_.loop().total_steps()) * simulation_.loop().settings().step_seconds;
+}
+
+render::GlContext* Game::gl_context() { return renderer_ ? &renderer_->context() : nullptr; }
+const render::GlContext* Game::gl_context() const { return renderer_ ? &renderer_->context() : nullptr; }
+
+void Game::blast(glm::dvec3 point, float radius, float impulse) {
+  if (simulation_.has_world()) apply_blast({scene_time(), point, radius, impulse});
+}
+
+void Game::fire(glm::dvec3 from, glm::vec3 velocity) {
+  physics::ProjectileDesc p;
+  p.radius = scene_.projectile_radius;
+  p.mass = scene_.projectile_mass;
+  p.position = from;
+  p.linear_velocity = velocity;
+  projectiles_.push_back({simulation_.world().add_projectile(p), scene_time()});
+  ++counters_.shots;
+}
+
+void Game::run_script() {
+  const double t = scene_time();
+  while (next_shot_ < scene_.shots.size() && scene_.shots[next_shot_].time_s <= t) {
+    const ScriptedShot& s = scene_.shots[next_shot_++];
+    fire(s.from, s.velocity);
+  }
+  while (next_blast_ < scene_.blasts.size() && scene_.blasts[next_blast_].time_s <= t)
+    apply_blast(scene_.blasts[next_blast_++]);
+}
+
+void Game::apply_blast(const ScriptedBlast& blast) {
+  physics::PhysicsWorld& w = simulation_.world();
+  ++counters_.blasts;
+  w.living_bodies(scratch_bodies_);
+  for (const physics::BodyHandle h : scratch_bodies_) {
+    const physics::BodyState s = w.state(h);
+    double reach = 0.0;  // how far the body extends from its centre
+    if (const voxel::MaterialVolume* v = w.volume(h))
+      reach = 0.5 * glm::length(glm::dvec3(v->indices.dims())) * w.voxel_size(h);
+    const glm::dvec3 to_body = s.position - blast.point;
+    const double d = glm::length(to_body);
+    if (d > blast.radius + reach + 2.0) continue;
+    const double falloff = 1.0 / (1.0 + d * d);
+    const glm::vec3 push = d > 1e-6 ? glm::vec3(to_body / d * (blast.impulse * falloff)) : glm::vec3(0.0f, blast.impulse, 0.0f);
+    if (s.kind == physics::BodyKind::VoxelProp || s.kind == physics::BodyKind::VoxelWall) {
+      // The carve only removes voxels the sphere reaches; every nearby prop is pushed.
+      simulation_.queue_damage({h, blast.point, blast.radius, s.kind == physics::BodyKind::VoxelWall ? glm::vec3(0.0f) : push});
+    } else if (s.kind == physics::BodyKind::Box) {
+      w.apply_impulse(h, push, s.position);
+    }
+  }
+}
+
+void Game::expire_projectiles() {
+  physics::PhysicsWorld& w = simulation_.world();
+  const double t = scene_time();
+  std::erase_if(projectiles_, [&](const LiveProjectile& p) {
+    if (!w.alive(p.body)) return true;  // it hit something and became damage
+    if (t - p.fired_at < kProjectileLifetime) return false;
+    w.remove_body(p.body);
+    return true;
+  });
+}
+
+const voxel::MaterialVolume* Game::volume_of(physics::BodyHandle h) const {
+  if (!statics_.empty()) return h.index < statics_.size() ? &statics_[h.index].desc.volume : nullptr;
+  const physics::PhysicsWorld* w = simulation_.existing_world();
+  return w != nullptr && w->alive(h) ? w->volume(h) : nullptr;
+}
+
+std::optional<glm::mat4> Game::model_of(physics::BodyHandle h) const {
+  if (!statics_.empty()) {
+    if (h.index >= statics_.size()) return std::nullopt;
+    const SceneObject& o = statics_[h.index].desc;
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(o.position));
+    m = m * glm::mat4_cast(glm::quat(yaw(o.yaw_degrees)));
+    return glm::scale(m, glm::vec3(o.voxel_size));
+  }
+  const physics::PhysicsWorld* world = simulation_.existing_world();
+  if (world == nullptr || !world->alive(h) || world->volume(h) == nullptr) return std::nullopt;
+  const physics::PhysicsWorld& w = *world;
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(w.volume_corner(h)));
+  m = m * glm::mat4_cast(glm::quat(w.volume_orientation(h)));
+  return glm::scale(m, glm::vec3(w.voxel_size(h)));
+}
+
+float Game::screen_size(physics::BodyHandle h) const {
+  const voxel::MaterialVolume* v = volume_of(h);
+  const auto model = model_of(h);
+  if (v == nullptr || !model) return 0.0f;
+  const glm::vec3 half = glm::vec3(v->indices.dims()) * 0.5f;
+  const glm::vec3 centre = glm::vec3(*model * glm::vec4(half, 1.0f));
+  const float radius = glm::length(glm::vec3(*model * glm::vec4(half, 0.0f)));
+  const float d = std::max(glm::length(centre - camera.eye), 1e-3f);
+  const float pixels = radius / (d * std::tan(glm::radians(camera.fov_y_degrees) * 0.5f)) * 0.5f *
+                       static_cast<float>(settings_.height);
+  return pixels * pixels;  // about the area it covers
+}
+
+void Game::sync_octrees() {
+  const ObjectOctrees::VolumeLookup lookup = [this](physics::BodyHandle h) { return volume_of(h); };
+  const ObjectOctrees::ScreenSize size = [this](physics::BodyHandle h) { return screen_size(h); };
+  if (!statics_.empty()) {
+    octrees_.schedule(static_events_, lookup, counters_.frames, size);
+    static_events_.clear();
+  } else if (simulation_.has_world()) {
+    physics::PhysicsWorld& w = simulation_.world();
+    octrees_.schedule(w.volume_events(), lookup, counters_.frames, size);
+    w.clear_volume_events();
+  }
+  const auto published = octrees_.collect(counters_.frames);
+  if (renderer_) renderer_->objects().apply(published, octrees_.removed());
+}
+
+Result<void> Game::render_frame() {
+  std::vector<render::RenderObject>& objects = render_objects_;
+  objects.clear();
+  renderer_->objects().for_each([&](physics::BodyHandle h, const GpuObject& o) {
+    const auto model = model_of(h);
+    if (!model) return;
+    objects.push_back({&o.volume, &o.octree, *model, o.draw_level});
+  });
+  drawn_objects_ = objects.size();
+  render::DebugLines& lines = renderer_->lines();
+  lines.clear();
+  if (settings_.debug_lines) {
+    const glm::vec4 grid(0.35f, 0.4f, 0.35f, 1.0f);
+    for (int i = -8; i <= 8; ++i) {
+      lines.add_line({float(i), 0.0f, -8.0f}, {float(i), 0.0f, 8.0f}, grid);
+      lines.add_line({-8.0f, 0.0f, float(i)}, {8.0f, 0.0f, float(i)}, grid);
+    }
+    if (simulation_.has_world()) {
+      physics::PhysicsWorld& w = simulation_.world();
+      for (const LiveProjectile& p : projectiles_) {
+        if (!w.alive(p.body)) continue;
+        const physics::BodyState s = w.state(p.body);
+        const glm::vec3 head(s.position);
+        lines.add_line(head - s.linear_velocity * 0.01f, head, {1.0f, 0.85f, 0.2f, 1.0f});
+      }
+    }
+  }
+  RUBBLE_TRY(double gpu_ms, renderer_->draw(camera, objects));
+  (void)gpu_ms;
+  return success();
+}
+
+Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {
+  profiler_.make_current();
+  profiler_.begin_frame();
+  Result<void> status = success();
+  {
+    RUBBLE_PROFILE_SCOPE("input");
+    if (hooks && hooks->input) hooks->input();
+    if (simulation_.has_world()) {
+      expire_projectiles();
+      run_script();
+    }
+  }
+  {
+    RUBBLE_PROFILE_SCOPE("simulation");
+    const physics::SimulationFrame f = simulation_.frame(frame_seconds);
+    counters_.damage_events += f.damage_events;
+    counters_.new_bodies += f.new_bodies;
+  }
+  sync_octrees();
+  if (renderer_) {
+    RUBBLE_PROFILE_SCOPE("render");
+    status = render_frame();
+  }
+  if (hooks && hooks->ui) {
+    RUBBLE_PROFILE_SCOPE("ui");
+    hooks->ui();
+  }
+  if (hooks && hooks->present) {
+    RUBBLE_PROFILE_SCOPE("present");
+    hooks->present();
+  }
+  profiler_.end_frame();
+  costs_.add_frame(profiler_.frame(0));
+  ++counters_.frames;
+  if (simulation_.has_world()) {
+    physics::PhysicsWorld& w = simulation_.world();
+    counters_.max_bodies = std::max(counters_.max_bodies, w.body_count());
+  }
+  counters_.max_voxel_objects = std::max(counters_.max_voxel_objects, octrees_.tracked());
+  return status;
+}
+
+void Game::finish_octrees() {
+  octrees_.wait_idle();
+  const auto published = octrees_.collect(counters_.frames);
+  if (renderer_) renderer_->objects().apply(published, octrees_.removed());
+}
+
+void Game::show_image() {
+  if (renderer_) renderer_->blit_to_window();
+}
+
+Result<render::Image> Game::screenshot() const {
+  if (!renderer_) return make_error("this run does not render (it was started without a renderer)");
+  return renderer_->read_image();
+}
+
+nlohmann::json Game::report_json() const {
+  using nlohmann::json;
+  json j;
+  j["scene"] = scene_.name;
+  j["scene_time_s"] = scene_time();
+  j["frames"] = counters_.frames;
+  j["fixed_steps"] = simulation_.loop().total_steps();
+  j["dropped_seconds"] = simulation_.loop().total_dropped_seconds();
+  j["physics"] = simulation_.has_world();
+  j["renderer"] = renderer_ ? json(renderer_->context().renderer()) : json(nullptr);
+  j["gpu_timing_method"] = renderer_ ? json(render::timing_method_name(renderer_->timing_method())) : json(nullptr);
+  if (renderer_) j["image"] = {renderer_->width(), renderer_->height()};
+  j["octree_threads"] = octrees_.threads();
+  j["costs"] = costs_.to_json();
+  const OctreeSyncStats& o = octrees_.stats();
+  auto frames_summary = [](const std::vector<int>& v) {
+    std::vector<double> d(v.begin(), v.end());
+    return json{{"count", d.size()}, {"median", median(d)}, {"p99", percentile(d, 99.0)},
+                {"max", d.empty() ? 0.0 : *std::max_element(d.begin(), d.end())}};
+  };
+  j["octrees"] = {{"builds_submitted", o.builds_submitted},
+                  {"incremental_builds", o.incremental_builds},
+                  {"builds_superseded", o.builds_superseded},
+                  {"publications", o.publications},
+                  {"complete_publications", o.complete_publications},
+                  {"snapshot_bytes", o.snapshot_bytes},
+                  {"edit_to_complete_frames", frames_summary(o.edit_to_complete_frames)},
+                  {"edit_to_complete_ms", {{"median", median(o.edit_to_complete_ms)},
+                                           {"p99", percentile(o.edit_to_complete_ms, 99.0)}}},
+                  {"create_to_first_level_frames", frames_summary(o.create_to_first_level_frames)}};
+  if (renderer_) {
+    const GpuUploadStats& u = renderer_->objects().stats();
+    j["gpu_upload"] = {{"texture_bytes", u.texture_bytes}, {"octree_bytes", u.octree_bytes},
+                       {"objects_created", u.objects_created}};
+  }
+  j["game"] = {{"shots", counters_.shots}, {"blasts", counters_.blasts}, {"damage_events", counters_.damage_events},
+               {"new_bodies", counters_.new_bodies}, {"max_bodies", counters_.max_bodies},
+               {"max_voxel_objects", counters_.max_voxel_objects}};
+  if (simulation_.has_world()) {
+    const physics::StabilityCounters& c = simulation_.existing_world()->counters();
+    j["stability"] = {{"max_penetration_m", c.max_penetration_ever_m}, {"tunnelling_events", c.tunnelling_events},
+                      {"frozen_non_finite", c.frozen_non_finite}, {"frozen_out_of_bounds", c.frozen_out_of_bounds},
+                      {"debris_islands", c.debris_islands}, {"debris_voxels", c.debris_voxels},
+                      {"bodies_asleep", c.bodies_asleep}, {"bodies_active", c.bodies_active}};
+  }
+  return j;
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,148 @@
+#pragma once
+// Game: one running scene and its fixed 60 Hz frame. A frame runs, each phase timed into the
+// FrameProfiler (and so into the CostReport) against the 16.67 ms budget:
+//   input (scripted shots and blasts, or the player's) -> simulation (Bullet steps, damage,
+//   connectivity, shape rebuilds) -> octree.schedule (snapshots, builds queued on the pool,
+//   stale ones cancelled) -> octree.collect (finished builds and new coarse levels) ->
+//   gpu.upload (dirty boxes of textures, octree buffers) -> render (ray cast every object:
+//   render.submit on the CPU, render.gpu waiting for the GPU) -> ui -> present.
+// Subsystems a scene does not use are never created: no physics world when nothing can move,
+// no GL context when the run does not draw (benchmarks, tests). Octree workers read snapshots
+// only; Bullet and GL stay on the calling thread.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "cost_report.hpp"
+#include "object_octrees.hpp"
+#include "rubble/core/profile.hpp"
+#include "rubble/physics/simulation.hpp"
+#include "rubble/render/camera.hpp"
+#include "rubble/render/image.hpp"
+#include "rubble/render/ray_caster.hpp"
+#include "scene.hpp"
+
+namespace rubble::render {
+class GlContext;
+}
+
+namespace rubble::game {
+
+class Renderer;
+
+struct GameSettings {
+  bool render = true;        // false: no GL context at all
+  bool window = false;       // a window (needs a display) instead of headless rendering
+  int width = 320;
+  int height = 240;
+  int octree_threads = 0;    // 0: hardware threads - 1
+  octree::BuildScheduler::Backend octree_backend = octree::BuildScheduler::Backend::Pool;
+  OverrunPolicy overrun = OverrunPolicy::DropTime;
+  bool debug_lines = true;   // tracers, ground grid
+};
+
+// Optional per-frame work of a window driver, timed as the ui and present phases.
+struct FrameHooks {
+  std::function<void()> input;
+  std::function<void()> ui;
+  std::function<void()> present;
+};
+
+struct GameCounters {
+  std::uint64_t frames = 0;
+  std::uint64_t shots = 0;
+  std::uint64_t blasts = 0;
+  std::uint64_t damage_events = 0;
+  std::uint64_t new_bodies = 0;
+  std::size_t max_bodies = 0;
+  std::size_t max_voxel_objects = 0;
+};
+
+class Game {
+ public:
+  // Fails when the renderer cannot start (no display for a window, no GL 4.5, a shader that
+  // does not build) or a scene object is refused by the physics world.
+  static Result<std::unique_ptr<Game>> create(Scene scene, const GameSettings& settings);
+  ~Game();
+  Game(const Game&) = delete;
+  Game& operator=(const Game&) = delete;
+
+  // One frame in which `frame_seconds` of real time passed (a headless run passes 1/60).
+  Result<void> frame(double frame_seconds, const FrameHooks* hooks = nullptr);
+
+  // Scene time: fixed steps run x step length.
+  double scene_time() const;
+  bool finished() const { return scene_time() >= scene_.duration_s; }
+  const Scene& scene() const { return scene_; }
+  bool has_physics() const { return simulation_.has_world(); }
+  bool has_renderer() const { return renderer_ != nullptr; }
+  render::GlContext* gl_context();
+  const render::GlContext* gl_context() const;
+
+  // A projectile from `from` at `velocity` (the player's gun).
+  void fire(glm::dvec3 from, glm::vec3 velocity);
+  // An explosion at `point` now (the player's grenade), as a scripted blast would be.
+  void blast(glm::dvec3 point, float radius = 0.5f, float impulse = 300.0f);
+  // Waits for the octree jobs in flight and publishes them (end of a run, tests).
+  void finish_octrees();
+
+  // Window mode: copies the rendered image to the window (before the UI is drawn over it).
+  void show_image();
+  // The last rendered image (the renderer's colour buffer).
+  Result<render::Image> screenshot() const;
+
+  render::Camera camera;
+  const CostReport& costs() const { return costs_; }
+  const ObjectOctrees& octrees() const { return octrees_; }
+  const GameCounters& counters() const { return counters_; }
+  physics::PhysicsWorld* world() { return simulation_.has_world() ? &simulation_.world() : nullptr; }
+  const physics::Simulation& simulation() const { return simulation_; }
+  const FrameProfiler& profiler() const { return profiler_; }
+  // Everything a run's report holds: costs, octree delays, physics counters, settings.
+  nlohmann::json report_json() const;
+  // The voxel objects drawn last frame.
+  std::size_t drawn_objects() const { return drawn_objects_; }
+
+ private:
+  Game(Scene scene, const GameSettings& settings);
+  Result<void> load();
+  void run_script();
+  void apply_blast(const ScriptedBlast& blast);
+  void expire_projectiles();
+  void sync_octrees();
+  Result<void> render_frame();
+  const voxel::MaterialVolume* volume_of(physics::BodyHandle h) const;
+  // Voxel coordinates -> world for an object drawn this frame, or nullopt if it is gone.
+  std::optional<glm::mat4> model_of(physics::BodyHandle h) const;
+  float screen_size(physics::BodyHandle h) const;
+
+  struct StaticObject {
+    SceneObject desc;
+  };
+  struct LiveProjectile {
+    physics::BodyHandle body;
+    double fired_at = 0.0;
+  };
+
+  Scene scene_;
+  GameSettings settings_;
+  FrameProfiler profiler_;
+  CostReport costs_;
+  physics::Simulation simulation_;
+  ObjectOctrees octrees_;
+  std::unique_ptr<Renderer> renderer_;
+  std::vector<StaticObject> statics_;               // scenes without physics
+  std::vector<physics::VolumeEvent> static_events_;  // their Created events, sent once
+  std::size_t next_shot_ = 0, next_blast_ = 0;
+  std::vector<LiveProjectile> projectiles_;
+  std::vector<physics::BodyHandle> scratch_bodies_;
+  GameCounters counters_;
+  std::size_t drawn_objects_ = 0;
+  std::vector<render::RenderObject> render_objects_;  // reused each frame
+};
+
+}  // namespace rubble::game

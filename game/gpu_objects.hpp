@@ -1,0 +1,47 @@
+#pragma once
+// GpuObjects: the GPU side of every voxel object: its 3D texture and its octree buffers, kept
+// at the version ObjectOctrees last published. Main thread only (GL). A first publication
+// creates the resources; later ones upload the dirty box of the texture and the octree.
+
+#include <cstdint>
+#include <span>
+#include <unordered_map>
+
+#include "object_octrees.hpp"
+#include "rubble/render/gpu_octree.hpp"
+#include "rubble/render/gpu_volume.hpp"
+
+namespace rubble::game {
+
+struct GpuObject {
+  render::GpuVolume volume;
+  render::GpuOctree octree;
+  int draw_level = 0;  // the published octree's ready level
+};
+
+struct GpuUploadStats {
+  std::uint64_t texture_bytes = 0;
+  std::uint64_t octree_bytes = 0;
+  std::uint64_t objects_created = 0;
+};
+
+class GpuObjects {
+ public:
+  // Applies what ObjectOctrees published this frame and drops what was removed.
+  void apply(std::span<const OctreePublication> publications, std::span<const physics::BodyHandle> removed);
+  // The object's GPU resources, or null before its first publication.
+  const GpuObject* find(physics::BodyHandle body) const;
+  std::size_t size() const { return objects_.size(); }
+  const GpuUploadStats& stats() const { return stats_; }
+  template <class F>
+  void for_each(F&& f) const {
+    for (const auto& [k, o] : objects_) f(physics::BodyHandle{static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k >> 32)}, o);
+  }
+
+ private:
+  static std::uint64_t key(physics::BodyHandle h) { return (static_cast<std::uint64_t>(h.generation) << 32) | h.index; }
+  std::unordered_map<std::uint64_t, GpuObject> objects_;
+  GpuUploadStats stats_;
+};
+
+}  // namespace rubble::game

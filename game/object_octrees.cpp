@@ -1,0 +1,177 @@
+#include "object_octrees.hpp"
+
+#include <algorithm>
+
+#include "rubble/core/clock.hpp"
+#include "rubble/core/profile.hpp"
+#include "rubble/octree/alpha_reader.hpp"
+
+namespace rubble::game {
+
+ObjectOctrees::ObjectOctrees(octree::BuildScheduler::Backend backend, int threads)
+    : scheduler_(backend, threads),
+      solid_alpha_(std::make_shared<const octree::AlphaLut>(octree::AlphaLut::solid8())) {}
+
+void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const VolumeLookup& volumes,
+                             std::uint64_t frame, const ScreenSize& screen_size) {
+  RUBBLE_PROFILE_SCOPE("octree.schedule");
+  const std::int64_t now = now_ns();
+  dirty_keys_.clear();
+  for (const physics::VolumeEvent& e : events) {
+    const std::uint64_t k = key(e.body);
+    switch (e.kind) {
+      case physics::VolumeEvent::Kind::Created: {
+        Tracked& t = objects_[k];
+        t = Tracked{};
+        t.body = e.body;
+        t.created_frame = frame;
+        const voxel::MaterialVolume* vol = volumes(e.body);
+        t.palette = vol ? &vol->palette : nullptr;
+        dirty_keys_.push_back(k);
+        break;
+      }
+      case physics::VolumeEvent::Kind::Edited: {
+        auto it = objects_.find(k);
+        if (it == objects_.end()) break;
+        const Edit edit{e.version, e.dirty, now, frame};
+        it->second.edits_since_complete.push_back(edit);
+        it->second.edits_unshown.push_back(edit);
+        dirty_keys_.push_back(k);
+        break;
+      }
+      case physics::VolumeEvent::Kind::Destroyed: {
+        auto it = objects_.find(k);
+        if (it == objects_.end()) break;
+        for (InFlight& f : it->second.in_flight) f.build->cancel();
+        if (it->second.ever_published) removed_pending_.push_back(e.body);
+        objects_.erase(it);
+        break;
+      }
+    }
+  }
+
+  std::sort(dirty_keys_.begin(), dirty_keys_.end());
+  dirty_keys_.erase(std::unique(dirty_keys_.begin(), dirty_keys_.end()), dirty_keys_.end());
+  for (const std::uint64_t k : dirty_keys_) {
+    auto it = objects_.find(k);
+    if (it == objects_.end()) continue;
+    const voxel::MaterialVolume* vol = volumes(it->second.body);
+    if (vol == nullptr) continue;
+    const float priority = screen_size ? screen_size(it->second.body)
+                                       : static_cast<float>(vol->indices.data().size());
+    submit(it->second, *vol, priority);
+  }
+}
+
+void ObjectOctrees::submit(Tracked& t, const voxel::MaterialVolume& volume, float priority) {
+  // The snapshot the worker reads while the game goes on editing the original.
+  auto snapshot = std::make_shared<const voxel::Volume8>(volume.indices);
+  stats_.snapshot_bytes += snapshot->data().size();
+  auto reader = std::make_shared<octree::SnapshotAlphaReader<std::uint8_t>>(snapshot, solid_alpha_);
+
+  std::shared_ptr<octree::ProgressiveBuild> build;
+  if (t.complete_builder && t.complete_builder->dims() == snapshot->dims()) {
+    voxel::DirtyBox dirty;
+    for (const Edit& e : t.edits_since_complete) dirty = dirty.merged(e.box);
+    auto builder = std::make_shared<octree::OctreeBuilder>(*t.complete_builder);
+    build = std::make_shared<octree::ProgressiveBuild>(reader, std::move(builder), dirty.clamped(snapshot->dims()),
+                                                       octree::ProgressiveSettings{}, t.complete_octree);
+    ++stats_.incremental_builds;
+  } else {
+    build = std::make_shared<octree::ProgressiveBuild>(reader, octree::BuildSettings{});
+  }
+  // The scheduler cancels the object's queued or running build: it is stale now.
+  for (InFlight& f : t.in_flight)
+    if (!f.build->done()) {
+      f.build->cancel();
+      ++stats_.builds_superseded;
+    }
+  std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled(); });
+  t.in_flight.push_back({build, snapshot});
+  ++stats_.builds_submitted;
+  const std::int64_t edit_time = t.edits_unshown.empty() ? now_ns() : t.edits_unshown.front().time_ns;
+  scheduler_.submit(key(t.body), std::move(build), priority, edit_time);
+}
+
+void ObjectOctrees::take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build,
+                                  std::uint64_t frame) {
+  auto it = std::find_if(t.in_flight.begin(), t.in_flight.end(),
+                         [&](const InFlight& f) { return f.build == build; });
+  if (it == t.in_flight.end()) return;
+  const InFlight done = *it;
+  t.in_flight.erase(it);
+  const std::uint64_t v = build->version();
+  if (t.ever_complete && v <= t.complete_version) return;  // an older build finished late
+  if (!t.in_flight.empty()) ++stats_.builds_superseded;     // newer edits are being built
+  // Done builds are no longer touched by any worker: their pyramid is the new base.
+  t.complete_builder = build->builder();
+  t.complete_octree = build->latest();
+  t.complete_version = v;
+  t.ever_complete = true;
+  std::erase_if(t.edits_since_complete, [&](const Edit& e) { return e.version <= v; });
+  publish(t, done, t.complete_octree, frame);
+}
+
+void ObjectOctrees::publish(Tracked& t, const InFlight& from, std::shared_ptr<const octree::Octree> tree,
+                            std::uint64_t frame) {
+  OctreePublication p;
+  p.body = t.body;
+  p.octree = std::move(tree);
+  p.snapshot = from.snapshot;
+  p.palette = t.palette;
+  p.first = !t.ever_published;
+  const std::uint64_t v = from.snapshot->version();
+  const bool complete = p.octree->complete;
+  if (p.first || !complete) {
+    // Young objects send their whole (small) volume with each level.
+    p.dirty = {glm::ivec3(0), from.snapshot->dims()};
+  } else {
+    for (const Edit& e : t.edits_unshown)
+      if (e.version <= v) p.dirty = p.dirty.merged(e.box);
+    p.dirty = p.dirty.clamped(from.snapshot->dims());
+  }
+  if (complete) {
+    const std::int64_t now = now_ns();
+    for (const Edit& e : t.edits_unshown)
+      if (e.version <= v) {
+        stats_.edit_to_complete_frames.push_back(static_cast<int>(frame - e.frame));
+        stats_.edit_to_complete_ms.push_back(ns_to_ms(now - e.time_ns));
+      }
+    std::erase_if(t.edits_unshown, [&](const Edit& e) { return e.version <= v; });
+    ++stats_.complete_publications;
+  }
+  if (p.first) stats_.create_to_first_level_frames.push_back(static_cast<int>(frame - t.created_frame));
+  t.ever_published = true;
+  t.published_version = v;
+  t.published_level = p.octree->ready_level;
+  ++stats_.publications;
+  publications_.push_back(std::move(p));
+}
+
+std::span<const OctreePublication> ObjectOctrees::collect(std::uint64_t frame) {
+  RUBBLE_PROFILE_SCOPE("octree.collect");
+  publications_.clear();
+  removed_.swap(removed_pending_);
+  removed_pending_.clear();
+  for (const octree::BuildScheduler::Finished& f : scheduler_.collect()) {
+    auto it = objects_.find(f.object_id);
+    if (it == objects_.end()) continue;  // destroyed while it was built
+    take_finished(it->second, f.build, frame);
+  }
+  // Objects that have never been complete show their coarse levels as they appear.
+  for (auto& [k, t] : objects_) {
+    if (t.ever_complete || t.in_flight.empty()) continue;
+    const InFlight& newest = t.in_flight.back();
+    std::shared_ptr<const octree::Octree> latest = newest.build->latest();
+    if (latest && !latest->complete && latest->ready_level > t.published_level) publish(t, newest, latest, frame);
+  }
+  return publications_;
+}
+
+std::shared_ptr<const octree::Octree> ObjectOctrees::published(physics::BodyHandle body) const {
+  auto it = objects_.find(key(body));
+  if (it == objects_.end()) return nullptr;
+  return it->second.ever_complete ? it->second.complete_octree : nullptr;
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,130 @@
+#pragma once
+// ObjectOctrees: keeps one octree per voxel object in step with its volume. The physics world
+// says what changed (VolumeEvents); each frame this snapshots the changed volumes, queues
+// progressive builds on the BuildScheduler (a newer edit cancels the stale build), and hands
+// the main thread what is ready to publish: new objects level by level as soon as their coarse
+// levels exist, edited objects once their rebuild is complete (until then the previous
+// complete octree stays on screen). The texture and the octree of a publication come from the
+// same snapshot, so what is drawn is always one consistent version of the volume. Workers only
+// read snapshots; Bullet and GL stay on the main thread.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "rubble/octree/build_scheduler.hpp"
+#include "rubble/octree/octree_builder.hpp"
+#include "rubble/physics/physics_world.hpp"
+
+namespace rubble::game {
+
+// One object's octree (and the snapshot it was built from) ready to be shown.
+struct OctreePublication {
+  physics::BodyHandle body;
+  std::shared_ptr<const octree::Octree> octree;
+  std::shared_ptr<const voxel::Volume8> snapshot;  // the voxels `octree` describes
+  const voxel::Palette* palette = nullptr;         // valid until the next ObjectOctrees call
+  voxel::DirtyBox dirty;  // voxels changed since the previous publication (all of it when first)
+  bool first = false;     // the object's first publication: create its GPU resources
+};
+
+// Counters and delays for the cost report.
+struct OctreeSyncStats {
+  std::uint64_t builds_submitted = 0;
+  std::uint64_t incremental_builds = 0;  // built from the previous pyramid and octree
+  std::uint64_t builds_superseded = 0;   // cancelled or finished stale: a newer edit came first
+  std::uint64_t publications = 0;        // partial levels included
+  std::uint64_t complete_publications = 0;
+  std::uint64_t snapshot_bytes = 0;
+  // Per completed edit-to-screen: frames and ms from the edit to the publication of the
+  // complete octree of that version (or a later one).
+  std::vector<int> edit_to_complete_frames;
+  std::vector<double> edit_to_complete_ms;
+  // Per created object: frames from creation to its first visible level.
+  std::vector<int> create_to_first_level_frames;
+};
+
+class ObjectOctrees {
+ public:
+  // threads: worker threads of the pool (0 = hardware threads - 1).
+  explicit ObjectOctrees(octree::BuildScheduler::Backend backend = octree::BuildScheduler::Backend::Pool,
+                         int threads = 0);
+
+  // Where the volumes live: the physics world's bodies, or a scene's static objects when the
+  // scene has nothing that moves (and so no physics). Null for an object that is gone.
+  using VolumeLookup = std::function<const voxel::MaterialVolume*(physics::BodyHandle)>;
+  // Ranks builds: larger (e.g. projected pixels) first.
+  using ScreenSize = std::function<float(physics::BodyHandle)>;
+
+  // Takes the volume events since the last call, snapshots every changed volume once and
+  // queues its build. Without `screen_size` builds are ranked by voxel count. `frame` numbers
+  // the frame for the delay figures.
+  void schedule(std::span<const physics::VolumeEvent> events, const VolumeLookup& volumes, std::uint64_t frame,
+                const ScreenSize& screen_size = {});
+
+  // What became ready since the last call: finished builds and new coarse levels of objects
+  // not yet complete. The spans stay valid until the next call.
+  std::span<const OctreePublication> collect(std::uint64_t frame);
+  // Objects destroyed since the last collect(): drop their GPU resources.
+  std::span<const physics::BodyHandle> removed() const { return removed_; }
+
+  // The newest complete octree of the object, or null.
+  std::shared_ptr<const octree::Octree> published(physics::BodyHandle body) const;
+  // Blocks until every queued build has finished (tests, end of a headless run).
+  void wait_idle() { scheduler_.wait_idle(); }
+  std::size_t tracked() const { return objects_.size(); }
+  int threads() const { return scheduler_.threads(); }
+  const OctreeSyncStats& stats() const { return stats_; }
+
+ private:
+  struct InFlight {
+    std::shared_ptr<octree::ProgressiveBuild> build;
+    std::shared_ptr<const voxel::Volume8> snapshot;
+  };
+  struct Edit {
+    std::uint64_t version = 0;
+    voxel::DirtyBox box;
+    std::int64_t time_ns = 0;
+    std::uint64_t frame = 0;
+  };
+  struct Tracked {
+    physics::BodyHandle body;
+    const voxel::Palette* palette = nullptr;
+    // Builds queued or running; the last one is the newest. Cancelled ones are dropped.
+    std::vector<InFlight> in_flight;
+    // From the last complete build: its pyramid (never shared with a running build: each
+    // incremental build gets a copy), octree and version.
+    std::shared_ptr<const octree::OctreeBuilder> complete_builder;
+    std::shared_ptr<const octree::Octree> complete_octree;
+    std::uint64_t complete_version = 0;
+    // Edits not yet in the complete octree (the next incremental build's dirty box) and not
+    // yet shown complete (the delay figures), oldest first.
+    std::vector<Edit> edits_since_complete;
+    std::vector<Edit> edits_unshown;
+    std::uint64_t published_version = 0;
+    int published_level = -1;  // of a partial publication; depth once complete
+    bool ever_published = false;
+    bool ever_complete = false;
+    std::uint64_t created_frame = 0;
+  };
+  std::uint64_t key(physics::BodyHandle h) const {
+    return (static_cast<std::uint64_t>(h.generation) << 32) | h.index;
+  }
+  void submit(Tracked& t, const voxel::MaterialVolume& volume, float priority);
+  void take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build, std::uint64_t frame);
+  void publish(Tracked& t, const InFlight& from, std::shared_ptr<const octree::Octree> tree,
+               std::uint64_t frame);
+
+  octree::BuildScheduler scheduler_;
+  std::shared_ptr<const octree::AlphaLut> solid_alpha_;
+  std::unordered_map<std::uint64_t, Tracked> objects_;
+  std::vector<OctreePublication> publications_;
+  std::vector<physics::BodyHandle> removed_, removed_pending_;
+  std::vector<std::uint64_t> dirty_keys_;
+  OctreeSyncStats stats_;
+};
+
+}  // namespace rubble::game

@@ -1,0 +1,148 @@
+#include "play_command.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "game.hpp"
+#include "play_window.hpp"
+#include "render_command.hpp"
+#include "rubble/core/file.hpp"
+#include "rubble/render/gl_context.hpp"
+
+namespace rubble::game {
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "rubble play: %s\n", message.c_str());
+  return 1;
+}
+
+// The headline of a run, for people.
+void print_summary(const Game& game, const nlohmann::json& report) {
+  const auto& o = report["octrees"];
+  const auto& g = report["game"];
+  std::printf("\n%s", game.costs().table().c_str());
+  std::printf("octrees: %llu builds (%llu incremental, %llu superseded), %llu publications; edit to complete "
+              "octree on screen: median %.0f frames (%.2f ms), p99 %.0f frames; new object to first level: "
+              "median %.0f frames\n",
+              o["builds_submitted"].get<unsigned long long>(), o["incremental_builds"].get<unsigned long long>(),
+              o["builds_superseded"].get<unsigned long long>(), o["publications"].get<unsigned long long>(),
+              o["edit_to_complete_frames"]["median"].get<double>(), o["edit_to_complete_ms"]["median"].get<double>(),
+              o["edit_to_complete_frames"]["p99"].get<double>(), o["create_to_first_level_frames"]["median"].get<double>());
+  if (report["physics"].get<bool>())
+    std::printf("game: %llu shots, %llu blasts, %llu damage events, %llu new bodies, %llu debris islands; at most "
+                "%zu bodies and %zu voxel objects\n",
+                g["shots"].get<unsigned long long>(), g["blasts"].get<unsigned long long>(),
+                g["damage_events"].get<unsigned long long>(), g["new_bodies"].get<unsigned long long>(),
+                report["stability"]["debris_islands"].get<unsigned long long>(), g["max_bodies"].get<std::size_t>(),
+                g["max_voxel_objects"].get<std::size_t>());
+  else
+    std::printf("game: nothing in this scene moves, so no physics world was created\n");
+  if (report["renderer"].is_string())
+    std::printf("renderer: %s, GPU time by %s%s\n", report["renderer"].get<std::string>().c_str(),
+                report["gpu_timing_method"].get<std::string>().c_str(),
+                game.has_renderer() && game.gl_context()->is_software()
+                    ? " (a software rasteriser: render.gpu is CPU work on the same cores)"
+                    : "");
+  else
+    std::printf("renderer: none (--no-render)\n");
+}
+
+int run_headless(Game& game, const PlayOptions& o, int frames) {
+  const std::filesystem::path out = o.out;
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return fail("cannot create " + out.string() + ": " + ec.message());
+  const int every = std::max(1, frames / 8);
+  for (int i = 0; i < frames; ++i) {
+    if (auto ok = game.frame(1.0 / 60.0); !ok) return fail(ok.error().message);
+    if (!o.quiet && ((i + 1) % every == 0 || i + 1 == frames)) {
+      const auto& cpu = game.costs().cpu_frame_ms();
+      std::printf("frame %4d/%d  scene %5.2f s  CPU frame %6.2f ms  objects %zu  bodies %zu\n", i + 1, frames,
+                  game.scene_time(), cpu.back(), game.octrees().tracked(),
+                  game.world() ? game.world()->body_count() : std::size_t{0});
+      std::fflush(stdout);
+    }
+  }
+  const nlohmann::json report = game.report_json();
+  print_summary(game, report);
+  if (game.has_renderer()) {
+    auto image = game.screenshot();
+    if (!image) return fail(image.error().message);
+    if (auto ok = render::write_png(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
+    std::printf("wrote %s\n", (out / "screenshot.png").string().c_str());
+  }
+  if (auto ok = write_file_text(out / "cost.json", report.dump(2) + "\n"); !ok) return fail(ok.error().message);
+  if (auto ok = write_file_text(out / "cost.txt", game.costs().table()); !ok) return fail(ok.error().message);
+  std::printf("wrote %s and %s\n", (out / "cost.json").string().c_str(), (out / "cost.txt").string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+bool display_available() {
+  const char* driver = std::getenv("SDL_VIDEODRIVER");
+  if (driver != nullptr && std::string(driver) == "offscreen") return false;
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  return (x != nullptr && *x != '\0') || (wl != nullptr && *wl != '\0');
+}
+
+int run_play(const PlayOptions& o) {
+  if (o.list_scenes) {
+    for (const SceneInfo& s : scene_list()) std::printf("%-10s %s\n", std::string(s.name).c_str(), std::string(s.description).c_str());
+    return 0;
+  }
+  if (o.window && (o.headless || o.no_render)) return fail("--window cannot be combined with --headless or --no-render");
+  auto size = parse_size(o.size);
+  if (!size) return fail(size.error().message);
+  const std::filesystem::path data = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
+  auto scene = make_scene(o.scene, data, o.seed);
+  if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
+
+  const bool window = !o.no_render && !o.headless && (o.window || display_available());
+  GameSettings gs;
+  gs.render = !o.no_render;
+  gs.window = window;
+  gs.width = size.value().x;
+  gs.height = size.value().y;
+  gs.octree_threads = o.threads;
+  const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
+  if (!o.quiet)
+    std::printf("rubble play: scene '%s' (%s), %s, %dx%d\n", scene.value().name.c_str(),
+                scene.value().description.c_str(),
+                window ? "in a window" : o.no_render ? "no renderer" : "headless",
+                gs.width, gs.height);
+  auto game = Game::create(std::move(scene).value(), gs);
+  if (!game) return fail(game.error().message);
+  if (!o.quiet)
+    std::printf("physics: %s; octree workers: %d\n", game.value()->has_physics() ? "on" : "off (nothing moves)",
+                game.value()->octrees().threads());
+  if (window) return run_window(*game.value(), o);
+  return run_headless(*game.value(), o, frames);
+}
+
+void register_play_command(CLI::App& app) {
+  auto opt = std::make_shared<PlayOptions>();
+  CLI::App* play = app.add_subcommand("play", "Run a scene: a window with a display, else a headless measured replay");
+  play->add_option("--scene", opt->scene, "Scene to run (--list-scenes)")->capture_default_str();
+  play->add_flag("--list-scenes", opt->list_scenes, "List the scenes and exit");
+  play->add_option("--data", opt->data_dir, "Shared test data directory (vox/, raw/); default $RUBBLE_DATA or ../shared/testdata");
+  play->add_option("--out", opt->out, "Headless: where screenshot.png, cost.json and cost.txt go")->capture_default_str();
+  play->add_option("--size", opt->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  play->add_option("--frames", opt->frames, "Headless: frames to run (default: the scene's length)")->check(CLI::NonNegativeNumber);
+  play->add_option("--threads", opt->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
+  play->add_option("--seed", opt->seed, "Seed of the scene's scripted spread")->capture_default_str();
+  play->add_flag("--headless", opt->headless, "Never open a window");
+  play->add_flag("--window", opt->window, "Open a window (fails without a display)");
+  play->add_flag("--no-render", opt->no_render, "No renderer at all: simulation and octrees only");
+  play->add_flag("--quiet", opt->quiet, "No progress lines");
+  play->callback([opt] { exit_code() = run_play(*opt); });
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,124 @@
+#include "play_window.hpp"
+
+#include <SDL.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "rubble/core/clock.hpp"
+#include "rubble/core/file.hpp"
+#include "rubble/ui/frame_costs_panel.hpp"
+#include "rubble/ui/imgui_layer.hpp"
+
+namespace rubble::game {
+namespace {
+
+struct Orbit {
+  glm::vec3 target;
+  float radius, azimuth, elevation, distance;
+  render::Camera camera() const { return render::Camera::orbit(target, radius, azimuth, elevation, distance * radius); }
+};
+
+// The last frame's phases (depth 0 and 1) for the overlay.
+void last_phases(const FrameProfiler& profiler, std::vector<ui::PhaseTime>& out) {
+  out.clear();
+  if (profiler.frame_count() == 0) return;
+  const ProfileFrame& f = profiler.frame(0);
+  for (std::size_t i = 0; i < f.sample_count; ++i)
+    if (f.samples[i].depth <= 1)
+      out.push_back({f.samples[i].name, static_cast<int>(f.samples[i].depth), ns_to_ms(f.samples[i].duration_ns)});
+}
+
+}  // namespace
+
+int run_window(Game& game, const PlayOptions& options) {
+  auto layer = ui::ImGuiLayer::create(*game.gl_context());
+  if (!layer) {
+    std::fprintf(stderr, "rubble play: %s\n", layer.error().message.c_str());
+    return 1;
+  }
+  ui::ImGuiLayer& imgui = *layer.value();
+  const SceneCamera& c = game.scene().camera;
+  Orbit orbit{c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance};
+  bool running = true, dragging = false;
+  int mouse_x = 0, mouse_y = 0;
+  std::vector<ui::PhaseTime> phases;
+  std::vector<float> frame_history, cpu_history;
+  std::printf("controls: left click fires, right drag orbits, wheel zooms, B blasts at the pointer, Esc quits\n");
+
+  auto pointer_ray = [&](int x, int y) {
+    int w = 0, h = 0;
+    SDL_GetWindowSize(static_cast<SDL_Window*>(game.gl_context()->sdl_window()), &w, &h);
+    return render::pixel_ray(game.camera, w, h, x, y);
+  };
+
+  FrameHooks hooks;
+  hooks.input = [&] {
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+      imgui.process_event(&e);
+      if (e.type == SDL_QUIT) running = false;
+      if (e.type == SDL_KEYDOWN && !imgui.wants_keyboard()) {
+        if (e.key.keysym.sym == SDLK_ESCAPE) running = false;
+        if (e.key.keysym.sym == SDLK_b && game.world() != nullptr) {
+          const render::Ray r = pointer_ray(mouse_x, mouse_y);
+          // Where the pointer's ray meets the ground, or 5 m out.
+          const float t = r.direction.y < -1e-3f ? -r.origin.y / r.direction.y : 5.0f;
+          game.blast(glm::dvec3(r.origin + r.direction * std::min(t, 30.0f)));
+        }
+      }
+      if (e.type == SDL_MOUSEMOTION) {
+        mouse_x = e.motion.x;
+        mouse_y = e.motion.y;
+        if (dragging) {
+          orbit.azimuth -= 0.4f * static_cast<float>(e.motion.xrel);
+          orbit.elevation = std::clamp(orbit.elevation + 0.4f * static_cast<float>(e.motion.yrel), -5.0f, 85.0f);
+        }
+      }
+      if (imgui.wants_mouse()) continue;
+      if (e.type == SDL_MOUSEBUTTONDOWN && e.button.button == SDL_BUTTON_LEFT && game.world() != nullptr) {
+        const render::Ray r = pointer_ray(e.button.x, e.button.y);
+        game.fire(glm::dvec3(r.origin + r.direction * 0.3f), r.direction * 300.0f);
+      }
+      if (e.type == SDL_MOUSEBUTTONDOWN && e.button.button == SDL_BUTTON_RIGHT) dragging = true;
+      if (e.type == SDL_MOUSEBUTTONUP && e.button.button == SDL_BUTTON_RIGHT) dragging = false;
+      if (e.type == SDL_MOUSEWHEEL) orbit.distance = std::clamp(orbit.distance * (e.wheel.y > 0 ? 0.9f : 1.1f), 0.5f, 8.0f);
+    }
+    game.camera = orbit.camera();
+  };
+  hooks.ui = [&] {
+    if (!game.has_renderer()) return;
+    // The ray-cast image first, then the UI over it.
+    game.show_image();
+    last_phases(game.profiler(), phases);
+    const auto& f = game.costs().frame_ms();
+    const auto& cpu = game.costs().cpu_frame_ms();
+    frame_history.assign(f.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(f.size(), 240)), f.end());
+    cpu_history.assign(cpu.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(cpu.size(), 240)), cpu.end());
+    imgui.begin_frame();
+    ui::frame_costs_panel(phases, kFrameBudgetMs, frame_history, cpu_history);
+    imgui.end_frame();
+  };
+  hooks.present = [&] { game.gl_context()->swap(); };
+
+  std::int64_t last = now_ns();
+  while (running) {
+    const std::int64_t now = now_ns();
+    const double dt = static_cast<double>(now - last) * 1e-9;
+    last = now;
+    if (auto ok = game.frame(dt, &hooks); !ok) {
+      std::fprintf(stderr, "rubble play: %s\n", ok.error().message.c_str());
+      return 1;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.out, ec);
+  const std::filesystem::path report = std::filesystem::path(options.out) / "cost.json";
+  if (auto ok = write_file_text(report, game.report_json().dump(2) + "\n"); ok)
+    std::printf("%s\nwrote %s\n", game.costs().table().c_str(), report.string().c_str());
+  return 0;
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,38 @@
+#include "renderer.hpp"
+
+#include "rubble/core/profile.hpp"
+
+namespace rubble::game {
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const render::GlContextSettings& settings) {
+  std::unique_ptr<Renderer> r(new Renderer());
+  RUBBLE_TRY(r->context_, render::GlContext::create(settings));
+  RUBBLE_TRY(render::RayCaster caster, render::RayCaster::create());
+  r->caster_.emplace(std::move(caster));
+  // Compile the one variant the game draws now, not in the first frame.
+  if (auto ok = r->caster_->prepare(render::RenderMode::Solid, render::Traversal::Octree); !ok) return ok.error();
+  RUBBLE_TRY(render::DebugLines lines, render::DebugLines::create());
+  r->lines_.emplace(std::move(lines));
+  r->target_ = std::make_unique<render::RenderTarget>(settings.width, settings.height);
+  r->timer_ = std::make_unique<render::GpuTimer>(render::timing_method_for(*r->context_));
+  return r;
+}
+
+Result<double> Renderer::draw(const render::Camera& camera, std::span<const render::RenderObject> objects) {
+  render::RenderSettings rs;
+  rs.mode = render::RenderMode::Solid;
+  rs.traversal = render::Traversal::Octree;
+  rs.background = {0.55f, 0.66f, 0.78f, 1.0f};
+  {
+    RUBBLE_PROFILE_SCOPE("render.submit");
+    timer_->begin();
+    if (auto ok = caster_->render(*target_, camera, objects, rs); !ok) return ok.error();
+    if (lines_->line_count() > 0) lines_->draw(*target_, camera);
+  }
+  RUBBLE_PROFILE_SCOPE("render.gpu");
+  return timer_->end_ms();
+}
+
+void Renderer::blit_to_window() { target_->blit_to_default(target_->width(), target_->height()); }
+
+}  // namespace rubble::game

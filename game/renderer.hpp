@@ -1,0 +1,49 @@
+#pragma once
+// Renderer: the game's GL side, made only for runs that draw. It owns the context (a window or
+// headless), the ray caster, the offscreen target, the debug lines and every object's GPU
+// resources (GpuObjects). Main thread only.
+
+#include <memory>
+#include <optional>
+#include <span>
+
+#include "gpu_objects.hpp"
+#include "rubble/render/debug_lines.hpp"
+#include "rubble/render/gl_context.hpp"
+#include "rubble/render/gpu_timer.hpp"
+#include "rubble/render/image.hpp"
+#include "rubble/render/ray_caster.hpp"
+#include "rubble/render/render_target.hpp"
+
+namespace rubble::game {
+
+class Renderer {
+ public:
+  static Result<std::unique_ptr<Renderer>> create(const render::GlContextSettings& settings);
+
+  GpuObjects& objects() { return objects_; }
+  render::DebugLines& lines() { return *lines_; }
+  render::GlContext& context() { return *context_; }
+  const render::GlContext& context() const { return *context_; }
+  render::TimingMethod timing_method() const { return timer_->method(); }
+
+  // Ray casts `objects` (octree traversal, solid mode) and the debug lines into the target.
+  // The GPU wait is its own profile scope (render.gpu); its time is also returned.
+  Result<double> draw(const render::Camera& camera, std::span<const render::RenderObject> objects);
+  // Window mode: copies the image to the window (the caller swaps after its UI).
+  void blit_to_window();
+  render::Image read_image() const { return target_->read_color(); }
+  int width() const { return target_->width(); }
+  int height() const { return target_->height(); }
+
+ private:
+  Renderer() = default;
+  std::unique_ptr<render::GlContext> context_;
+  std::unique_ptr<render::RenderTarget> target_;
+  std::optional<render::RayCaster> caster_;
+  std::optional<render::DebugLines> lines_;
+  std::unique_ptr<render::GpuTimer> timer_;
+  GpuObjects objects_;
+};
+
+}  // namespace rubble::game

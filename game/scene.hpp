@@ -1,0 +1,84 @@
+#pragma once
+// Scenes: what a run of the game holds. A scene lists its voxel objects (props that move,
+// walls that break), the scripted shots and blasts of its replay, and where the camera looks.
+// A scene whose objects are all static and that has no shots or blasts needs no physics; the
+// game then never creates a physics world.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "rubble/core/result.hpp"
+#include "rubble/voxel/material_volume.hpp"
+
+namespace rubble::game {
+
+struct SceneObject {
+  voxel::MaterialVolume volume;
+  float voxel_size = 0.1f;   // metres
+  float density = 600.0f;    // kg/m^3
+  glm::dvec3 position{0.0};  // world position of the volume's low corner
+  double yaw_degrees = 0.0;  // about +y
+  bool is_static = false;    // a wall: breaks, never moves
+};
+
+// A projectile fired at `time_s` (scene time) from `from` with `velocity`.
+struct ScriptedShot {
+  double time_s = 0.0;
+  glm::dvec3 from{0.0};
+  glm::vec3 velocity{0.0f};
+};
+
+// An explosion: carves every voxel object within `radius` of `point` and pushes what moves.
+struct ScriptedBlast {
+  double time_s = 0.0;
+  glm::dvec3 point{0.0};
+  float radius = 0.5f;
+  float impulse = 50.0f;  // N s at the centre, falling off with distance
+};
+
+struct SceneCamera {
+  glm::vec3 target{0.0f};
+  float radius = 3.0f;          // of the scene around the target
+  float azimuth_degrees = 20.0f;
+  float elevation_degrees = 15.0f;
+  float distance = 2.5f;        // in radii
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  std::vector<SceneObject> objects;
+  std::vector<ScriptedShot> shots;     // sorted by time
+  std::vector<ScriptedBlast> blasts;   // sorted by time
+  bool ground = true;
+  double duration_s = 8.0;             // a headless run's length
+  SceneCamera camera;
+  float projectile_radius = 0.02f;
+  float projectile_mass = 0.05f;
+  float damage_radius = 0.25f;         // metres carved where a projectile hits
+  float penetration = 0.15f;           // the carve's centre, past the hit along the shot
+
+  // True when something can move or break: the scene needs physics.
+  bool needs_physics() const;
+};
+
+// The names make_scene knows, with a line each.
+struct SceneInfo {
+  std::string_view name;
+  std::string_view description;
+};
+std::vector<SceneInfo> scene_list();
+
+// Builds a scene by name ("demo" is the default). `data_dir` holds the shared test data
+// (vox/ and raw/); a missing asset is an error that names the file.
+Result<Scene> make_scene(std::string_view name, const std::filesystem::path& data_dir, std::uint64_t seed = 1);
+
+// Where the shared test data is: $RUBBLE_DATA, else the checkout's ../shared/testdata.
+std::filesystem::path default_data_dir();
+
+}  // namespace rubble::game

@@ -1,0 +1,184 @@
+// The game loop without a renderer: volume events reach the octree jobs, finished builds are
+// published, and what is published matches a full rebuild of the volume it claims to show.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "game.hpp"
+#include "object_octrees.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/physics/scenarios.hpp"
+#include "test_support.hpp"
+
+namespace rubble::game {
+namespace {
+
+bool same_octree(const octree::Octree& a, const octree::Octree& b) {
+  if (a.nodes.size() != b.nodes.size() || a.bricks != b.bricks || a.level_begin != b.level_begin) return false;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i)
+    if (std::memcmp(&a.nodes[i], &b.nodes[i], sizeof(octree::Node)) != 0) return false;
+  return true;
+}
+
+octree::Octree full_build(const voxel::Volume8& v) { return octree::build_octree(v, octree::AlphaLut::solid8(), {}); }
+
+ObjectOctrees::VolumeLookup lookup_in(physics::PhysicsWorld& w) {
+  return [&w](physics::BodyHandle h) { return w.alive(h) ? w.volume(h) : nullptr; };
+}
+
+TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
+  physics::PhysicsWorld world;
+  world.add_ground_plane();
+  physics::VoxelBodyDesc wall;
+  wall.volume = physics::solid_volume({40, 24, 6});
+  wall.voxel_size = 0.05f;
+  wall.is_static = true;
+  const physics::BodyHandle h = world.add_voxel_body(std::move(wall)).value();
+
+  ObjectOctrees octrees(octree::BuildScheduler::Backend::Pool, 1);
+  octrees.schedule(world.volume_events(), lookup_in(world), 0);
+  world.clear_volume_events();
+  octrees.wait_idle();
+  auto first = octrees.collect(1);
+  ASSERT_FALSE(first.empty());
+  const OctreePublication& p = first.back();
+  EXPECT_TRUE(p.first);
+  EXPECT_TRUE(p.octree->complete);
+  EXPECT_EQ(p.dirty, (voxel::DirtyBox{glm::ivec3(0), glm::ivec3(40, 24, 6)}));
+  EXPECT_TRUE(same_octree(*p.octree, full_build(world.volume(h)->indices)));
+
+  // A hole through the wall near its base: the top stays (it still reaches the ground at the
+  // sides), the octree is rebuilt incrementally and must equal a full rebuild.
+  const glm::dvec3 hit = world.volume_corner(h) + glm::dvec3(1.0, 0.3, 0.15);
+  const physics::FractureReport r = world.apply_damage({h, hit, 0.2f, {}});
+  ASSERT_GT(r.voxels_removed, 0u);
+  octrees.schedule(world.volume_events(), lookup_in(world), 2);
+  world.clear_volume_events();
+  octrees.wait_idle();
+  auto second = octrees.collect(3);
+  ASSERT_FALSE(second.empty());
+  const OctreePublication& q = second.back();
+  EXPECT_FALSE(q.first);
+  EXPECT_TRUE(q.octree->complete);
+  EXPECT_FALSE(q.dirty.empty());
+  EXPECT_TRUE(same_octree(*q.octree, full_build(world.volume(h)->indices)));
+  EXPECT_EQ(octrees.stats().incremental_builds, 1u);
+  ASSERT_EQ(octrees.stats().edit_to_complete_frames.size(), 1u);
+  EXPECT_EQ(octrees.stats().edit_to_complete_frames[0], 1);
+}
+
+TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
+  physics::PhysicsWorld world;
+  physics::VoxelBodyDesc wall;
+  wall.volume = physics::solid_volume({64, 64, 8});
+  wall.voxel_size = 0.05f;
+  wall.is_static = true;
+  const physics::BodyHandle h = world.add_voxel_body(std::move(wall)).value();
+  ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
+  octrees.schedule(world.volume_events(), lookup_in(world), 0);
+  world.clear_volume_events();
+  // Edits in quick succession, each scheduled before the last build could be collected.
+  for (int i = 0; i < 5; ++i) {
+    const glm::dvec3 hit = world.volume_corner(h) + glm::dvec3(0.4 + 0.5 * i, 1.5, 0.2);
+    (void)world.apply_damage({h, hit, 0.15f, {}});
+    octrees.schedule(world.volume_events(), lookup_in(world), static_cast<std::uint64_t>(i + 1));
+    world.clear_volume_events();
+  }
+  octrees.wait_idle();
+  (void)octrees.collect(10);
+  ASSERT_NE(octrees.published(h), nullptr);
+  // Whatever was cancelled or finished late, the object ends on its current voxels.
+  EXPECT_EQ(octrees.published(h)->volume_version, world.volume(h)->indices.version());
+  EXPECT_TRUE(same_octree(*octrees.published(h), full_build(world.volume(h)->indices)));
+  EXPECT_EQ(octrees.stats().builds_submitted, 6u);
+}
+
+TEST(Game, DemoWithoutARendererBreaksThingsAndKeepsEveryOctreeTrue) {
+  auto scene = make_scene("demo", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  GameSettings settings;
+  settings.render = false;
+  auto created = Game::create(std::move(scene).value(), settings);
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  Game& game = *created.value();
+  EXPECT_FALSE(game.has_renderer());
+  EXPECT_EQ(game.gl_context(), nullptr);
+  ASSERT_TRUE(game.has_physics());
+  // Past the slot cut across the wall: shots have landed and pieces broke off.
+  for (int i = 0; i < 270; ++i) ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  EXPECT_GT(game.counters().shots, 30u);
+  EXPECT_GT(game.counters().damage_events, 10u);
+  EXPECT_GT(game.counters().new_bodies, 0u);
+  EXPECT_EQ(game.costs().frames(), 270u);
+  ASSERT_NE(game.costs().series("simulation"), nullptr);
+  ASSERT_NE(game.costs().series("octree.schedule"), nullptr);
+
+  game.finish_octrees();
+  physics::PhysicsWorld& w = *game.world();
+  std::vector<physics::BodyHandle> bodies;
+  w.living_bodies(bodies);
+  int checked = 0;
+  for (const physics::BodyHandle h : bodies) {
+    const voxel::MaterialVolume* v = w.volume(h);
+    if (v == nullptr) continue;
+    auto tree = game.octrees().published(h);
+    ASSERT_NE(tree, nullptr) << v->name;
+    EXPECT_EQ(tree->volume_version, v->indices.version()) << v->name;
+    EXPECT_TRUE(same_octree(*tree, full_build(v->indices))) << v->name;
+    ++checked;
+  }
+  EXPECT_GT(checked, 7);
+  const nlohmann::json report = game.report_json();
+  EXPECT_TRUE(report["renderer"].is_null());
+  EXPECT_GT(report["octrees"]["incremental_builds"].get<int>(), 0);
+}
+
+TEST(Game, ASceneWhereNothingMovesCreatesNoPhysics) {
+  auto scene = make_scene("gallery", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FALSE(scene.value().needs_physics());
+  GameSettings settings;
+  settings.render = false;
+  auto game = Game::create(std::move(scene).value(), settings);
+  ASSERT_TRUE(game.ok()) << game.error().message;
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(game.value()->frame(1.0 / 60.0).ok());
+  game.value()->finish_octrees();
+  EXPECT_FALSE(game.value()->has_physics());
+  EXPECT_EQ(game.value()->world(), nullptr);
+  EXPECT_EQ(game.value()->octrees().tracked(), 3u);
+  for (std::uint32_t i = 0; i < 3; ++i) EXPECT_NE(game.value()->octrees().published({i, 1}), nullptr);
+}
+
+TEST(Game, UnknownScenesAndMissingAssetsAreClearErrors) {
+  auto unknown = make_scene("castle", test::testdata_dir());
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("demo"), std::string::npos) << unknown.error().message;
+  auto missing = make_scene("demo", "/nonexistent");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("chr_knight.vox"), std::string::npos) << missing.error().message;
+}
+
+TEST(CostReport, SummarisesPhasesAgainstTheBudget) {
+  FrameProfiler profiler(8, 16);
+  profiler.make_current();
+  CostReport report;
+  for (int i = 0; i < 3; ++i) {
+    profiler.begin_frame();
+    { RUBBLE_PROFILE_SCOPE("simulation"); }
+    profiler.end_frame();
+    report.add_frame(profiler.frame(0));
+  }
+  FrameProfiler::clear_current();
+  EXPECT_EQ(report.frames(), 3u);
+  ASSERT_NE(report.series("simulation"), nullptr);
+  EXPECT_EQ(report.series("simulation")->size(), 3u);
+  const SeriesSummary s = summarise({1.0, 2.0, 30.0, 4.0});
+  EXPECT_EQ(s.over_budget, 1u);
+  EXPECT_DOUBLE_EQ(s.max, 30.0);
+  EXPECT_NE(report.table().find("simulation"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rubble::game

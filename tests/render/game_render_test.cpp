@@ -1,0 +1,62 @@
+// The whole frame headless: the demo's objects reach the GPU through their octrees and are
+// drawn, edits upload only their dirty boxes, and the picture shows the scene.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "game.hpp"
+#include "test_support.hpp"
+
+namespace rubble::game {
+namespace {
+
+// Pixels that differ clearly from the sky colour the game clears to.
+double covered_fraction(const render::Image& image) {
+  std::size_t covered = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      const int d = std::abs(p[0] - 140) + std::abs(p[1] - 168) + std::abs(p[2] - 199);
+      covered += d > 40;
+    }
+  return static_cast<double>(covered) / (image.width * image.height);
+}
+
+TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
+  auto scene = make_scene("demo", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  GameSettings settings;
+  settings.width = 96;
+  settings.height = 72;
+  auto created = Game::create(std::move(scene).value(), settings);
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  Game& game = *created.value();
+  ASSERT_TRUE(game.has_renderer());
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  game.finish_octrees();
+  ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  // Wall, pillar, 3 crates, knight, teapot.
+  EXPECT_EQ(game.drawn_objects(), 7u);
+  auto before = game.screenshot();
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  EXPECT_GT(covered_fraction(before.value()), 0.15);
+
+  const nlohmann::json start = game.report_json();
+  const auto texture_start = start["gpu_upload"]["texture_bytes"].get<std::uint64_t>();
+  for (int i = 0; i < 60; ++i) ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  game.finish_octrees();
+  const nlohmann::json later = game.report_json();
+  const auto texture_later = later["gpu_upload"]["texture_bytes"].get<std::uint64_t>();
+  ASSERT_GT(later["game"]["damage_events"].get<int>(), 3);
+  // Each crater uploads its box, far less than the wall (96 x 48 x 6 bytes) every time.
+  const auto edits = later["octrees"]["complete_publications"].get<std::uint64_t>() -
+                     start["octrees"]["complete_publications"].get<std::uint64_t>();
+  ASSERT_GT(edits, 0u);
+  EXPECT_LT(texture_later - texture_start, edits * 96u * 48u * 6u / 4u);
+  EXPECT_EQ(later["gpu_timing_method"], "glFinish-fenced CPU time");
+  ASSERT_NE(game.costs().series("render.gpu"), nullptr);
+}
+
+}  // namespace
+}  // namespace rubble::game
