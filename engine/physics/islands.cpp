@@ -69,6 +69,7 @@ class LocalFlood {
     if (anchor) {
       has_anchor_ = true;
       anchor_ = anchor->clamped(d_);
+      directed_ = !anchor_.empty();
     }
   }
 
@@ -253,6 +254,7 @@ class LocalFlood {
   std::uint32_t base_;
   std::size_t sy_, sz_;
   bool has_anchor_ = false;
+  bool directed_ = false;  // a non-empty anchor to dive toward
   voxel::DirtyBox anchor_;
   std::uint64_t visited_ = 0;
   std::int64_t survivor_ = -1;
@@ -277,41 +279,57 @@ std::uint32_t LocalFlood::flood(std::uint32_t r, std::uint64_t budget, std::uint
       f.clear();
       break;
     }
-    // Neighbours -x +x -y +y -z +z; those toward the anchor are pushed last, so popped first,
-    // the one along the axis with the farthest to go on top.
-    std::array<int, 6> order{0, 1, 2, 3, 4, 5};
-    if (has_anchor_ && !anchor_.empty()) {
-      const glm::ivec3 t = glm::clamp(p, anchor_.min, anchor_.max - 1);
-      const glm::ivec3 delta = t - p;
-      std::array<int, 6> toward{};
-      for (int a = 0; a < 3; ++a) {
-        const int dv = delta[a];
-        if (dv < 0) toward[static_cast<std::size_t>(2 * a)] = -dv;
-        if (dv > 0) toward[static_cast<std::size_t>(2 * a + 1)] = dv;
-      }
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return toward[static_cast<std::size_t>(a)] < toward[static_cast<std::size_t>(b)];
-      });
-    }
-    for (int k : order) {
-      const int axis = k / 2;
+    // Neighbours k = 0..5: -x +x -y +y -z +z. For walls those toward the anchor are pushed
+    // last, so popped first, the one along the axis with the farthest to go on top.
+    auto visit = [&](int k) {  // true: the flood joined an anchored one and stops
+      const int axis = k >> 1;
       const bool up = (k & 1) != 0;
       const int c = p[axis];
-      if (up ? c + 1 >= d_[axis] : c == 0) continue;
+      if (up ? c + 1 >= d_[axis] : c == 0) return false;
       const std::size_t stride = axis == 0 ? 1 : axis == 1 ? sy_ : sz_;
       const std::size_t j = up ? i + stride : i - stride;
-      if (data_[j] == 0) continue;
+      if (data_[j] == 0) return false;
       const std::uint32_t l = out_.labels[j];
       if (l < base_) {
         out_.labels[j] = base_ + r;
         s_.frontiers[s_.groups[r].frontier].push_back(static_cast<std::uint32_t>(j));
-        continue;
+        return false;
       }
       const std::uint32_t other = find(l - base_);
-      if (other == r) continue;
+      if (other == r) return false;
       r = unite(r, other);
-      if (s_.groups[r].anchored) return r;
+      return s_.groups[r].anchored;
+    };
+    if (!directed_) {
+      for (int k = 0; k < 6; ++k)
+        if (visit(k)) return r;
+      continue;
     }
+    const glm::ivec3 delta = glm::clamp(p, anchor_.min, anchor_.max - 1) - p;
+    std::array<int, 3> toward{};
+    std::array<int, 3> far{};
+    int n_toward = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int dv = delta[a];
+      if (dv == 0) {
+        if (visit(2 * a) || visit(2 * a + 1)) return r;
+        continue;
+      }
+      const int k_toward = dv < 0 ? 2 * a : 2 * a + 1;
+      if (visit(k_toward ^ 1)) return r;
+      // Insertion by distance still to go, nearest first.
+      int at = n_toward++;
+      const int dist = dv < 0 ? -dv : dv;
+      while (at > 0 && far[static_cast<std::size_t>(at - 1)] > dist) {
+        toward[static_cast<std::size_t>(at)] = toward[static_cast<std::size_t>(at - 1)];
+        far[static_cast<std::size_t>(at)] = far[static_cast<std::size_t>(at - 1)];
+        --at;
+      }
+      toward[static_cast<std::size_t>(at)] = k_toward;
+      far[static_cast<std::size_t>(at)] = dist;
+    }
+    for (int t = 0; t < n_toward; ++t)
+      if (visit(toward[static_cast<std::size_t>(t)])) return r;
   }
   return r;
 }
