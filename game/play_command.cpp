@@ -99,13 +99,13 @@ int run_play(const PlayOptions& o) {
     return 0;
   }
   if (o.window && (o.headless || o.no_render)) return fail("--window cannot be combined with --headless or --no-render");
-  auto size = parse_size(o.size);
-  if (!size) return fail(size.error().message);
   const std::filesystem::path data = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
   auto scene = make_scene(o.scene, data, o.seed);
   if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
 
   const bool window = !o.no_render && !o.headless && (o.window || display_available());
+  auto size = parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
+  if (!size) return fail(size.error().message);
   GameSettings gs;
   gs.render = !o.no_render;
   gs.window = window;
@@ -134,8 +134,11 @@ void register_play_command(CLI::App& app) {
   play->add_flag("--list-scenes", opt->list_scenes, "List the scenes and exit");
   play->add_option("--data", opt->data_dir, "Shared test data directory (vox/, raw/); default $RUBBLE_DATA or ../shared/testdata");
   play->add_option("--out", opt->out, "Headless: where screenshot.png, cost.json and cost.txt go")->capture_default_str();
-  play->add_option("--size", opt->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  play->add_option("--frames", opt->frames, "Headless: frames to run (default: the scene's length)")->check(CLI::NonNegativeNumber);
+  play->add_option("--size", opt->size, "Image size WIDTHxHEIGHT (default 320x240 headless, 800x500 in a window)");
+  play->add_option("--frames", opt->frames,
+                   "Frames to run (default: the scene's length headless; a window runs until closed and, with "
+                   "--frames, saves window.png at the end)")
+      ->check(CLI::NonNegativeNumber);
   play->add_option("--threads", opt->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
   play->add_option("--seed", opt->seed, "Seed of the scene's scripted spread")->capture_default_str();
   play->add_flag("--headless", opt->headless, "Never open a window");

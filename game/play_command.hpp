@@ -14,8 +14,8 @@ struct PlayOptions {
   std::string scene = "demo";
   std::string data_dir;       // empty: default_data_dir()
   std::string out = "out/play";
-  std::string size = "320x240";
-  int frames = -1;            // -1: the scene's duration
+  std::string size;            // empty: 320x240 headless, 800x500 in a window
+  int frames = -1;            // -1: the scene's duration (headless), until closed (window)
   int threads = 0;
   std::uint64_t seed = 1;
   bool headless = false;      // force headless even with a display

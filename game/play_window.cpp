@@ -2,6 +2,7 @@
 
 #include <SDL.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -27,8 +28,15 @@ void last_phases(const FrameProfiler& profiler, std::vector<ui::PhaseTime>& out)
   if (profiler.frame_count() == 0) return;
   const ProfileFrame& f = profiler.frame(0);
   for (std::size_t i = 0; i < f.sample_count; ++i)
-    if (f.samples[i].depth <= 1)
-      out.push_back({f.samples[i].name, static_cast<int>(f.samples[i].depth), ns_to_ms(f.samples[i].duration_ns)});
+    if (f.samples[i].depth <= 1) {
+      // A scope run several times in the frame (one per fixed step) is one bar.
+      const ProfileSample& s = f.samples[i];
+      auto same = std::find_if(out.begin(), out.end(), [&](const ui::PhaseTime& p) { return p.name == s.name; });
+      if (same != out.end())
+        same->ms += ns_to_ms(s.duration_ns);
+      else
+        out.push_back({s.name, static_cast<int>(s.depth), ns_to_ms(s.duration_ns)});
+    }
 }
 
 }  // namespace
@@ -101,10 +109,21 @@ int run_window(Game& game, const PlayOptions& options) {
     ui::frame_costs_panel(phases, kFrameBudgetMs, frame_history, cpu_history);
     imgui.end_frame();
   };
-  hooks.present = [&] { game.gl_context()->swap(); };
+  const int frame_limit = options.frames;  // -1: until the window closes
+  std::uint64_t frames = 0;
+  hooks.present = [&] {
+    // The last frame of a limited run is kept as window.png, UI and all, before it is shown.
+    if (frame_limit >= 0 && frames + 1 >= static_cast<std::uint64_t>(frame_limit)) {
+      std::error_code ec;
+      std::filesystem::create_directories(options.out, ec);
+      const std::filesystem::path png = std::filesystem::path(options.out) / "window.png";
+      if (render::write_png(png, game.gl_context()->read_window()).ok()) std::printf("wrote %s\n", png.string().c_str());
+    }
+    game.gl_context()->swap();
+  };
 
   std::int64_t last = now_ns();
-  while (running) {
+  while (running && (frame_limit < 0 || frames < static_cast<std::uint64_t>(frame_limit))) {
     const std::int64_t now = now_ns();
     const double dt = static_cast<double>(now - last) * 1e-9;
     last = now;
@@ -112,6 +131,7 @@ int run_window(Game& game, const PlayOptions& options) {
       std::fprintf(stderr, "rubble play: %s\n", ok.error().message.c_str());
       return 1;
     }
+    ++frames;
   }
   std::error_code ec;
   std::filesystem::create_directories(options.out, ec);

@@ -1,5 +1,7 @@
 #include "rubble/render/gl_context.hpp"
 
+#include <algorithm>
+
 #include <SDL.h>
 
 #include <atomic>
@@ -93,6 +95,26 @@ GlContext::~GlContext() {
 
 void GlContext::swap() {
   if (!headless_) SDL_GL_SwapWindow(static_cast<SDL_Window*>(window_));
+}
+
+Image GlContext::read_window() const {
+  RUBBLE_ASSERT(!headless_, "read_window: a headless context has no window");
+  int w = 0, h = 0;
+  SDL_GL_GetDrawableSize(static_cast<SDL_Window*>(window_), &w, &h);
+  Image im;
+  im.width = w;
+  im.height = h;
+  im.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.rgba.data());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h / 2; ++y)
+    std::swap_ranges(im.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     im.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     im.rgba.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+  return im;
 }
 
 int GlContext::take_error_count() { return g_high_severity_messages.exchange(0); }

@@ -91,6 +91,9 @@ StepStats RenderTarget::step_stats(std::uint32_t step_cap) const {
 void RenderTarget::blit_to_default(int window_width, int window_height) const {
   glBlitNamedFramebuffer(fbo_, 0, 0, 0, width_, height_, 0, 0, window_width, window_height,
                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  // Whatever draws next (the UI) draws into the window.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, window_width, window_height);
 }
 
 }  // namespace rubble::render

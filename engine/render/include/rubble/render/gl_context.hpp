@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rubble/core/result.hpp"
+#include "rubble/render/image.hpp"
 
 namespace rubble::render {
 
@@ -36,6 +37,8 @@ class GlContext {
   bool headless() const { return headless_; }
   // Shows the default framebuffer (window mode); nothing to do headless.
   void swap();
+  // What the window shows now (its back buffer, UI included), top row first; window mode only.
+  Image read_window() const;
   // The SDL_Window* and SDL_GLContext behind it, for UI back-ends that need them (null
   // window when headless).
   void* sdl_window() const { return headless_ ? nullptr : window_; }
