@@ -124,17 +124,30 @@ TEST(BuildScheduler, NewerSubmissionCancelsTheOlder) {
   const AlphaLut lut = ramp();
   const auto v = test::random_blobs({96, 96, 96}, 2);
   auto reader = std::make_shared<VolumeAlphaReader<std::uint8_t>>(v, lut);
-  BuildScheduler scheduler(BuildScheduler::Backend::DedicatedThread);
-  auto first = std::make_shared<ProgressiveBuild>(reader, BuildSettings{}, ProgressiveSettings{256, 64, 8});
-  auto second = std::make_shared<ProgressiveBuild>(reader, BuildSettings{});
-  scheduler.submit(7, first, 1.0f, 0);
-  scheduler.submit(7, second, 1.0f, 1);
-  scheduler.wait_idle();
-  EXPECT_TRUE(first->cancelled());
-  const auto done = scheduler.collect();
-  ASSERT_EQ(done.size(), 1u);
-  EXPECT_EQ(done[0].build, second);
-  EXPECT_EQ(scheduler.cancelled_count(), 1u);
+  // On a loaded machine the first build may finish before the second is submitted (then there
+  // is nothing to cancel and both are delivered, in order); try until the second submission
+  // really meets the first in flight.
+  bool met_in_flight = false;
+  for (int attempt = 0; attempt < 20 && !met_in_flight; ++attempt) {
+    BuildScheduler scheduler(BuildScheduler::Backend::DedicatedThread);
+    auto first = std::make_shared<ProgressiveBuild>(reader, BuildSettings{}, ProgressiveSettings{256, 64, 8});
+    auto second = std::make_shared<ProgressiveBuild>(reader, BuildSettings{});
+    scheduler.submit(7, first, 1.0f, 0);
+    scheduler.submit(7, second, 1.0f, 1);
+    scheduler.wait_idle();
+    const auto done = scheduler.collect();
+    ASSERT_FALSE(done.empty());
+    EXPECT_EQ(done.back().build, second);
+    if (!first->cancelled()) {
+      ASSERT_EQ(done.size(), 2u);
+      EXPECT_EQ(done[0].build, first);
+      continue;
+    }
+    met_in_flight = true;
+    ASSERT_EQ(done.size(), 1u);
+    EXPECT_EQ(scheduler.cancelled_count(), 1u);
+  }
+  EXPECT_TRUE(met_in_flight) << "the first build always finished before the second was submitted";
 }
 
 }  // namespace
