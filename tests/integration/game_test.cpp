@@ -135,6 +135,25 @@ TEST(Game, DemoWithoutARendererBreaksThingsAndKeepsEveryOctreeTrue) {
   EXPECT_GT(report["octrees"]["incremental_builds"].get<int>(), 0);
 }
 
+// Same replay, same state, whatever runs the octree jobs: they read snapshots and never feed
+// back into the simulation.
+TEST(Game, TheReplayEndsInTheSameStateWhateverRunsTheOctreeJobs) {
+  auto run = [](octree::BuildScheduler::Backend backend, int threads) {
+    GameSettings settings;
+    settings.render = false;
+    settings.octree_backend = backend;
+    settings.octree_threads = threads;
+    auto game = Game::create(make_scene("demo", test::testdata_dir()).value(), settings).value();
+    for (int i = 0; i < 200; ++i) EXPECT_TRUE(game->frame(1.0 / 60.0).ok());
+    StateHasher hasher;
+    game->world()->hash_state(hasher);
+    return hasher.digest();
+  };
+  const auto pool = run(octree::BuildScheduler::Backend::Pool, 1);
+  EXPECT_EQ(pool, run(octree::BuildScheduler::Backend::DedicatedThread, 1));
+  EXPECT_EQ(pool, run(octree::BuildScheduler::Backend::Pool, 2));
+}
+
 TEST(Game, ASceneWhereNothingMovesCreatesNoPhysics) {
   auto scene = make_scene("gallery", test::testdata_dir());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
