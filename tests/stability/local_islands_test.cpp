@@ -191,8 +191,10 @@ TEST(LocalIslands, SmallCraterInALargeWallVisitsLittle) {
 // with the whole-object reference: the same pieces, voxel for voxel, and the same shapes; every
 // prop's mass and centre of mass equal to its voxel sums.
 TEST(LocalFracture, SameResultAsWholeObjectPassAndShapesMatchVoxelSums) {
+  int pieces_of[2] = {0, 0};  // props, walls
+  for (const std::uint64_t seed : {11u, 12u, 13u, 14u})
   for (const bool wall : {true, false}) {
-    Rng rng(wall ? 11 : 12);
+    Rng rng(seed * 2 + (wall ? 1 : 0));
     WorldSettings local_settings, ref_settings;
     ref_settings.local_fracture = false;
     PhysicsWorld local(local_settings), ref(ref_settings);
@@ -210,7 +212,7 @@ TEST(LocalFracture, SameResultAsWholeObjectPassAndShapesMatchVoxelSums) {
     auto b = ref.add_voxel_body(std::move(d));
     ASSERT_TRUE(a.ok() && b.ok());
     int pieces = 0;
-    for (int hit = 0; hit < 25 && local.alive(a.value()); ++hit) {
+    for (int hit = 0; hit < 30 && local.alive(a.value()); ++hit) {
       const glm::dvec3 at = glm::dvec3(rng.uniform(0.0f, static_cast<float>(dims.x)),
                                        rng.uniform(0.0f, static_cast<float>(dims.y)),
                                        rng.uniform(0.0f, static_cast<float>(dims.z))) * 0.05;
@@ -245,9 +247,12 @@ TEST(LocalFracture, SameResultAsWholeObjectPassAndShapesMatchVoxelSums) {
         EXPECT_LT(glm::length(com_r - sr.position), 1e-4 * 0.05 * glm::length(glm::dvec3(va->indices.dims()))) << "ref";
       }
     }
-    std::printf("[ figure   ] %s: %d pieces broke off, same in both worlds\n", wall ? "wall" : "prop", pieces);
-    EXPECT_GT(pieces, 0) << (wall ? "wall" : "prop");
+    pieces_of[wall ? 1 : 0] += pieces;
   }
+  std::printf("[ figure   ] %d wall pieces and %d prop pieces broke off, the same in both worlds\n",
+              pieces_of[1], pieces_of[0]);
+  EXPECT_GT(pieces_of[1], 3);
+  EXPECT_GT(pieces_of[0], 3);
 }
 
 }  // namespace
