@@ -262,61 +262,77 @@ class LocalFlood {
 };
 
 std::uint32_t LocalFlood::flood(std::uint32_t r, std::uint64_t budget, std::uint64_t enough) {
+  FloodGroup* g = &s_.groups[r];
+  std::vector<std::uint32_t>* f = &s_.frontiers[g->frontier];
+  std::uint32_t own = base_ + r;  // the label this flood writes
+  bool stop = false;              // joined an anchored flood
+  // A solid neighbour j: label it for this flood, or join the flood that holds it.
+  auto visit = [&](std::size_t j) {
+    if (data_[j] == 0) return;
+    const std::uint32_t l = out_.labels[j];
+    if (l == own) return;
+    if (l < base_) {
+      out_.labels[j] = own;
+      f->push_back(static_cast<std::uint32_t>(j));
+      return;
+    }
+    const std::uint32_t other = find(l - base_);
+    if (other == r) return;
+    r = unite(r, other);
+    g = &s_.groups[r];
+    f = &s_.frontiers[g->frontier];
+    own = base_ + r;
+    stop = g->anchored;
+  };
   for (std::uint64_t n = 0; n < budget; ++n) {
-    FloodGroup& g = s_.groups[r];
-    if (g.anchored || g.voxels >= enough) break;
-    std::vector<std::uint32_t>& f = s_.frontiers[g.frontier];
-    if (f.empty()) break;
-    const std::uint32_t i = f.back();  // depth first: dives toward the anchor (walls)
-    f.pop_back();
+    if (g->anchored || g->voxels >= enough || f->empty()) break;
+    const std::uint32_t i = f->back();  // depth first: dives toward the anchor (walls)
+    f->pop_back();
     const glm::ivec3 p = coords(i);
     ++visited_;
-    ++g.voxels;
-    g.bounds = g.bounds.merged({p, p + 1});
-    g.first = std::min(g.first, i);
+    if (g->voxels++ == 0) {
+      g->bounds = {p, p + 1};
+    } else {
+      g->bounds.min = glm::min(g->bounds.min, p);
+      g->bounds.max = glm::max(g->bounds.max, p + 1);
+    }
+    g->first = std::min(g->first, i);
     if (has_anchor_ && anchor_.contains(p)) {
-      g.anchored = true;
-      f.clear();
+      g->anchored = true;
+      f->clear();
       break;
     }
-    // Neighbours k = 0..5: -x +x -y +y -z +z. For walls those toward the anchor are pushed
-    // last, so popped first, the one along the axis with the farthest to go on top.
-    auto visit = [&](int k) {  // true: the flood joined an anchored one and stops
-      const int axis = k >> 1;
-      const bool up = (k & 1) != 0;
-      const int c = p[axis];
-      if (up ? c + 1 >= d_[axis] : c == 0) return false;
-      const std::size_t stride = axis == 0 ? 1 : axis == 1 ? sy_ : sz_;
-      const std::size_t j = up ? i + stride : i - stride;
-      if (data_[j] == 0) return false;
-      const std::uint32_t l = out_.labels[j];
-      if (l < base_) {
-        out_.labels[j] = base_ + r;
-        s_.frontiers[s_.groups[r].frontier].push_back(static_cast<std::uint32_t>(j));
-        return false;
+    // Neighbour k = 0..5: -x +x -y +y -z +z.
+    auto go = [&](int k) {
+      switch (k) {
+        case 0: if (p.x > 0) visit(i - 1); break;
+        case 1: if (p.x + 1 < d_.x) visit(i + 1); break;
+        case 2: if (p.y > 0) visit(i - sy_); break;
+        case 3: if (p.y + 1 < d_.y) visit(i + sy_); break;
+        case 4: if (p.z > 0) visit(i - sz_); break;
+        default: if (p.z + 1 < d_.z) visit(i + sz_); break;
       }
-      const std::uint32_t other = find(l - base_);
-      if (other == r) return false;
-      r = unite(r, other);
-      return s_.groups[r].anchored;
+      return stop;
     };
     if (!directed_) {
-      for (int k = 0; k < 6; ++k)
-        if (visit(k)) return r;
+      if (go(0) || go(1) || go(2) || go(3) || go(4) || go(5)) break;
       continue;
     }
+    // Walls: neighbours toward the anchor are pushed last, so popped first, the one along the
+    // axis with the farthest to go on top.
     const glm::ivec3 delta = glm::clamp(p, anchor_.min, anchor_.max - 1) - p;
     std::array<int, 3> toward{};
     std::array<int, 3> far{};
     int n_toward = 0;
-    for (int a = 0; a < 3; ++a) {
+    bool joined = false;
+    for (int a = 0; a < 3 && !joined; ++a) {
       const int dv = delta[a];
       if (dv == 0) {
-        if (visit(2 * a) || visit(2 * a + 1)) return r;
+        joined = go(2 * a) || go(2 * a + 1);
         continue;
       }
       const int k_toward = dv < 0 ? 2 * a : 2 * a + 1;
-      if (visit(k_toward ^ 1)) return r;
+      joined = go(k_toward ^ 1);
       // Insertion by distance still to go, nearest first.
       int at = n_toward++;
       const int dist = dv < 0 ? -dv : dv;
@@ -328,8 +344,8 @@ std::uint32_t LocalFlood::flood(std::uint32_t r, std::uint64_t budget, std::uint
       toward[static_cast<std::size_t>(at)] = k_toward;
       far[static_cast<std::size_t>(at)] = dist;
     }
-    for (int t = 0; t < n_toward; ++t)
-      if (visit(toward[static_cast<std::size_t>(t)])) return r;
+    for (int t = 0; t < n_toward && !joined; ++t) joined = go(toward[static_cast<std::size_t>(t)]);
+    if (joined) break;
   }
   return r;
 }
