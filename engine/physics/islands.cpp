@@ -10,7 +10,10 @@ void find_islands(const voxel::Volume8& volume, const voxel::DirtyBox& anchor_in
   const glm::ivec3 d = volume.dims();
   const voxel::DirtyBox anchor = anchor_in.clamped(d);
   const auto data = volume.data();
-  out.labels.assign(data.size(), 0);
+  // The buffer keeps the largest size seen, so a later local pass on a bigger object need not
+  // grow (and zero) it; the whole-object pass clears only this volume's part.
+  if (out.labels.size() < data.size()) out.labels.resize(data.size());
+  std::fill(out.labels.begin(), out.labels.begin() + static_cast<std::ptrdiff_t>(data.size()), 0u);
   out.islands.clear();
   const std::size_t sx = 1, sy = static_cast<std::size_t>(d.x),
                     sz = static_cast<std::size_t>(d.x) * d.y;
@@ -53,7 +56,8 @@ void find_islands(const voxel::Volume8& volume, const voxel::DirtyBox& anchor_in
     }
     out.islands.push_back(island);
   }
-  out.next_label = static_cast<std::uint32_t>(out.islands.size() + 1);
+  // Never lowered: labels past this volume's part may be from a local pass on a bigger one.
+  out.next_label = std::max(out.next_label, static_cast<std::uint32_t>(out.islands.size() + 1));
 }
 
 namespace {

@@ -121,24 +121,44 @@ TEST(LocalIslands, MatchWholeObjectPassOnRandomWallsAndProps) {
   IslandMap local;  // one map for every object and size: labels carry over between passes
   Coverage walls, props;
   const int per_turn_choices[] = {1, 3, 16, 64, 100000};
-  for (int object = 0; object < 300; ++object) {
-    const bool wall = object % 2 == 0;
-    voxel::MaterialVolume m =
-        wall ? solid_volume(random_dims(rng, {6, 6, 1}, {40, 30, 6})) : solid_volume(random_dims(rng, {3, 3, 3}, {20, 20, 20}));
-    voxel::Volume8& v = m.indices;
-    const glm::ivec3 d = v.dims();
-    pit(v, rng, static_cast<int>(rng.uniform_int(0, 10)));
+  struct Object {
+    voxel::MaterialVolume m;
     std::optional<voxel::DirtyBox> anchor;
-    if (wall) {
-      anchor = voxel::DirtyBox{glm::ivec3(0), glm::ivec3(d.x, 1, d.z)};  // the ground
-      if (object % 6 == 2) anchor = voxel::DirtyBox{glm::ivec3(0), glm::ivec3(2, d.y, d.z)};  // a side
-      if (object % 6 == 4) anchor = voxel::DirtyBox{glm::ivec3(d.x / 3, d.y - 2, 0), glm::ivec3(d.x / 2 + 1, d.y, d.z)};
+    int per_turn = 64;
+  };
+  // Objects live in pairs, a wall and a prop hit in turn, with newcomers' whole-object passes
+  // (add_voxel_body) on the shared map in between, as in a game.
+  for (int pair = 0; pair < 150; ++pair) {
+    Object objects[2];
+    for (int k = 0; k < 2; ++k) {
+      const bool wall = k == 0;
+      Object& o = objects[k];
+      o.m = wall ? solid_volume(random_dims(rng, {6, 6, 1}, {40, 30, 6}))
+                 : solid_volume(random_dims(rng, {3, 3, 3}, {20, 20, 20}));
+      voxel::Volume8& v = o.m.indices;
+      const glm::ivec3 d = v.dims();
+      pit(v, rng, static_cast<int>(rng.uniform_int(0, 10)));
+      if (wall) {
+        o.anchor = voxel::DirtyBox{glm::ivec3(0), glm::ivec3(d.x, 1, d.z)};  // the ground
+        if (pair % 3 == 1) o.anchor = voxel::DirtyBox{glm::ivec3(0), glm::ivec3(2, d.y, d.z)};  // a side
+        if (pair % 3 == 2)  // a beam at the top
+          o.anchor = voxel::DirtyBox{glm::ivec3(d.x / 3, d.y - 2, 0), glm::ivec3(d.x / 2 + 1, d.y, d.z)};
+      }
+      settle(v, o.anchor);
+      find_islands(v, o.anchor ? *o.anchor : voxel::DirtyBox{}, local);  // its creation
+      o.per_turn = per_turn_choices[rng.uniform_int(0, 4)];
     }
-    settle(v, anchor);
-    const int per_turn = per_turn_choices[rng.uniform_int(0, 4)];
     for (int c = 0; c < 12; ++c) {
-      carve_and_compare(v, anchor, rng, local, wall ? walls : props, per_turn);
-      if (::testing::Test::HasFatalFailure()) return;
+      for (int k = 0; k < 2; ++k) {
+        Object& o = objects[k];
+        carve_and_compare(o.m.indices, o.anchor, rng, local, k == 0 ? walls : props, o.per_turn);
+        if (::testing::Test::HasFatalFailure()) return;
+        if (rng.uniform(0.0f, 1.0f) < 0.3f) {  // a newcomer, usually smaller
+          voxel::MaterialVolume newcomer = solid_volume(random_dims(rng, {1, 1, 1}, {12, 12, 12}));
+          pit(newcomer.indices, rng, 3);
+          find_islands(newcomer.indices, {}, local);
+        }
+      }
     }
   }
   std::printf("[ figure   ] walls: %d carves, %d detached something (%d islands); props: %d, %d (%d)\n",

@@ -45,7 +45,7 @@ struct IslandMap {
   std::vector<std::uint32_t> stack;  // flood-fill work list
   // Labels grow from pass to pass: a label below next_label was written by an earlier pass, so
   // the local pass treats it as unvisited and never clears `labels` in full (only when the
-  // counter would wrap). find_islands restarts it.
+  // counter would wrap).
   std::uint32_t next_label = 1;
   LocalFloodScratch local;
 };
@@ -58,7 +58,9 @@ struct DetachStats {
 };
 
 // Labels every 6-connected island of non-zero voxels. A voxel inside `anchor` (cut to the
-// volume; empty means no anchor) marks its island anchored.
+// volume; empty means no anchor) marks its island anchored. labels[0, volume size) is
+// rewritten; the buffer never shrinks and next_label never goes down, so the local pass can
+// share the map.
 void find_islands(const voxel::Volume8& volume, const voxel::DirtyBox& anchor, IslandMap& out);
 
 // What broke off after a carve, looking only near it. `carved` holds every voxel the carve
