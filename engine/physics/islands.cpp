@@ -185,16 +185,11 @@ class LocalFlood {
       island.voxels = c.voxels;
       island.bounds = b;
       out_.islands.push_back(island);
-      firsts_.push_back(c.first);
     }
     // find_islands' order: by the island's first voxel in raster order.
-    std::vector<std::size_t> order(out_.islands.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return firsts_[a] < firsts_[b]; });
-    std::vector<Island> sorted;
-    sorted.reserve(order.size());
-    for (std::size_t k : order) sorted.push_back(out_.islands[k]);
-    out_.islands = std::move(sorted);
+    std::sort(out_.islands.begin(), out_.islands.end(), [&](const Island& a, const Island& b) {
+      return s_.groups[a.label - base_].first < s_.groups[b.label - base_].first;
+    });
   }
 
   std::uint64_t visited() const { return visited_; }
@@ -262,7 +257,6 @@ class LocalFlood {
   voxel::DirtyBox anchor_;
   std::uint64_t visited_ = 0;
   std::int64_t survivor_ = -1;
-  std::vector<std::uint32_t> firsts_;
 };
 
 std::uint32_t LocalFlood::flood(std::uint32_t r, std::uint64_t budget, std::uint64_t enough) {
