@@ -283,6 +283,8 @@ void Game::finish_octrees() {
   if (renderer_) renderer_->objects().apply(published, octrees_.removed());
 }
 
+const GpuObjects* Game::gpu_objects() const { return renderer_ ? &renderer_->objects() : nullptr; }
+
 void Game::show_image() {
   if (renderer_) renderer_->blit_to_window();
 }
@@ -325,7 +327,8 @@ nlohmann::json Game::report_json() const {
   if (renderer_) {
     const GpuUploadStats& u = renderer_->objects().stats();
     j["gpu_upload"] = {{"texture_bytes", u.texture_bytes}, {"octree_bytes", u.octree_bytes},
-                       {"objects_created", u.objects_created}};
+                       {"octree_range_updates", u.octree_range_updates},
+                       {"octree_full_uploads", u.octree_full_uploads}, {"objects_created", u.objects_created}};
   }
   j["game"] = {{"shots", counters_.shots}, {"blasts", counters_.blasts}, {"damage_events", counters_.damage_events},
                {"new_bodies", counters_.new_bodies}, {"max_bodies", counters_.max_bodies},

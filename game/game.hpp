@@ -33,6 +33,7 @@ class GlContext;
 namespace rubble::game {
 
 class Renderer;
+class GpuObjects;
 
 struct GameSettings {
   bool render = true;        // false: no GL context at all
@@ -98,6 +99,8 @@ class Game {
   render::Camera camera;
   const CostReport& costs() const { return costs_; }
   const ObjectOctrees& octrees() const { return octrees_; }
+  // The objects' GPU resources, or null without a renderer.
+  const GpuObjects* gpu_objects() const;
   const GameCounters& counters() const { return counters_; }
   physics::PhysicsWorld* world() { return simulation_.has_world() ? &simulation_.world() : nullptr; }
   const physics::Simulation& simulation() const { return simulation_; }

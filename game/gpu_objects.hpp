@@ -17,11 +17,14 @@ struct GpuObject {
   render::GpuVolume volume;
   render::GpuOctree octree;
   int draw_level = 0;  // the published octree's ready level
+  std::shared_ptr<const octree::Octree> uploaded;  // what the octree buffers hold
 };
 
 struct GpuUploadStats {
   std::uint64_t texture_bytes = 0;
   std::uint64_t octree_bytes = 0;
+  std::uint64_t octree_range_updates = 0;  // edits sent as the changed node range only
+  std::uint64_t octree_full_uploads = 0;
   std::uint64_t objects_created = 0;
 };
 

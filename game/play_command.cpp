@@ -103,22 +103,32 @@ int run_play(const PlayOptions& o) {
   auto scene = make_scene(o.scene, data, o.seed);
   if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
 
-  const bool window = !o.no_render && !o.headless && (o.window || display_available());
-  auto size = parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
-  if (!size) return fail(size.error().message);
-  GameSettings gs;
-  gs.render = !o.no_render;
-  gs.window = window;
-  gs.width = size.value().x;
-  gs.height = size.value().y;
-  gs.octree_threads = o.threads;
+  bool window = !o.no_render && !o.headless && (o.window || display_available());
   const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
-  if (!o.quiet)
-    std::printf("rubble play: scene '%s' (%s), %s, %dx%d\n", scene.value().name.c_str(),
-                scene.value().description.c_str(),
-                window ? "in a window" : o.no_render ? "no renderer" : "headless",
-                gs.width, gs.height);
-  auto game = Game::create(std::move(scene).value(), gs);
+  auto start = [&](Scene s) -> Result<std::unique_ptr<Game>> {
+    auto size = parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
+    if (!size) return size.error();
+    GameSettings gs;
+    gs.render = !o.no_render;
+    gs.window = window;
+    gs.width = size.value().x;
+    gs.height = size.value().y;
+    gs.octree_threads = o.threads;
+    if (!o.quiet)
+      std::printf("rubble play: scene '%s' (%s), %s, %dx%d\n", s.name.c_str(), s.description.c_str(),
+                  window ? "in a window" : o.no_render ? "no renderer" : "headless", gs.width, gs.height);
+    return Game::create(std::move(s), gs);
+  };
+  auto game = start(std::move(scene).value());
+  if (!game && window && !o.window) {
+    // A display was found but gave no GL 4.5 window (a remote X server, say): the main job
+    // still runs, headless.
+    std::printf("rubble play: no window (%s); running headless instead\n", game.error().message.c_str());
+    window = false;
+    auto again = make_scene(o.scene, data, o.seed);
+    if (!again) return fail(again.error().message);
+    game = start(std::move(again).value());
+  }
   if (!game) return fail(game.error().message);
   if (!o.quiet)
     std::printf("physics: %s; octree workers: %d\n", game.value()->has_physics() ? "on" : "off (nothing moves)",

@@ -22,6 +22,7 @@ class Renderer {
   static Result<std::unique_ptr<Renderer>> create(const render::GlContextSettings& settings);
 
   GpuObjects& objects() { return objects_; }
+  const GpuObjects& objects() const { return objects_; }
   render::DebugLines& lines() { return *lines_; }
   render::GlContext& context() { return *context_; }
   const render::GlContext& context() const { return *context_; }

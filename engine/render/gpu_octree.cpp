@@ -14,9 +14,12 @@ void ensure_capacity(GLuint& buffer, std::size_t& capacity, std::size_t bytes) {
   bytes = std::max<std::size_t>(bytes, 16);
   if (buffer != 0 && capacity >= bytes) return;
   if (buffer != 0) glDeleteBuffers(1, &buffer);
+  // Room to spare: a crater in a solid object adds nodes, and an edit that grows the tree a
+  // little should still update in place.
+  const std::size_t allocate = bytes + bytes / 2 + 4096;
   glCreateBuffers(1, &buffer);
-  glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  capacity = bytes;
+  glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(allocate), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  capacity = allocate;
 }
 
 }  // namespace
@@ -72,6 +75,27 @@ void GpuOctree::upload(const octree::Octree& tree) {
   if (brick_bytes > 0)
     glNamedBufferSubData(brick_buffer_, 0, static_cast<GLsizeiptr>(brick_bytes), tree.bricks.data());
   uploaded_bytes_ += node_bytes + brick_bytes;
+}
+
+std::vector<octree::Node> GpuOctree::download_nodes(std::size_t nodes) const {
+  RUBBLE_ASSERT(nodes * sizeof(octree::Node) <= node_capacity_, "download_nodes: more than the buffer holds");
+  std::vector<octree::Node> out(nodes);
+  if (nodes > 0)
+    glGetNamedBufferSubData(node_buffer_, 0, static_cast<GLsizeiptr>(nodes * sizeof(octree::Node)), out.data());
+  return out;
+}
+
+std::vector<std::uint64_t> GpuOctree::download_bricks(std::size_t bricks) const {
+  RUBBLE_ASSERT(bricks * sizeof(std::uint64_t) <= brick_capacity_, "download_bricks: more than the buffer holds");
+  std::vector<std::uint64_t> out(bricks);
+  if (bricks > 0)
+    glGetNamedBufferSubData(brick_buffer_, 0, static_cast<GLsizeiptr>(bricks * sizeof(std::uint64_t)), out.data());
+  return out;
+}
+
+bool GpuOctree::fits(const octree::Octree& tree) const {
+  return node_buffer_ != 0 && tree.nodes.size() * sizeof(octree::Node) <= node_capacity_ &&
+         tree.bricks.size() * sizeof(std::uint64_t) <= brick_capacity_;
 }
 
 void GpuOctree::update_range(const octree::Octree& tree, std::size_t first, std::size_t count,

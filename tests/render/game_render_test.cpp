@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "game.hpp"
+#include "gpu_objects.hpp"
 #include "test_support.hpp"
 
 namespace rubble::game {
@@ -44,7 +46,7 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
 
   const nlohmann::json start = game.report_json();
   const auto texture_start = start["gpu_upload"]["texture_bytes"].get<std::uint64_t>();
-  for (int i = 0; i < 60; ++i) ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  for (int i = 0; i < 90; ++i) ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
   game.finish_octrees();
   const nlohmann::json later = game.report_json();
   const auto texture_later = later["gpu_upload"]["texture_bytes"].get<std::uint64_t>();
@@ -55,6 +57,19 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
   ASSERT_GT(edits, 0u);
   EXPECT_LT(texture_later - texture_start, edits * 96u * 48u * 6u / 4u);
   EXPECT_EQ(later["gpu_timing_method"], "glFinish-fenced CPU time");
+  // Edits went up as node ranges, and the GPU holds exactly the published octrees.
+  EXPECT_GT(later["gpu_upload"]["octree_range_updates"].get<int>(), 0);
+  ASSERT_NE(game.gpu_objects(), nullptr);
+  int compared = 0;
+  game.gpu_objects()->for_each([&](physics::BodyHandle, const GpuObject& o) {
+    ASSERT_NE(o.uploaded, nullptr);
+    const auto nodes = o.octree.download_nodes(o.uploaded->nodes.size());
+    ASSERT_EQ(nodes.size(), o.uploaded->nodes.size());
+    EXPECT_EQ(std::memcmp(nodes.data(), o.uploaded->nodes.data(), nodes.size() * sizeof(octree::Node)), 0);
+    EXPECT_EQ(o.octree.download_bricks(o.uploaded->bricks.size()), o.uploaded->bricks);
+    ++compared;
+  });
+  EXPECT_GE(compared, 7);
   ASSERT_NE(game.costs().series("render.gpu"), nullptr);
 }
 

@@ -4,6 +4,7 @@
 // so publishing a level or an edit uploads only the changed node range.
 
 #include <cstdint>
+#include <vector>
 
 #include "rubble/octree/octree.hpp"
 
@@ -22,6 +23,11 @@ class GpuOctree {
 
   // Whole upload; buffers grow when the tree does.
   void upload(const octree::Octree& tree);
+  // Reads back the first `nodes` nodes and `bricks` bricks (tests: what the GPU holds).
+  std::vector<octree::Node> download_nodes(std::size_t nodes) const;
+  std::vector<std::uint64_t> download_bricks(std::size_t bricks) const;
+  // True when `tree` fits the buffers as allocated (update_range may be used).
+  bool fits(const octree::Octree& tree) const;
   // Sends nodes [first, first + count) and bricks [first_brick, first_brick + brick_count) of
   // `tree`, whose sizes must not exceed what was uploaded; the header fields are refreshed.
   void update_range(const octree::Octree& tree, std::size_t first, std::size_t count,
