@@ -35,12 +35,15 @@ set_tests_properties(render_cli_solid_vox render_cli_iso_raw render_cli_rejects_
   PROPERTIES LABELS render ENVIRONMENT
   "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 
-# The game's whole frame, headless (same environment as the render tests).
+# The game's whole frame, headless. Here the two exit-time llvmpipe blocks of lsan.supp show as
+# "<unknown module>" (as in the rubble binary), which no suppression can match, so leak checks
+# are off for this binary (ASan and UBSan stay on); the game's own code is leak-checked without
+# GL in rubble_game_tests.
 rubble_add_test(rubble_game_render_tests render
   SOURCES game_render_test.cpp
   DEPENDS rubble_game)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/game_render_test_env.cmake
   "foreach(t IN LISTS rubble_game_render_tests_TESTS)\n"
-  "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0\")\n"
+  "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1\")\n"
   "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/game_render_test_env.cmake)
