@@ -230,6 +230,22 @@ Result<void> Game::render_frame() {
       }
     }
   }
+  if (debug_view.collision_shapes && simulation_.has_world()) {
+    physics::PhysicsWorld& w = simulation_.world();
+    w.living_bodies(scratch_bodies_);
+    scratch_boxes_.clear();
+    for (const physics::BodyHandle h : scratch_bodies_) w.collision_boxes(h, scratch_boxes_);
+    for (const physics::ShapeBox& b : scratch_boxes_) {
+      const glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(b.centre)) * glm::mat4_cast(glm::quat(b.orientation));
+      lines.add_box(m, -b.half_extents, b.half_extents, {0.1f, 1.0f, 0.4f, 1.0f});
+    }
+  }
+  if (debug_view.octree_level >= 0) {
+    renderer_->objects().for_each([&](physics::BodyHandle h, const GpuObject& o) {
+      const auto model = model_of(h);
+      if (model && o.uploaded) render::add_octree_level(lines, *o.uploaded, debug_view.octree_level, *model);
+    });
+  }
   RUBBLE_TRY(double gpu_ms, renderer_->draw(camera, objects));
   (void)gpu_ms;
   return success();

@@ -46,6 +46,12 @@ struct GameSettings {
   bool debug_lines = true;   // tracers, ground grid
 };
 
+// What the debug lines show over the objects.
+struct DebugView {
+  bool collision_shapes = false;  // every voxel body's merged boxes as Bullet has them
+  int octree_level = -1;          // the nodes of this level of every object's octree (-1: none)
+};
+
 // Optional per-frame work of a window driver, timed as the ui and present phases.
 struct FrameHooks {
   std::function<void()> input;
@@ -97,6 +103,7 @@ class Game {
   Result<render::Image> screenshot() const;
 
   render::Camera camera;
+  DebugView debug_view;
   const CostReport& costs() const { return costs_; }
   const ObjectOctrees& octrees() const { return octrees_; }
   // The objects' GPU resources, or null without a renderer.
@@ -143,6 +150,7 @@ class Game {
   std::size_t next_shot_ = 0, next_blast_ = 0;
   std::vector<LiveProjectile> projectiles_;
   std::vector<physics::BodyHandle> scratch_bodies_;
+  std::vector<physics::ShapeBox> scratch_boxes_;
   GameCounters counters_;
   std::size_t drawn_objects_ = 0;
   std::vector<render::RenderObject> render_objects_;  // reused each frame

@@ -130,6 +130,8 @@ int run_play(const PlayOptions& o) {
     game = start(std::move(again).value());
   }
   if (!game) return fail(game.error().message);
+  game.value()->debug_view.collision_shapes = o.shapes;
+  game.value()->debug_view.octree_level = o.octree_level;
   if (!o.quiet)
     std::printf("physics: %s; octree workers: %d\n", game.value()->has_physics() ? "on" : "off (nothing moves)",
                 game.value()->octrees().threads());
@@ -155,6 +157,9 @@ void register_play_command(CLI::App& app) {
   play->add_flag("--window", opt->window, "Open a window (fails without a display)");
   play->add_flag("--no-render", opt->no_render, "No renderer at all: simulation and octrees only");
   play->add_flag("--quiet", opt->quiet, "No progress lines");
+  play->add_flag("--shapes", opt->shapes, "Draw every body's collision boxes over the objects");
+  play->add_option("--octree-level", opt->octree_level, "Draw the nodes of this octree level (the 2011 study's view)")
+      ->check(CLI::Range(0, 12));
   play->callback([opt] { exit_code() = run_play(*opt); });
 }
 

@@ -23,6 +23,8 @@ struct PlayOptions {
   bool no_render = false;     // no GL at all: simulation and octrees only
   bool list_scenes = false;
   bool quiet = false;         // no progress lines
+  bool shapes = false;        // draw the collision shapes
+  int octree_level = -1;      // draw this octree level's nodes (-1: none)
 };
 
 int run_play(const PlayOptions& options);

@@ -54,6 +54,10 @@ int run_window(Game& game, const PlayOptions& options) {
   int mouse_x = 0, mouse_y = 0;
   std::vector<ui::PhaseTime> phases;
   std::vector<float> frame_history, cpu_history;
+  ui::ViewControls view;
+  view.collision_shapes = options.shapes;
+  view.show_octree_level = options.octree_level >= 0;
+  if (options.octree_level >= 0) view.octree_level = options.octree_level;
   std::printf("controls: left click fires, right drag orbits, wheel zooms, B blasts at the pointer, Esc quits\n");
 
   auto pointer_ray = [&](int x, int y) {
@@ -107,6 +111,9 @@ int run_window(Game& game, const PlayOptions& options) {
     cpu_history.assign(cpu.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(cpu.size(), 240)), cpu.end());
     imgui.begin_frame();
     ui::frame_costs_panel(phases, kFrameBudgetMs, frame_history, cpu_history);
+    ui::view_panel(view);
+    game.debug_view.collision_shapes = view.collision_shapes;
+    game.debug_view.octree_level = view.show_octree_level ? view.octree_level : -1;
     imgui.end_frame();
   };
   const int frame_limit = options.frames;  // -1: until the window closes
@@ -125,7 +132,7 @@ int run_window(Game& game, const PlayOptions& options) {
   std::int64_t last = now_ns();
   while (running && (frame_limit < 0 || frames < static_cast<std::uint64_t>(frame_limit))) {
     const std::int64_t now = now_ns();
-    const double dt = static_cast<double>(now - last) * 1e-9;
+    const double dt = view.paused ? 0.0 : static_cast<double>(now - last) * 1e-9;
     last = now;
     if (auto ok = game.frame(dt, &hooks); !ok) {
       std::fprintf(stderr, "rubble play: %s\n", ok.error().message.c_str());

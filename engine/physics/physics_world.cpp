@@ -285,6 +285,25 @@ glm::dquat PhysicsWorld::volume_orientation(BodyHandle h) const {
   RUBBLE_ASSERT(b && b->voxels, "volume_orientation needs a voxel body");
   return gl(impl_->volume_to_world(*b).getRotation());
 }
+void PhysicsWorld::collision_boxes(BodyHandle h, std::vector<ShapeBox>& out) const {
+  const Body* b = impl_->get(h);
+  if (!b || !b->voxels) return;
+  auto add = [&](const btCompoundShape* compound, const btTransform& body_to_bullet) {
+    if (compound == nullptr) return;
+    for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+      const auto* box = static_cast<const btBoxShape*>(compound->getChildShape(i));
+      const btTransform t = body_to_bullet * compound->getChildTransform(i);
+      out.push_back({impl_->to_world(t.getOrigin()), gl(t.getRotation()), gl(box->getHalfExtentsWithMargin())});
+    }
+  };
+  if (b->kind == BodyKind::VoxelProp) {
+    add(b->voxels->compound.shape.get(), b->frozen ? b->last_good : b->rigid->getWorldTransform());
+  } else {
+    for (const StaticChunk& c : b->voxels->chunks)
+      if (c.object) add(c.compound.shape.get(), c.object->getWorldTransform());
+  }
+}
+
 std::size_t PhysicsWorld::shape_box_count(BodyHandle h) const {
   const Body* b = impl_->get(h);
   if (!b || !b->voxels) return 0;

@@ -35,3 +35,19 @@ void frame_costs_panel(std::span<const PhaseTime> phases, double budget_ms, std:
 }
 
 }  // namespace rubble::ui
+
+namespace rubble::ui {
+
+void view_panel(ViewControls& c) {
+  ImGui::SetNextWindowPos(ImVec2(8, 420), ImGuiCond_FirstUseEver);
+  ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::Checkbox("collision shapes", &c.collision_shapes);
+  ImGui::Checkbox("octree level", &c.show_octree_level);
+  ImGui::SameLine();
+  ImGui::SliderInt("##level", &c.octree_level, 0, c.max_level);
+  ImGui::Checkbox("pause simulation", &c.paused);
+  ImGui::TextUnformatted("left click: fire  right drag: orbit\nwheel: zoom  B: blast  Esc: quit");
+  ImGui::End();
+}
+
+}  // namespace rubble::ui

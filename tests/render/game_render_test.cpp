@@ -70,6 +70,18 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
     ++compared;
   });
   EXPECT_GE(compared, 7);
+
+  // The collision-shape view draws the merged boxes (green) over the objects.
+  auto green_pixels = [](const render::Image& im) {
+    int n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x) n += im.pixel(x, y)[1] > 200 && im.pixel(x, y)[0] < 90;
+    return n;
+  };
+  const int green_before = green_pixels(game.screenshot().value());
+  game.debug_view.collision_shapes = true;
+  ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  EXPECT_GT(green_pixels(game.screenshot().value()), green_before + 50);
   ASSERT_NE(game.costs().series("render.gpu"), nullptr);
 }
 

@@ -72,6 +72,13 @@ struct BodyState {
   bool frozen = false;  // stopped by a stability monitor
 };
 
+// One child box of a body's collision shape, in world space (debug drawing).
+struct ShapeBox {
+  glm::dvec3 centre{0.0};
+  glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+  glm::vec3 half_extents{0.0f};
+};
+
 // A hit or an explosion on one voxel object: carve a sphere and push.
 struct DamageEvent {
   BodyHandle target;
@@ -147,6 +154,9 @@ class PhysicsWorld {
   glm::dvec3 volume_corner(BodyHandle body) const;
   // The rotation from the volume's axes to the world's (the renderer places objects with it).
   glm::dquat volume_orientation(BodyHandle body) const;
+  // Appends the boxes of a voxel body's compound shape(s) (walls: every chunk), as Bullet
+  // sees them now, to `out`.
+  void collision_boxes(BodyHandle body, std::vector<ShapeBox>& out) const;
   // Children of the body's compound shape(s): the greedy-merged box count.
   std::size_t shape_box_count(BodyHandle body) const;
 

@@ -17,3 +17,18 @@ void frame_costs_panel(std::span<const PhaseTime> phases, double budget_ms, std:
                        std::span<const float> cpu_history_ms);
 
 }  // namespace rubble::ui
+
+namespace rubble::ui {
+
+// The debug-view controls (the 2011 study's octree view, plus collision shapes): edits the
+// values in place; `max_level` bounds the level slider.
+struct ViewControls {
+  bool collision_shapes = false;
+  bool show_octree_level = false;
+  int octree_level = 2;
+  int max_level = 8;
+  bool paused = false;
+};
+void view_panel(ViewControls& controls);
+
+}  // namespace rubble::ui
