@@ -109,11 +109,7 @@ Image GlContext::read_window() const {
   glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.rgba.data());
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h / 2; ++y)
-    std::swap_ranges(im.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
-                     im.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                     im.rgba.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+  im.flip_rows();  // GL's first row is the bottom one
   return im;
 }
 

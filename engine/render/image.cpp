@@ -1,5 +1,7 @@
 #include "rubble/render/image.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -7,6 +9,14 @@
 #include <stb_image_write.h>
 
 namespace rubble::render {
+
+void Image::flip_rows() {
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     rgba.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
+}
 
 Image Image::filled(int width, int height, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a) {
   Image im;

@@ -52,12 +52,7 @@ Image RenderTarget::read_color() const {
   im.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTextureImage(color_, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(im.rgba.size()), im.rgba.data());
-  // GL's first row is the bottom one; images are stored top row first.
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_ / 2; ++y)
-    std::swap_ranges(im.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
-                     im.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                     im.rgba.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
+  im.flip_rows();  // GL's first row is the bottom one
   return im;
 }
 

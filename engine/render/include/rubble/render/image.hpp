@@ -16,6 +16,8 @@ struct Image {
   std::vector<std::uint8_t> rgba;  // width * height * 4, top row first
 
   static Image filled(int width, int height, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255);
+  // Reverses the row order: GL reads the bottom row first, images keep the top row first.
+  void flip_rows();
   const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
   std::uint8_t* pixel(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
