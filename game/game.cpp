@@ -294,7 +294,7 @@ Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {
 }
 
 void Game::finish_octrees() {
-  octrees_.wait_idle();
+  octrees_.finish([this](physics::BodyHandle h) { return volume_of(h); }, counters_.frames);
   const auto published = octrees_.collect(counters_.frames);
   if (renderer_) renderer_->objects().apply(published, octrees_.removed());
 }

@@ -25,8 +25,7 @@ void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const
         t = Tracked{};
         t.body = e.body;
         t.created_frame = frame;
-        const voxel::MaterialVolume* vol = volumes(e.body);
-        t.palette = vol ? &vol->palette : nullptr;
+        if (const voxel::MaterialVolume* vol = volumes(e.body)) t.palette = vol->palette;
         dirty_keys_.push_back(k);
         break;
       }
@@ -50,16 +49,31 @@ void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const
     }
   }
 
+  // Edits that waited for an old build are tried again with this frame's.
+  dirty_keys_.insert(dirty_keys_.end(), deferred_keys_.begin(), deferred_keys_.end());
+  deferred_keys_.clear();
   std::sort(dirty_keys_.begin(), dirty_keys_.end());
   dirty_keys_.erase(std::unique(dirty_keys_.begin(), dirty_keys_.end()), dirty_keys_.end());
   for (const std::uint64_t k : dirty_keys_) {
     auto it = objects_.find(k);
     if (it == objects_.end()) continue;
-    const voxel::MaterialVolume* vol = volumes(it->second.body);
+    Tracked& t = it->second;
+    const voxel::MaterialVolume* vol = volumes(t.body);
     if (vol == nullptr) continue;
-    const float priority = screen_size ? screen_size(it->second.body)
-                                       : static_cast<float>(vol->indices.data().size());
-    submit(it->second, *vol, priority);
+    // Not shown up to date for too long (edits keep cancelling its builds): let the build in
+    // flight finish and send the newer edits after it.
+    const std::uint64_t waiting_since = !t.ever_complete            ? t.created_frame
+                                        : t.edits_unshown.empty() ? frame
+                                                                  : t.edits_unshown.front().frame;
+    const bool build_running = std::any_of(t.in_flight.begin(), t.in_flight.end(), [](const InFlight& f) {
+      return !f.build->done() && !f.build->cancelled();
+    });
+    if (build_running && frame - waiting_since >= kMaxCancelAgeFrames) {
+      deferred_keys_.push_back(k);
+      continue;
+    }
+    const float priority = screen_size ? screen_size(t.body) : static_cast<float>(vol->indices.data().size());
+    submit(t, *vol, priority);
   }
 }
 
@@ -101,8 +115,10 @@ void ObjectOctrees::take_finished(Tracked& t, const std::shared_ptr<octree::Prog
   const InFlight done = *it;
   t.in_flight.erase(it);
   const std::uint64_t v = build->version();
-  if (t.ever_complete && v <= t.complete_version) return;  // an older build finished late
-  if (!t.in_flight.empty()) ++stats_.builds_superseded;     // newer edits are being built
+  if (t.ever_complete && v <= t.complete_version) {  // an older build finished late
+    ++stats_.builds_superseded;
+    return;
+  }
   // Done builds are no longer touched by any worker: their pyramid is the new base.
   t.complete_builder = build->builder();
   t.complete_octree = build->latest();
@@ -118,7 +134,7 @@ void ObjectOctrees::publish(Tracked& t, const InFlight& from, std::shared_ptr<co
   p.body = t.body;
   p.octree = std::move(tree);
   p.snapshot = from.snapshot;
-  p.palette = t.palette;
+  p.palette = &t.palette;
   p.first = !t.ever_published;
   const std::uint64_t v = from.snapshot->version();
   const bool complete = p.octree->complete;
@@ -160,12 +176,21 @@ std::span<const OctreePublication> ObjectOctrees::collect(std::uint64_t frame) {
   }
   // Objects that have never been complete show their coarse levels as they appear.
   for (auto& [k, t] : objects_) {
+    std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled() && !f.build->done(); });
     if (t.ever_complete || t.in_flight.empty()) continue;
     const InFlight& newest = t.in_flight.back();
     std::shared_ptr<const octree::Octree> latest = newest.build->latest();
     if (latest && !latest->complete && latest->ready_level > t.published_level) publish(t, newest, latest, frame);
   }
   return publications_;
+}
+
+void ObjectOctrees::finish(const VolumeLookup& volumes, std::uint64_t frame) {
+  scheduler_.wait_idle();
+  while (!deferred_keys_.empty()) {
+    schedule({}, volumes, frame);  // nothing runs now, so nothing is deferred again
+    scheduler_.wait_idle();
+  }
 }
 
 std::shared_ptr<const octree::Octree> ObjectOctrees::published(physics::BodyHandle body) const {

@@ -49,6 +49,11 @@ struct OctreeSyncStats {
 
 class ObjectOctrees {
  public:
+  // An object not shown up to date for this many frames keeps the build in flight even when
+  // newer edits arrive (they wait for it and go into the next build), so an object edited
+  // every frame still completes.
+  static constexpr std::uint64_t kMaxCancelAgeFrames = 8;
+
   // threads: worker threads of the pool (0 = hardware threads - 1).
   explicit ObjectOctrees(octree::BuildScheduler::Backend backend = octree::BuildScheduler::Backend::Pool,
                          int threads = 0);
@@ -75,6 +80,9 @@ class ObjectOctrees {
   std::shared_ptr<const octree::Octree> published(physics::BodyHandle body) const;
   // Blocks until every queued build has finished (tests, end of a headless run).
   void wait_idle() { scheduler_.wait_idle(); }
+  // Blocks until every edit so far is built, those that waited for an old build included;
+  // collect() then publishes them.
+  void finish(const VolumeLookup& volumes, std::uint64_t frame);
   std::size_t tracked() const { return objects_.size(); }
   int threads() const { return scheduler_.threads(); }
   const OctreeSyncStats& stats() const { return stats_; }
@@ -92,7 +100,7 @@ class ObjectOctrees {
   };
   struct Tracked {
     physics::BodyHandle body;
-    const voxel::Palette* palette = nullptr;
+    voxel::Palette palette;  // a copy: the body (and its volume) may go before a publication is used
     // Builds queued or running; the last one is the newest. Cancelled ones are dropped.
     std::vector<InFlight> in_flight;
     // From the last complete build: its pyramid (never shared with a running build: each
@@ -123,7 +131,7 @@ class ObjectOctrees {
   std::unordered_map<std::uint64_t, Tracked> objects_;
   std::vector<OctreePublication> publications_;
   std::vector<physics::BodyHandle> removed_, removed_pending_;
-  std::vector<std::uint64_t> dirty_keys_;
+  std::vector<std::uint64_t> dirty_keys_, deferred_keys_;
   OctreeSyncStats stats_;
 };
 

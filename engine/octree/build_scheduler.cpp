@@ -1,12 +1,13 @@
 #include "rubble/octree/build_scheduler.hpp"
 
 #include <algorithm>
+#include <thread>
 
 #include "rubble/core/parallel.hpp"
 
 #if !defined(__SANITIZE_THREAD__)
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
-#include <tbb/task_group.h>
 #endif
 
 namespace rubble::octree {
@@ -19,9 +20,18 @@ struct BuildScheduler::Impl {
 #else
 struct BuildScheduler::Impl {
   // No slot reserved for the main thread: it only submits and collects, the workers build.
-  explicit Impl(int threads) : arena(threads, 0) {}
+  // Jobs are enqueued, never executed: task_arena::execute would make the main thread wait
+  // for a free slot, i.e. for a worker to finish a whole build.
+  explicit Impl(int threads) : arena(threads, 0) {
+    // oneTBB runs at most cores - 1 workers unless told otherwise; only ever raise the limit
+    // (the smallest of several global_controls wins).
+    const int hw = static_cast<int>(std::thread::hardware_concurrency());
+    if (threads + 1 > hw)
+      more_workers = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                           static_cast<std::size_t>(threads + 1));
+  }
+  std::unique_ptr<tbb::global_control> more_workers;
   tbb::task_arena arena;
-  tbb::task_group group;
 };
 #endif
 
@@ -44,9 +54,8 @@ BuildScheduler::~BuildScheduler() {
   }
   changed_.notify_all();
   for (auto& w : workers_) w.join();
-#if !defined(__SANITIZE_THREAD__)
-  if (impl_) impl_->arena.execute([this] { impl_->group.wait(); });
-#endif
+  // Enqueued pool tasks touch this scheduler until their very last statement.
+  while (pool_tasks_.load(std::memory_order_acquire) > 0) std::this_thread::yield();
 }
 
 void BuildScheduler::submit(std::uint64_t object_id, std::shared_ptr<ProgressiveBuild> build, float screen_size,
@@ -65,8 +74,10 @@ void BuildScheduler::submit(std::uint64_t object_id, std::shared_ptr<Progressive
         ++it;
       }
     }
+    // A running build that is already complete is not stale: it is delivered, and the caller
+    // decides by its version.
     for (Job& j : running_)
-      if (j.object_id == object_id) j.build->cancel();
+      if (j.object_id == object_id && !j.build->done()) j.build->cancel();
     queue_.push_back({object_id, std::move(build), screen_size, edit_time_ns});
     ++in_flight_;
   }
@@ -75,7 +86,11 @@ void BuildScheduler::submit(std::uint64_t object_id, std::shared_ptr<Progressive
     return;
   }
 #if !defined(__SANITIZE_THREAD__)
-  impl_->arena.execute([this] { impl_->group.run([this] { run_one(); }); });
+  pool_tasks_.fetch_add(1, std::memory_order_relaxed);
+  impl_->arena.enqueue([this] {
+    run_one();
+    pool_tasks_.fetch_sub(1, std::memory_order_release);  // last touch of `this`
+  });
 #endif
 }
 
@@ -97,7 +112,8 @@ void BuildScheduler::run_one() {
     std::lock_guard lock(mutex_);
     running_.erase(std::find_if(running_.begin(), running_.end(),
                                 [&](const Job& j) { return j.build == job.build; }));
-    if (job.build->done() && !job.build->cancelled())
+    // Complete is complete, even if a newer submission asked it to stop after its last unit.
+    if (job.build->done())
       finished_.push_back({job.object_id, job.build});
     else
       ++cancelled_;
@@ -125,9 +141,6 @@ std::vector<BuildScheduler::Finished> BuildScheduler::collect() {
 }
 
 void BuildScheduler::wait_idle() {
-#if !defined(__SANITIZE_THREAD__)
-  if (impl_) impl_->arena.execute([this] { impl_->group.wait(); });
-#endif
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return in_flight_ == 0; });
 }

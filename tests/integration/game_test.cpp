@@ -3,13 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstring>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "game.hpp"
 #include "object_octrees.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/core/rng.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/physics/scenarios.hpp"
+#include "rubble/voxel/edits.hpp"
 #include "test_support.hpp"
 
 namespace rubble::game {
@@ -95,6 +100,44 @@ TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
   EXPECT_EQ(octrees.stats().builds_submitted, 6u);
 }
 
+// Edits every frame, each far faster than a build: builds younger than kMaxCancelAgeFrames
+// are cancelled, an older one is left to finish, so the object still reaches the screen
+// complete.
+TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
+  voxel::MaterialVolume object = physics::solid_volume({128, 128, 64});
+  {
+    // Random voxels: no two children average the same, so the tree is as big as it gets
+    // (a regular checkerboard would collapse under the 2011 rule).
+    Rng rng(5);
+    for (auto& v : object.indices.mutable_data()) v = (rng.next_u64() & 1) ? 1 : 0;
+  }
+  const physics::BodyHandle h{0, 1};
+  const ObjectOctrees::VolumeLookup lookup = [&](physics::BodyHandle) { return &object; };
+  ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
+  std::vector<physics::VolumeEvent> events{
+      {physics::VolumeEvent::Kind::Created, h, {glm::ivec3(0), object.indices.dims()}, object.indices.version()}};
+  // A frame lasts a quarter of a full build of this volume, so without the rule no build
+  // would ever finish: each is cancelled by the next frame's edit.
+  const std::int64_t t0 = now_ns();
+  (void)full_build(object.indices);
+  const auto frame_time = std::chrono::nanoseconds((now_ns() - t0) / 4);
+  std::uint64_t frame = 0;
+  for (; frame < 400 && octrees.stats().complete_publications == 0; ++frame) {
+    octrees.schedule(events, lookup, frame);
+    (void)octrees.collect(frame);
+    const glm::vec3 centre(4.0f + static_cast<float>(frame % 120), 64.0f, 32.0f);
+    const voxel::DirtyBox dirty = voxel::set_sphere(object.indices, centre, 2.0f, std::uint8_t{1});
+    events = {{physics::VolumeEvent::Kind::Edited, h, dirty, object.indices.version()}};
+    std::this_thread::sleep_for(frame_time);
+  }
+  EXPECT_GT(octrees.stats().builds_superseded, 0u);
+  EXPECT_GT(octrees.stats().complete_publications, 0u) << "every build was cancelled by the next edit";
+  octrees.schedule(events, lookup, frame);
+  octrees.finish(lookup, frame);  // the edits that waited go out too
+  (void)octrees.collect(frame);
+  EXPECT_TRUE(same_octree(*octrees.published(h), full_build(object.indices)));
+}
+
 TEST(Game, DemoWithoutARendererBreaksThingsAndKeepsEveryOctreeTrue) {
   auto scene = make_scene("demo", test::testdata_dir());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
@@ -132,7 +175,9 @@ TEST(Game, DemoWithoutARendererBreaksThingsAndKeepsEveryOctreeTrue) {
   EXPECT_GT(checked, 7);
   const nlohmann::json report = game.report_json();
   EXPECT_TRUE(report["renderer"].is_null());
-  EXPECT_GT(report["octrees"]["incremental_builds"].get<int>(), 0);
+  // Edits led to rebuilds (whether they could be incremental depends on how fast the first
+  // full builds finished on this machine; ObjectOctrees' own tests pin that down).
+  EXPECT_GT(report["octrees"]["builds_submitted"].get<int>(), checked);
 }
 
 // Same replay, same state, whatever runs the octree jobs: they read snapshots and never feed

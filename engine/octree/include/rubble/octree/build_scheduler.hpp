@@ -5,6 +5,7 @@
 // object cancels its queued or running one (it is stale). The main thread collects finished
 // builds and publishes them; workers only produce data.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -66,6 +67,7 @@ class BuildScheduler {
   int in_flight_ = 0;  // queued + running
   bool stopping_ = false;
   std::vector<std::thread> workers_;  // the dedicated thread, or the pool under ThreadSanitizer
+  std::atomic<int> pool_tasks_{0};    // oneTBB tasks enqueued and not yet returned
 };
 
 }  // namespace rubble::octree
