@@ -71,7 +71,9 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
   }
   const nlohmann::json report = game.report_json();
   print_summary(game, report);
-  if (game.has_renderer()) {
+  if (game.has_renderer() && frames == 0) {
+    std::printf("no frames run, so no screenshot\n");
+  } else if (game.has_renderer()) {
     auto image = game.screenshot();
     if (!image) return fail(image.error().message);
     if (auto ok = render::write_png(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
@@ -105,6 +107,8 @@ int run_play(const PlayOptions& o) {
 
   bool window = !o.no_render && !o.headless && (o.window || display_available());
   const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
+  if (!o.size.empty())
+    if (auto size = parse_size(o.size); !size) return fail(size.error().message);
   auto start = [&](Scene s) -> Result<std::unique_ptr<Game>> {
     auto size = parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
     if (!size) return size.error();
@@ -121,9 +125,10 @@ int run_play(const PlayOptions& o) {
   };
   auto game = start(std::move(scene).value());
   if (!game && window && !o.window) {
-    // A display was found but gave no GL 4.5 window (a remote X server, say): the main job
-    // still runs, headless.
-    std::printf("rubble play: no window (%s); running headless instead\n", game.error().message.c_str());
+    // A display was found but the game did not start in a window (most often: no GL 4.5
+    // window on it, a remote X server, say): the main job still runs, headless. Whatever else
+    // went wrong fails again there and is reported.
+    std::printf("rubble play: could not start in a window (%s); trying headless\n", game.error().message.c_str());
     window = false;
     auto again = make_scene(o.scene, data, o.seed);
     if (!again) return fail(again.error().message);

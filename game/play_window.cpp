@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -75,10 +76,10 @@ int run_window(Game& game, const PlayOptions& options) {
       if (e.type == SDL_KEYDOWN && !imgui.wants_keyboard()) {
         if (e.key.keysym.sym == SDLK_ESCAPE) running = false;
         if (e.key.keysym.sym == SDLK_b && game.world() != nullptr) {
+          // Where the pointer's ray first meets something (an object or the ground).
           const render::Ray r = pointer_ray(mouse_x, mouse_y);
-          // Where the pointer's ray meets the ground, or 5 m out.
-          const float t = r.direction.y < -1e-3f ? -r.origin.y / r.direction.y : 5.0f;
-          game.blast(glm::dvec3(r.origin + r.direction * std::min(t, 30.0f)));
+          const glm::dvec3 from(r.origin);
+          if (auto hit = game.world()->ray_cast(from, from + glm::dvec3(r.direction) * 100.0)) game.blast(hit->point);
         }
       }
       if (e.type == SDL_MOUSEMOTION) {
@@ -89,14 +90,18 @@ int run_window(Game& game, const PlayOptions& options) {
           orbit.elevation = std::clamp(orbit.elevation + 0.4f * static_cast<float>(e.motion.yrel), -5.0f, 85.0f);
         }
       }
+      // Releasing the orbit button ends the drag wherever the pointer is.
+      if (e.type == SDL_MOUSEBUTTONUP && e.button.button == SDL_BUTTON_RIGHT) dragging = false;
       if (imgui.wants_mouse()) continue;
       if (e.type == SDL_MOUSEBUTTONDOWN && e.button.button == SDL_BUTTON_LEFT && game.world() != nullptr) {
         const render::Ray r = pointer_ray(e.button.x, e.button.y);
         game.fire(glm::dvec3(r.origin + r.direction * 0.3f), r.direction * 300.0f);
       }
       if (e.type == SDL_MOUSEBUTTONDOWN && e.button.button == SDL_BUTTON_RIGHT) dragging = true;
-      if (e.type == SDL_MOUSEBUTTONUP && e.button.button == SDL_BUTTON_RIGHT) dragging = false;
-      if (e.type == SDL_MOUSEWHEEL) orbit.distance = std::clamp(orbit.distance * (e.wheel.y > 0 ? 0.9f : 1.1f), 0.5f, 8.0f);
+      if (e.type == SDL_MOUSEWHEEL && e.wheel.y != 0) {
+        const int y = e.wheel.direction == SDL_MOUSEWHEEL_FLIPPED ? -e.wheel.y : e.wheel.y;
+        orbit.distance = std::clamp(orbit.distance * (y > 0 ? 0.9f : 1.1f), 0.5f, 8.0f);
+      }
     }
     game.camera = orbit.camera();
   };
@@ -117,6 +122,7 @@ int run_window(Game& game, const PlayOptions& options) {
     imgui.end_frame();
   };
   const int frame_limit = options.frames;  // -1: until the window closes
+  std::string write_failure;
   std::uint64_t frames = 0;
   hooks.present = [&] {
     // The last frame of a limited run is kept as window.png, UI and all, before it is shown.
@@ -124,7 +130,10 @@ int run_window(Game& game, const PlayOptions& options) {
       std::error_code ec;
       std::filesystem::create_directories(options.out, ec);
       const std::filesystem::path png = std::filesystem::path(options.out) / "window.png";
-      if (render::write_png(png, game.gl_context()->read_window()).ok()) std::printf("wrote %s\n", png.string().c_str());
+      if (auto ok = render::write_png(png, game.gl_context()->read_window()); ok)
+        std::printf("wrote %s\n", png.string().c_str());
+      else
+        write_failure = ok.error().message;
     }
     game.gl_context()->swap();
   };
@@ -143,8 +152,13 @@ int run_window(Game& game, const PlayOptions& options) {
   std::error_code ec;
   std::filesystem::create_directories(options.out, ec);
   const std::filesystem::path report = std::filesystem::path(options.out) / "cost.json";
-  if (auto ok = write_file_text(report, game.report_json().dump(2) + "\n"); ok)
-    std::printf("%s\nwrote %s\n", game.costs().table().c_str(), report.string().c_str());
+  std::printf("%s", game.costs().table().c_str());
+  if (auto ok = write_file_text(report, game.report_json().dump(2) + "\n"); !ok) write_failure = ok.error().message;
+  if (!write_failure.empty()) {
+    std::fprintf(stderr, "rubble play: %s\n", write_failure.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", report.string().c_str());
   return 0;
 }
 

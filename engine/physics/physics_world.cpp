@@ -285,6 +285,19 @@ glm::dquat PhysicsWorld::volume_orientation(BodyHandle h) const {
   RUBBLE_ASSERT(b && b->voxels, "volume_orientation needs a voxel body");
   return gl(impl_->volume_to_world(*b).getRotation());
 }
+std::optional<RayHit> PhysicsWorld::ray_cast(glm::dvec3 from, glm::dvec3 to) const {
+  const btVector3 a = impl_->to_bullet(from), b = impl_->to_bullet(to);
+  btCollisionWorld::ClosestRayResultCallback hit(a, b);
+  impl_->world.rayTest(a, b, hit);
+  if (!hit.hasHit()) return std::nullopt;
+  RayHit out;
+  out.point = impl_->to_world(hit.m_hitPointWorld);
+  const int slot = hit.m_collisionObject->getUserIndex();
+  if (slot >= 0 && static_cast<std::size_t>(slot) < impl_->bodies.size() && impl_->bodies[slot].alive)
+    out.body = impl_->handle_of(static_cast<std::uint32_t>(slot));
+  return out;
+}
+
 void PhysicsWorld::collision_boxes(BodyHandle h, std::vector<ShapeBox>& out) const {
   const Body* b = impl_->get(h);
   if (!b || !b->voxels) return;

@@ -162,6 +162,39 @@ TEST(PhysicsWorldBasics, CentreOfMassOfAnLShapedPropIsTheVoxelCentre) {
   EXPECT_EQ(world.shape_box_count(h.value()), 2u);
 }
 
+TEST(PhysicsWorld, RayCastsCollisionBoxesAndVolumePose) {
+  PhysicsWorld world;
+  world.add_ground_plane();
+  VoxelBodyDesc d;
+  d.volume = solid_volume({20, 10, 2});
+  d.voxel_size = 0.1f;
+  d.is_static = true;
+  d.position = glm::dvec3(-1.0, 0.0, -0.1);
+  d.orientation = glm::angleAxis(0.3, glm::dvec3(0.0, 1.0, 0.0));
+  const BodyHandle wall = world.add_voxel_body(std::move(d)).value();
+  // Straight at the wall's face from in front: the wall, on its surface.
+  auto hit = world.ray_cast({0.0, 0.5, 5.0}, {0.0, 0.5, -5.0});
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->body, wall);
+  EXPECT_LT(hit->point.z, 0.5);
+  EXPECT_GT(hit->point.z, -0.5);
+  // Down beside it: the ground, which is no body.
+  auto ground = world.ray_cast({4.0, 2.0, 0.0}, {4.0, -2.0, 0.0});
+  ASSERT_TRUE(ground.has_value());
+  EXPECT_FALSE(ground->body.valid());
+  EXPECT_NEAR(ground->point.y, 0.0, 1e-4);
+  EXPECT_FALSE(world.ray_cast({4.0, 2.0, 0.0}, {4.0, 1.0, 0.0}).has_value());
+  // The drawn pose is the one the volume was placed with; the collision boxes cover the voxels.
+  const glm::dquat q = world.volume_orientation(wall);
+  EXPECT_NEAR(std::abs(glm::dot(q, glm::angleAxis(0.3, glm::dvec3(0.0, 1.0, 0.0)))), 1.0, 1e-5);
+  std::vector<ShapeBox> boxes;
+  world.collision_boxes(wall, boxes);
+  ASSERT_FALSE(boxes.empty());
+  double volume = 0.0;
+  for (const ShapeBox& b : boxes) volume += 8.0 * b.half_extents.x * b.half_extents.y * b.half_extents.z;
+  EXPECT_NEAR(volume, 20 * 10 * 2 * 0.001, 0.05 * 20 * 10 * 2 * 0.001);  // margins aside
+}
+
 TEST(PhysicsFracture, WallPieceThatLosesItsAnchorFalls) {
   PhysicsWorld world;
   world.add_ground_plane(0.0);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -77,6 +78,12 @@ struct ShapeBox {
   glm::dvec3 centre{0.0};
   glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
   glm::vec3 half_extents{0.0f};
+};
+
+// What a ray met first: a body (invalid handle for the ground) and where.
+struct RayHit {
+  BodyHandle body;
+  glm::dvec3 point{0.0};
 };
 
 // A hit or an explosion on one voxel object: carve a sphere and push.
@@ -154,6 +161,8 @@ class PhysicsWorld {
   glm::dvec3 volume_corner(BodyHandle body) const;
   // The rotation from the volume's axes to the world's (the renderer places objects with it).
   glm::dquat volume_orientation(BodyHandle body) const;
+  // The first thing the segment from -> to meets (any body, or the ground), if any.
+  std::optional<RayHit> ray_cast(glm::dvec3 from, glm::dvec3 to) const;
   // Appends the boxes of a voxel body's compound shape(s) (walls: every chunk), as Bullet
   // sees them now, to `out`.
   void collision_boxes(BodyHandle body, std::vector<ShapeBox>& out) const;
