@@ -110,6 +110,15 @@ std::size_t GpuVolume::update_region(const voxel::Volume16& volume, const voxel:
   return bytes;
 }
 
+std::vector<std::uint8_t> GpuVolume::download8() const {
+  RUBBLE_ASSERT(kind_ != VolumeKind::Scalar16, "GpuVolume::download8: a 16-bit texture");
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(dims_.x) * dims_.y * dims_.z);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureImage(volume_tex_, 0, kind_ == VolumeKind::Material ? GL_RED_INTEGER : GL_RED, GL_UNSIGNED_BYTE,
+                    static_cast<GLsizei>(out.size()), out.data());
+  return out;
+}
+
 void GpuVolume::upload_lookup(const void* rgba256) {
   if (lookup_tex_ == 0) {
     glCreateTextures(GL_TEXTURE_1D, 1, &lookup_tex_);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
 
@@ -70,6 +71,19 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
     ++compared;
   });
   EXPECT_GE(compared, 7);
+  // And every texture holds its object's voxels as they are now (all builds were finished and
+  // published above, so the dirty boxes must have covered every change).
+  physics::PhysicsWorld& world = *game.world();
+  int textures = 0;
+  game.gpu_objects()->for_each([&](physics::BodyHandle h, const GpuObject& o) {
+    if (!world.alive(h)) return;
+    const auto voxels = world.volume(h)->indices.data();
+    const auto gpu = o.volume.download8();
+    ASSERT_EQ(gpu.size(), voxels.size());
+    EXPECT_TRUE(std::equal(gpu.begin(), gpu.end(), voxels.begin())) << world.volume(h)->name;
+    ++textures;
+  });
+  EXPECT_GE(textures, 7);
 
   // The collision-shape view draws the merged boxes (green) over the objects.
   auto green_pixels = [](const render::Image& im) {

@@ -4,6 +4,7 @@
 // as a 1D texture. After an edit only the dirty box is uploaded (glTexSubImage3D).
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -36,6 +37,8 @@ class GpuVolume {
   std::size_t update_region(const voxel::Volume8& volume, const voxel::DirtyBox& box);
   std::size_t update_region(const voxel::Volume16& volume, const voxel::DirtyBox& box);
   void set_palette(const voxel::Palette& palette);
+  // Reads the 8-bit texture back, x fastest (tests: what the GPU holds).
+  std::vector<std::uint8_t> download8() const;
   void set_transfer_function(const voxel::TransferFunction& tf);
 
   VolumeKind kind() const { return kind_; }
