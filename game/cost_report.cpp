@@ -52,12 +52,18 @@ void CostReport::add_frame(const ProfileFrame& frame) {
   // Totals per name this frame (a name may be opened several times).
   for (std::size_t i = 0; i < frame.sample_count; ++i) {
     const ProfileSample& s = frame.samples[i];
-    auto it = per_name_.find(s.name);
-    if (it == per_name_.end()) {
-      it = per_name_.emplace(s.name, std::vector<double>()).first;
-      insert_name(frame, i);
+    // Names are string literals: look them up by address first, so a frame allocates nothing
+    // once every scope has been seen (the same text at two addresses shares one series).
+    auto known = by_address_.find(s.name);
+    if (known == by_address_.end()) {
+      auto it = per_name_.find(s.name);
+      if (it == per_name_.end()) {
+        it = per_name_.emplace(s.name, std::vector<double>()).first;
+        insert_name(frame, i);
+      }
+      known = by_address_.emplace(s.name, &it->second).first;
     }
-    std::vector<double>& v = it->second;
+    std::vector<double>& v = *known->second;
     if (v.size() < index + 1) v.resize(index + 1, 0.0);
     v[index] += ns_to_ms(s.duration_ns);
   }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,8 @@ class CostReport {
  private:
   void insert_name(const ProfileFrame& frame, std::size_t sample);
   std::vector<double> frame_ms_, cpu_frame_ms_, no_render_ms_;
-  std::map<std::string, std::vector<double>> per_name_;
+  std::map<std::string, std::vector<double>> per_name_;     // node-based: pointers stay valid
+  std::unordered_map<const char*, std::vector<double>*> by_address_;
   std::vector<std::pair<std::string, std::uint32_t>> names_;
   std::uint64_t dropped_samples_ = 0;
 };
