@@ -61,8 +61,8 @@ Result<void> Game::load() {
   if (!scene_.needs_physics()) {
     // Nothing moves: the objects live here and no physics world is ever made.
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-      statics_.push_back({std::move(scene_.objects[i])});
-      const auto& vol = statics_.back().desc.volume.indices;
+      statics_.push_back(std::move(scene_.objects[i]));
+      const auto& vol = statics_.back().volume.indices;
       static_events_.push_back({physics::VolumeEvent::Kind::Created,
                                 {static_cast<std::uint32_t>(i), 1}, {glm::ivec3(0), vol.dims()}, vol.version()});
     }
@@ -154,7 +154,7 @@ void Game::expire_projectiles() {
 }
 
 const voxel::MaterialVolume* Game::volume_of(physics::BodyHandle h) const {
-  if (!statics_.empty()) return h.index < statics_.size() ? &statics_[h.index].desc.volume : nullptr;
+  if (!statics_.empty()) return h.index < statics_.size() ? &statics_[h.index].volume : nullptr;
   const physics::PhysicsWorld* w = simulation_.existing_world();
   return w != nullptr && w->alive(h) ? w->volume(h) : nullptr;
 }
@@ -162,7 +162,7 @@ const voxel::MaterialVolume* Game::volume_of(physics::BodyHandle h) const {
 std::optional<glm::mat4> Game::model_of(physics::BodyHandle h) const {
   if (!statics_.empty()) {
     if (h.index >= statics_.size()) return std::nullopt;
-    const SceneObject& o = statics_[h.index].desc;
+    const SceneObject& o = statics_[h.index];
     glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(o.position));
     m = m * glm::mat4_cast(glm::quat(yaw(o.yaw_degrees)));
     return glm::scale(m, glm::vec3(o.voxel_size));
@@ -246,9 +246,7 @@ Result<void> Game::render_frame() {
       if (model && o.uploaded) render::add_octree_level(lines, *o.uploaded, debug_view.octree_level, *model);
     });
   }
-  RUBBLE_TRY(double gpu_ms, renderer_->draw(camera, objects));
-  (void)gpu_ms;
-  return success();
+  return renderer_->draw(camera, objects);
 }
 
 Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {

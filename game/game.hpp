@@ -130,9 +130,6 @@ class Game {
   std::optional<glm::mat4> model_of(physics::BodyHandle h) const;
   float screen_size(physics::BodyHandle h) const;
 
-  struct StaticObject {
-    SceneObject desc;
-  };
   struct LiveProjectile {
     physics::BodyHandle body;
     double fired_at = 0.0;
@@ -145,7 +142,7 @@ class Game {
   physics::Simulation simulation_;
   ObjectOctrees octrees_;
   std::unique_ptr<Renderer> renderer_;
-  std::vector<StaticObject> statics_;               // scenes without physics
+  std::vector<SceneObject> statics_;                 // scenes without physics
   std::vector<physics::VolumeEvent> static_events_;  // their Created events, sent once
   std::size_t next_shot_ = 0, next_blast_ = 0;
   std::vector<LiveProjectile> projectiles_;

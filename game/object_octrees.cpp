@@ -94,17 +94,15 @@ void ObjectOctrees::submit(Tracked& t, const voxel::MaterialVolume& volume, floa
   } else {
     build = std::make_shared<octree::ProgressiveBuild>(reader, octree::BuildSettings{});
   }
-  // The scheduler cancels the object's queued or running build: it is stale now.
-  for (InFlight& f : t.in_flight)
-    if (!f.build->done()) {
-      f.build->cancel();
-      ++stats_.builds_superseded;
-    }
-  std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled(); });
-  t.in_flight.push_back({build, snapshot});
-  ++stats_.builds_submitted;
+  // The scheduler cancels the object's queued or running build (it is stale now); a
+  // complete one is still delivered.
+  stats_.builds_superseded += static_cast<std::uint64_t>(
+      std::count_if(t.in_flight.begin(), t.in_flight.end(), [](const InFlight& f) { return !f.build->done(); }));
   const std::int64_t edit_time = t.edits_unshown.empty() ? now_ns() : t.edits_unshown.front().time_ns;
-  scheduler_.submit(key(t.body), std::move(build), priority, edit_time);
+  scheduler_.submit(key(t.body), build, priority, edit_time);
+  std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled() && !f.build->done(); });
+  t.in_flight.push_back({std::move(build), snapshot});
+  ++stats_.builds_submitted;
 }
 
 void ObjectOctrees::take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build,
@@ -158,7 +156,6 @@ void ObjectOctrees::publish(Tracked& t, const InFlight& from, std::shared_ptr<co
   }
   if (p.first) stats_.create_to_first_level_frames.push_back(static_cast<int>(frame - t.created_frame));
   t.ever_published = true;
-  t.published_version = v;
   t.published_level = p.octree->ready_level;
   ++stats_.publications;
   publications_.push_back(std::move(p));

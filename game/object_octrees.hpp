@@ -112,7 +112,6 @@ class ObjectOctrees {
     // yet shown complete (the delay figures), oldest first.
     std::vector<Edit> edits_since_complete;
     std::vector<Edit> edits_unshown;
-    std::uint64_t published_version = 0;
     int published_level = -1;  // of a partial publication; depth once complete
     bool ever_published = false;
     bool ever_complete = false;

@@ -18,7 +18,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const render::GlContextSettin
   return r;
 }
 
-Result<double> Renderer::draw(const render::Camera& camera, std::span<const render::RenderObject> objects) {
+Result<void> Renderer::draw(const render::Camera& camera, std::span<const render::RenderObject> objects) {
   render::RenderSettings rs;
   rs.mode = render::RenderMode::Solid;
   rs.traversal = render::Traversal::Octree;
@@ -30,7 +30,8 @@ Result<double> Renderer::draw(const render::Camera& camera, std::span<const rend
     if (lines_->line_count() > 0) lines_->draw(*target_, camera);
   }
   RUBBLE_PROFILE_SCOPE("render.gpu");
-  return timer_->end_ms();
+  (void)timer_->end_ms();  // waits for the GPU; the scope above records the time
+  return success();
 }
 
 void Renderer::blit_to_window() { target_->blit_to_default(target_->width(), target_->height()); }

@@ -29,8 +29,8 @@ class Renderer {
   render::TimingMethod timing_method() const { return timer_->method(); }
 
   // Ray casts `objects` (octree traversal, solid mode) and the debug lines into the target.
-  // The GPU wait is its own profile scope (render.gpu); its time is also returned.
-  Result<double> draw(const render::Camera& camera, std::span<const render::RenderObject> objects);
+  // The GPU wait is its own profile scope (render.gpu).
+  Result<void> draw(const render::Camera& camera, std::span<const render::RenderObject> objects);
   // Window mode: copies the image to the window (the caller swaps after its UI).
   void blit_to_window();
   render::Image read_image() const { return target_->read_color(); }

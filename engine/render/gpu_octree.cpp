@@ -77,20 +77,23 @@ void GpuOctree::upload(const octree::Octree& tree) {
   uploaded_bytes_ += node_bytes + brick_bytes;
 }
 
-std::vector<octree::Node> GpuOctree::download_nodes(std::size_t nodes) const {
-  RUBBLE_ASSERT(nodes * sizeof(octree::Node) <= node_capacity_, "download_nodes: more than the buffer holds");
-  std::vector<octree::Node> out(nodes);
-  if (nodes > 0)
-    glGetNamedBufferSubData(node_buffer_, 0, static_cast<GLsizeiptr>(nodes * sizeof(octree::Node)), out.data());
+namespace {
+// The first `count` elements of a buffer of `capacity` bytes.
+template <class T>
+std::vector<T> read_buffer(GLuint buffer, std::size_t capacity, std::size_t count) {
+  RUBBLE_ASSERT(count * sizeof(T) <= capacity, "GpuOctree download: more than the buffer holds");
+  std::vector<T> out(count);
+  if (count > 0) glGetNamedBufferSubData(buffer, 0, static_cast<GLsizeiptr>(count * sizeof(T)), out.data());
   return out;
+}
+}  // namespace
+
+std::vector<octree::Node> GpuOctree::download_nodes(std::size_t nodes) const {
+  return read_buffer<octree::Node>(node_buffer_, node_capacity_, nodes);
 }
 
 std::vector<std::uint64_t> GpuOctree::download_bricks(std::size_t bricks) const {
-  RUBBLE_ASSERT(bricks * sizeof(std::uint64_t) <= brick_capacity_, "download_bricks: more than the buffer holds");
-  std::vector<std::uint64_t> out(bricks);
-  if (bricks > 0)
-    glGetNamedBufferSubData(brick_buffer_, 0, static_cast<GLsizeiptr>(bricks * sizeof(std::uint64_t)), out.data());
-  return out;
+  return read_buffer<std::uint64_t>(brick_buffer_, brick_capacity_, bricks);
 }
 
 bool GpuOctree::fits(const octree::Octree& tree) const {

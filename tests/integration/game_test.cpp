@@ -33,20 +33,30 @@ ObjectOctrees::VolumeLookup lookup_in(physics::PhysicsWorld& w) {
   return [&w](physics::BodyHandle h) { return w.alive(h) ? w.volume(h) : nullptr; };
 }
 
+physics::BodyHandle add_wall(physics::PhysicsWorld& world, glm::ivec3 dims) {
+  physics::VoxelBodyDesc wall;
+  wall.volume = physics::solid_volume(dims);
+  wall.voxel_size = 0.05f;
+  wall.is_static = true;
+  return world.add_voxel_body(std::move(wall)).value();
+}
+
+// Hands the world's events to the octree jobs, waits for them and collects at `frame` + 1.
+std::span<const OctreePublication> build_now(ObjectOctrees& octrees, physics::PhysicsWorld& world,
+                                             std::uint64_t frame) {
+  octrees.schedule(world.volume_events(), lookup_in(world), frame);
+  world.clear_volume_events();
+  octrees.wait_idle();
+  return octrees.collect(frame + 1);
+}
+
 TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
   physics::PhysicsWorld world;
   world.add_ground_plane();
-  physics::VoxelBodyDesc wall;
-  wall.volume = physics::solid_volume({40, 24, 6});
-  wall.voxel_size = 0.05f;
-  wall.is_static = true;
-  const physics::BodyHandle h = world.add_voxel_body(std::move(wall)).value();
+  const physics::BodyHandle h = add_wall(world, {40, 24, 6});
 
   ObjectOctrees octrees(octree::BuildScheduler::Backend::Pool, 1);
-  octrees.schedule(world.volume_events(), lookup_in(world), 0);
-  world.clear_volume_events();
-  octrees.wait_idle();
-  auto first = octrees.collect(1);
+  auto first = build_now(octrees, world, 0);
   ASSERT_FALSE(first.empty());
   const OctreePublication& p = first.back();
   EXPECT_TRUE(p.first);
@@ -59,10 +69,7 @@ TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
   const glm::dvec3 hit = world.volume_corner(h) + glm::dvec3(1.0, 0.3, 0.15);
   const physics::FractureReport r = world.apply_damage({h, hit, 0.2f, {}});
   ASSERT_GT(r.voxels_removed, 0u);
-  octrees.schedule(world.volume_events(), lookup_in(world), 2);
-  world.clear_volume_events();
-  octrees.wait_idle();
-  auto second = octrees.collect(3);
+  auto second = build_now(octrees, world, 2);
   ASSERT_FALSE(second.empty());
   const OctreePublication& q = second.back();
   EXPECT_FALSE(q.first);
@@ -76,11 +83,7 @@ TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
 
 TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
   physics::PhysicsWorld world;
-  physics::VoxelBodyDesc wall;
-  wall.volume = physics::solid_volume({64, 64, 8});
-  wall.voxel_size = 0.05f;
-  wall.is_static = true;
-  const physics::BodyHandle h = world.add_voxel_body(std::move(wall)).value();
+  const physics::BodyHandle h = add_wall(world, {64, 64, 8});
   ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
   octrees.schedule(world.volume_events(), lookup_in(world), 0);
   world.clear_volume_events();
