@@ -29,18 +29,23 @@ std::uint64_t count_solid(const voxel::Volume8& v, const voxel::DirtyBox& box_in
   return n;
 }
 
-// Cuts a prop's volume into chunks of c^3 voxels (the last ones cut to the volume).
-void init_prop_chunks(VoxelData& data, int c_in) {
+// Cuts a volume of `dims` into chunks of c^3 voxels (the last ones cut to the volume): the
+// regions of a wall's static compounds and of a prop's cached boxes.
+template <class Chunk>
+void init_chunks(std::vector<Chunk>& chunks, glm::ivec3 dims, int c_in) {
   const int c = std::max(1, c_in);
-  const glm::ivec3 dims = data.volume.indices.dims();
-  data.prop_chunks.clear();
+  chunks.clear();
   for (int z = 0; z < dims.z; z += c)
     for (int y = 0; y < dims.y; y += c)
       for (int x = 0; x < dims.x; x += c) {
-        PropChunk chunk;
+        Chunk chunk;
         chunk.region = voxel::DirtyBox{glm::ivec3(x, y, z), glm::ivec3(x, y, z) + c}.clamped(dims);
-        data.prop_chunks.push_back(std::move(chunk));
+        chunks.push_back(std::move(chunk));
       }
+}
+
+bool overlaps(const voxel::DirtyBox& a, const voxel::DirtyBox& b) {
+  return !voxel::DirtyBox{glm::max(a.min, b.min), glm::min(a.max, b.max)}.empty();
 }
 
 // Whether the object meets what the local connectivity pass assumes (VoxelData::connected):
@@ -104,7 +109,7 @@ Result<BodyHandle> PhysicsWorld::add_voxel_body(VoxelBodyDesc desc) {
   const btTransform volume_to_world(bt(desc.orientation), w.to_bullet(desc.position));
 
   if (!desc.is_static) {
-    init_prop_chunks(*data, w.settings.prop_chunk_voxels);
+    init_chunks(data->prop_chunks, data->volume.indices.dims(), w.settings.prop_chunk_voxels);
     const MassProperties mass = w.remerge_prop_chunks(*data, whole).finish();
     if (auto ok = w.check_mass(mass.mass); !ok) return make_error(name, ": ", ok.error().message);
     data->connected = check_connected(data->volume.indices, nullptr, w.islands);
@@ -123,14 +128,7 @@ Result<BodyHandle> PhysicsWorld::add_voxel_body(VoxelBodyDesc desc) {
   data->connected = check_connected(data->volume.indices, &data->anchor, w.islands);
   data->volume_from_body.setIdentity();
   data->wall_transform = volume_to_world;
-  const int c = std::max(1, w.settings.static_chunk_voxels);
-  for (int z = 0; z < dims.z; z += c)
-    for (int y = 0; y < dims.y; y += c)
-      for (int x = 0; x < dims.x; x += c) {
-        StaticChunk chunk;
-        chunk.region = voxel::DirtyBox{glm::ivec3(x, y, z), glm::ivec3(x, y, z) + c}.clamped(dims);
-        data->chunks.push_back(std::move(chunk));
-      }
+  init_chunks(data->chunks, dims, w.settings.static_chunk_voxels);
   body.voxels = std::move(data);
   body.mass = 0.0;
   w.rebuild_wall_chunks(*body.voxels, h.index, {glm::ivec3(0), dims});
@@ -142,9 +140,7 @@ Result<BodyHandle> PhysicsWorld::add_voxel_body(VoxelBodyDesc desc) {
 void PhysicsWorld::Impl::rebuild_wall_chunks(VoxelData& data, std::uint32_t slot,
                                              const voxel::DirtyBox& dirty) {
   for (StaticChunk& chunk : data.chunks) {
-    const voxel::DirtyBox overlap{glm::max(chunk.region.min, dirty.min),
-                                  glm::min(chunk.region.max, dirty.max)};
-    if (overlap.empty()) continue;
+    if (!overlaps(chunk.region, dirty)) continue;
     if (chunk.object && chunk.object->isInWorld()) world.removeRigidBody(chunk.object.get());
     chunk.object.reset();
     boxes_scratch.clear();
@@ -166,9 +162,7 @@ void PhysicsWorld::Impl::rebuild_wall_chunks(VoxelData& data, std::uint32_t slot
 MassSums PhysicsWorld::Impl::remerge_prop_chunks(VoxelData& data, const voxel::DirtyBox& dirty) {
   MassSums total;
   for (PropChunk& chunk : data.prop_chunks) {
-    const voxel::DirtyBox overlap{glm::max(chunk.region.min, dirty.min),
-                                  glm::min(chunk.region.max, dirty.max)};
-    if (!overlap.empty()) {
+    if (overlaps(chunk.region, dirty)) {
       chunk.boxes.clear();
       merge_voxel_boxes(data.volume.indices, chunk.region, chunk.boxes, merge_scratch);
       chunk.sums = {};
@@ -254,7 +248,7 @@ BodyHandle PhysicsWorld::Impl::spawn_piece(voxel::MaterialVolume piece, const Vo
   data->density = parent.density;
   data->solid_voxels = island.voxels;
   data->connected = true;  // one island by construction
-  init_prop_chunks(*data, settings.prop_chunk_voxels);
+  init_chunks(data->prop_chunks, data->volume.indices.dims(), settings.prop_chunk_voxels);
   const MassProperties mass =
       remerge_prop_chunks(*data, {glm::ivec3(0), data->volume.indices.dims()}).finish();
   const glm::vec3 corner = glm::vec3(island.bounds.min) * parent.voxel_size;
