@@ -43,6 +43,7 @@ struct BenchOptions {
   int threads = 0;
   bool quick = false;
   std::vector<std::string> only;
+  SubdivisionRule rule = SubdivisionRule::Exact;  // the production builder's rows
 };
 
 constexpr double kFrameMs = 1000.0 / 60.0;
@@ -50,7 +51,15 @@ constexpr double kFrameMs = 1000.0 / 60.0;
 struct Context {
   const BenchOptions& opt;
   int threads;
+  SubdivisionRule rule;
 };
+
+// Misclassified voxels of the volume a full-depth tree decodes to (error_per_depth's count).
+template <class T>
+std::uint64_t misclassified_voxels(const voxel::DenseVolume<T>& volume, const AlphaLut& lut, const Octree& tree) {
+  const double fraction = error_per_depth(volume, lut, tree).back().misclassified_fraction;
+  return static_cast<std::uint64_t>(std::llround(fraction * static_cast<double>(volume.voxel_count())));
+}
 
 template <class T>
 std::vector<std::uint8_t> alpha_of(const voxel::DenseVolume<T>& v, const AlphaLut& lut) {
@@ -94,7 +103,7 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
 
   // --- builders ------------------------------------------------------------------------------
   json builders = json::array();
-  const BuildSettings full{-1, 0.0f};
+  const BuildSettings full{-1, 0.0f, ctx.rule};
   for (SeedBuilder b : {SeedBuilder::BfsRecursive, SeedBuilder::BfsQueue, SeedBuilder::Dfs, SeedBuilder::Octants}) {
     SeedOctree seed;
     const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, full, b); });
@@ -122,12 +131,29 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
   }
   out["builders"] = builders;
 
+  // --- the exact rule against the study's: build time and what each decodes to ---------------
+  json rules = json::array();
+  double rule_ms[2] = {0.0, 0.0};
+  for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
+    Octree t;
+    const BuildSettings s{-1, 0.0f, rule};
+    const double ms = rule == ctx.rule ? rubble_ms : median_ms(repeats, [&] { t = build_octree(volume, lut, s); });
+    if (rule == ctx.rule) t = tree;
+    rule_ms[static_cast<int>(rule)] = ms;
+    const std::uint64_t wrong = misclassified_voxels(volume, lut, t);
+    rules.push_back({{"rule", subdivision_rule_name(rule)}, {"median_ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
+                     {"bytes", t.bytes()}, {"misclassified_voxels", wrong},
+                     {"misclassified_fraction", static_cast<double>(wrong) / static_cast<double>(volume.voxel_count())}});
+  }
+  out["rules"] = rules;
+  out["exact_over_study_ms"] = rule_ms[1] > 0 ? rule_ms[0] / rule_ms[1] : 0.0;
+
   // --- error and time per depth ----------------------------------------------------------------
   json per_depth = json::array();
   const auto errors = error_per_depth(volume, lut, tree);
   for (int d = 0; d <= L; ++d) {
     Octree t;
-    const double ms = median_ms(repeats, [&] { t = build_octree(volume, lut, {d, 0.0f}); });
+    const double ms = median_ms(repeats, [&] { t = build_octree(volume, lut, {d, 0.0f, ctx.rule}); });
     SeedOctree s;
     const double seed_ms = median_ms(1, [&] { s = build_seed_octree(volume, lut, {d, 0.0f}, SeedBuilder::Dfs); });
     per_depth.push_back({{"depth", d}, {"ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
@@ -251,6 +277,12 @@ void print_volume(const json& v) {
   }
   std::printf("rubble: %.0fx faster than seed-bfs-recursive, %.1fx than NanoVDB GridBuilder, %.1fx than OpenVDB copyFromDense\n",
               seed_ms / rubble_ms, nano_ms / rubble_ms, vdb_ms / rubble_ms);
+  for (const auto& r : v["rules"])
+    std::printf("rule %-5s %9.3f ms %10zu nodes %12zu bytes, at full depth %zu voxels misclassified (%.5f %%)\n",
+                r["rule"].get<std::string>().c_str(), r["median_ms"].get<double>(), r["nodes"].get<std::size_t>(),
+                r["bytes"].get<std::size_t>(), r["misclassified_voxels"].get<std::size_t>(),
+                100.0 * r["misclassified_fraction"].get<double>());
+  std::printf("exactness costs %.2fx the study rule's build time\n", v["exact_over_study_ms"].get<double>());
   std::printf("%5s %10s %10s %9s %12s %14s\n", "depth", "ms", "seed ms", "nodes", "alpha MAE", "misclassified");
   for (const auto& d : v["per_depth"])
     std::printf("%5d %10.3f %10.3f %9zu %12.5f %14.5f\n", d["depth"].get<int>(), d["ms"].get<double>(), d["seed_dfs_ms"].get<double>(),
@@ -277,7 +309,7 @@ int run_bench_octree(const BenchOptions& opt) {
   const int hw = static_cast<int>(std::thread::hardware_concurrency());
   const int threads = opt.threads > 0 ? opt.threads : std::max(1, hw);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  Context ctx{opt, threads};
+  Context ctx{opt, threads, opt.rule};
   auto wanted = [&](const std::string& n) {
     return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), n) != opt.only.end();
   };
@@ -286,6 +318,7 @@ int run_bench_octree(const BenchOptions& opt) {
   root["threads"] = threads;
   root["hardware_threads"] = hw;
   root["repeats"] = opt.repeats;
+  root["rule"] = subdivision_rule_name(ctx.rule);
   json volumes = json::array();
   const AlphaLut ramp = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
   const AlphaLut solid = AlphaLut::solid8();
@@ -387,6 +420,7 @@ void register_bench_octree_command(CLI::App& bench) {
   cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(CLI::Range(1, 256));
   cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)");
   cmd->add_flag("--quick", opt->quick, "Small volumes only (for tests)");
+  add_rule_option(cmd, opt->rule);
   cmd->callback([opt] { exit_code() = run_bench_octree(*opt); });
 }
 

@@ -66,6 +66,7 @@ struct RenderOptions {
   std::string endian;
   std::string mode = "solid";
   std::string renderer = "octree";
+  octree::SubdivisionRule rule = octree::SubdivisionRule::Exact;
   std::string camera = "35,20,2.2";
   std::string rotate = "0,0,0";
   std::string size = "320x240";
@@ -146,8 +147,8 @@ int run_render(const RenderOptions& o) {
       render::object_model(dims, volume.spacing(), {rotation.value()[0], rotation.value()[1], rotation.value()[2]});
 
   const std::int64_t build_start = now_ns();
-  octree::Octree tree = volume.material ? render::build_solid_octree(volume.material->indices)
-                                        : render::build_scalar_octree(*volume.scalar, settings.mode, tf, settings.iso_value);
+  octree::Octree tree = volume.material ? render::build_solid_octree(volume.material->indices, o.rule)
+                                        : render::build_scalar_octree(*volume.scalar, settings.mode, tf, settings.iso_value, o.rule);
   const double build_ms = ns_to_ms(now_ns() - build_start);
 
   render::Image image;
@@ -182,8 +183,8 @@ int run_render(const RenderOptions& o) {
   if (auto ok = render::write_png(o.out, image); !ok) return fail(ok.error().message);
   std::printf("rendered %s (%s) in %s mode with the %s ray caster, %dx%d -> %s\n", o.file.c_str(),
               voxel::dims_string(dims).c_str(), o.mode.c_str(), o.renderer.c_str(), size->x, size->y, o.out.c_str());
-  std::printf("octree: %d levels, %zu nodes, %zu bricks, built in %.2f ms\n", tree.max_level + 1, tree.nodes.size(),
-              tree.bricks.size(), build_ms);
+  std::printf("octree: %d levels, %zu nodes, %zu bricks, %s rule, built in %.2f ms\n", tree.max_level + 1,
+              tree.nodes.size(), tree.bricks.size(), octree::subdivision_rule_name(tree.rule), build_ms);
   std::printf("time: %s\n", timing.c_str());
   std::printf("steps per ray: mean %.2f, max %u, rays %llu, capped %llu\n", steps.mean, steps.max,
               static_cast<unsigned long long>(steps.rays), static_cast<unsigned long long>(steps.capped));
@@ -226,6 +227,7 @@ void register_render_command(CLI::App& app) {
   cmd->add_option("--tf", opt->tf_file, "transfer function JSON (volume mode)");
   cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: half the range)");
   cmd->add_option("--model", opt->model, ".vox: model index")->capture_default_str();
+  add_rule_option(cmd, opt->rule);
   cmd->add_option("--level", opt->level, "octree: deepest level to draw (coarser levels as blocks)");
   cmd->add_option("--max-steps", opt->max_steps, "step cap per ray")->check(CLI::Range(1, 1 << 20))->capture_default_str();
   cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(CLI::Range(0.05f, 8.0f))->capture_default_str();

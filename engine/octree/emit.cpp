@@ -54,6 +54,7 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) 
   out.max_level = max_level_;
   out.depth = depth_;
   out.threshold = threshold_;
+  out.rule = rule_;
   out.volume_version = volume_version;
   out.node_levels = out.uses_bricks() ? max_level_ - 1 : depth_ + 1;
   Node root;
@@ -82,7 +83,7 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version, 
   begin_emit(e, volume_version);
   if (!previous) return;
   RUBBLE_ASSERT(previous->complete && previous->dims == dims_ && previous->depth == depth_ &&
-                    previous->threshold == threshold_,
+                    previous->threshold == threshold_ && previous->rule == rule_,
                 "begin_emit: the previous octree must be complete and built with the same settings");
   e.previous = std::move(previous);
   e.dirty = dirty.clamped(dims_);
@@ -156,16 +157,39 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         continue;
       }
     }
+    // The 8 would-be children: their alpha sums (for the averages) and which exist; whether
+    // this node is subdivided.
     std::array<std::uint64_t, 8> sums{};
+    std::uint8_t exists = 0;
     BrickDetail detail;
-    if (brick_level && d < depth_) {
-      detail = brick_detail(reader, cell, threshold_);
-      sums = detail.sub_sums;
-    } else if (d < depth_) {
-      for (int i = 0; i < 8; ++i) sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, cell * 2 + octant_offset(i));
+    bool subdivided = false;
+    if (rule_ == SubdivisionRule::Exact) {
+      // A leaf when uniform (one alpha) or when no voxel is above the threshold.
+      const std::uint16_t range = cell_range(d, cell);
+      const unsigned lo = range & 0xffu, hi = range >> 8;
+      subdivided = d < depth_ && lo != hi && exists_at(hi, 1, threshold_);
+      if (subdivided && brick_level) {
+        detail = brick_detail(reader, cell, threshold_);
+        for (int i = 0; i < 8; ++i)
+          if (detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)]) exists |= bit8(i);
+      } else if (subdivided) {
+        for (int i = 0; i < 8; ++i) {
+          const glm::ivec3 c = cell * 2 + octant_offset(i);
+          sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, c);
+          if (exists_at(cell_range(d + 1, c) >> 8, 1, threshold_)) exists |= bit8(i);
+        }
+      }
+    } else {
+      if (brick_level && d < depth_) {
+        detail = brick_detail(reader, cell, threshold_);
+        sums = detail.sub_sums;
+      } else if (d < depth_) {
+        for (int i = 0; i < 8; ++i) sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, cell * 2 + octant_offset(i));
+      }
+      subdivided = d < depth_ && !std::all_of(sums.begin(), sums.end(), [&](std::uint64_t s) { return s == sums[0]; });
+      for (int i = 0; i < 8; ++i)
+        if (exists_at(sums[static_cast<std::size_t>(i)], child_voxels, threshold_)) exists |= bit8(i);
     }
-    const bool subdivided =
-        d < depth_ && !std::all_of(sums.begin(), sums.end(), [&](std::uint64_t s) { return s == sums[0]; });
     Node& node = out.nodes[j];
     node.child_mask = 0;
     node.leaf_mask = 0;
@@ -177,9 +201,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
       parent.leaf_mask = static_cast<std::uint8_t>(parent.leaf_mask | bit8(e.octants[j - begin]));
     }
     if (!subdivided) continue;
-    for (int i = 0; i < 8; ++i)
-      if (exists_at(sums[static_cast<std::size_t>(i)], child_voxels, threshold_))
-        node.child_mask = static_cast<std::uint8_t>(node.child_mask | bit8(i));
+    node.child_mask = exists;
 
     if (brick_level) {
       // The children are the brick's 2^3 sub-cells (level L-1); theirs are its voxels.

@@ -3,6 +3,10 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
+
+#include "rubble/core/assert.hpp"
+
 namespace rubble::octree {
 namespace {
 
@@ -49,6 +53,24 @@ void collect_seed(const SeedNode& n, glm::ivec3 cell, int blank_from, std::vecto
 void for_each_node(const Octree& tree, const std::function<void(const NodeRecord&)>& visit) {
   if (tree.nodes.empty()) return;
   visit_node(tree, 0, 0, glm::ivec3(0), tree.root_subdivided, visit);
+}
+
+std::vector<std::int32_t> decode_leaves(const Octree& tree) {
+  RUBBLE_ASSERT(tree.complete, "decode_leaves needs a complete octree");
+  const glm::ivec3 d = tree.dims;
+  std::vector<std::int32_t> out(static_cast<std::size_t>(d.x) * d.y * d.z, kEmptyVoxel);
+  for_each_node(tree, [&](const NodeRecord& r) {
+    if (r.subdivided) return;
+    // Only the root exists without content above the threshold (an empty volume).
+    if (r.level == 0 && r.average <= static_cast<int>(tree.threshold * 65535.0f)) return;
+    const int size = tree.side() >> r.level;
+    const glm::ivec3 lo = r.cell * size, hi = glm::min(lo + size, d);
+    const std::int32_t value = r.average < 0 ? kBrickVoxel : r.average;
+    for (int z = lo.z; z < hi.z; ++z)
+      for (int y = lo.y; y < hi.y; ++y)
+        for (int x = lo.x; x < hi.x; ++x) out[(static_cast<std::size_t>(z) * d.y + y) * d.x + x] = value;
+  });
+  return out;
 }
 
 std::vector<NodeRecord> node_records(const Octree& tree) {

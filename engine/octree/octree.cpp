@@ -21,4 +21,8 @@ std::uint16_t average_unorm16(std::uint64_t alpha_sum, std::uint64_t count) {
   return static_cast<std::uint16_t>(num / den);
 }
 
+const char* subdivision_rule_name(SubdivisionRule rule) {
+  return rule == SubdivisionRule::Study ? "study" : "exact";
+}
+
 }  // namespace rubble::octree

@@ -19,6 +19,8 @@ OctreeBuilder::OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings)
   RUBBLE_ASSERT(settings.threshold >= 0.0f && settings.threshold <= 1.0f, "threshold must be in 0..1");
   depth_ = settings.depth < 0 ? max_level_ : std::min(settings.depth, max_level_);
   threshold_ = settings.threshold;
+  rule_ = settings.rule;
+  const bool ranges = rule_ == SubdivisionRule::Exact;
   if (!bricked()) {
     small_alpha_.assign(64, 0);
     return;
@@ -26,13 +28,18 @@ OctreeBuilder::OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings)
   const int b = max_level_ - 2;
   level_counts_.resize(static_cast<std::size_t>(b) + 1);
   level_sums_.resize(static_cast<std::size_t>(b));
+  if (ranges) level_ranges_.resize(static_cast<std::size_t>(b));
   for (int k = 0; k <= b; ++k) {
     const glm::ivec3 n = ceil_div(dims, 1 << (max_level_ - k));
     level_counts_[static_cast<std::size_t>(k)] = n;
-    if (k < b) level_sums_[static_cast<std::size_t>(k)].assign(static_cast<std::size_t>(n.x) * n.y * n.z, 0);
+    const std::size_t cells = static_cast<std::size_t>(n.x) * n.y * n.z;
+    if (k < b) level_sums_[static_cast<std::size_t>(k)].assign(cells, 0);
+    if (k < b && ranges) level_ranges_[static_cast<std::size_t>(k)].assign(cells, 0);
   }
   brick_counts_ = level_counts_.back();
-  brick_sums_.assign(static_cast<std::size_t>(brick_counts_.x) * brick_counts_.y * brick_counts_.z, 0);
+  const std::size_t bricks = static_cast<std::size_t>(brick_counts_.x) * brick_counts_.y * brick_counts_.z;
+  brick_sums_.assign(bricks, 0);
+  if (ranges) brick_ranges_.assign(bricks, 0);
 }
 
 void OctreeBuilder::compute_brick_rows(const AlphaReader& reader, int first, int end) {
@@ -50,8 +57,9 @@ void OctreeBuilder::compute_brick_rows(const AlphaReader& reader, int first, int
     const int by = row % brick_counts_.y, bz = row / brick_counts_.y;
     for (int x = bx0; x < bx1; x += 256) {
       const int x_end = std::min(bx1, x + 256);
-      reader.brick_sums(x, x_end, by, bz, sums.data());
-      std::uint16_t* out = brick_sums_.data() + brick_index(x, by, bz);
+      const std::size_t first_brick = brick_index(x, by, bz);
+      reader.brick_sums(x, x_end, by, bz, sums.data(), brick_ranges_.empty() ? nullptr : brick_ranges_.data() + first_brick);
+      std::uint16_t* out = brick_sums_.data() + first_brick;
       for (int i = 0; i < x_end - x; ++i) out[i] = static_cast<std::uint16_t>(sums[static_cast<std::size_t>(i)]);
     }
   }
@@ -68,17 +76,30 @@ void OctreeBuilder::reduce_level(int k, glm::ivec3 lo, glm::ivec3 hi) {
   const std::uint64_t* child64 = from_bricks ? nullptr : level_sums_[static_cast<std::size_t>(k) + 1].data();
   const std::uint16_t* child16 = brick_sums_.data();
   std::vector<std::uint64_t>& sums = level_sums_[static_cast<std::size_t>(k)];
+  const bool ranges = rule_ == SubdivisionRule::Exact;
+  const std::uint16_t* child_ranges =
+      !ranges ? nullptr : from_bricks ? brick_ranges_.data() : level_ranges_[static_cast<std::size_t>(k) + 1].data();
   for (int z = lo.z; z < hi.z; ++z)
     for (int y = lo.y; y < hi.y; ++y)
       for (int x = lo.x; x < hi.x; ++x) {
         std::uint64_t s = 0;
+        unsigned mn = 255, mx = 0;
         for (int i = 0; i < 8; ++i) {
           const glm::ivec3 c = glm::ivec3(x, y, z) * 2 + octant_offset(i);
-          if (c.x >= child_n.x || c.y >= child_n.y || c.z >= child_n.z) continue;
+          if (c.x >= child_n.x || c.y >= child_n.y || c.z >= child_n.z) {
+            mn = 0;  // that child is padding
+            continue;
+          }
           const std::size_t ci = (static_cast<std::size_t>(c.z) * child_n.y + c.y) * child_n.x + c.x;
           s += from_bricks ? child16[ci] : child64[ci];
+          if (ranges) {
+            mn = std::min(mn, static_cast<unsigned>(child_ranges[ci] & 0xffu));
+            mx = std::max(mx, static_cast<unsigned>(child_ranges[ci] >> 8));
+          }
         }
-        sums[cell_index(k, {x, y, z})] = s;
+        const std::size_t ni = cell_index(k, {x, y, z});
+        sums[ni] = s;
+        if (ranges) level_ranges_[static_cast<std::size_t>(k)][ni] = static_cast<std::uint16_t>(mn | (mx << 8));
       }
 }
 
@@ -136,6 +157,28 @@ std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
   if (!in_level(k, cell)) return 0;
   if (k == b) return brick_sums_[brick_index(cell.x, cell.y, cell.z)];
   return level_sums_[static_cast<std::size_t>(k)][cell_index(k, cell)];
+}
+
+std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {
+  RUBBLE_ASSERT(rule_ == SubdivisionRule::Exact, "cell_range: ranges are kept under the exact rule only");
+  if (!bricked()) {
+    const int size = 1 << (max_level_ - k);
+    unsigned mn = 255, mx = 0;
+    for (int z = 0; z < size; ++z)
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+          const glm::ivec3 v = cell * size + glm::ivec3(x, y, z);
+          const unsigned a = small_alpha_[static_cast<std::size_t>(v.x + 4 * v.y + 16 * v.z)];
+          mn = std::min(mn, a);
+          mx = std::max(mx, a);
+        }
+    return static_cast<std::uint16_t>(mn | (mx << 8));
+  }
+  const int b = max_level_ - 2;
+  RUBBLE_ASSERT(k <= b, "cell_range: levels below the bricks are read from the voxels");
+  if (!in_level(k, cell)) return 0;
+  if (k == b) return brick_ranges_[brick_index(cell.x, cell.y, cell.z)];
+  return level_ranges_[static_cast<std::size_t>(k)][cell_index(k, cell)];
 }
 
 }  // namespace rubble::octree

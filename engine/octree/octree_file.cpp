@@ -21,7 +21,8 @@ struct Header {
   std::int32_t depth;
   float threshold;
   std::uint8_t root_subdivided;
-  std::uint8_t reserved[3];
+  std::uint8_t rule;  // SubdivisionRule
+  std::uint8_t reserved[2];
   std::uint64_t volume_hash;
   std::uint64_t alpha_hash;
   std::uint64_t volume_version;
@@ -106,6 +107,7 @@ std::vector<std::uint8_t> serialize_octree(const Octree& t, const OctreeSource& 
   h.depth = t.depth;
   h.threshold = t.threshold;
   h.root_subdivided = t.root_subdivided ? 1 : 0;
+  h.rule = static_cast<std::uint8_t>(t.rule);
   h.volume_hash = source.volume_hash;
   h.alpha_hash = source.alpha_hash;
   h.volume_version = t.volume_version;
@@ -129,6 +131,10 @@ Result<Octree> parse_octree(std::span<const std::uint8_t> bytes, std::string_vie
   Header h;
   std::memcpy(&h, bytes.data(), sizeof h);
   if (std::memcmp(h.magic, kMagic, 8) != 0) return make_error(name, ": not a Rubble octree file (bad magic)");
+  if (h.version == 1)
+    return make_error(name, ": octree format version 1 was written under the 2011 study's subdivision rule, which "
+                      "draws symmetric objects as blocks; this build reads version ", kOctreeFileVersion,
+                      " only: rebuild the octree from its volume and save it again");
   if (h.version != kOctreeFileVersion)
     return make_error(name, ": octree format version ", h.version, " is not supported (this build reads ", kOctreeFileVersion, ")");
   std::uint64_t stored = 0;
@@ -144,7 +150,11 @@ Result<Octree> parse_octree(std::span<const std::uint8_t> bytes, std::string_vie
   t.depth = h.depth;
   if (!std::isfinite(h.threshold) || h.threshold < 0.0f || h.threshold > 1.0f) return make_error(name, ": threshold ", h.threshold, " is outside 0..1");
   t.threshold = h.threshold;
+  if (h.root_subdivided > 1) return make_error(name, ": root flag ", int(h.root_subdivided), " is not 0 or 1");
   t.root_subdivided = h.root_subdivided != 0;
+  if (h.rule > static_cast<std::uint8_t>(SubdivisionRule::Study))
+    return make_error(name, ": unknown subdivision rule ", int(h.rule), " (0 exact, 1 study)");
+  t.rule = static_cast<SubdivisionRule>(h.rule);
   t.volume_version = h.volume_version;
   const int node_levels = t.uses_bricks() ? t.max_level - 1 : t.depth + 1;
   if (h.node_levels != static_cast<std::uint32_t>(node_levels))

@@ -37,12 +37,12 @@ voxel::Volume8 dilated_mask(glm::ivec3 dims, const std::vector<std::uint8_t>& vi
 
 }  // namespace
 
-octree::Octree build_solid_octree(const voxel::Volume8& indices) {
-  return octree::build_octree(indices, octree::AlphaLut::solid8(), {});
+octree::Octree build_solid_octree(const voxel::Volume8& indices, octree::SubdivisionRule rule) {
+  return octree::build_octree(indices, octree::AlphaLut::solid8(), {.rule = rule});
 }
 
 octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode mode,
-                                   const voxel::TransferFunction& tf, float iso_value) {
+                                   const voxel::TransferFunction& tf, float iso_value, octree::SubdivisionRule rule) {
   RUBBLE_ASSERT(mode != RenderMode::Solid, "build_scalar_octree: solid mode draws material volumes");
   return std::visit(
       [&](const auto& vol) {
@@ -62,7 +62,7 @@ octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode
             visible[i] = tf.alpha16(data[i]) > 0.0f ? 1 : 0;
           }
         }
-        return octree::build_octree(dilated_mask(vol.dims(), visible), octree::AlphaLut::solid8(), {});
+        return octree::build_octree(dilated_mask(vol.dims(), visible), octree::AlphaLut::solid8(), {.rule = rule});
       },
       volume);
 }

@@ -105,10 +105,10 @@ Volume8 make_bonsai(int size, std::uint64_t seed) {
 
 Volume8 make_solid_sphere(int size, std::uint8_t value) {
   auto v = Volume8::create(glm::ivec3(size)).value();
-  // Slightly off the cube's centre: a centred sphere is symmetric, so under the study's rule
-  // (equal children averages make a leaf) its whole octree would collapse into the root.
+  // Centred: symmetric in all eight octants, the case the study's subdivision rule collapses
+  // into one root node and the exact rule does not.
   const float s = static_cast<float>(size);
-  set_sphere(v, glm::vec3(0.47f * s, 0.5f * s, 0.53f * s), 0.44f * s, value);
+  set_sphere(v, glm::vec3(0.5f * s), 0.44f * s, value);
   return v;
 }
 

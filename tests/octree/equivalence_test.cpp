@@ -1,5 +1,7 @@
-// The production octree has the same nodes, subdivided flags and averages as the 2011 study's
-// builders (the seed baseline), on many volumes, depths, thresholds and transfer functions.
+// Under the study's rule (SubdivisionRule::Study) the production octree has the same nodes,
+// subdivided flags and averages as the 2011 study's builders (the seed baseline), on many
+// volumes, depths, thresholds and transfer functions. The exact rule, the default, is tested
+// against the volume itself in exact_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +18,7 @@ AlphaLut ramp_lut() { return AlphaLut::from_transfer_function8(voxel::TransferFu
 template <class T>
 void expect_same_as_seed(const voxel::DenseVolume<T>& v, const AlphaLut& lut, BuildSettings s,
                          SeedBuilder seed_builder = SeedBuilder::Dfs) {
+  s.rule = SubdivisionRule::Study;
   const Octree tree = build_octree(v, lut, s);
   const SeedOctree seed = build_seed_octree(v, lut, s, seed_builder);
   ASSERT_TRUE(tree.complete);
@@ -74,7 +77,7 @@ TEST(OctreeEquivalence, CheckerboardCollapsesUnderTheStudysRule) {
   // study's second rule makes the root a leaf: the worst case for occupancy is the best case
   // for averages.
   const auto v = test::checkerboard({32, 32, 32});
-  const Octree tree = build_octree(v, ramp_lut(), {});
+  const Octree tree = build_octree(v, ramp_lut(), {.rule = SubdivisionRule::Study});
   EXPECT_EQ(tree.nodes.size(), 1u);
   EXPECT_FALSE(tree.root_subdivided);
   EXPECT_EQ(tree.nodes[0].average, average_unorm16(255ull * 32 * 32 * 16, 32ull * 32 * 32));
@@ -86,7 +89,7 @@ TEST(OctreeEquivalence, RandomNoiseIsTheWorstCase) {
   auto v = voxel::Volume8::create({32, 32, 32}).value();
   Rng rng(17);
   for (auto& x : v.mutable_data()) x = static_cast<std::uint8_t>(rng.uniform_int(1, 255));
-  const Octree tree = build_octree(v, ramp_lut(), {});
+  const Octree tree = build_octree(v, ramp_lut(), {.rule = SubdivisionRule::Study});
   std::size_t full_levels = 0;
   for (int d = 0; d <= 3; ++d) full_levels += std::size_t{1} << (3 * d);
   EXPECT_EQ(tree.nodes.size(), full_levels);

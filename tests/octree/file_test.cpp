@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "octree_test_volumes.hpp"
+#include <cstring>
+
 #include "rubble/core/file.hpp"
+#include "rubble/core/hash.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/octree_file.hpp"
 #include "test_support.hpp"
@@ -55,6 +58,35 @@ TEST(OctreeFile, CorruptFilesAreRefused) {
   magic[0] = 'X';
   EXPECT_NE(parse_octree(magic, "m.rbo").error().message.find("bad magic"), std::string::npos);
   EXPECT_NE(load_octree("/nonexistent/x.rbo").error().message.find("no such file"), std::string::npos);
+}
+
+TEST(OctreeFile, RuleIsKeptAndVersionOneFilesAreRefused) {
+  const auto v = test::random_blobs({20, 20, 20}, 4);
+  for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
+    const Octree t = build_octree(v, AlphaLut::solid8(), {.rule = rule});
+    auto back = parse_octree(serialize_octree(t, {}), "r.rbo");
+    ASSERT_TRUE(back) << back.error().message;
+    EXPECT_EQ(back->rule, rule);
+    EXPECT_TRUE(back->nodes == t.nodes);
+  }
+  // A version 1 file (the study's rule, before the rule was stored), checksum made valid.
+  auto old = serialize_octree(build_octree(v, AlphaLut::solid8(), {.rule = SubdivisionRule::Study}), {});
+  const std::uint32_t one = 1;
+  std::memcpy(old.data() + 8, &one, 4);
+  const std::uint64_t sum = hash_bytes(old.data(), old.size() - 8);
+  std::memcpy(old.data() + old.size() - 8, &sum, 8);
+  auto refused = parse_octree(old, "old.rbo");
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("old.rbo: octree format version 1"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("rebuild"), std::string::npos) << refused.error().message;
+  // An unknown rule byte is refused.
+  auto bad = serialize_octree(build_octree(v, AlphaLut::solid8(), {}), {});
+  bad[8 + 4 + 12 + 4 + 4 + 4 + 1] = 7;
+  const std::uint64_t sum2 = hash_bytes(bad.data(), bad.size() - 8);
+  std::memcpy(bad.data() + bad.size() - 8, &sum2, 8);
+  auto unknown = parse_octree(bad, "bad.rbo");
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message.find("unknown subdivision rule 7"), std::string::npos) << unknown.error().message;
 }
 
 }  // namespace

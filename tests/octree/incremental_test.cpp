@@ -19,39 +19,21 @@ void expect_identical(const Octree& a, const Octree& b) {
   EXPECT_EQ(a.volume_version, b.volume_version);
 }
 
-// One random edit: carve, fill or clip; returns its dirty box.
-voxel::DirtyBox random_edit(voxel::Volume8& v, Rng& rng) {
-  const glm::ivec3 d = v.dims();
-  const glm::vec3 c(rng.uniform(-3, static_cast<float>(d.x) + 3), rng.uniform(-3, static_cast<float>(d.y) + 3),
-                    rng.uniform(-3, static_cast<float>(d.z) + 3));
-  switch (rng.uniform_int(0, 3)) {
-    case 0: return voxel::carve_sphere(v, c, rng.uniform(0.5f, 9.0f));
-    case 1: return voxel::set_sphere(v, c, rng.uniform(0.5f, 6.0f), static_cast<std::uint8_t>(rng.uniform_int(1, 255)));
-    case 2: {
-      const glm::ivec3 lo(c);
-      const glm::ivec3 size(static_cast<int>(rng.uniform_int(1, 12)), static_cast<int>(rng.uniform_int(1, 12)),
-                            static_cast<int>(rng.uniform_int(1, 12)));
-      return voxel::set_box(v, voxel::DirtyBox{lo, lo + size}, static_cast<std::uint8_t>(rng.uniform_int(0, 255)));
-    }
-    default:
-      return voxel::clip_along_axis(v, static_cast<voxel::Axis>(rng.uniform_int(0, 2)), rng.uniform(0, 30));
-  }
-}
-
 TEST(OctreeIncremental, RandomEditSequencesMatchFullRebuilds) {
   const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
   for (glm::ivec3 dims : {glm::ivec3(40, 33, 50), glm::ivec3(64), glm::ivec3(1, 1, 70), glm::ivec3(2), glm::ivec3(9, 3, 5)}) {
-    for (float threshold : {0.0f, 0.3f}) {
+    for (float threshold : {0.0f, 0.3f})
+    for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
       Rng rng(static_cast<std::uint64_t>(dims.x * 1000 + dims.y + static_cast<int>(threshold * 10)));
       auto v = test::random_blobs(dims, 42, 8);
-      const BuildSettings s{-1, threshold};
+      const BuildSettings s{-1, threshold, rule};
       OctreeBuilder builder(dims, s);
       const VolumeAlphaReader<std::uint8_t> reader(v, lut);
       builder.compute_all(reader);
       auto previous = std::make_shared<const Octree>(builder.emit(reader));
       for (int step = 0; step < 40; ++step) {
-        SCOPED_TRACE(testing::Message() << voxel::dims_string(dims) << " step " << step);
-        const voxel::DirtyBox box = random_edit(v, rng);
+        SCOPED_TRACE(testing::Message() << voxel::dims_string(dims) << " " << subdivision_rule_name(rule) << " step " << step);
+        const voxel::DirtyBox box = test::random_edit(v, rng);
         builder.update(reader, box);
         const Octree full = build_octree(v, lut, s);
         expect_identical(builder.emit(reader), full);
@@ -85,7 +67,7 @@ TEST(OctreeIncremental, ProgressiveIncrementalBuildMatches) {
   auto builder = first.builder();
   Rng rng(5);
   for (int step = 0; step < 10; ++step) {
-    const voxel::DirtyBox box = random_edit(v, rng);
+    const voxel::DirtyBox box = test::random_edit(v, rng);
     ProgressiveBuild next(reader, builder, box, ProgressiveSettings{512, 64, 16});
     next.run_to_completion();
     ASSERT_TRUE(next.done());

@@ -35,4 +35,23 @@ inline voxel::Volume8 filled(glm::ivec3 dims, std::uint8_t value) {
   return v;
 }
 
+// One random edit: carve, fill or clip; returns its dirty box.
+inline voxel::DirtyBox random_edit(voxel::Volume8& v, Rng& rng) {
+  const glm::ivec3 d = v.dims();
+  const glm::vec3 c(rng.uniform(-3, static_cast<float>(d.x) + 3), rng.uniform(-3, static_cast<float>(d.y) + 3),
+                    rng.uniform(-3, static_cast<float>(d.z) + 3));
+  switch (rng.uniform_int(0, 3)) {
+    case 0: return voxel::carve_sphere(v, c, rng.uniform(0.5f, 9.0f));
+    case 1: return voxel::set_sphere(v, c, rng.uniform(0.5f, 6.0f), static_cast<std::uint8_t>(rng.uniform_int(1, 255)));
+    case 2: {
+      const glm::ivec3 lo(c);
+      const glm::ivec3 size(static_cast<int>(rng.uniform_int(1, 12)), static_cast<int>(rng.uniform_int(1, 12)),
+                            static_cast<int>(rng.uniform_int(1, 12)));
+      return voxel::set_box(v, voxel::DirtyBox{lo, lo + size}, static_cast<std::uint8_t>(rng.uniform_int(0, 255)));
+    }
+    default:
+      return voxel::clip_along_axis(v, static_cast<voxel::Axis>(rng.uniform_int(0, 2)), rng.uniform(0, 30));
+  }
+}
+
 }  // namespace rubble::test

@@ -99,9 +99,9 @@ TEST(Agreement, CoarseLevelsCoverWhatFineLevelsCover) {
 }
 
 voxel::Volume8 shell_field(int n) {
-  // A blob off-centre, so much of the box is empty.
+  // A blob centred in its box (symmetric in the eight octants); the corners are empty.
   auto v = voxel::Volume8::create(glm::ivec3(n)).value();
-  const glm::vec3 c(0.35f * float(n), 0.5f * float(n), 0.6f * float(n));
+  const glm::vec3 c(0.5f * float(n));
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {

@@ -54,9 +54,9 @@ voxel::MaterialVolume make_material(glm::ivec3 dims, const std::function<bool(in
 }
 
 voxel::MaterialVolume make_sphere(int n, float r) {
-  // Off centre: the octree leaves a node unsubdivided when its 8 children have the same average
-  // alpha (the 2011 rule), so a sphere centred in its cube would be one full root node.
-  const float c = 0.5f * float(n) - 0.5f;
+  // Centred in its cube: symmetric in the eight octants (the study's rule would make it one
+  // full root node; the exact octree must not).
+  const float c = 0.5f * float(n);
   return make_material(
       glm::ivec3(n),
       [=](int x, int y, int z) {

@@ -35,7 +35,7 @@ render::RayCaster& caster();
 // `colour(x, y, z)`; the palette has a few distinct colours.
 voxel::MaterialVolume make_material(glm::ivec3 dims, const std::function<bool(int, int, int)>& inside,
                                     const std::function<int(int, int, int)>& colour = {});
-// A sphere of radius r half a voxel off the centre of a cube of side n, coloured by octant.
+// A sphere of radius r centred in a cube of side n, coloured by octant.
 voxel::MaterialVolume make_sphere(int n, float r);
 // The full-depth octree of a material volume (solid alpha).
 octree::Octree solid_octree(const voxel::MaterialVolume& m);

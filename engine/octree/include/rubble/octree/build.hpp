@@ -1,6 +1,7 @@
 #pragma once
-// Full octree builds: bottom-up in one pass over the voxels (an alpha-sum pyramid), parallel
-// over bricks with oneTBB; the result has the same nodes and averages as the seed builders.
+// Full octree builds: bottom-up in one pass over the voxels (an alpha-sum and min/max
+// pyramid), parallel over bricks with oneTBB. Under SubdivisionRule::Study the result has the
+// same nodes and averages as the seed builders.
 
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/octree.hpp"
@@ -10,7 +11,8 @@ namespace rubble::octree {
 
 struct BuildSettings {
   int depth = -1;          // -1: the full depth L; otherwise 0..L (clamped to L)
-  float threshold = 0.0f;  // 0..1: a child exists if its average alpha is above it
+  float threshold = 0.0f;  // 0..1: a child exists if one of its voxels (exact) or its average (study) is above it
+  SubdivisionRule rule = SubdivisionRule::Exact;
 };
 
 template <class T>

@@ -33,6 +33,15 @@ struct NodeRecord {
 // Calls `visit` for every node present, parents before children.
 void for_each_node(const Octree& tree, const std::function<void(const NodeRecord&)>& visit);
 
+// What a complete octree says of each voxel at full resolution, one entry per voxel of its dims
+// (index x + X * (y + Y * z)): kEmptyVoxel where no leaf holds it, kBrickVoxel where a leaf of
+// the two brick levels holds it (those keep no average), else the unorm16 average of the leaf
+// that holds it. Under the exact rule this is the volume: a leaf's average is each of its
+// voxels' alpha, and an empty voxel has alpha at most the threshold.
+inline constexpr std::int32_t kEmptyVoxel = -1;
+inline constexpr std::int32_t kBrickVoxel = -2;
+std::vector<std::int32_t> decode_leaves(const Octree& tree);
+
 // Sorted records of every node.
 std::vector<NodeRecord> node_records(const Octree& tree);
 // Sorted records of the seed octree; averages of levels >= blank_from_level become -1 (pass

@@ -6,12 +6,17 @@
 // dim)), anchored at voxel (0, 0, 0); voxels outside the volume are empty. Level d has cells of
 // P / 2^d voxels; level L cells are single voxels.
 //
-// Meaning (identical to the 2011 study's octree, which the seed builders implement): the root
-// always exists. A node at level d < depth looks at its 8 would-be children; if all 8 have the
-// same average alpha it is not subdivided (a leaf); otherwise it is subdivided and a child
-// exists only if its average alpha is above the threshold. Nodes at the requested depth are
-// leaves. Average alpha is the mean, over the cell's P^3/8^d voxels (padding counts as 0), of
-// the transfer function's 8-bit alpha of each voxel.
+// Meaning. The root always exists. Under the exact rule (the default), a node at level d <
+// depth is a leaf when its content is uniform: every voxel of its cell has the same alpha, or
+// none is above the threshold; otherwise it is subdivided and a child exists only if one of
+// its voxels has alpha above the threshold. So the tree at full depth reproduces the volume
+// voxel for voxel: a leaf's average is the alpha of each of its voxels, and a missing child
+// holds no voxel above the threshold. Under the 2011 study's rule (`SubdivisionRule::Study`,
+// what the seed builders implement) a node is a leaf when its 8 would-be children have the
+// same average alpha, and a child exists if its average alpha is above the threshold: lossy,
+// and every object with the symmetry of the eight octants collapses into its root. Nodes at
+// the requested depth are leaves under both rules. Average alpha is the mean, over the cell's
+// P^3/8^d voxels (padding counts as 0), of the transfer function's 8-bit alpha of each voxel.
 //
 // Layout. `nodes` holds levels 0..node_levels-1 contiguously in breadth-first order
 // (`level_begin[d]` is the first node of level d); the children of a node are stored together,
@@ -41,11 +46,20 @@ static_assert(sizeof(Node) == 8, "Node must stay 8 bytes: the GPU reads it as a 
 
 inline constexpr std::uint32_t kNoBrick = 0xffffffffu;
 
+// When a node is a leaf and when a child exists (see the header comment).
+enum class SubdivisionRule : std::uint8_t {
+  Exact = 0,  // leaf iff uniform; child iff one of its voxels is above the threshold
+  Study = 1,  // the 2011 study's: leaf iff the 8 children's averages are equal; child iff its average is above
+};
+// "exact" / "study".
+const char* subdivision_rule_name(SubdivisionRule rule);
+
 struct Octree {
   glm::ivec3 dims{0};        // the volume's dims
   int max_level = 0;         // L: levels 0..L exist in principle, P = 1 << L
   int depth = 0;             // the requested depth, 0..L (nodes at this level are leaves)
-  float threshold = 0.0f;    // child exists if average alpha > threshold (alpha in 0..1)
+  float threshold = 0.0f;    // alpha in 0..1 above which a voxel (exact) or a child's average (study) counts
+  SubdivisionRule rule = SubdivisionRule::Exact;
   bool root_subdivided = false;
   std::uint64_t volume_version = 0;  // the edit version of the volume this was built from
   int node_levels = 0;       // levels held in `nodes` (min(depth, L-2) + 1, or depth + 1 without bricks)

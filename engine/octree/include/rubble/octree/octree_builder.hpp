@@ -2,7 +2,8 @@
 // OctreeBuilder: the production builder's state, kept between builds so that an edit only
 // recomputes what it touched. It holds an alpha-sum pyramid: dense sums over the cells that
 // overlap the volume for levels 0..L-2 (2 bytes per 4^3 brick at level L-2, so even a
-// 1024^3 volume needs only ~38 MB). Nodes are then emitted top-down in breadth-first order
+// 1024^3 volume needs only ~38 MB), and under the exact rule each cell's alpha range (min and
+// max, 2 bytes more per cell), which decides uniformity and existence. Nodes are then emitted top-down in breadth-first order
 // from the pyramid; the two bottom levels of a brick are re-read from its 64 voxels when its
 // node is emitted, which touches only the bricks the tree reaches.
 //
@@ -51,6 +52,7 @@ class OctreeBuilder {
   int max_level() const { return max_level_; }
   int depth() const { return depth_; }
   float threshold() const { return threshold_; }
+  SubdivisionRule rule() const { return rule_; }
 
   // Cells per axis that overlap the volume at level k (0..L-2); bricks are level L-2.
   glm::ivec3 cells_at(int k) const { return level_counts_[static_cast<std::size_t>(k)]; }
@@ -94,6 +96,9 @@ class OctreeBuilder {
   // Sum of 8-bit alphas over the cell of level k at `cell` (0 outside the volume); k <= L-2,
   // or any k when L < 2.
   std::uint64_t cell_sum(int k, glm::ivec3 cell) const;
+  // Alpha range of the same cell as min | max << 8 (padding counts as 0; a cell outside the
+  // volume is 0 | 0); exact rule only.
+  std::uint16_t cell_range(int k, glm::ivec3 cell) const;
 
  private:
   std::size_t brick_index(int bx, int by, int bz) const {
@@ -112,10 +117,14 @@ class OctreeBuilder {
   int max_level_;
   int depth_;
   float threshold_;
+  SubdivisionRule rule_;
   glm::ivec3 brick_counts_{0};                 // bricks (level L-2 cells) overlapping the volume
   std::vector<glm::ivec3> level_counts_;       // cells per axis overlapping the volume, levels 0..L-2
   std::vector<std::vector<std::uint64_t>> level_sums_;  // levels 0..L-3
   std::vector<std::uint16_t> brick_sums_;      // level L-2: at most 64 * 255
+  // Exact rule only: alpha min | max << 8 per cell, levels 0..L-3 and the bricks.
+  std::vector<std::vector<std::uint16_t>> level_ranges_;
+  std::vector<std::uint16_t> brick_ranges_;
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
 

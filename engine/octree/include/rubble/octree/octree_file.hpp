@@ -1,6 +1,6 @@
 #pragma once
 // Saving and loading octrees. A file is: a header (magic "RBLOCTRE", format version, dims,
-// levels, depth, threshold, the hashes of the volume and of the alpha table it was built from,
+// levels, depth, threshold, subdivision rule, the hashes of the volume and of the alpha table it was built from,
 // array sizes), the level offsets, the nodes, the bricks, and an XXH3 checksum of everything
 // before it. Loading checks every field and every child index, so a corrupt file or a file
 // made for another volume gives a clear error instead of a crash.
@@ -18,7 +18,11 @@
 
 namespace rubble::octree {
 
-inline constexpr std::uint32_t kOctreeFileVersion = 1;
+// 2: the subdivision rule is stored (exact or the study's). Version 1 files were written
+// under the study's rule by a Rubble that had no other; they are refused with a message that
+// says to rebuild them from their volume, since a tree of the old rule draws symmetric objects
+// as blocks.
+inline constexpr std::uint32_t kOctreeFileVersion = 2;
 
 // What identifies the data an octree belongs to.
 struct OctreeSource {

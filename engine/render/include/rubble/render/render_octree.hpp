@@ -13,9 +13,13 @@
 namespace rubble::render {
 
 // Solid mode: occupancy of a material volume's palette indices.
-octree::Octree build_solid_octree(const voxel::Volume8& indices);
+// `rule`: the exact rule by default; the study's only for comparing with it (its trees draw
+// symmetric objects as blocks).
+octree::Octree build_solid_octree(const voxel::Volume8& indices,
+                                  octree::SubdivisionRule rule = octree::SubdivisionRule::Exact);
 // Volume or iso mode over scalar data; `iso_value` is normalised (raw / 255 or raw / 65535).
 octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode mode,
-                                   const voxel::TransferFunction& tf, float iso_value);
+                                   const voxel::TransferFunction& tf, float iso_value,
+                                   octree::SubdivisionRule rule = octree::SubdivisionRule::Exact);
 
 }  // namespace rubble::render

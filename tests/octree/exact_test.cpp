@@ -1,0 +1,161 @@
+// The exact octree reproduces its volume voxel for voxel: every leaf is uniform and a voxel no
+// leaf holds is at most the threshold, after full builds and after incremental edits, on random
+// volumes of which half are made symmetric (the case the study's rule collapses).
+
+#include <gtest/gtest.h>
+
+#include "octree_test_volumes.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/octree/error_metrics.hpp"
+#include "rubble/octree/inspect.hpp"
+#include "rubble/octree/octree_builder.hpp"
+#include "symmetric_shapes.hpp"
+
+namespace rubble::octree {
+namespace {
+
+// Decodes the tree and compares it with the volume; returns the voxels that differ (and reports
+// the first few).
+std::size_t expect_reproduces(const voxel::Volume8& v, const AlphaLut& lut, const Octree& tree) {
+  const std::vector<std::int32_t> decoded = decode_leaves(tree);
+  const glm::ivec3 d = v.dims();
+  std::size_t wrong = 0;
+  for (int z = 0; z < d.z; ++z)
+    for (int y = 0; y < d.y; ++y)
+      for (int x = 0; x < d.x; ++x) {
+        const std::uint8_t a = lut(v.get(x, y, z));
+        const std::int32_t got = decoded[(static_cast<std::size_t>(z) * d.y + y) * d.x + x];
+        const bool above = exists_at(a, 1, tree.threshold);
+        const bool ok = got == kEmptyVoxel ? !above : got == kBrickVoxel ? above : got == a * 257;
+        if (!ok && ++wrong <= 3)
+          ADD_FAILURE() << "voxel (" << x << "," << y << "," << z << ") alpha " << int(a) << " decodes as " << got;
+      }
+  // Every leaf is uniform, the brick levels too (their averages are not stored).
+  for_each_node(tree, [&](const NodeRecord& r) {
+    if (r.subdivided || (r.level == 0 && r.average <= static_cast<int>(tree.threshold * 65535.0f))) return;
+    const int size = tree.side() >> r.level;
+    const glm::ivec3 lo = r.cell * size, hi = glm::min(lo + size, d);
+    const std::uint8_t first = lut(v.get(lo.x, lo.y, lo.z));
+    bool uniform = glm::all(glm::equal(hi - lo, glm::ivec3(size)));  // no padding in it
+    for (int z = lo.z; z < hi.z && uniform; ++z)
+      for (int y = lo.y; y < hi.y && uniform; ++y)
+        for (int x = lo.x; x < hi.x && uniform; ++x) uniform = lut(v.get(x, y, z)) == first;
+    if (!uniform && ++wrong <= 3)
+      ADD_FAILURE() << "leaf at level " << r.level << " cell (" << r.cell.x << "," << r.cell.y << "," << r.cell.z
+                    << ") is not uniform";
+  });
+  return wrong;
+}
+
+AlphaLut ramp_lut() { return AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp()); }
+
+TEST(ExactOctree, RandomAndSymmetricVolumesFullBuildsAndEdits) {
+  const AlphaLut ramp = ramp_lut();
+  const AlphaLut solid = AlphaLut::solid8();
+  int cases = 0, symmetric_cases = 0;
+  for (glm::ivec3 dims : {glm::ivec3(32), glm::ivec3(40, 40, 40), glm::ivec3(33, 12, 20), glm::ivec3(16, 64, 8),
+                          glm::ivec3(2), glm::ivec3(3, 1, 5)}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const bool symmetric = seed % 2 == 0;
+      for (float threshold : {0.0f, 0.3f}) {
+        const AlphaLut& lut = seed == 3 ? solid : ramp;
+        SCOPED_TRACE(testing::Message() << voxel::dims_string(dims) << " seed " << seed << " symmetric " << symmetric
+                                        << " threshold " << threshold);
+        auto v = test::random_blobs(dims, seed, 10);
+        if (symmetric) test::mirror_first_octant(v);
+        const BuildSettings s{-1, threshold};
+        OctreeBuilder builder(dims, s);
+        const VolumeAlphaReader<std::uint8_t> reader(v, lut);
+        builder.compute_all(reader);
+        auto previous = std::make_shared<const Octree>(builder.emit(reader));
+        ASSERT_EQ(expect_reproduces(v, lut, *previous), 0u) << "full build";
+        Rng rng(seed * 7919 + static_cast<std::uint64_t>(dims.x));
+        for (int step = 0; step < 12; ++step) {
+          SCOPED_TRACE(testing::Message() << "edit " << step);
+          voxel::DirtyBox box = test::random_edit(v, rng);
+          if (symmetric) {
+            // Keep it symmetric: the mirrored edit reaches the mirrored box.
+            test::mirror_first_octant(v);
+            box = voxel::DirtyBox{glm::ivec3(0), dims};
+          }
+          builder.update(reader, box);
+          auto next = std::make_shared<const Octree>(builder.emit(reader, previous, box));
+          ASSERT_EQ(expect_reproduces(v, lut, *next), 0u);
+          previous = next;
+        }
+        ++cases;
+        symmetric_cases += symmetric ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(cases, 6 * 4 * 2);
+  EXPECT_EQ(symmetric_cases, cases / 2);
+}
+
+TEST(ExactOctree, CentredSymmetricShapes) {
+  const AlphaLut lut = AlphaLut::solid8();
+  for (const auto& shape : test::symmetric_shapes()) {
+    for (int n : {32, 48}) {
+      SCOPED_TRACE(testing::Message() << shape.name << " " << n);
+      const auto v = test::shape_volume(shape, n);
+      const Octree exact = build_octree(v, lut, {});
+      EXPECT_TRUE(exact.root_subdivided);
+      EXPECT_EQ(expect_reproduces(v, lut, exact), 0u);
+      const auto errors = error_per_depth(v, lut, exact);
+      EXPECT_EQ(errors.back().misclassified_fraction, 0.0);
+      EXPECT_EQ(errors.back().alpha_mae, 0.0);
+      // The study's rule collapses a shape centred in a power-of-two cube into its root.
+      const Octree study = build_octree(v, lut, {.rule = SubdivisionRule::Study});
+      if (n == 32) {
+        EXPECT_EQ(study.nodes.size(), 1u) << "the study's rule no longer collapses it: is the shape symmetric?";
+        EXPECT_GT(error_per_depth(v, lut, study).back().misclassified_fraction, 0.0);
+      }
+    }
+  }
+}
+
+TEST(ExactOctree, CheckerboardIsTheWorstCase) {
+  // Under the exact rule no cell above one voxel of a checkerboard is uniform: the tree is full.
+  const auto v = test::checkerboard({32, 32, 32});
+  const Octree tree = build_octree(v, ramp_lut(), {});
+  std::size_t full_levels = 0;
+  for (int d = 0; d <= 3; ++d) full_levels += std::size_t{1} << (3 * d);
+  EXPECT_EQ(tree.nodes.size(), full_levels);
+  EXPECT_EQ(tree.bricks.size(), std::size_t{1} << 9);
+  EXPECT_EQ(expect_reproduces(v, ramp_lut(), tree), 0u);
+}
+
+TEST(ExactOctree, UniformAndThresholdedCellsAreLeaves) {
+  // A uniform full brick is a leaf; a cell whose voxels are all at or below the threshold holds
+  // nothing, however varied.
+  auto v = test::filled({16, 16, 16}, 200);
+  voxel::set_box(v, voxel::DirtyBox{glm::ivec3(0), glm::ivec3(8)}, std::uint8_t{10});
+  v.set(1, 2, 3, 20);
+  const AlphaLut lut = ramp_lut();
+  const Octree tree = build_octree(v, lut, {-1, 0.2f});
+  EXPECT_TRUE(tree.root_subdivided);
+  EXPECT_EQ(tree.nodes[0].child_mask, 0xfe) << "octant 0 holds only alphas at or below 0.2";
+  EXPECT_EQ(tree.nodes[0].leaf_mask, 0xfe) << "the other seven octants are uniform";
+  EXPECT_EQ(expect_reproduces(v, lut, tree), 0u);
+}
+
+TEST(ExactOctree, DepthCapIsLossyAndMeasured) {
+  // A tree cut at a depth keeps its nodes there as blocks: conservative (a block exists where
+  // any of its voxels does) and its error is what error_per_depth measures.
+  const auto v = test::shape_volume(test::symmetric_shapes()[1], 32);
+  const AlphaLut lut = AlphaLut::solid8();
+  const Octree full = build_octree(v, lut, {});
+  const Octree capped = build_octree(v, lut, {.depth = 3});
+  const auto decoded = decode_leaves(capped);
+  for (std::size_t i = 0; i < decoded.size(); ++i) {
+    if (v.data()[i] != 0) {
+      ASSERT_NE(decoded[i], kEmptyVoxel) << "voxel " << i << " lost at depth 3";
+    }
+  }
+  const auto errors = error_per_depth(v, lut, full);
+  EXPECT_GT(errors[3].misclassified_fraction, 0.0);
+  EXPECT_EQ(errors.back().misclassified_fraction, 0.0);
+}
+
+}  // namespace
+}  // namespace rubble::octree
