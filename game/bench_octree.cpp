@@ -54,13 +54,6 @@ struct Context {
   SubdivisionRule rule;
 };
 
-// Misclassified voxels of the volume a full-depth tree decodes to (error_per_depth's count).
-template <class T>
-std::uint64_t misclassified_voxels(const voxel::DenseVolume<T>& volume, const AlphaLut& lut, const Octree& tree) {
-  const double fraction = error_per_depth(volume, lut, tree).back().misclassified_fraction;
-  return static_cast<std::uint64_t>(std::llround(fraction * static_cast<double>(volume.voxel_count())));
-}
-
 template <class T>
 std::vector<std::uint8_t> alpha_of(const voxel::DenseVolume<T>& v, const AlphaLut& lut) {
   std::vector<std::uint8_t> a(v.voxel_count());
@@ -104,9 +97,11 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
   // --- builders ------------------------------------------------------------------------------
   json builders = json::array();
   const BuildSettings full{-1, 0.0f, ctx.rule};
+  // The seed builders are the study's, whatever the rule of the rubble rows.
+  const BuildSettings seed_full{-1, 0.0f, SubdivisionRule::Study};
   for (SeedBuilder b : {SeedBuilder::BfsRecursive, SeedBuilder::BfsQueue, SeedBuilder::Dfs, SeedBuilder::Octants}) {
     SeedOctree seed;
-    const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, full, b); });
+    const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, seed_full, b); });
     builders.push_back(builder_row(seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes()));
   }
   Octree tree;
@@ -132,6 +127,7 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
   out["builders"] = builders;
 
   // --- the exact rule against the study's: build time and what each decodes to ---------------
+  const auto errors = error_per_depth(volume, lut, tree);
   json rules = json::array();
   double rule_ms[2] = {0.0, 0.0};
   for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
@@ -140,7 +136,7 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
     const double ms = rule == ctx.rule ? rubble_ms : median_ms(repeats, [&] { t = build_octree(volume, lut, s); });
     if (rule == ctx.rule) t = tree;
     rule_ms[static_cast<int>(rule)] = ms;
-    const std::uint64_t wrong = misclassified_voxels(volume, lut, t);
+    const std::uint64_t wrong = (rule == ctx.rule ? errors : error_per_depth(volume, lut, t)).back().misclassified_voxels;
     rules.push_back({{"rule", subdivision_rule_name(rule)}, {"median_ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
                      {"bytes", t.bytes()}, {"misclassified_voxels", wrong},
                      {"misclassified_fraction", static_cast<double>(wrong) / static_cast<double>(volume.voxel_count())}});
@@ -150,12 +146,11 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
 
   // --- error and time per depth ----------------------------------------------------------------
   json per_depth = json::array();
-  const auto errors = error_per_depth(volume, lut, tree);
   for (int d = 0; d <= L; ++d) {
     Octree t;
     const double ms = median_ms(repeats, [&] { t = build_octree(volume, lut, {d, 0.0f, ctx.rule}); });
     SeedOctree s;
-    const double seed_ms = median_ms(1, [&] { s = build_seed_octree(volume, lut, {d, 0.0f}, SeedBuilder::Dfs); });
+    const double seed_ms = median_ms(1, [&] { s = build_seed_octree(volume, lut, {d, 0.0f, SubdivisionRule::Study}, SeedBuilder::Dfs); });
     per_depth.push_back({{"depth", d}, {"ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
                          {"alpha_mae", errors[static_cast<std::size_t>(d)].alpha_mae},
                          {"misclassified_fraction", errors[static_cast<std::size_t>(d)].misclassified_fraction},

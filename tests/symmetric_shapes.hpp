@@ -1,7 +1,8 @@
 #pragma once
-// Objects centred in their box with the symmetry of the eight octants: the shapes the 2011
-// study's subdivision rule collapses into one root node (its 8 children always have equal
-// averages). The octree and render tests draw them where they are, in the middle.
+// Objects centred in their box with the symmetry of the eight octants (the checkerboard: with
+// eight octants of equal content, shifted by one voxel): the shapes the 2011 study's
+// subdivision rule collapses into one root node, since its 8 children have equal averages.
+// The octree and render tests draw them where they are, in the middle.
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,8 @@ inline voxel::Volume8 shape_volume(const SymmetricShape& shape, int n, std::uint
 }
 
 // Mirrors the octant at the origin into the other seven (any dims): afterwards voxel p and its
-// mirror dims - 1 - p on any axis hold the same value.
+// mirror dims - 1 - p on any axis hold the same value. In a power-of-two cube that is symmetry
+// about the centre of every node; elsewhere, about the volume's centre only.
 inline void mirror_first_octant(voxel::Volume8& v) {
   const glm::ivec3 d = v.dims();
   for (int z = 0; z < d.z; ++z)

@@ -40,6 +40,10 @@ def plot_volume(v, out_dir):
     ax.plot(ms, [d["misclassified_fraction"] for d in v["per_depth"]], "s-", label="misclassified fraction")
     for d, x in zip(v["per_depth"], ms):
         ax.annotate(str(d["depth"]), (x, d["alpha_mae"]), textcoords="offset points", xytext=(3, 3), fontsize=8)
+    # The full-depth tree of each subdivision rule: the exact one is 0, the study's is not.
+    for r, marker in zip(v.get("rules", []), ("D", "X")):
+        ax.plot([max(r["median_ms"], 1e-4)], [max(r["misclassified_fraction"], 1e-9)], marker, markersize=9,
+                label=f"{r['rule']} rule, full depth: {r['misclassified_voxels']} voxels misclassified")
     ax.set_xscale("log")
     ax.set_xlabel("time to build to that depth (ms, log)")
     ax.set_ylabel("error against the full-resolution volume")
@@ -85,6 +89,12 @@ def markdown(data):
             lines.append(f"| {x['name']} | {x['threads']} | {x['median_ms']:.3f} | {x['nodes']} | {x['bytes']} | {ratio:.1f}x |")
         bpv = r["bytes"] / (v["dims"][0] * v["dims"][1] * v["dims"][2])
         lines.append(f"\nOctree overhead: {bpv:.4f} bytes per voxel.")
+        for x in v.get("rules", []):
+            lines.append(f"Rule {x['rule']}: full build {x['median_ms']:.3f} ms, {x['nodes']} nodes,"
+                         f" {x['misclassified_voxels']} voxels misclassified at full depth"
+                         f" ({100 * x['misclassified_fraction']:.4f} %).")
+        if "exact_over_study_ms" in v:
+            lines.append(f"Exactness costs {v['exact_over_study_ms']:.2f}x the study rule's build time.")
         for c in v["crater"]:
             lines.append(f"Crater r={c['radius']:.0f}: update {c['update_ms']:.4f} ms (pyramid {c['pyramid_update_ms']:.4f} ms"
                          f" + re-emission {c['emit_ms']:.4f} ms) vs full rebuild {c['full_rebuild_ms']:.3f} ms,"

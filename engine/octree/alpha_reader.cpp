@@ -16,20 +16,12 @@ VolumeAlphaReader<T>::VolumeAlphaReader(const voxel::DenseVolume<T>& volume, con
 
 namespace {
 
-// One brick row's sums, and with `kRanges` its per-brick alpha min and max as well. A template
-// so that the sums-only pass (the study's rule) keeps its tight loop.
-template <bool kRanges, class T>
+// One brick row's alpha sums: the study's rule needs nothing else, so this is its tight loop.
+template <class T>
 void row_sums(const voxel::DenseVolume<T>& volume, const std::uint8_t* lut, int bx0, int bx1, int by, int bz,
-              std::uint32_t* out, std::uint16_t* ranges) {
+              std::uint32_t* out) {
   const glm::ivec3 d = volume.dims();
-  const int n = bx1 - bx0;
-  std::fill(out, out + n, 0u);
-  std::array<std::uint8_t, 256> lo, hi;  // bricks per call are at most 256 (OctreeBuilder's unit)
-  if constexpr (kRanges) {
-    RUBBLE_ASSERT(n <= 256, "brick_sums: at most 256 bricks per call when ranges are wanted");
-    lo.fill(255);
-    hi.fill(0);
-  }
+  std::fill(out, out + (bx1 - bx0), 0u);
   const int x0 = bx0 * 4;
   const int x1 = std::min(bx1 * 4, d.x);
   const T* data = volume.data().data();
@@ -40,33 +32,46 @@ void row_sums(const voxel::DenseVolume<T>& volume, const std::uint8_t* lut, int 
       const T* row = data + volume.index(0, y, z);
       std::uint32_t* o = out - bx0;
       int x = x0;
-      for (; x + 4 <= x1; x += 4) {
-        const std::uint8_t a0 = lut[row[x]], a1 = lut[row[x + 1]], a2 = lut[row[x + 2]], a3 = lut[row[x + 3]];
-        o[x >> 2] += static_cast<std::uint32_t>(a0) + a1 + a2 + a3;
-        if constexpr (kRanges) {
-          const auto b = static_cast<std::size_t>((x >> 2) - bx0);
-          lo[b] = std::min({lo[b], a0, a1, a2, a3});
-          hi[b] = std::max({hi[b], a0, a1, a2, a3});
+      for (; x + 4 <= x1; x += 4)
+        o[x >> 2] += static_cast<std::uint32_t>(lut[row[x]]) + lut[row[x + 1]] + lut[row[x + 2]] + lut[row[x + 3]];
+      for (; x < x1; ++x) o[x >> 2] += lut[row[x]];
+    }
+}
+
+// The same with each brick's alpha min and max (the exact rule). The sums decide most bricks
+// without a second look: an empty brick (sum 0) is 0..0 and a full one (64 * 255) 255..255.
+// Only the others are read again, from cache since their row was just read, so a sparse volume
+// costs about what the sums cost.
+template <class T>
+void row_sums_and_ranges(const voxel::DenseVolume<T>& volume, const std::uint8_t* lut, int bx0, int bx1, int by,
+                         int bz, std::uint32_t* out, std::uint16_t* ranges) {
+  row_sums(volume, lut, bx0, bx1, by, bz, out);
+  const glm::ivec3 d = volume.dims();
+  const T* data = volume.data().data();
+  const int y1 = std::min(by * 4 + 4, d.y), z1 = std::min(bz * 4 + 4, d.z);
+  // Rows or slices past the volume's edge are padding: alpha 0.
+  const bool partial_rows = y1 - by * 4 < 4 || z1 - bz * 4 < 4;
+  for (int b = 0; b < bx1 - bx0; ++b) {
+    if (out[b] == 0) {
+      ranges[b] = 0;
+      continue;
+    }
+    if (out[b] == 64u * 255u) {  // only a brick wholly inside the volume can sum to this
+      ranges[b] = 0xffff;
+      continue;
+    }
+    const int x0 = (bx0 + b) * 4, x1 = std::min(x0 + 4, d.x);
+    unsigned lo = partial_rows || x1 - x0 < 4 ? 0u : 255u, hi = 0;
+    for (int z = bz * 4; z < z1; ++z)
+      for (int y = by * 4; y < y1; ++y) {
+        const T* row = data + volume.index(0, y, z);
+        for (int x = x0; x < x1; ++x) {
+          const unsigned a = lut[row[x]];
+          lo = std::min(lo, a);
+          hi = std::max(hi, a);
         }
       }
-      for (; x < x1; ++x) {
-        const std::uint8_t a = lut[row[x]];
-        o[x >> 2] += a;
-        if constexpr (kRanges) {
-          const auto b = static_cast<std::size_t>((x >> 2) - bx0);
-          lo[b] = std::min(lo[b], a);
-          hi[b] = std::max(hi[b], a);
-        }
-      }
-    }
-  if constexpr (kRanges) {
-    // A brick that reaches past the volume holds padding voxels of alpha 0.
-    const bool rows_partial = y1 - by * 4 < 4 || z1 - bz * 4 < 4;
-    for (int b = 0; b < n; ++b) {
-      const bool partial = rows_partial || (bx0 + b) * 4 + 4 > d.x;
-      const std::uint8_t mn = partial ? std::uint8_t{0} : lo[static_cast<std::size_t>(b)];
-      ranges[b] = static_cast<std::uint16_t>(mn | (hi[static_cast<std::size_t>(b)] << 8));
-    }
+    ranges[b] = static_cast<std::uint16_t>(lo | (hi << 8));
   }
 }
 
@@ -76,9 +81,9 @@ template <class T>
 void VolumeAlphaReader<T>::brick_sums(int bx0, int bx1, int by, int bz, std::uint32_t* out,
                                       std::uint16_t* ranges) const {
   if (ranges)
-    row_sums<true>(volume_, alpha_.table().data(), bx0, bx1, by, bz, out, ranges);
+    row_sums_and_ranges(volume_, alpha_.table().data(), bx0, bx1, by, bz, out, ranges);
   else
-    row_sums<false>(volume_, alpha_.table().data(), bx0, bx1, by, bz, out, nullptr);
+    row_sums(volume_, alpha_.table().data(), bx0, bx1, by, bz, out);
 }
 
 template <class T>

@@ -59,6 +59,8 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) 
   out.node_levels = out.uses_bricks() ? max_level_ - 1 : depth_ + 1;
   Node root;
   root.average = average_unorm16(cell_sum(0, glm::ivec3(0)), cell_voxels(max_level_, 0));
+  out.root_filled = rule_ == SubdivisionRule::Exact ? exists_at(cell_range(0, glm::ivec3(0)) >> 8, 1, threshold_)
+                                                    : root.average > static_cast<std::uint32_t>(threshold_ * 65535.0f);
   out.nodes.push_back(root);
   out.level_begin = {0, 1};
   out.ready_level = 0;

@@ -105,7 +105,7 @@ std::vector<DepthError> error_per_depth(const voxel::DenseVolume<T>& volume, con
     r.misclassified = above;
     r.visit(0, 0, glm::ivec3(0), tree.root_subdivided);
     const double uncovered = static_cast<double>(total_alpha - r.alpha_covered) / 255.0;
-    out.push_back({d, (r.abs_error_covered + uncovered) / n, static_cast<double>(r.misclassified) / n});
+    out.push_back({d, (r.abs_error_covered + uncovered) / n, static_cast<double>(r.misclassified) / n, r.misclassified});
   }
   return out;
 }

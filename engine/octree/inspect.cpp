@@ -55,14 +55,18 @@ void for_each_node(const Octree& tree, const std::function<void(const NodeRecord
   visit_node(tree, 0, 0, glm::ivec3(0), tree.root_subdivided, visit);
 }
 
+void for_each_filled_leaf(const Octree& tree, const std::function<void(const NodeRecord&)>& visit) {
+  for_each_node(tree, [&](const NodeRecord& r) {
+    // Every node but the root exists because it holds content.
+    if (!r.subdivided && (r.level > 0 || tree.root_filled)) visit(r);
+  });
+}
+
 std::vector<std::int32_t> decode_leaves(const Octree& tree) {
   RUBBLE_ASSERT(tree.complete, "decode_leaves needs a complete octree");
   const glm::ivec3 d = tree.dims;
   std::vector<std::int32_t> out(static_cast<std::size_t>(d.x) * d.y * d.z, kEmptyVoxel);
-  for_each_node(tree, [&](const NodeRecord& r) {
-    if (r.subdivided) return;
-    // Only the root exists without content above the threshold (an empty volume).
-    if (r.level == 0 && r.average <= static_cast<int>(tree.threshold * 65535.0f)) return;
+  for_each_filled_leaf(tree, [&](const NodeRecord& r) {
     const int size = tree.side() >> r.level;
     const glm::ivec3 lo = r.cell * size, hi = glm::min(lo + size, d);
     const std::int32_t value = r.average < 0 ? kBrickVoxel : r.average;

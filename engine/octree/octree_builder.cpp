@@ -140,18 +140,24 @@ void OctreeBuilder::update(const AlphaReader& reader, const voxel::DirtyBox& dir
   }
 }
 
+OctreeBuilder::SmallCell OctreeBuilder::small_cell(int k, glm::ivec3 cell) const {
+  // L < 2: the whole cube is at most 2^3 voxels, all in small_alpha_ (padding there is 0).
+  const int size = 1 << (max_level_ - k);
+  SmallCell c;
+  for (int z = 0; z < size; ++z)
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const glm::ivec3 v = cell * size + glm::ivec3(x, y, z);
+        const unsigned a = small_alpha_[static_cast<std::size_t>(v.x + 4 * v.y + 16 * v.z)];
+        c.sum += a;
+        c.lo = std::min(c.lo, a);
+        c.hi = std::max(c.hi, a);
+      }
+  return c;
+}
+
 std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
-  if (!bricked()) {
-    const int size = 1 << (max_level_ - k);
-    std::uint64_t s = 0;
-    for (int z = 0; z < size; ++z)
-      for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-          const glm::ivec3 v = cell * size + glm::ivec3(x, y, z);
-          s += small_alpha_[static_cast<std::size_t>(v.x + 4 * v.y + 16 * v.z)];
-        }
-    return s;
-  }
+  if (!bricked()) return small_cell(k, cell).sum;
   const int b = max_level_ - 2;
   RUBBLE_ASSERT(k <= b, "cell_sum: levels below the bricks are read from the voxels");
   if (!in_level(k, cell)) return 0;
@@ -162,17 +168,8 @@ std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
 std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {
   RUBBLE_ASSERT(rule_ == SubdivisionRule::Exact, "cell_range: ranges are kept under the exact rule only");
   if (!bricked()) {
-    const int size = 1 << (max_level_ - k);
-    unsigned mn = 255, mx = 0;
-    for (int z = 0; z < size; ++z)
-      for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-          const glm::ivec3 v = cell * size + glm::ivec3(x, y, z);
-          const unsigned a = small_alpha_[static_cast<std::size_t>(v.x + 4 * v.y + 16 * v.z)];
-          mn = std::min(mn, a);
-          mx = std::max(mx, a);
-        }
-    return static_cast<std::uint16_t>(mn | (mx << 8));
+    const SmallCell c = small_cell(k, cell);
+    return static_cast<std::uint16_t>(c.lo | (c.hi << 8));
   }
   const int b = max_level_ - 2;
   RUBBLE_ASSERT(k <= b, "cell_range: levels below the bricks are read from the voxels");

@@ -22,7 +22,8 @@ struct Header {
   float threshold;
   std::uint8_t root_subdivided;
   std::uint8_t rule;  // SubdivisionRule
-  std::uint8_t reserved[2];
+  std::uint8_t root_filled;
+  std::uint8_t reserved;
   std::uint64_t volume_hash;
   std::uint64_t alpha_hash;
   std::uint64_t volume_version;
@@ -108,6 +109,7 @@ std::vector<std::uint8_t> serialize_octree(const Octree& t, const OctreeSource& 
   h.threshold = t.threshold;
   h.root_subdivided = t.root_subdivided ? 1 : 0;
   h.rule = static_cast<std::uint8_t>(t.rule);
+  h.root_filled = t.root_filled ? 1 : 0;
   h.volume_hash = source.volume_hash;
   h.alpha_hash = source.alpha_hash;
   h.volume_version = t.volume_version;
@@ -155,6 +157,8 @@ Result<Octree> parse_octree(std::span<const std::uint8_t> bytes, std::string_vie
   if (h.rule > static_cast<std::uint8_t>(SubdivisionRule::Study))
     return make_error(name, ": unknown subdivision rule ", int(h.rule), " (0 exact, 1 study)");
   t.rule = static_cast<SubdivisionRule>(h.rule);
+  if (h.root_filled > 1) return make_error(name, ": root filled flag ", int(h.root_filled), " is not 0 or 1");
+  t.root_filled = h.root_filled != 0;
   t.volume_version = h.volume_version;
   const int node_levels = t.uses_bricks() ? t.max_level - 1 : t.depth + 1;
   if (h.node_levels != static_cast<std::uint32_t>(node_levels))

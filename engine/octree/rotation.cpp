@@ -20,10 +20,7 @@ struct Cube {
 
 std::vector<Cube> leaf_cubes(const Octree& tree) {
   std::vector<Cube> cubes;
-  for_each_node(tree, [&](const NodeRecord& r) {
-    if (r.subdivided) return;
-    // Only the root can exist without being above the threshold (an empty volume).
-    if (r.level == 0 && r.average <= static_cast<int>(tree.threshold * 65535.0f)) return;
+  for_each_filled_leaf(tree, [&](const NodeRecord& r) {
     const float size = static_cast<float>(tree.side() >> r.level);
     cubes.push_back({(glm::vec3(r.cell) + 0.5f) * size, size});
   });

@@ -114,6 +114,7 @@ template <class T>
 SeedOctree build_seed_octree(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha,
                              const BuildSettings& settings, SeedBuilder builder) {
   RUBBLE_ASSERT(alpha.bits() == 8 * static_cast<int>(sizeof(T)), "AlphaLut bit depth must match the volume");
+  RUBBLE_ASSERT(settings.rule == SubdivisionRule::Study, "the seed builders implement the study's rule only");
   SeedOctree tree;
   tree.dims = volume.dims();
   tree.max_level = max_level_for(volume.dims());

@@ -49,7 +49,7 @@ GpuOctree& GpuOctree::operator=(GpuOctree&& other) noexcept {
     depth_ = other.depth_;
     root_subdivided_ = other.root_subdivided_;
     uses_bricks_ = other.uses_bricks_;
-    threshold_ = other.threshold_;
+    root_filled_ = other.root_filled_;
     uploaded_bytes_ = other.uploaded_bytes_;
   }
   return *this;
@@ -61,7 +61,7 @@ void GpuOctree::take_header(const octree::Octree& tree) {
   depth_ = tree.depth;
   root_subdivided_ = tree.root_subdivided;
   uses_bricks_ = tree.uses_bricks();
-  threshold_ = tree.threshold;
+  root_filled_ = tree.root_filled;
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {

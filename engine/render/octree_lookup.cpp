@@ -12,8 +12,7 @@ OctreeCell lookup_octree_cell(const octree::Octree& tree, glm::ivec3 v, int draw
   const int limit = std::min(draw_level, tree.depth);
   const octree::Node* n = &tree.nodes[0];
   if (!tree.root_subdivided || limit <= 0) {
-    const bool filled = n->average > static_cast<std::uint32_t>(tree.threshold * 65535.0f) ||
-                        (tree.root_subdivided && limit <= 0);
+    const bool filled = tree.root_filled || (tree.root_subdivided && limit <= 0);
     return {filled, L};
   }
   const bool bricks = tree.uses_bricks();

@@ -128,8 +128,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       prog->set("u_oct_draw_level", std::min(settings.draw_level, o.draw_level));
       prog->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
       prog->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
-      glProgramUniform1ui(prog->id(), glGetUniformLocation(prog->id(), "u_oct_root_threshold"),
-                          static_cast<GLuint>(t.threshold() * 65535.0f));
+      prog->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());
     }

@@ -11,7 +11,7 @@ uniform int u_oct_depth;            // the tree's depth: nodes there are leaves
 uniform int u_oct_draw_level;       // deepest published level to descend to (<= depth)
 uniform bool u_oct_root_subdivided;
 uniform bool u_oct_uses_bricks;
-uniform uint u_oct_root_threshold;  // the root is drawn if its unorm16 average is above this
+uniform bool u_oct_root_filled;     // a root drawn as one block holds content (Octree::root_filled)
 
 // The cell of voxel v at the deepest level reached: returns whether it is filled (an existing
 // leaf, a node at the draw level, or a set brick bit) and its size as log2 voxels.
@@ -21,7 +21,7 @@ bool octree_lookup(ivec3 v, out int size_log2) {
   uvec2 n = nodes[0];
   if (!u_oct_root_subdivided || limit <= 0) {
     size_log2 = L;
-    return (n.y >> 16) > u_oct_root_threshold || (u_oct_root_subdivided && limit <= 0);
+    return u_oct_root_filled || (u_oct_root_subdivided && limit <= 0);
   }
   for (int level = 0; level < L; ++level) {
     int cs = L - level - 1;  // log2 size of the children

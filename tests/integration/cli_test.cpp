@@ -194,6 +194,29 @@ TEST(Cli, BenchOctreeWritesTheDocumentedJson) {
   EXPECT_EQ(v["per_depth"].size(), 7u);  // depths 0..6 for a 64^3 cube
   for (const auto& c : v["crater"]) EXPECT_TRUE(c["identical"].get<bool>());
   EXPECT_NEAR(v["per_depth"].back()["alpha_mae"].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(v["per_depth"].back()["misclassified_fraction"].get<double>(), 0.0);
+  EXPECT_EQ(j["rule"], "exact");
+  ASSERT_EQ(v["rules"].size(), 2u);
+  EXPECT_EQ(v["rules"][0]["rule"], "exact");
+  EXPECT_EQ(v["rules"][0]["misclassified_voxels"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(v["rules"][1]["rule"], "study");
+  EXPECT_GT(v["exact_over_study_ms"].get<double>(), 0.0);
+  EXPECT_NE(r.output.find("exactness costs"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, OctreeRuleOptionIsCheckedAndReported) {
+  const auto dir = test::scratch_dir("rule");
+  const std::string vox = (test::testdata_dir() / "vox" / "menger.vox").string();
+  const CommandRun bad = run_rubble("render '" + vox + "' --renderer cpu --rule average --out '" + (dir / "x.png").string() + "'");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--rule"), std::string::npos) << bad.output;
+  for (const char* rule : {"exact", "study"}) {
+    const CommandRun r = run_rubble("render '" + vox + "' --renderer cpu --size 64x48 --rule " + std::string(rule) +
+                                    " --out '" + (dir / (std::string(rule) + ".png")).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(std::string(rule) + " rule"), std::string::npos) << r.output;
+  }
   std::filesystem::remove_all(dir);
 }
 

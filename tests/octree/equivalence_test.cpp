@@ -13,7 +13,7 @@
 namespace rubble::octree {
 namespace {
 
-AlphaLut ramp_lut() { return AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp()); }
+using test::ramp_lut;
 
 template <class T>
 void expect_same_as_seed(const voxel::DenseVolume<T>& v, const AlphaLut& lut, BuildSettings s,

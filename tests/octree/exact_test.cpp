@@ -30,31 +30,44 @@ std::size_t expect_reproduces(const voxel::Volume8& v, const AlphaLut& lut, cons
         if (!ok && ++wrong <= 3)
           ADD_FAILURE() << "voxel (" << x << "," << y << "," << z << ") alpha " << int(a) << " decodes as " << got;
       }
-  // Every leaf is uniform, the brick levels too (their averages are not stored).
+  // Every filled leaf is uniform, the brick levels too (their averages are not stored); and
+  // no node is subdivided without need: a subdivided node is not uniform and holds a voxel
+  // above the threshold (so the tree is the smallest exact one, not just an exact one).
   for_each_node(tree, [&](const NodeRecord& r) {
-    if (r.subdivided || (r.level == 0 && r.average <= static_cast<int>(tree.threshold * 65535.0f))) return;
+    const bool leaf = !r.subdivided;
+    if (leaf && r.level == 0 && !tree.root_filled) return;
     const int size = tree.side() >> r.level;
     const glm::ivec3 lo = r.cell * size, hi = glm::min(lo + size, d);
-    const std::uint8_t first = lut(v.get(lo.x, lo.y, lo.z));
     bool uniform = glm::all(glm::equal(hi - lo, glm::ivec3(size)));  // no padding in it
-    for (int z = lo.z; z < hi.z && uniform; ++z)
-      for (int y = lo.y; y < hi.y && uniform; ++y)
-        for (int x = lo.x; x < hi.x && uniform; ++x) uniform = lut(v.get(x, y, z)) == first;
-    if (!uniform && ++wrong <= 3)
-      ADD_FAILURE() << "leaf at level " << r.level << " cell (" << r.cell.x << "," << r.cell.y << "," << r.cell.z
-                    << ") is not uniform";
+    bool above = false;
+    const std::uint8_t first = lut(v.get(lo.x, lo.y, lo.z));
+    for (int z = lo.z; z < hi.z; ++z)
+      for (int y = lo.y; y < hi.y; ++y)
+        for (int x = lo.x; x < hi.x; ++x) {
+          const std::uint8_t a = lut(v.get(x, y, z));
+          uniform = uniform && a == first;
+          above = above || exists_at(a, 1, tree.threshold);
+        }
+    const bool ok = leaf ? uniform : (!uniform && above);
+    if (!ok && ++wrong <= 3)
+      ADD_FAILURE() << (leaf ? "leaf" : "subdivided node") << " at level " << r.level << " cell (" << r.cell.x << ","
+                    << r.cell.y << "," << r.cell.z << ") is " << (uniform ? "uniform" : "not uniform")
+                    << (above ? "" : ", nothing above the threshold");
   });
   return wrong;
 }
 
-AlphaLut ramp_lut() { return AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp()); }
+using test::ramp_lut;
 
 TEST(ExactOctree, RandomAndSymmetricVolumesFullBuildsAndEdits) {
   const AlphaLut ramp = ramp_lut();
   const AlphaLut solid = AlphaLut::solid8();
   int cases = 0, symmetric_cases = 0;
-  for (glm::ivec3 dims : {glm::ivec3(32), glm::ivec3(40, 40, 40), glm::ivec3(33, 12, 20), glm::ivec3(16, 64, 8),
-                          glm::ivec3(2), glm::ivec3(3, 1, 5)}) {
+  // Power-of-two cubes (where mirrored content is symmetric about every node's centre), odd
+  // and flat shapes, and the small cases: 1^3 (L = 0), 2^3 (L = 1, no bricks), 3x4x2 (L = 2,
+  // the root is the brick level).
+  for (glm::ivec3 dims : {glm::ivec3(32), glm::ivec3(16), glm::ivec3(40, 40, 40), glm::ivec3(33, 12, 20),
+                          glm::ivec3(16, 64, 8), glm::ivec3(1), glm::ivec3(2), glm::ivec3(3, 4, 2), glm::ivec3(3, 1, 5)}) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
       const bool symmetric = seed % 2 == 0;
       for (float threshold : {0.0f, 0.3f}) {
@@ -88,7 +101,7 @@ TEST(ExactOctree, RandomAndSymmetricVolumesFullBuildsAndEdits) {
       }
     }
   }
-  EXPECT_EQ(cases, 6 * 4 * 2);
+  EXPECT_EQ(cases, 9 * 4 * 2);
   EXPECT_EQ(symmetric_cases, cases / 2);
 }
 
@@ -141,20 +154,25 @@ TEST(ExactOctree, UniformAndThresholdedCellsAreLeaves) {
 
 TEST(ExactOctree, DepthCapIsLossyAndMeasured) {
   // A tree cut at a depth keeps its nodes there as blocks: conservative (a block exists where
-  // any of its voxels does) and its error is what error_per_depth measures.
-  const auto v = test::shape_volume(test::symmetric_shapes()[1], 32);
-  const AlphaLut lut = AlphaLut::solid8();
-  const Octree full = build_octree(v, lut, {});
-  const Octree capped = build_octree(v, lut, {.depth = 3});
-  const auto decoded = decode_leaves(capped);
-  for (std::size_t i = 0; i < decoded.size(); ++i) {
-    if (v.data()[i] != 0) {
-      ASSERT_NE(decoded[i], kEmptyVoxel) << "voxel " << i << " lost at depth 3";
-    }
+  // any of its voxels is above the threshold, even if its average is not) and its error is
+  // what error_per_depth measures.
+  auto v = test::shape_volume(test::symmetric_shapes()[1], 32, 100);
+  v.set(0, 0, 0, 255);  // alone in its corner: every block holding it averages far below 0.3
+  const AlphaLut lut = ramp_lut();
+  const float threshold = 0.3f;
+  const Octree full = build_octree(v, lut, {-1, threshold});
+  for (int depth : {0, 1, 3}) {
+    SCOPED_TRACE(testing::Message() << "depth " << depth);
+    const Octree capped = build_octree(v, lut, {depth, threshold});
+    EXPECT_TRUE(capped.root_filled);
+    const auto decoded = decode_leaves(capped);
+    ASSERT_NE(decoded[0], kEmptyVoxel) << "the lone voxel is lost";
+    const Octree study = build_octree(v, lut, {depth, threshold, SubdivisionRule::Study});
+    EXPECT_EQ(decode_leaves(study)[0], kEmptyVoxel) << "the study's rule keeps blocks by their average";
   }
   const auto errors = error_per_depth(v, lut, full);
-  EXPECT_GT(errors[3].misclassified_fraction, 0.0);
-  EXPECT_EQ(errors.back().misclassified_fraction, 0.0);
+  EXPECT_GT(errors[3].misclassified_voxels, 0u);
+  EXPECT_EQ(errors.back().misclassified_voxels, 0u);
 }
 
 }  // namespace

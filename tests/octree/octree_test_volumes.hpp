@@ -2,10 +2,16 @@
 // Volumes the octree tests share: edge-case shapes and random content.
 
 #include "rubble/core/rng.hpp"
+#include "rubble/octree/alpha_lut.hpp"
 #include "rubble/voxel/dense_volume.hpp"
 #include "rubble/voxel/edits.hpp"
 
 namespace rubble::test {
+
+// The alpha ramp transfer function (alpha = value / 255) as the octree reads it.
+inline octree::AlphaLut ramp_lut() {
+  return octree::AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+}
 
 // Random blobs of random values on a mostly empty background.
 inline voxel::Volume8 random_blobs(glm::ivec3 dims, std::uint64_t seed, int blobs = 6) {

@@ -17,6 +17,7 @@ struct DepthError {
   int depth = 0;
   double alpha_mae = 0.0;               // mean |reconstructed - true| alpha, alpha in 0..1
   double misclassified_fraction = 0.0;  // voxels whose (alpha > threshold) differs
+  std::uint64_t misclassified_voxels = 0;  // the same as a count
 };
 
 // `tree` must be a complete octree of `volume` built to its full depth with `alpha`.

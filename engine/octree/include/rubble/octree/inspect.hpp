@@ -33,6 +33,10 @@ struct NodeRecord {
 // Calls `visit` for every node present, parents before children.
 void for_each_node(const Octree& tree, const std::function<void(const NodeRecord&)>& visit);
 
+// Calls `visit` for every leaf that holds content: every leaf present but a root that is not
+// filled (Octree::root_filled). With the brick levels, a leaf sub-cell and each set voxel bit.
+void for_each_filled_leaf(const Octree& tree, const std::function<void(const NodeRecord&)>& visit);
+
 // What a complete octree says of each voxel at full resolution, one entry per voxel of its dims
 // (index x + X * (y + Y * z)): kEmptyVoxel where no leaf holds it, kBrickVoxel where a leaf of
 // the two brick levels holds it (those keep no average), else the unorm16 average of the leaf

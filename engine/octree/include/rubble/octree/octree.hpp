@@ -61,6 +61,10 @@ struct Octree {
   float threshold = 0.0f;    // alpha in 0..1 above which a voxel (exact) or a child's average (study) counts
   SubdivisionRule rule = SubdivisionRule::Exact;
   bool root_subdivided = false;
+  // Whether the root, drawn as one block, holds content: one of its voxels above the threshold
+  // (exact) or its average above it (study). It decides a root that is a leaf (uniform, or cut
+  // at depth 0) and the root of a progressive build before its children are published.
+  bool root_filled = false;
   std::uint64_t volume_version = 0;  // the edit version of the volume this was built from
   int node_levels = 0;       // levels held in `nodes` (min(depth, L-2) + 1, or depth + 1 without bricks)
   // Progress of a progressive build: nodes of levels 0..ready_level are present; those above

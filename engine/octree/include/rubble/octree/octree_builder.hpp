@@ -108,6 +108,11 @@ class OctreeBuilder {
     const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
     return (static_cast<std::size_t>(c.z) * n.y + c.y) * n.x + c.x;
   }
+  struct SmallCell {
+    std::uint64_t sum = 0;
+    unsigned lo = 255, hi = 0;
+  };
+  SmallCell small_cell(int k, glm::ivec3 cell) const;  // L < 2 only
   bool in_level(int k, glm::ivec3 c) const {
     const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
     return c.x < n.x && c.y < n.y && c.z < n.z;

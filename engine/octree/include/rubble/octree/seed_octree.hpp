@@ -42,7 +42,9 @@ enum class SeedBuilder { BfsRecursive, BfsQueue, Dfs, Octants };
 const char* seed_builder_name(SeedBuilder b);  // "seed-bfs-recursive", ...
 
 // Builds with one of the study's builders. Octants builds each root octant's subtree on its
-// own thread (8 workers plus the calling thread, the study's 9 threads).
+// own thread (8 workers plus the calling thread, the study's 9 threads). These implement the
+// study's subdivision rule only: `settings.rule` must be SubdivisionRule::Study, so that no
+// comparison takes them for exact trees.
 template <class T>
 SeedOctree build_seed_octree(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha,
                              const BuildSettings& settings, SeedBuilder builder);

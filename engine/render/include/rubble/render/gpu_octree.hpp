@@ -39,7 +39,7 @@ class GpuOctree {
   int depth() const { return depth_; }
   bool root_subdivided() const { return root_subdivided_; }
   bool uses_bricks() const { return uses_bricks_; }
-  float threshold() const { return threshold_; }
+  bool root_filled() const { return root_filled_; }
   glm::ivec3 dims() const { return dims_; }
   std::uint64_t uploaded_bytes() const { return uploaded_bytes_; }
 
@@ -55,7 +55,7 @@ class GpuOctree {
   int depth_ = 0;
   bool root_subdivided_ = false;
   bool uses_bricks_ = false;
-  float threshold_ = 0.0f;
+  bool root_filled_ = false;
   std::uint64_t uploaded_bytes_ = 0;
 };
 
