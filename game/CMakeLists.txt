@@ -7,12 +7,13 @@ add_library(rubble_vdb_peers STATIC vdb_peers.cpp)
 target_link_libraries(rubble_vdb_peers PUBLIC glm::glm PRIVATE rubble::core ${OPENVDB_LIBRARY} PkgConfig::IMATH TBB::tbb)
 rubble_set_warnings(rubble_vdb_peers)
 
-# The game itself (scenes, the frame loop, octree and GPU sync, cost reports) as a library, so
-# the integration tests drive the same code the program runs.
-add_library(rubble_game STATIC scene.cpp object_octrees.cpp gpu_objects.cpp renderer.cpp game.cpp cost_report.cpp)
+add_subdirectory(scenes)
+
+# The game itself (the frame loop, octree and GPU sync, cost reports) as a library, so the
+# integration tests drive the same code the program runs.
+add_library(rubble_game STATIC object_octrees.cpp gpu_objects.cpp renderer.cpp game.cpp cost_report.cpp)
 target_include_directories(rubble_game PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rubble_game PUBLIC rubble::physics rubble::render rubble::octree nlohmann_json::nlohmann_json)
-target_compile_definitions(rubble_game PRIVATE RUBBLE_DEFAULT_DATA_DIR="${RUBBLE_TESTDATA_DIR}")
+target_link_libraries(rubble_game PUBLIC rubble_scenes rubble::physics rubble::render rubble::octree nlohmann_json::nlohmann_json)
 rubble_set_warnings(rubble_game)
 
 add_executable(rubble main.cpp info_command.cpp bench_octree.cpp bench_physics.cpp render_command.cpp bench_render.cpp

@@ -97,12 +97,12 @@ bool display_available() {
 
 int run_play(const PlayOptions& o) {
   if (o.list_scenes) {
-    for (const SceneInfo& s : scene_list()) std::printf("%-10s %s\n", std::string(s.name).c_str(), std::string(s.description).c_str());
+    for (const SceneInfo& s : scene_list()) std::printf("%-10s %s\n", s.name.c_str(), s.description.c_str());
     return 0;
   }
   if (o.window && (o.headless || o.no_render)) return fail("--window cannot be combined with --headless or --no-render");
   const std::filesystem::path data = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
-  auto scene = make_scene(o.scene, data, o.seed);
+  auto scene = make_scene(o.scene, data);
   if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
 
   bool window = !o.no_render && !o.headless && (o.window || display_available());
@@ -130,7 +130,7 @@ int run_play(const PlayOptions& o) {
     // went wrong fails again there and is reported.
     std::printf("rubble play: could not start in a window (%s); trying headless\n", game.error().message.c_str());
     window = false;
-    auto again = make_scene(o.scene, data, o.seed);
+    auto again = make_scene(o.scene, data);
     if (!again) return fail(again.error().message);
     game = start(std::move(again).value());
   }
@@ -147,7 +147,8 @@ int run_play(const PlayOptions& o) {
 void register_play_command(CLI::App& app) {
   auto opt = std::make_shared<PlayOptions>();
   CLI::App* play = app.add_subcommand("play", "Run a scene: a window with a display, else a headless measured replay");
-  play->add_option("--scene", opt->scene, "Scene to run (--list-scenes)")->capture_default_str();
+  play->add_option("--scene", opt->scene, "Scene to run: a shipped scene's name (--list-scenes) or a scene file (.json)")
+      ->capture_default_str();
   play->add_flag("--list-scenes", opt->list_scenes, "List the scenes and exit");
   play->add_option("--data", opt->data_dir, "Shared test data directory (vox/, raw/); default $RUBBLE_DATA or ../shared/testdata");
   play->add_option("--out", opt->out, "Headless: where screenshot.png, cost.json and cost.txt go")->capture_default_str();
@@ -157,7 +158,6 @@ void register_play_command(CLI::App& app) {
                    "--frames, saves window.png at the end)")
       ->check(CLI::NonNegativeNumber);
   play->add_option("--threads", opt->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
-  play->add_option("--seed", opt->seed, "Seed of the scene's scripted spread")->capture_default_str();
   play->add_flag("--headless", opt->headless, "Never open a window");
   play->add_flag("--window", opt->window, "Open a window (fails without a display)");
   play->add_flag("--no-render", opt->no_render, "No renderer at all: simulation and octrees only");

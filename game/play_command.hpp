@@ -17,7 +17,6 @@ struct PlayOptions {
   std::string size;            // empty: 320x240 headless, 800x500 in a window
   int frames = -1;            // -1: the scene's duration (headless), until closed (window)
   int threads = 0;
-  std::uint64_t seed = 1;
   bool headless = false;      // force headless even with a display
   bool window = false;        // force a window (fails without a display)
   bool no_render = false;     // no GL at all: simulation and octrees only

@@ -23,3 +23,5 @@ rubble_add_fuzzer(fuzz_raw_sidecar SOURCES fuzz_raw_sidecar.cpp DEPENDS rubble::
 rubble_add_fuzzer(fuzz_transfer_function SOURCES fuzz_transfer_function.cpp DEPENDS rubble::voxel
                   CORPUS transfer_function)
 rubble_add_fuzzer(fuzz_octree_file SOURCES fuzz_octree_file.cpp DEPENDS rubble::octree CORPUS octree_file)
+rubble_add_fuzzer(fuzz_scene_file SOURCES fuzz_scene_file.cpp DEPENDS rubble_scenes CORPUS scene_file)
+target_compile_definitions(fuzz_scene_file PRIVATE FUZZ_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus/scene_file")

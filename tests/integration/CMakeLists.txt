@@ -5,7 +5,7 @@ target_compile_definitions(rubble_cli_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE
 add_dependencies(rubble_cli_tests rubble)
 
 rubble_add_test(rubble_game_tests integration
-  SOURCES game_test.cpp
+  SOURCES game_test.cpp scene_file_test.cpp
   DEPENDS rubble_game)
 
 # The main job exactly as `tools/play` runs it without a display: `rubble` with no mode plays the

@@ -92,5 +92,10 @@ inline Result<void> success() { return {}; }
   if (!RUBBLE_TRY_CONCAT(rubble_try_, __LINE__).ok())    \
     return RUBBLE_TRY_CONCAT(rubble_try_, __LINE__).error(); \
   decl = std::move(RUBBLE_TRY_CONCAT(rubble_try_, __LINE__)).value()
+// The same for a Result<void>: on error returns its Error from the caller.
+#define RUBBLE_TRY_VOID(expr)                                  \
+  if (auto RUBBLE_TRY_CONCAT(rubble_try_, __LINE__) = (expr); \
+      !RUBBLE_TRY_CONCAT(rubble_try_, __LINE__).ok())          \
+  return RUBBLE_TRY_CONCAT(rubble_try_, __LINE__).error()
 #define RUBBLE_TRY_CONCAT_INNER(a, b) a##b
 #define RUBBLE_TRY_CONCAT(a, b) RUBBLE_TRY_CONCAT_INNER(a, b)

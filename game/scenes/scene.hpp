@@ -2,7 +2,8 @@
 // Scenes: what a run of the game holds. A scene lists its voxel objects (props that move,
 // walls that break), the scripted shots and blasts of its replay, and where the camera looks.
 // A scene whose objects are all static and that has no shots or blasts needs no physics; the
-// game then never creates a physics world.
+// game then never creates a physics world. Scenes are data: assets/scenes/NAME.json, read by
+// scene_file.hpp.
 
 #include <filesystem>
 #include <string>
@@ -67,18 +68,23 @@ struct Scene {
   bool needs_physics() const;
 };
 
-// The names make_scene knows, with a line each.
+// The shipped scenes (assets/scenes/*.json), by name, with their descriptions; a file that
+// cannot be read is listed with its error as the description.
 struct SceneInfo {
-  std::string_view name;
-  std::string_view description;
+  std::string name;
+  std::string description;
+  std::filesystem::path path;
 };
 std::vector<SceneInfo> scene_list();
 
-// Builds a scene by name ("demo" is the default). `data_dir` holds the shared test data
-// (vox/ and raw/); a missing asset is an error that names the file.
-Result<Scene> make_scene(std::string_view name, const std::filesystem::path& data_dir, std::uint64_t seed = 1);
+// Loads a scene: a shipped one by name ("demo", the default), or any scene file (a name that
+// ends in .json or holds a '/'). `data_dir` holds the shared test data that scene files name;
+// a missing or bad file is an error that names the file and the place in it.
+Result<Scene> make_scene(std::string_view name_or_file, const std::filesystem::path& data_dir);
 
 // Where the shared test data is: $RUBBLE_DATA, else the checkout's ../shared/testdata.
 std::filesystem::path default_data_dir();
+// Where the shipped assets (scenes/, replays/) are: $RUBBLE_ASSETS, else the checkout's assets/.
+std::filesystem::path default_assets_dir();
 
 }  // namespace rubble::game

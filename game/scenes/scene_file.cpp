@@ -1,0 +1,493 @@
+// Scene files and replay files: JSON read into a Scene, every value checked where it is read
+// so that a message can name its JSON path.
+//
+// [SECTION] Reading checked values
+// [SECTION] Object sources (vox, raw, generators)
+// [SECTION] Scenes
+// [SECTION] Replays
+
+#include "scene_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "rubble/core/file.hpp"
+#include "rubble/voxel/procedural.hpp"
+#include "rubble/voxel/raw_io.hpp"
+#include "rubble/voxel/transfer_function.hpp"
+#include "rubble/voxel/vox_io.hpp"
+#include "scene_generators.hpp"
+
+namespace rubble::game {
+namespace {
+
+using nlohmann::json;
+
+//-----------------------------------------------------------------------------
+// [SECTION] Reading checked values
+//-----------------------------------------------------------------------------
+
+// The value as the file wrote it, short enough for a message (never throws on bad UTF-8).
+std::string shown(const json& j) {
+  std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+std::string join(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::string_view n : names) out += std::string(out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+
+// Reads the values of one JSON document, naming the file and the JSON path in every error.
+class Reader {
+ public:
+  explicit Reader(std::string_view source) : source_(source) {}
+
+  template <class... Parts>
+  Error fail(const std::string& path, const Parts&... parts) const {
+    return make_error(source_, ": ", path, ": ", parts...);
+  }
+
+  // The object at `path` must hold only these keys.
+  Result<void> only_keys(const json& obj, const std::string& path, const std::vector<std::string_view>& known) const {
+    if (!obj.is_object()) return fail(path.empty() ? "(top level)" : path, "expected an object, got ", shown(obj));
+    for (const auto& [key, value] : obj.items())
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        return fail(child(path, key), "unknown key (known: ", join(known), ")");
+    return success();
+  }
+
+  static std::string child(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  }
+
+  const json* find(const json& obj, std::string_view key) const {
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+  }
+
+  Result<const json*> required(const json& obj, const std::string& path, std::string_view key) const {
+    const json* v = find(obj, key);
+    if (!v) return fail(child(path, key), "missing (required)");
+    return v;
+  }
+
+  Result<double> number(const json& v, const std::string& path, double lo, double hi) const {
+    if (!v.is_number()) return fail(path, "expected a number in [", lo, ", ", hi, "], got ", shown(v));
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) return fail(path, "expected a number in [", lo, ", ", hi, "], got ", shown(v));
+    return x;
+  }
+  Result<double> number(const json& obj, const std::string& path, std::string_view key, double lo, double hi,
+                        std::optional<double> fallback = std::nullopt) const {
+    const json* v = find(obj, key);
+    if (!v) {
+      if (fallback) return *fallback;
+      return fail(child(path, key), "missing (required): a number in [", lo, ", ", hi, "]");
+    }
+    return number(*v, child(path, key), lo, hi);
+  }
+
+  Result<int> integer(const json& obj, const std::string& path, std::string_view key, int lo, int hi,
+                      std::optional<int> fallback = std::nullopt) const {
+    const json* v = find(obj, key);
+    const std::string p = child(path, key);
+    if (!v) {
+      if (fallback) return *fallback;
+      return fail(p, "missing (required): an integer in [", lo, ", ", hi, "]");
+    }
+    if (!v->is_number_integer() || v->get<std::int64_t>() < lo || v->get<std::int64_t>() > hi)
+      return fail(p, "expected an integer in [", lo, ", ", hi, "], got ", shown(*v));
+    return static_cast<int>(v->get<std::int64_t>());
+  }
+
+  Result<std::string> string(const json& obj, const std::string& path, std::string_view key,
+                             std::optional<std::string> fallback = std::nullopt) const {
+    const json* v = find(obj, key);
+    const std::string p = child(path, key);
+    if (!v) {
+      if (fallback) return *fallback;
+      return fail(p, "missing (required): a string");
+    }
+    if (!v->is_string()) return fail(p, "expected a string, got ", shown(*v));
+    return v->get<std::string>();
+  }
+
+  Result<bool> boolean(const json& obj, const std::string& path, std::string_view key, bool fallback) const {
+    const json* v = find(obj, key);
+    if (!v) return fallback;
+    if (!v->is_boolean()) return fail(child(path, key), "expected true or false, got ", shown(*v));
+    return v->get<bool>();
+  }
+
+  // [x, y, z] of finite numbers within +-limit.
+  Result<glm::dvec3> vec3(const json& obj, const std::string& path, std::string_view key, double limit,
+                          std::optional<glm::dvec3> fallback = std::nullopt) const {
+    const json* v = find(obj, key);
+    const std::string p = child(path, key);
+    if (!v) {
+      if (fallback) return *fallback;
+      return fail(p, "missing (required): [x, y, z] in metres");
+    }
+    if (!v->is_array() || v->size() != 3) return fail(p, "expected [x, y, z], got ", shown(*v));
+    glm::dvec3 out;
+    for (int i = 0; i < 3; ++i) {
+      const json& c = (*v)[static_cast<std::size_t>(i)];
+      if (!c.is_number() || !std::isfinite(c.get<double>()) || std::abs(c.get<double>()) > limit)
+        return fail(p, "expected [x, y, z] of finite numbers within +-", limit, ", got ", shown(*v));
+      out[i] = c.get<double>();
+    }
+    return out;
+  }
+
+  // [x, y, z] of integers in 1..hi.
+  Result<glm::ivec3> dims(const json& obj, const std::string& path, std::string_view key, int hi) const {
+    RUBBLE_TRY(const json* v, required(obj, path, key));
+    const std::string p = child(path, key);
+    const auto bad = [&] { return fail(p, "expected [x, y, z] of integers in 1..", hi, ", got ", shown(*v)); };
+    if (!v->is_array() || v->size() != 3) return bad();
+    glm::ivec3 out;
+    for (int i = 0; i < 3; ++i) {
+      const json& c = (*v)[static_cast<std::size_t>(i)];
+      if (!c.is_number_integer() || c.get<std::int64_t>() < 1 || c.get<std::int64_t>() > hi) return bad();
+      out[i] = static_cast<int>(c.get<std::int64_t>());
+    }
+    return out;
+  }
+
+  // A file named by the scene: absolute, else next to the scene file, else in the data dir.
+  Result<std::filesystem::path> file(const json& obj, const std::string& path, std::string_view key,
+                                     const ScenePaths& paths) const {
+    RUBBLE_TRY(const std::string name, string(obj, path, key));
+    if (name.empty()) return fail(child(path, key), "expected a file name, got an empty string");
+    const std::filesystem::path f(name);
+    if (f.is_absolute()) {
+      if (!std::filesystem::is_regular_file(f)) return fail(child(path, key), "'", name, "' not found");
+      return f;
+    }
+    for (const std::filesystem::path& dir : {paths.scene_dir, paths.data_dir})
+      if (!dir.empty() && std::filesystem::is_regular_file(dir / f)) return dir / f;
+    return fail(child(path, key), "'", name, "' not found (looked in ", paths.scene_dir.string(), " and ",
+                paths.data_dir.string(), ")");
+  }
+
+ private:
+  std::string source_;
+};
+
+Result<json> parse_json(std::string_view text, std::string_view source) {
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    return make_error(source, ": not valid JSON (", e.what(), ")");
+  }
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Object sources (vox, raw, generators)
+//-----------------------------------------------------------------------------
+
+// A scalar volume as a solid object: solid where the value is at least `iso`, coloured by the
+// transfer function (its colour, opaque, at each value).
+voxel::MaterialVolume solid_from_scalar(const voxel::ScalarVolume& scalar, double iso, const voxel::TransferFunction& tf,
+                                        const std::string& name) {
+  voxel::MaterialVolume m;
+  m.name = name;
+  m.indices = voxel::Volume8::create(voxel::dims_of(scalar)).value();
+  m.palette.size = 256;
+  const auto colours = tf.to_rgba8();
+  // Palette index 0 is empty: the 256 transfer-function entries share indices 1..255.
+  const auto index_for = [](int tf_index) { return static_cast<std::uint8_t>(1 + tf_index * 254 / 255); };
+  for (int i = 0; i < 256; ++i) {
+    voxel::Rgba8 c = colours[static_cast<std::size_t>(i)];
+    c.a = 255;
+    m.palette.colours[index_for(i)] = c;
+  }
+  auto out = m.indices.mutable_data();
+  std::visit(
+      [&](const auto& vol) {
+        using T = typename std::decay_t<decltype(vol)>::value_type;
+        const auto in = vol.data();
+        for (std::size_t i = 0; i < in.size(); ++i) {
+          if (static_cast<double>(in[i]) < iso) continue;
+          const int tf_index = sizeof(T) == 1 ? static_cast<int>(in[i]) : static_cast<int>(tf.index_of(static_cast<std::uint16_t>(in[i])));
+          out[i] = index_for(tf_index);
+        }
+      },
+      scalar);
+  return m;
+}
+
+// A file's own error, with the JSON path that named the file.
+Error at_path(const Reader& r, const std::string& path, const Error& e) { return r.fail(path, e.message); }
+
+Result<voxel::TransferFunction> source_tf(const Reader& r, const json& src, const std::string& path, const ScenePaths& paths,
+                                          voxel::IntensityWindow window) {
+  if (!r.find(src, "tf")) {
+    auto ramp = voxel::TransferFunction::ramp();
+    return voxel::TransferFunction::from_points(ramp.points(), window);
+  }
+  RUBBLE_TRY(const auto file, r.file(src, path, "tf", paths));
+  auto tf = voxel::load_transfer_function(file);
+  if (!tf) return at_path(r, Reader::child(path, "tf"), tf.error());
+  return voxel::TransferFunction::from_points(tf->points(), window);
+}
+
+// A generated object of `dims` must fit what is left of the scene's voxel budget.
+Result<void> within_budget(const Reader& r, const std::string& path, glm::ivec3 dims, const SceneLimits& limits) {
+  const std::uint64_t voxels = static_cast<std::uint64_t>(dims.x) * dims.y * dims.z;
+  if (voxels > limits.max_voxels)
+    return r.fail(path, "a volume of ", voxels, " voxels is over what is left of the scene's limit (", limits.max_voxels, ")");
+  return success();
+}
+
+Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, const std::string& path,
+                                          const ScenePaths& paths, const std::string& name, const SceneLimits& limits) {
+  if (!src.is_object()) return r.fail(path, "expected an object with one of vox, raw or generator, got ", shown(src));
+  const int kinds = (r.find(src, "vox") ? 1 : 0) + (r.find(src, "raw") ? 1 : 0) + (r.find(src, "generator") ? 1 : 0);
+  if (kinds != 1) return r.fail(path, "expected exactly one of vox, raw or generator, got ", shown(src));
+
+  if (r.find(src, "vox")) {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"vox", "model"}));
+    RUBBLE_TRY(const auto file, r.file(src, path, "vox", paths));
+    auto loaded = voxel::load_vox(file);
+    if (!loaded) return at_path(r, Reader::child(path, "vox"), loaded.error());
+    const voxel::VoxFile& vox = loaded.value();
+    RUBBLE_TRY(const int model, r.integer(src, path, "model", 0, 1 << 20, 0));
+    if (static_cast<std::size_t>(model) >= vox.models.size())
+      return r.fail(Reader::child(path, "model"), "model ", model, " does not exist (", file.string(), " holds ",
+                    vox.models.size(), ")");
+    voxel::MaterialVolume m = vox.material(static_cast<std::size_t>(model), name);
+    m.name = name;
+    return m;
+  }
+
+  if (r.find(src, "raw")) {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"raw", "dims", "bits", "endian", "iso", "tf"}));
+    RUBBLE_TRY(const auto file, r.file(src, path, "raw", paths));
+    voxel::RawFormat format;
+    RUBBLE_TRY(format.dims, r.dims(src, path, "dims", 4096));
+    RUBBLE_TRY(format.bits, r.integer(src, path, "bits", 8, 16));
+    if (format.bits != 8 && format.bits != 16) return r.fail(Reader::child(path, "bits"), "expected 8 or 16, got ", format.bits);
+    RUBBLE_TRY(const std::string endian, r.string(src, path, "endian", std::string("little")));
+    if (endian != "little" && endian != "big")
+      return r.fail(Reader::child(path, "endian"), "expected \"little\" or \"big\", got \"", endian, "\"");
+    format.endian = endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+    const double range = format.bits == 8 ? 255.0 : 65535.0;
+    RUBBLE_TRY(const double iso, r.number(src, path, "iso", 0.0, range));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "dims"), format.dims, limits));
+    auto scalar_loaded = voxel::load_raw(file, format);
+    if (!scalar_loaded) return at_path(r, Reader::child(path, "raw"), scalar_loaded.error());
+    const voxel::ScalarVolume& scalar = scalar_loaded.value();
+    RUBBLE_TRY(const auto tf, source_tf(r, src, path, paths, {0.0f, static_cast<float>(range)}));
+    return solid_from_scalar(scalar, iso, tf, name);
+  }
+
+  RUBBLE_TRY(const std::string generator, r.string(src, path, "generator"));
+  const std::string gpath = Reader::child(path, "generator");
+  if (generator == "brick_wall") {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "dims"}));
+    RUBBLE_TRY(const glm::ivec3 dims, r.dims(src, path, "dims", limits.max_generated_axis));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "dims"), dims, limits));
+    return brick_wall(dims, name);
+  }
+  if (generator == "crate") {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "size"}));
+    RUBBLE_TRY(const int size, r.integer(src, path, "size", 2, limits.max_generated_axis));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "size"), glm::ivec3(size), limits));
+    return crate(size, name);
+  }
+  // The 2011 study's data sets, as procedural analogues: scalar volumes made solid at `iso`.
+  const std::vector<std::string_view> study = {"nucleon", "fuel", "bonsai"};
+  if (std::find(study.begin(), study.end(), generator) != study.end()) {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "size", "iso", "tf"}));
+    RUBBLE_TRY(const int size, r.integer(src, path, "size", 4, limits.max_generated_axis, generator == "bonsai" ? 128 : 64));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "size"), glm::ivec3(size), limits));
+    RUBBLE_TRY(const double iso, r.number(src, path, "iso", 0.0, 255.0, 64.0));
+    RUBBLE_TRY(const auto tf, source_tf(r, src, path, paths, {0.0f, 255.0f}));
+    const voxel::ScalarVolume scalar = generator == "nucleon" ? voxel::make_nucleon(size)
+                                       : generator == "fuel"  ? voxel::make_fuel(size)
+                                                              : voxel::make_bonsai(size);
+    return solid_from_scalar(scalar, iso, tf, name);
+  }
+  return r.fail(gpath, "unknown generator \"", generator, "\" (known: brick_wall, crate, nucleon, fuel, bonsai)");
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Scenes
+//-----------------------------------------------------------------------------
+
+Result<SceneObject> parse_object(const Reader& r, const json& o, const std::string& path, const ScenePaths& paths,
+                                 const SceneLimits& limits) {
+  RUBBLE_TRY_VOID(r.only_keys(o, path, {"name", "kind", "source", "voxel_size_m", "position_m", "yaw_deg",
+                                        "density_kg_m3"}));
+  SceneObject obj;
+  RUBBLE_TRY(const std::string name, r.string(o, path, "name"));
+  RUBBLE_TRY(const std::string kind, r.string(o, path, "kind"));
+  if (kind == "static")
+    return r.fail(Reader::child(path, "kind"), "\"static\" (never breaks) is not supported yet: use \"wall\" (breaks, never moves)");
+  if (kind != "prop" && kind != "wall")
+    return r.fail(Reader::child(path, "kind"), "expected \"prop\" (moves) or \"wall\" (breaks, never moves), got \"", kind, "\"");
+  obj.is_static = kind == "wall";
+  RUBBLE_TRY(const double voxel_size, r.number(o, path, "voxel_size_m", 1e-3, 10.0));
+  obj.voxel_size = static_cast<float>(voxel_size);
+  RUBBLE_TRY(obj.position, r.vec3(o, path, "position_m", 1e5));
+  RUBBLE_TRY(obj.yaw_degrees, r.number(o, path, "yaw_deg", -3600.0, 3600.0, 0.0));
+  RUBBLE_TRY(const double density, r.number(o, path, "density_kg_m3", 1.0, 1e5, 1000.0));
+  obj.density = static_cast<float>(density);
+  RUBBLE_TRY(const json* source, r.required(o, path, "source"));
+  RUBBLE_TRY(obj.volume, load_source(r, *source, Reader::child(path, "source"), paths, name, limits));
+  return obj;
+}
+
+Result<SceneCamera> parse_camera(const Reader& r, const json& c, const std::string& path) {
+  RUBBLE_TRY_VOID(r.only_keys(c, path, {"target", "azimuth_deg", "elevation_deg", "distance_m", "radius_m"}));
+  SceneCamera cam;
+  RUBBLE_TRY(const glm::dvec3 target, r.vec3(c, path, "target", 1e5));
+  cam.target = glm::vec3(target);
+  RUBBLE_TRY(const double az, r.number(c, path, "azimuth_deg", -3600.0, 3600.0));
+  RUBBLE_TRY(const double el, r.number(c, path, "elevation_deg", -89.0, 89.0));
+  RUBBLE_TRY(const double radius, r.number(c, path, "radius_m", 0.01, 1e4, 3.0));
+  RUBBLE_TRY(const double distance, r.number(c, path, "distance_m", 0.01, 1e5));
+  cam.azimuth_degrees = static_cast<float>(az);
+  cam.elevation_degrees = static_cast<float>(el);
+  cam.radius = static_cast<float>(radius);
+  cam.distance = static_cast<float>(distance / radius);  // SceneCamera keeps it in radii
+  return cam;
+}
+
+}  // namespace
+
+Result<Scene> parse_scene(std::string_view text, std::string_view source, const ScenePaths& paths,
+                          const SceneLimits& limits) {
+  RUBBLE_TRY(const json doc, parse_json(text, source));
+  const Reader r(source);
+  RUBBLE_TRY_VOID(r.only_keys(doc, "", {"name", "description", "duration_s", "camera", "replay", "ground",
+                                        "projectile", "objects"}));
+  Scene s;
+  RUBBLE_TRY(s.name, r.string(doc, "", "name"));
+  RUBBLE_TRY(s.description, r.string(doc, "", "description", std::string()));
+  RUBBLE_TRY(s.duration_s, r.number(doc, "", "duration_s", 1.0 / 60.0, 3600.0, s.duration_s));
+  RUBBLE_TRY(s.ground, r.boolean(doc, "", "ground", true));
+  RUBBLE_TRY(const json* camera, r.required(doc, "", "camera"));
+  RUBBLE_TRY(s.camera, parse_camera(r, *camera, "camera"));
+  if (const json* p = r.find(doc, "projectile")) {
+    RUBBLE_TRY_VOID(r.only_keys(*p, "projectile", {"radius_m", "mass_kg", "crater_radius_m", "penetration_m"}));
+    RUBBLE_TRY(const double radius, r.number(*p, "projectile", "radius_m", 1e-3, 1.0, s.projectile_radius));
+    RUBBLE_TRY(const double mass, r.number(*p, "projectile", "mass_kg", 1e-4, 100.0, s.projectile_mass));
+    RUBBLE_TRY(const double crater, r.number(*p, "projectile", "crater_radius_m", 0.0, 10.0, s.damage_radius));
+    RUBBLE_TRY(const double penetration, r.number(*p, "projectile", "penetration_m", 0.0, 10.0, s.penetration));
+    s.projectile_radius = static_cast<float>(radius);
+    s.projectile_mass = static_cast<float>(mass);
+    s.damage_radius = static_cast<float>(crater);
+    s.penetration = static_cast<float>(penetration);
+  }
+  RUBBLE_TRY(const json* objects, r.required(doc, "", "objects"));
+  if (!objects->is_array()) return r.fail("objects", "expected an array of objects, got ", shown(*objects));
+  if (objects->size() > static_cast<std::size_t>(limits.max_objects))
+    return r.fail("objects", "at most ", limits.max_objects, " objects, got ", objects->size());
+  std::set<std::string> names;
+  std::uint64_t voxels = 0;
+  for (std::size_t i = 0; i < objects->size(); ++i) {
+    const std::string path = "objects[" + std::to_string(i) + "]";
+    SceneLimits left = limits;
+    left.max_voxels = limits.max_voxels - voxels;
+    RUBBLE_TRY(SceneObject o, parse_object(r, (*objects)[i], path, paths, left));
+    if (!names.insert(o.volume.name).second) return r.fail(path + ".name", "\"", o.volume.name, "\" names two objects");
+    voxels += o.volume.indices.voxel_count();
+    if (voxels > limits.max_voxels)
+      return r.fail(path, "the scene's objects hold ", voxels, " voxels, over the limit of ", limits.max_voxels);
+    s.objects.push_back(std::move(o));
+  }
+  if (r.find(doc, "replay")) {
+    RUBBLE_TRY(const auto replay, r.file(doc, "", "replay", paths));
+    RUBBLE_TRY_VOID(load_replay(replay, s));
+  }
+  return s;
+}
+
+Result<Scene> load_scene_file(const std::filesystem::path& path, const std::filesystem::path& data_dir) {
+  RUBBLE_TRY(const auto bytes, read_file_bytes(path, 16u << 20));
+  const std::string text(bytes.begin(), bytes.end());
+  return parse_scene(text, path.string(), {path.parent_path(), data_dir});
+}
+
+//-----------------------------------------------------------------------------
+// [SECTION] Replays
+//-----------------------------------------------------------------------------
+
+Result<void> parse_replay(std::string_view text, std::string_view source, Scene& scene) {
+  std::vector<ScriptedShot> shots;
+  std::vector<ScriptedBlast> blasts;
+  double tick_hz = 0.0;
+  std::int64_t last_tick = -1;
+  std::size_t line_no = 0, begin = 0;
+  bool header = false;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(begin, end - begin);
+    begin = end + 1;
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    const std::string where = std::string(source) + ":" + std::to_string(line_no);
+    RUBBLE_TRY(const json j, parse_json(line, where));
+    const Reader r(where);
+    if (!header) {
+      if (!j.is_object() || !j.contains("rubble_replay"))
+        return r.fail("(header)", "the first line must be the header {\"rubble_replay\": 1, \"tick_hz\": 60, ...}, got ",
+                      shown(j));
+      RUBBLE_TRY_VOID(r.only_keys(j, "", {"rubble_replay", "scene", "seed", "tick_hz", "ticks", "build", "scene_hash"}));
+      RUBBLE_TRY(const int version, r.integer(j, "", "rubble_replay", 1, 1 << 20));
+      if (version != 1) return r.fail("rubble_replay", "version ", version, " is not supported (this build reads 1)");
+      RUBBLE_TRY(tick_hz, r.number(j, "", "tick_hz", 1.0, 10000.0));
+      header = true;
+      continue;
+    }
+    RUBBLE_TRY(const int tick, r.integer(j, "", "tick", 0, 1 << 30));
+    if (tick < last_tick) return r.fail("tick", "events must be in tick order: ", tick, " after ", last_tick);
+    last_tick = tick;
+    const double t = tick / tick_hz;
+    if (const json* fire = r.find(j, "fire")) {
+      RUBBLE_TRY_VOID(r.only_keys(j, "", {"tick", "fire"}));
+      RUBBLE_TRY_VOID(r.only_keys(*fire, "fire", {"from", "to", "speed"}));
+      RUBBLE_TRY(const glm::dvec3 from, r.vec3(*fire, "fire", "from", 1e5));
+      RUBBLE_TRY(const glm::dvec3 to, r.vec3(*fire, "fire", "to", 1e5));
+      RUBBLE_TRY(const double speed, r.number(*fire, "fire", "speed", 0.1, 1e4));
+      if (glm::length(to - from) < 1e-6) return r.fail("fire.to", "must differ from fire.from");
+      shots.push_back({t, from, glm::vec3(glm::normalize(to - from) * speed)});
+    } else if (const json* blast = r.find(j, "blast")) {
+      RUBBLE_TRY_VOID(r.only_keys(j, "", {"tick", "blast"}));
+      RUBBLE_TRY_VOID(r.only_keys(*blast, "blast", {"at", "radius", "impulse"}));
+      ScriptedBlast b;
+      b.time_s = t;
+      RUBBLE_TRY(b.point, r.vec3(*blast, "blast", "at", 1e5));
+      RUBBLE_TRY(const double radius, r.number(*blast, "blast", "radius", 1e-3, 100.0));
+      RUBBLE_TRY(const double impulse, r.number(*blast, "blast", "impulse", 0.0, 1e6, b.impulse));
+      b.radius = static_cast<float>(radius);
+      b.impulse = static_cast<float>(impulse);
+      blasts.push_back(b);
+    } else {
+      return r.fail("(event)", "expected a \"fire\" or \"blast\" event, got ", shown(j));
+    }
+  }
+  if (!header) return make_error(source, ": empty replay (the first line is the header {\"rubble_replay\": 1, ...})");
+  scene.shots = std::move(shots);
+  scene.blasts = std::move(blasts);
+  return success();
+}
+
+Result<void> load_replay(const std::filesystem::path& path, Scene& scene) {
+  RUBBLE_TRY(const auto bytes, read_file_bytes(path, 64u << 20));
+  return parse_replay(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path.string(), scene);
+}
+
+}  // namespace rubble::game

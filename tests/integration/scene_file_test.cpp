@@ -1,0 +1,222 @@
+// Scene files: every shipped scene loads and runs, a scene written here (a generated wall, a
+// .vox prop, a .raw statue) loads as written, and every kind of bad file is refused with the
+// file, the JSON path of the problem and what was expected.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "game.hpp"
+#include "rubble/voxel/raw_io.hpp"
+#include "scene_file.hpp"
+#include "test_support.hpp"
+
+namespace rubble::game {
+namespace {
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+void run_frames(Scene scene, int frames) {
+  GameSettings settings;
+  settings.render = false;
+  auto game = Game::create(std::move(scene), settings);
+  ASSERT_TRUE(game.ok()) << game.error().message;
+  for (int i = 0; i < frames; ++i) ASSERT_TRUE(game.value()->frame(1.0 / 60.0).ok()) << "frame " << i;
+}
+
+TEST(SceneFiles, EveryShippedSceneLoadsAndRuns60Frames) {
+  const auto scenes = scene_list();
+  ASSERT_GE(scenes.size(), 2u) << "no scenes found in " << default_assets_dir();
+  for (const SceneInfo& info : scenes) {
+    SCOPED_TRACE(info.name);
+    EXPECT_FALSE(info.description.empty());
+    auto scene = make_scene(info.name, test::testdata_dir());
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    EXPECT_EQ(scene.value().name, info.name);
+    EXPECT_FALSE(scene.value().objects.empty());
+    run_frames(std::move(scene).value(), 60);
+  }
+}
+
+TEST(SceneFiles, DemoKeepsItsReplay) {
+  auto scene = make_scene("demo", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene.value().shots.size(), 63u);
+  ASSERT_EQ(scene.value().blasts.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.value().blasts[0].time_s, 304.0 / 60.0);
+  EXPECT_FLOAT_EQ(glm::length(scene.value().shots[0].velocity), 300.0f);
+  EXPECT_EQ(scene.value().objects.size(), 7u);
+}
+
+class SceneFileTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::scratch_dir("scene-file");
+    // A 16^3 8-bit volume: a ball of value 200 in a field of 40.
+    auto v = voxel::Volume8::create(glm::ivec3(16)).value();
+    for (int z = 0; z < 16; ++z)
+      for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+          const glm::vec3 d = glm::vec3(x, y, z) + 0.5f - 8.0f;
+          v.set(x, y, z, glm::dot(d, d) <= 36.0f ? 200 : 40);
+          solid_ += glm::dot(d, d) <= 36.0f ? 1 : 0;
+        }
+    voxel::RawFormat f;
+    f.compression = voxel::Compression::None;
+    ASSERT_TRUE(voxel::save_raw(dir_ / "statue.raw", voxel::ScalarVolume(std::move(v)), f, false).ok());
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // A complete scene with `object` as its objects' third entry.
+  std::string scene_with(const std::string& third) const {
+    return R"({
+      "name": "mine", "description": "written by a test", "duration_s": 2,
+      "camera": {"target": [0, 0.5, 0], "azimuth_deg": 30, "elevation_deg": 15, "distance_m": 4},
+      "objects": [
+        {"name": "wall", "kind": "wall", "source": {"generator": "brick_wall", "dims": [40, 20, 4]},
+         "voxel_size_m": 0.05, "position_m": [-1, 0, 0], "density_kg_m3": 1800},
+        {"name": "sword", "kind": "prop", "source": {"vox": "vox/chr_sword.vox"},
+         "voxel_size_m": 0.05, "position_m": [0.5, 0.01, 0.8], "yaw_deg": 20},
+        )" + third + R"(
+      ]
+    })";
+  }
+  std::string statue(const std::string& dims = "[16, 16, 16]") const {
+    return R"({"name": "statue", "kind": "wall", "source": {"raw": "statue.raw", "dims": )" + dims +
+           R"(, "bits": 8, "iso": 100}, "voxel_size_m": 0.05, "position_m": [1, 0, -1]})";
+  }
+  Result<Scene> load(const std::string& text) {
+    write_text(dir_ / "mine.json", text);
+    return load_scene_file(dir_ / "mine.json", test::testdata_dir());
+  }
+  // Loading `text` fails with a message holding each of `parts`.
+  void expect_refused(const std::string& text, const std::vector<std::string>& parts) {
+    auto s = load(text);
+    ASSERT_FALSE(s.ok()) << "accepted: " << text;
+    for (const std::string& p : parts) EXPECT_NE(s.error().message.find(p), std::string::npos) << s.error().message;
+  }
+
+  std::filesystem::path dir_;
+  std::size_t solid_ = 0;
+};
+
+TEST_F(SceneFileTest, AWallAVoxPropAndARawStatue) {
+  auto s = load(scene_with(statue()));
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  const Scene& scene = s.value();
+  EXPECT_EQ(scene.name, "mine");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_TRUE(scene.objects[0].is_static);
+  EXPECT_EQ(scene.objects[0].volume.indices.dims(), glm::ivec3(40, 20, 4));
+  EXPECT_FALSE(scene.objects[1].is_static);
+  EXPECT_EQ(scene.objects[1].volume.name, "sword");
+  EXPECT_DOUBLE_EQ(scene.objects[1].yaw_degrees, 20.0);
+  const auto& raw = scene.objects[2].volume;
+  EXPECT_EQ(raw.indices.dims(), glm::ivec3(16));
+  std::size_t solid = 0;
+  for (std::uint8_t i : raw.indices.data()) solid += i != 0 ? 1 : 0;
+  EXPECT_EQ(solid, solid_) << "solid where the value is at least iso";
+  EXPECT_NEAR(scene.camera.distance * scene.camera.radius, 4.0f, 1e-5f);
+  EXPECT_TRUE(scene.shots.empty());
+  run_frames(std::move(s).value(), 60);
+}
+
+TEST_F(SceneFileTest, BadFilesNameTheFileThePathAndWhatWasExpected) {
+  const std::string file = (dir_ / "mine.json").string();
+  // Not JSON at all.
+  expect_refused("{\"name\": ", {file, "not valid JSON"});
+  // Wrong type.
+  std::string wrong = scene_with(statue());
+  wrong.replace(wrong.find("\"duration_s\": 2"), 15, "\"duration_s\": \"long\"");
+  expect_refused(wrong, {file, "duration_s", "expected a number"});
+  // A missing field.
+  std::string missing = scene_with(statue());
+  missing.replace(missing.find("\"voxel_size_m\": 0.05, \"position_m\": [0.5"), 22, "");
+  expect_refused(missing, {file, "objects[1].voxel_size_m", "missing"});
+  // An unknown generator.
+  std::string gen = scene_with(statue());
+  gen.replace(gen.find("brick_wall"), 10, "castle");
+  expect_refused(gen, {file, "objects[0].source.generator", "unknown generator \"castle\"", "brick_wall"});
+  // A missing file.
+  std::string vox = scene_with(statue());
+  vox.replace(vox.find("vox/chr_sword.vox"), 17, "vox/nothing.vox");
+  expect_refused(vox, {file, "objects[1].source.vox", "'vox/nothing.vox' not found"});
+  // Dims that do not match the .raw.
+  expect_refused(scene_with(statue("[16, 16, 20]")), {file, "objects[2].source.raw", "statue.raw"});
+  // Dims that are not dims.
+  expect_refused(scene_with(statue("[16, 16]")), {file, "objects[2].source.dims", "expected [x, y, z]"});
+  // An unknown key, a bad kind, a duplicate name, a NaN-free range check.
+  std::string key = scene_with(statue());
+  key.replace(key.find("\"yaw_deg\": 20"), 13, "\"yaw\": 20");
+  expect_refused(key, {file, "objects[1].yaw", "unknown key", "yaw_deg"});
+  std::string kind = scene_with(statue());
+  kind.replace(kind.find("\"kind\": \"prop\""), 14, "\"kind\": \"ghost\"");
+  expect_refused(kind, {file, "objects[1].kind", "\"prop\""});
+  std::string twice = scene_with(statue());
+  twice.replace(twice.find("\"name\": \"sword\""), 15, "\"name\": \"wall\"");
+  expect_refused(twice, {file, "objects[1].name", "names two objects"});
+  std::string el = scene_with(statue());
+  el.replace(el.find("\"elevation_deg\": 15"), 19, "\"elevation_deg\": 95");
+  expect_refused(el, {file, "camera.elevation_deg", "[-89, 89]"});
+  // A generated object too big for the scene's budget is refused before it is made.
+  std::string huge = scene_with(statue());
+  huge.replace(huge.find("[40, 20, 4]"), 11, "[512, 512, 512]");
+  auto s = parse_scene(huge, "huge.json", {dir_, test::testdata_dir()}, {.max_voxels = 1u << 20});
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("objects[0].source.dims"), std::string::npos) << s.error().message;
+}
+
+TEST(SceneFiles, TheReadmeExampleLoadsAsWritten) {
+  // The README's example scene, taken from the README itself, with a replay beside it.
+  std::ifstream in(std::filesystem::path(RUBBLE_SOURCE_DIR) / "README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto section = readme.find("## Scene files");
+  ASSERT_NE(section, std::string::npos);
+  const auto begin = readme.find("```json\n", section);
+  const auto end = readme.find("```", begin + 8);
+  ASSERT_NE(begin, std::string::npos);
+  const auto dir = test::scratch_dir("readme-scene");
+  write_text(dir / "backyard.json", readme.substr(begin + 8, end - begin - 8));
+  write_text(dir / "backyard.jsonl",
+             "{\"rubble_replay\": 1, \"scene\": \"backyard\", \"seed\": 1, \"tick_hz\": 60, \"ticks\": 240}\n"
+             "{\"tick\": 30, \"fire\": {\"from\": [0, 1.5, 6], \"to\": [0, 0.8, 0], \"speed\": 300}}\n"
+             "{\"tick\": 120, \"blast\": {\"at\": [0, 0.5, 0], \"radius\": 0.6, \"impulse\": 400}}\n");
+  auto scene = load_scene_file(dir / "backyard.json", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene.value().objects.size(), 3u);
+  EXPECT_EQ(scene.value().shots.size(), 1u);
+  EXPECT_EQ(scene.value().blasts.size(), 1u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Replay, BadLinesNameTheirLineNumber) {
+  Scene scene;
+  const std::string header = "{\"rubble_replay\": 1, \"scene\": \"x\", \"seed\": 1, \"tick_hz\": 60, \"ticks\": 100}\n";
+  ASSERT_TRUE(parse_replay(header + "{\"tick\": 3, \"blast\": {\"at\": [0, 1, 0], \"radius\": 0.5}}\n", "r.jsonl", scene).ok());
+  ASSERT_EQ(scene.blasts.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.blasts[0].time_s, 3.0 / 60.0);
+  auto out_of_order = parse_replay(header + "{\"tick\": 5, \"blast\": {\"at\": [0, 1, 0], \"radius\": 0.5}}\n\n"
+                                            "{\"tick\": 4, \"blast\": {\"at\": [0, 1, 0], \"radius\": 0.5}}\n",
+                                   "r.jsonl", scene);
+  ASSERT_FALSE(out_of_order.ok());
+  EXPECT_NE(out_of_order.error().message.find("r.jsonl:4: tick: events must be in tick order"), std::string::npos)
+      << out_of_order.error().message;
+  auto same_point = parse_replay(header + "{\"tick\": 1, \"fire\": {\"from\": [0, 1, 0], \"to\": [0, 1, 0], \"speed\": 300}}\n",
+                                 "r.jsonl", scene);
+  ASSERT_FALSE(same_point.ok());
+  EXPECT_NE(same_point.error().message.find("r.jsonl:2: fire.to"), std::string::npos) << same_point.error().message;
+  auto no_header = parse_replay("{\"tick\": 1, \"blast\": {\"at\": [0, 1, 0], \"radius\": 0.5}}\n", "r.jsonl", scene);
+  ASSERT_FALSE(no_header.ok());
+  EXPECT_NE(no_header.error().message.find("r.jsonl:1: (header): the first line must be the header"), std::string::npos) << no_header.error().message;
+  auto unknown = parse_replay(header + "{\"tick\": 1, \"teleport\": {}}\n", "r.jsonl", scene);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("expected a \"fire\" or \"blast\" event"), std::string::npos) << unknown.error().message;
+  EXPECT_EQ(scene.blasts.size(), 1u) << "a refused replay leaves the scene as it was";
+}
+
+}  // namespace
+}  // namespace rubble::game
