@@ -186,7 +186,7 @@ class Reader {
 Result<json> parse_json(std::string_view text, std::string_view source) {
   try {
     return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
     return make_error(source, ": not valid JSON (", e.what(), ")");
   }
 }

@@ -129,6 +129,10 @@ TEST_F(SceneFileTest, BadFilesNameTheFileThePathAndWhatWasExpected) {
   const std::string file = (dir_ / "mine.json").string();
   // Not JSON at all.
   expect_refused("{\"name\": ", {file, "not valid JSON"});
+  // A number JSON can write but not hold (found by fuzz_scene_file: it was an uncaught throw).
+  std::string overflow = scene_with(statue());
+  overflow.replace(overflow.find("\"duration_s\": 2"), 15, "\"duration_s\": 1e999");
+  expect_refused(overflow, {file, "not valid JSON"});
   // Wrong type.
   std::string wrong = scene_with(statue());
   wrong.replace(wrong.find("\"duration_s\": 2"), 15, "\"duration_s\": \"long\"");
