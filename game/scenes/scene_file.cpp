@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/file.hpp"
@@ -305,6 +306,23 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
     RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "size"), glm::ivec3(size), limits));
     return crate(size, name);
   }
+  if (generator == "barrel") {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "size", "height", "hollow"}));
+    RUBBLE_TRY(const int size, r.integer(src, path, "size", 4, limits.max_generated_axis));
+    RUBBLE_TRY(const int height, r.integer(src, path, "height", 4, limits.max_generated_axis, size + size / 2));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "size"), glm::ivec3(size, height, size), limits));
+    RUBBLE_TRY(const bool hollow, r.boolean(src, path, "hollow", false));
+    return barrel(size, height, hollow, name);
+  }
+  if (generator == "building") {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "dims", "wall", "storey"}));
+    RUBBLE_TRY(const glm::ivec3 dims, r.dims(src, path, "dims", limits.max_generated_axis));
+    if (glm::any(glm::lessThan(dims, glm::ivec3(8)))) return r.fail(Reader::child(path, "dims"), "each side at least 8 voxels");
+    RUBBLE_TRY(const int wall, r.integer(src, path, "wall", 1, 64, 3));
+    RUBBLE_TRY(const int storey, r.integer(src, path, "storey", 4, 1024, 24));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "dims"), dims, limits));
+    return building(dims, wall, storey, name);
+  }
   // The 2011 study's data sets, as procedural analogues: scalar volumes made solid at `iso`.
   const std::vector<std::string_view> study = {"nucleon", "fuel", "bonsai"};
   if (std::find(study.begin(), study.end(), generator) != study.end()) {
@@ -318,7 +336,8 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
                                                               : voxel::make_bonsai(size);
     return solid_from_scalar(scalar, iso, tf, name);
   }
-  return r.fail(gpath, "unknown generator \"", generator, "\" (known: brick_wall, crate, nucleon, fuel, bonsai)");
+  return r.fail(gpath, "unknown generator \"", generator,
+                "\" (known: brick_wall, crate, barrel, building, nucleon, fuel, bonsai)");
 }
 
 //-----------------------------------------------------------------------------

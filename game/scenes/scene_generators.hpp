@@ -17,4 +17,13 @@ voxel::MaterialVolume brick_wall(glm::ivec3 dims, std::string name);
 // A wooden crate of side `n` voxels (n >= 2): dark edges, lighter planks.
 voxel::MaterialVolume crate(int n, std::string name);
 
+// A closed barrel `n` voxels across and `height` tall (both >= 4): bulging staves around the
+// y axis, two iron hoops, a lid and a bottom; hollow inside if `hollow` (a hollow barrel is
+// many more collision boxes: a solid one looks the same from outside).
+voxel::MaterialVolume barrel(int n, int height, bool hollow, std::string name);
+
+// A brick building of `dims` (each >= 8): outer walls `wall` voxels thick, a floor slab every
+// `storey` voxels, window openings on every side, a door on the -z side; hollow inside.
+voxel::MaterialVolume building(glm::ivec3 dims, int wall, int storey, std::string name);
+
 }  // namespace rubble::game

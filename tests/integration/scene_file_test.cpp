@@ -52,6 +52,27 @@ TEST(SceneFiles, DemoKeepsItsReplay) {
   EXPECT_EQ(scene.value().objects.size(), 7u);
 }
 
+TEST(SceneFiles, CourtyardIsTheHeavyOne) {
+  auto scene = make_scene("courtyard", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  int props = 0, biggest_side = 0;
+  for (const SceneObject& o : scene.value().objects) {
+    props += o.is_static ? 0 : 1;
+    const glm::ivec3 d = o.volume.indices.dims();
+    biggest_side = std::max({biggest_side, d.x, d.y, d.z});
+  }
+  EXPECT_GE(props, 100);
+  EXPECT_GE(biggest_side, 120);
+  // 50 or more shots land within one second: the most in any 1 s window of the replay.
+  const auto& shots = scene.value().shots;
+  std::size_t most = 0;
+  for (std::size_t i = 0, j = 0; i < shots.size(); ++i) {
+    while (shots[i].time_s - shots[j].time_s >= 1.0) ++j;
+    most = std::max(most, i - j + 1);
+  }
+  EXPECT_GE(most, 50u);
+}
+
 class SceneFileTest : public testing::Test {
  protected:
   void SetUp() override {

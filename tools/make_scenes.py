@@ -1,0 +1,146 @@
+#!/usr/bin/python3
+"""Writes the shipped scenes that are too long to keep by hand: courtyard and stack
+(assets/scenes/*.json) and their replays (assets/replays/*.jsonl). The files are data; this
+script is only how they were made, so rerunning it reproduces them exactly.
+
+    tools/make_scenes.py [--assets DIR]
+"""
+import argparse
+import json
+import math
+import os
+import random
+
+TICK_HZ = 60
+
+
+def obj(name, kind, source, voxel, pos, yaw=0.0, density=None):
+    o = {"name": name, "kind": kind, "source": source, "voxel_size_m": voxel,
+         "position_m": [round(p, 4) for p in pos]}
+    if yaw:
+        o["yaw_deg"] = yaw
+    if density is not None:
+        o["density_kg_m3"] = density
+    return o
+
+
+def fire(tick, src, dst, speed=300):
+    return {"tick": tick, "fire": {"from": [round(v, 4) for v in src], "to": [round(v, 4) for v in dst], "speed": speed}}
+
+
+def blast(tick, at, radius, impulse):
+    return {"tick": tick, "blast": {"at": [round(v, 4) for v in at], "radius": radius, "impulse": impulse}}
+
+
+def write_scene(assets, scene, events, seed):
+    ticks = int(round(scene["duration_s"] * TICK_HZ))
+    events.sort(key=lambda e: e["tick"])
+    replay = os.path.join(assets, "replays", scene["name"] + ".jsonl")
+    with open(replay, "w") as f:
+        f.write(json.dumps({"rubble_replay": 1, "scene": scene["name"], "seed": seed, "tick_hz": TICK_HZ,
+                            "ticks": ticks}) + "\n")
+        for e in events:
+            f.write(json.dumps(e) + "\n")
+    scene["replay"] = "../replays/%s.jsonl" % scene["name"]
+    path = os.path.join(assets, "scenes", scene["name"] + ".json")
+    with open(path, "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
+    print("make_scenes: wrote %s (%d objects) and %s (%d events)" % (path, len(scene["objects"]), replay, len(events)))
+
+
+def courtyard(assets):
+    rng = random.Random(11)
+    objects = []
+    # A brick building 128x72x96 voxels (5 cm): 6.4 x 3.6 x 4.8 m, three storeys, behind the yard.
+    objects.append(obj("building", "wall", {"generator": "building", "dims": [128, 72, 96], "wall": 3, "storey": 24},
+                       0.05, [-3.2, 0, -7.0], density=1800))
+    # Four walls close the yard.
+    for name, pos, yaw in (("wall west", [-5.2, 0, -2.0], 90), ("wall east", [5.0, 0, -2.0], 90),
+                           ("wall south-west", [-5.2, 0, 3.0], 0), ("wall south-east", [0.6, 0, 3.0], 0)):
+        objects.append(obj(name, "wall", {"generator": "brick_wall", "dims": [92, 40, 6]}, 0.05, pos, yaw, 1800))
+    # Props: stacks of crates and rows of barrels in the yard, and the models.
+    n = 0
+    for row in range(4):
+        for col in range(6):
+            height = 2 + (row + col) % 2
+            for k in range(height):
+                n += 1
+                objects.append(obj("crate %d" % n, "prop", {"generator": "crate", "size": 6}, 0.06,
+                                   [-4.2 + col * 0.75, 0.001 + k * 0.361, -1.6 + row * 0.9],
+                                   round(rng.uniform(-8, 8), 1), 500))
+    b = 0
+    for row in range(4):
+        for col in range(10):
+            b += 1
+            objects.append(obj("barrel %d" % b, "prop", {"generator": "barrel", "size": 8, "height": 12}, 0.05,
+                               [0.6 + col * 0.45, 0.001, -1.6 + row * 0.7], 0, 700))
+    for i, x in enumerate((-1.0, 0.0)):
+        objects.append(obj("knight %d" % (i + 1), "prop", {"vox": "vox/chr_knight.vox"}, 0.04, [x, 0.001, 1.6], -20 + 40 * i, 900))
+        objects.append(obj("sword %d" % (i + 1), "prop", {"vox": "vox/chr_sword.vox"}, 0.04, [x + 0.6, 0.001, 2.1], 15, 900))
+    # The teapot stands as a breakable statue: as a prop its 28K-voxel shell is about 2000 merged
+    # boxes, which made physics.step 24 ms a frame here against 2.6 ms without it (50 frames).
+    objects.append(obj("teapot", "wall", {"vox": "vox/teapot.vox"}, 0.012, [2.6, 0.0, 1.4], 10, 1200))
+    scene = {
+        "name": "courtyard",
+        "description": "heavy destruction: a three-storey building, four walls, a teapot statue, %d props (crates, "
+                       "barrels, knights, swords); 60 shots land within one second" % (n + b + 4),
+        "duration_s": 6,
+        "camera": {"target": [0, 1.2, -2.0], "radius_m": 6, "azimuth_deg": 20, "elevation_deg": 32, "distance_m": 12},
+        "projectile": {"radius_m": 0.02, "mass_kg": 0.05, "crater_radius_m": 0.25, "penetration_m": 0.15},
+        "objects": objects,
+    }
+    events = []
+    guns = [(-2.0, 1.6, 9.0), (0.5, 1.6, 9.0), (3.0, 1.6, 9.0)]
+    # One second of fire at the building's front (z = -2.2) and its windows: 60 shots, one a tick.
+    for i in range(60):
+        gun = guns[i % 3]
+        aim = (-3.0 + 6.0 * rng.random(), 0.3 + 3.0 * rng.random(), -2.2)
+        events.append(fire(60 + i, gun, aim))
+    # Then the walls and the props, and three blasts in the yard.
+    for i in range(30):
+        gun = guns[i % 3]
+        aim = (rng.uniform(-4.5, 4.5), rng.uniform(0.1, 1.0), rng.uniform(-1.6, 1.8))
+        events.append(fire(150 + 4 * i, gun, aim))
+    for t, at in ((200, (-3.0, 0.4, -1.0)), (240, (2.5, 0.4, -0.8)), (280, (0.0, 0.6, -2.3))):
+        events.append(blast(t, at, 0.8, 500))
+    write_scene(assets, scene, events, 11)
+
+
+def stack(assets):
+    objects = [obj("backstop", "wall", {"generator": "brick_wall", "dims": [120, 50, 6]}, 0.05, [-3.0, 0, -2.0], 0, 1800)]
+    n = 0
+    for t, x in enumerate((-2.0, -0.7, 0.6, 1.9)):
+        for k in range(8):
+            n += 1
+            objects.append(obj("tower %d crate %d" % (t + 1, k + 1), "prop", {"generator": "crate", "size": 5}, 0.06,
+                               [x, 0.001 + k * 0.301, 0.0], 0, 400))
+    scene = {
+        "name": "stack",
+        "description": "four towers of eight crates to knock over, a brick wall behind them",
+        "duration_s": 6,
+        "camera": {"target": [0, 1.0, 0], "radius_m": 3, "azimuth_deg": 15, "elevation_deg": 12, "distance_m": 7.5},
+        "objects": objects,
+    }
+    events = []
+    gun = (0.0, 0.6, 6.0)
+    for t, x in enumerate((-2.0, -0.7, 0.6, 1.9)):
+        for k in range(3):
+            events.append(fire(30 + 45 * t + 5 * k, gun, (x + 0.15, 0.12 + 0.3 * k, 0.15)))
+    events.append(blast(240, (0.0, 0.3, 0.3), 0.7, 300))
+    write_scene(assets, scene, events, 1)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    here = os.path.dirname(os.path.abspath(__file__))
+    parser.add_argument("--assets", default=os.path.join(here, "..", "assets"))
+    args = parser.parse_args()
+    for sub in ("scenes", "replays"):
+        os.makedirs(os.path.join(args.assets, sub), exist_ok=True)
+    courtyard(args.assets)
+    stack(args.assets)
+
+
+if __name__ == "__main__":
+    main()
