@@ -308,10 +308,25 @@ Result<render::Image> Game::screenshot() const {
   return renderer_->read_image();
 }
 
+nlohmann::json Game::created_json() const {
+  using nlohmann::json;
+  json c;
+  c["physics_world"] = simulation_.has_world();
+  c["octree_worker_threads"] = octrees_.threads();
+  c["renderer"] = renderer_ != nullptr;
+  c["gl_programs"] = renderer_ ? json(renderer_->program_names()) : json::array();
+  // Every drawn object has a 3D texture of its palette indices and a 1D texture of its
+  // palette; no scene object carries a transfer function.
+  const std::uint64_t objects = renderer_ ? renderer_->objects().stats().objects_created : 0;
+  c["textures"] = {{"volume_3d", objects}, {"palette_1d", objects}, {"transfer_function_1d", 0}};
+  return c;
+}
+
 nlohmann::json Game::report_json() const {
   using nlohmann::json;
   json j;
   j["scene"] = scene_.name;
+  j["created"] = created_json();
   j["scene_time_s"] = scene_time();
   j["frames"] = counters_.frames;
   j["fixed_steps"] = simulation_.loop().total_steps();

@@ -87,6 +87,7 @@ class Game {
   const Scene& scene() const { return scene_; }
   bool has_physics() const { return simulation_.has_world(); }
   bool has_renderer() const { return renderer_ != nullptr; }
+  const Renderer* renderer() const { return renderer_.get(); }
   render::GlContext* gl_context();
   const render::GlContext* gl_context() const;
 
@@ -114,6 +115,9 @@ class Game {
   const FrameProfiler& profiler() const { return profiler_; }
   // Everything a run's report holds: costs, octree delays, physics counters, settings.
   nlohmann::json report_json() const;
+  // What this scene made the game create (cost.json's `created`): the physics world or not,
+  // octree worker threads, the GL programs and the objects' textures.
+  nlohmann::json created_json() const;
   // The voxel objects drawn last frame.
   std::size_t drawn_objects() const { return drawn_objects_; }
 

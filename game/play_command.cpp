@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "game.hpp"
+#include "renderer.hpp"
 #include "play_window.hpp"
 #include "render_command.hpp"
 #include "rubble/core/file.hpp"
@@ -118,9 +119,6 @@ int run_play(const PlayOptions& o) {
     gs.width = size.value().x;
     gs.height = size.value().y;
     gs.octree_threads = o.threads;
-    if (!o.quiet)
-      std::printf("rubble play: scene '%s' (%s), %s, %dx%d\n", s.name.c_str(), s.description.c_str(),
-                  window ? "in a window" : o.no_render ? "no renderer" : "headless", gs.width, gs.height);
     return Game::create(std::move(s), gs);
   };
   auto game = start(std::move(scene).value());
@@ -137,9 +135,19 @@ int run_play(const PlayOptions& o) {
   if (!game) return fail(game.error().message);
   game.value()->debug_view.collision_shapes = o.shapes;
   game.value()->debug_view.octree_level = o.octree_level;
-  if (!o.quiet)
-    std::printf("physics: %s; octree workers: %d\n", game.value()->has_physics() ? "on" : "off (nothing moves)",
-                game.value()->octrees().threads());
+  if (!o.quiet) {
+    const Game& g = *game.value();
+    std::printf("rubble play: scene '%s' (%s), %s", g.scene().name.c_str(), g.scene().description.c_str(),
+                window ? "in a window" : o.no_render ? "no renderer" : "headless");
+    if (g.has_renderer()) std::printf(", %dx%d", g.renderer()->width(), g.renderer()->height());
+    std::printf("\n");
+    const auto c = g.created_json();
+    std::string programs;
+    for (const auto& p : c["gl_programs"]) programs += (programs.empty() ? "" : ", ") + p.get<std::string>();
+    std::printf("created: physics %s; octree workers: %d; GL programs: %s\n",
+                g.has_physics() ? "on" : "off (nothing moves)", g.octrees().threads(),
+                programs.empty() ? "none (no renderer)" : programs.c_str());
+  }
   if (window) return run_window(*game.value(), o);
   return run_headless(*game.value(), o, frames);
 }

@@ -4,6 +4,12 @@
 
 namespace rubble::game {
 
+std::vector<std::string> Renderer::program_names() const {
+  std::vector<std::string> names = caster_->program_names();
+  names.emplace_back("debug_lines");
+  return names;
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create(const render::GlContextSettings& settings) {
   std::unique_ptr<Renderer> r(new Renderer());
   RUBBLE_TRY(r->context_, render::GlContext::create(settings));

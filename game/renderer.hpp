@@ -27,6 +27,8 @@ class Renderer {
   render::GlContext& context() { return *context_; }
   const render::GlContext& context() const { return *context_; }
   render::TimingMethod timing_method() const { return timer_->method(); }
+  // The GL programs built so far: the ray caster's variants and the debug lines'.
+  std::vector<std::string> program_names() const;
 
   // Ray casts `objects` (octree traversal, solid mode) and the debug lines into the target.
   // The GPU wait is its own profile scope (render.gpu).

@@ -70,6 +70,14 @@ Result<ShaderProgram*> RayCaster::program(RenderMode mode, Traversal traversal) 
   return &programs_.emplace(key, std::move(built)).first->second;
 }
 
+std::vector<std::string> RayCaster::program_names() const {
+  std::vector<std::string> names;
+  for (const auto& [key, program] : programs_)
+    names.push_back(std::string(render_mode_name(static_cast<RenderMode>(key.first))) + "/" +
+                    (static_cast<Traversal>(key.second) == Traversal::Octree ? "octree" : "bruteforce"));
+  return names;
+}
+
 Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
   auto p = program(mode, traversal);
   if (!p) return p.error();

@@ -205,6 +205,31 @@ TEST(Cli, BenchOctreeWritesTheDocumentedJson) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, AScenePaysOnlyForWhatItNeeds) {
+  // The viewer (one scalar volume, nothing moves): no physics world, the octree workers asked
+  // for and no more, no GL program without a renderer. The run says so first, and cost.json too.
+  const auto dir = test::scratch_dir("created");
+  const CommandRun viewer = run_rubble("play --scene viewer --no-render --frames 5 --threads 1 --out '" + dir.string() + "'");
+  ASSERT_EQ(viewer.exit_code, 0) << viewer.output;
+  EXPECT_NE(viewer.output.find("created: physics off"), std::string::npos) << viewer.output;
+  std::ifstream in(dir / "cost.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("created")) << j.dump();
+  EXPECT_FALSE(j["created"]["physics_world"].get<bool>());
+  EXPECT_EQ(j["created"]["octree_worker_threads"].get<int>(), 1);
+  EXPECT_FALSE(j["created"]["renderer"].get<bool>());
+  EXPECT_TRUE(j["created"]["gl_programs"].empty());
+  EXPECT_TRUE(j["physics"].is_boolean() && !j["physics"].get<bool>());
+  // The courtyard moves and breaks: it has a physics world.
+  const CommandRun courtyard = run_rubble("play --scene courtyard --no-render --frames 5 --threads 1 --out '" + dir.string() + "'");
+  ASSERT_EQ(courtyard.exit_code, 0) << courtyard.output;
+  std::ifstream in2(dir / "cost.json");
+  const auto k = nlohmann::json::parse(in2);
+  EXPECT_TRUE(k["created"]["physics_world"].get<bool>());
+  EXPECT_EQ(k["scene"], "courtyard");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, OctreeRuleOptionIsCheckedAndReported) {
   const auto dir = test::scratch_dir("rule");
   const std::string vox = (test::testdata_dir() / "vox" / "menger.vox").string();

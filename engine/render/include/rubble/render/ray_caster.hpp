@@ -73,6 +73,9 @@ class RayCaster {
                       const RenderSettings& settings);
   // Builds the variant now (so that a benchmark does not time the compile).
   Result<void> prepare(RenderMode mode, Traversal traversal);
+  // The variants built so far, as "solid/octree", "iso/bruteforce", ...: only what was drawn
+  // or prepared is ever compiled.
+  std::vector<std::string> program_names() const;
 
  private:
   RayCaster() = default;
