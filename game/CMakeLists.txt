@@ -1,24 +1,27 @@
-# NanoVDB and OpenVDB are peers in the octree benchmark; their heavy headers live in one file.
-find_library(OPENVDB_LIBRARY openvdb REQUIRED)
+# game/ is the `rubble` program, one room and one target per role; the arrows point one way:
+#   scenes <- runtime <- {bench, modes},  options (modes/) <- {bench, modes}
+# scenes:  scene files, replays, generators, volume files (rubble_scenes; voxel only)
+# runtime: the frame loop, object octrees, GPU objects, renderer, cost report (rubble_runtime)
+# bench:   the benchmarks and their NanoVDB/OpenVDB peers (rubble_bench)
+# modes:   main and the modes of the program, and the options they share (rubble)
 find_package(TBB REQUIRED)
 find_package(SDL2 REQUIRED)
-pkg_check_modules(IMATH REQUIRED IMPORTED_TARGET Imath)
-add_library(rubble_vdb_peers STATIC vdb_peers.cpp)
-target_link_libraries(rubble_vdb_peers PUBLIC glm::glm PRIVATE rubble::core ${OPENVDB_LIBRARY} PkgConfig::IMATH TBB::tbb)
-rubble_set_warnings(rubble_vdb_peers)
 
 add_subdirectory(scenes)
+add_subdirectory(runtime)
 
-# The game itself (the frame loop, octree and GPU sync, cost reports) as a library, so the
-# integration tests drive the same code the program runs.
-add_library(rubble_game STATIC object_octrees.cpp gpu_objects.cpp renderer.cpp game.cpp cost_report.cpp)
-target_include_directories(rubble_game PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rubble_game PUBLIC rubble_scenes rubble::physics rubble::render rubble::octree nlohmann_json::nlohmann_json)
-rubble_set_warnings(rubble_game)
+# The options every command shares; the benchmarks take them too.
+add_library(rubble_options STATIC modes/options.cpp)
+target_include_directories(rubble_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes)
+target_link_libraries(rubble_options PUBLIC rubble_scenes rubble::octree CLI11::CLI11)
+rubble_set_warnings(rubble_options)
 
-add_executable(rubble main.cpp info_command.cpp bench_octree.cpp bench_physics.cpp render_command.cpp bench_render.cpp
-                      play_command.cpp play_window.cpp)
-target_link_libraries(rubble PRIVATE rubble_game rubble::voxel rubble::octree rubble_vdb_peers rubble::physics rubble::render
-                                     rubble::ui SDL2::SDL2 nlohmann_json::nlohmann_json CLI11::CLI11)
+add_subdirectory(bench)
+
+add_executable(rubble modes/main.cpp modes/info_command.cpp modes/render_command.cpp modes/play_command.cpp
+                      modes/play_window.cpp)
+target_link_libraries(rubble PRIVATE rubble_runtime rubble_bench rubble_options rubble::ui SDL2::SDL2
+                                     nlohmann_json::nlohmann_json CLI11::CLI11)
+target_include_directories(rubble PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 target_include_directories(rubble SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS})
 rubble_set_warnings(rubble)

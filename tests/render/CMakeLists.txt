@@ -41,7 +41,7 @@ set_tests_properties(render_cli_solid_vox render_cli_iso_raw render_cli_rejects_
 # GL in rubble_game_tests.
 rubble_add_test(rubble_game_render_tests render
   SOURCES game_render_test.cpp
-  DEPENDS rubble_game)
+  DEPENDS rubble_runtime)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/game_render_test_env.cmake
   "foreach(t IN LISTS rubble_game_render_tests_TESTS)\n"
   "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1\")\n"

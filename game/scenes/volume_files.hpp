@@ -1,19 +1,31 @@
 #pragma once
-// `rubble render FILE --mode solid|volume|iso --camera AZ,EL,DIST --out image.png`: renders one
-// volume headless to a PNG, for users and for tests. Shared with `rubble bench render`: loading
-// a volume file into what the renderers need.
+// Volume files as the modes, the benchmarks and scene files load them: a MagicaVoxel .vox
+// (palette-indexed) or a headerless .raw whose format comes from command-line overrides, a
+// sidecar FILE.json or the file name, in that order.
 
 #include <filesystem>
 #include <optional>
-#include <string>
 
-#include "info_command.hpp"
+#include <glm/vec3.hpp>
+
 #include "rubble/core/result.hpp"
-#include "rubble/render/ray_caster.hpp"
+#include "rubble/voxel/dense_volume.hpp"
 #include "rubble/voxel/material_volume.hpp"
+#include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/transfer_function.hpp"
 
 namespace rubble::game {
+
+// .raw options given on the command line; each overrides the sidecar or the file name.
+struct RawOverrides {
+  std::optional<glm::ivec3> dims;
+  std::optional<glm::vec3> spacing;
+  std::optional<int> bits;
+  std::optional<voxel::Endian> endian;
+};
+
+// The .raw format from overrides, sidecar and file name, in that order of precedence.
+Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw);
 
 // A volume file as the renderers take it: a material volume (.vox) or scalar data (.raw).
 struct LoadedVolume {
@@ -29,8 +41,5 @@ Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const R
 // The transfer function used for scanned data when the user gives none: clear below a quarter of
 // the range, then warm and increasingly opaque.
 voxel::TransferFunction default_scan_transfer_function(int bits);
-
-// "WIDTHxHEIGHT" (1..8192 each), as --size takes it.
-Result<glm::ivec2> parse_size(const std::string& text);
 
 }  // namespace rubble::game

@@ -1,11 +1,13 @@
-#include "render_command.hpp"
-
+// `rubble render FILE --mode solid|volume|iso --camera AZ,EL,DIST --out image.png`: renders one
+// volume headless to a PNG, for users and for tests.
 #include <cstdio>
 #include <memory>
 #include <sstream>
 #include <vector>
 
+#include "volume_files.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
@@ -20,41 +22,6 @@
 #include "rubble/voxel/vox_io.hpp"
 
 namespace rubble::game {
-
-glm::ivec3 LoadedVolume::dims() const {
-  return material ? material->indices.dims() : voxel::dims_of(*scalar);
-}
-
-glm::vec3 LoadedVolume::spacing() const {
-  if (material) return material->indices.spacing();
-  return std::visit([](const auto& v) { return v.spacing(); }, *scalar);
-}
-
-Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const RawOverrides& raw, int model_index) {
-  LoadedVolume out;
-  const std::string name = path.filename().string();
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".vox") == 0) {
-    RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
-    if (model_index < 0 || static_cast<std::size_t>(model_index) >= file.models.size())
-      return make_error(path.string(), ": has ", file.models.size(), " models, no model ", model_index);
-    out.material = file.material(static_cast<std::size_t>(model_index), name);
-    return out;
-  }
-  RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
-  RUBBLE_TRY(voxel::ScalarVolume volume, voxel::load_raw(path, format));
-  out.scalar = std::move(volume);
-  return out;
-}
-
-voxel::TransferFunction default_scan_transfer_function(int bits) {
-  const voxel::IntensityWindow window = bits == 16 ? voxel::IntensityWindow{0.0f, 65535.0f} : voxel::IntensityWindow{};
-  return voxel::TransferFunction::from_points({{0.0f, {0, 0, 0, 0}},
-                                               {40.0f, {0.6f, 0.4f, 0.3f, 0.0f}},
-                                               {160.0f, {0.9f, 0.7f, 0.55f, 0.15f}},
-                                               {255.0f, {1.0f, 0.95f, 0.9f, 0.6f}}},
-                                              window)
-      .value();
-}
 
 namespace {
 
@@ -192,18 +159,6 @@ int run_render(const RenderOptions& o) {
 }
 
 }  // namespace
-
-Result<glm::ivec2> parse_size(const std::string& text) {
-  const auto x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument(text);
-    const glm::ivec2 s(std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1)));
-    if (s.x < 1 || s.y < 1 || s.x > 8192 || s.y > 8192) throw std::out_of_range(text);
-    return s;
-  } catch (const std::exception&) {
-    return make_error("--size: '", text, "' is not WIDTHxHEIGHT (1..8192 each)");
-  }
-}
 
 void register_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();

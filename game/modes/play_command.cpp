@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "game.hpp"
 #include "renderer.hpp"
 #include "play_window.hpp"
-#include "render_command.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/render/gl_context.hpp"
 

@@ -1,22 +1,24 @@
 #pragma once
-// Each mode of the `rubble` program registers itself here; main.cpp only wires them up.
-// A command adds its CLI11 subcommand and a callback that sets the exit code.
+// The command-line pieces every mode and benchmark shares: the exit status a command leaves,
+// and the options and parsers more than one command takes. A benchmark includes this, never
+// another mode's command file.
 
 #include <CLI/CLI.hpp>
 
 #include <map>
 #include <string>
+#include <vector>
 
+#include <glm/vec2.hpp>
+
+#include "rubble/core/result.hpp"
 #include "rubble/octree/octree.hpp"
+#include "volume_files.hpp"
 
 namespace rubble::game {
 
 // Where a command's callback leaves the program's exit status.
 int& exit_code();
-
-void register_play_command(CLI::App& app);
-void register_info_command(CLI::App& app);
-void register_render_command(CLI::App& app);
 
 // `--rule exact|study`: the octree subdivision rule, for the modes that build octrees.
 inline CLI::Option* add_rule_option(CLI::App* cmd, octree::SubdivisionRule& rule) {
@@ -30,9 +32,11 @@ inline CLI::Option* add_rule_option(CLI::App* cmd, octree::SubdivisionRule& rule
       ->default_str("exact");
 }
 
-// `rubble bench ...`: each benchmark is a subcommand of `bench`.
-void register_bench_octree_command(CLI::App& bench);
-void register_bench_physics_command(CLI::App& bench);
-void register_bench_render_command(CLI::App& bench);
+// "WIDTHxHEIGHT" (1..8192 each), as --size takes it.
+Result<glm::ivec2> parse_size(const std::string& text);
+
+// The .raw overrides from command-line values as CLI11 collects them (empty / 0 = not given).
+RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
+                                const std::string& endian);
 
 }  // namespace rubble::game

@@ -11,9 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "bench_stats.hpp"
-#include "commands.hpp"
-#include "info_command.hpp"
+#include "rubble/core/stats.hpp"
+#include "benchmarks.hpp"
+#include "options.hpp"
+#include "volume_files.hpp"
 #include "rubble/core/rng.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/build_scheduler.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Small statistics for benchmarks: medians and percentiles of repeated timings.
+// The project's one percentile, and medians of repeated timings, for benchmarks and reports.
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,11 @@
 
 #include "rubble/core/clock.hpp"
 
-namespace rubble::game {
+namespace rubble {
 
+// The p-th percentile (0..100) by linear interpolation between the closest ranks (the
+// definition of NumPy's default and of Excel's PERCENTILE.INC): rank p/100 * (n - 1) of the
+// sorted values. 0 for no values.
 inline double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -31,4 +34,4 @@ double median_ms(int repeats, F&& f) {
   return median(times);
 }
 
-}  // namespace rubble::game
+}  // namespace rubble

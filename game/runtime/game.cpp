@@ -6,7 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
-#include "bench_stats.hpp"
+#include "rubble/core/stats.hpp"
 #include "renderer.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/render/gpu_timer.hpp"

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "bench_stats.hpp"
+#include "rubble/core/stats.hpp"
 
 namespace rubble::game {
 

@@ -16,8 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
-#include "render_command.hpp"
+#include "benchmarks.hpp"
+#include "options.hpp"
+#include "volume_files.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/rng.hpp"
 #include "rubble/render/camera.hpp"

@@ -1,18 +1,12 @@
-// The `rubble` program: one binary, one subcommand per mode (see commands.hpp).
+// The `rubble` program: one binary, one subcommand per mode (see commands.hpp and benchmarks.hpp).
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "benchmarks.hpp"
 #include "commands.hpp"
-#include "info_command.hpp"
+#include "options.hpp"
 #include "play_command.hpp"
-
-namespace rubble::game {
-int& exit_code() {
-  static int code = 0;
-  return code;
-}
-}  // namespace rubble::game
 
 int main(int argc, char** argv) {
   CLI::App app{"Rubble: a voxel destruction game that measures what its octrees cost."};

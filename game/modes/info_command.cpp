@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "options.hpp"
 
 #include <algorithm>
 #include <array>
@@ -138,33 +139,9 @@ Result<std::string> describe_raw(const std::filesystem::path& path, const RawOve
 
 }  // namespace
 
-Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw) {
-  voxel::RawFormat format;
-  if (!raw.dims) {
-    RUBBLE_TRY(format, voxel::resolve_raw_format(path));
-  } else if (auto found = voxel::resolve_raw_format(path)) {
-    format = found.value();  // keep what the sidecar says about the rest
-  }
-  if (raw.dims) format.dims = *raw.dims;
-  if (raw.spacing) format.spacing = *raw.spacing;
-  if (raw.bits) format.bits = *raw.bits;
-  if (raw.endian) format.endian = *raw.endian;
-  return format;
-}
-
 Result<std::string> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw, bool json) {
   if (has_extension(path, ".vox")) return describe_vox(path, json);
   return describe_raw(path, raw, json);
-}
-
-RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
-                                const std::string& endian) {
-  RawOverrides raw;
-  if (dims.size() == 3) raw.dims = glm::ivec3(dims[0], dims[1], dims[2]);
-  if (spacing.size() == 3) raw.spacing = glm::vec3(spacing[0], spacing[1], spacing[2]);
-  if (bits != 0) raw.bits = bits;
-  if (!endian.empty()) raw.endian = endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
-  return raw;
 }
 
 int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json) {

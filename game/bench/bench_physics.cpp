@@ -13,7 +13,8 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
+#include "benchmarks.hpp"
+#include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/physics/islands.hpp"
 #include "rubble/physics/scenarios.hpp"

@@ -1,0 +1,14 @@
+#pragma once
+// `rubble bench ...`: each benchmark registers itself as a subcommand of `bench`. The
+// benchmarks use the runtime and the scenes, and the shared options (modes/options.hpp);
+// never another mode's command file.
+
+#include <CLI/CLI.hpp>
+
+namespace rubble::game {
+
+void register_bench_octree_command(CLI::App& bench);
+void register_bench_physics_command(CLI::App& bench);
+void register_bench_render_command(CLI::App& bench);
+
+}  // namespace rubble::game

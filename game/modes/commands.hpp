@@ -1,0 +1,13 @@
+#pragma once
+// Each mode of the `rubble` program registers itself here; main.cpp only wires them up.
+// A command adds its CLI11 subcommand and a callback that sets the exit code (options.hpp).
+
+#include <CLI/CLI.hpp>
+
+namespace rubble::game {
+
+void register_play_command(CLI::App& app);
+void register_info_command(CLI::App& app);
+void register_render_command(CLI::App& app);
+
+}  // namespace rubble::game

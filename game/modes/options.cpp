@@ -1,0 +1,34 @@
+#include "options.hpp"
+
+#include <stdexcept>
+
+namespace rubble::game {
+
+int& exit_code() {
+  static int code = 0;
+  return code;
+}
+
+Result<glm::ivec2> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    const glm::ivec2 s(std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1)));
+    if (s.x < 1 || s.y < 1 || s.x > 8192 || s.y > 8192) throw std::out_of_range(text);
+    return s;
+  } catch (const std::exception&) {
+    return make_error("--size: '", text, "' is not WIDTHxHEIGHT (1..8192 each)");
+  }
+}
+
+RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
+                                const std::string& endian) {
+  RawOverrides raw;
+  if (dims.size() == 3) raw.dims = glm::ivec3(dims[0], dims[1], dims[2]);
+  if (spacing.size() == 3) raw.spacing = glm::vec3(spacing[0], spacing[1], spacing[2]);
+  if (bits != 0) raw.bits = bits;
+  if (!endian.empty()) raw.endian = endian == "big" ? voxel::Endian::Big : voxel::Endian::Little;
+  return raw;
+}
+
+}  // namespace rubble::game

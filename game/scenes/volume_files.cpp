@@ -1,0 +1,56 @@
+#include "volume_files.hpp"
+
+#include "rubble/voxel/vox_io.hpp"
+
+namespace rubble::game {
+
+Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw) {
+  voxel::RawFormat format;
+  if (!raw.dims) {
+    RUBBLE_TRY(format, voxel::resolve_raw_format(path));
+  } else if (auto found = voxel::resolve_raw_format(path)) {
+    format = found.value();  // keep what the sidecar says about the rest
+  }
+  if (raw.dims) format.dims = *raw.dims;
+  if (raw.spacing) format.spacing = *raw.spacing;
+  if (raw.bits) format.bits = *raw.bits;
+  if (raw.endian) format.endian = *raw.endian;
+  return format;
+}
+
+glm::ivec3 LoadedVolume::dims() const {
+  return material ? material->indices.dims() : voxel::dims_of(*scalar);
+}
+
+glm::vec3 LoadedVolume::spacing() const {
+  if (material) return material->indices.spacing();
+  return std::visit([](const auto& v) { return v.spacing(); }, *scalar);
+}
+
+Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const RawOverrides& raw, int model_index) {
+  LoadedVolume out;
+  const std::string name = path.filename().string();
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".vox") == 0) {
+    RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
+    if (model_index < 0 || static_cast<std::size_t>(model_index) >= file.models.size())
+      return make_error(path.string(), ": has ", file.models.size(), " models, no model ", model_index);
+    out.material = file.material(static_cast<std::size_t>(model_index), name);
+    return out;
+  }
+  RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
+  RUBBLE_TRY(voxel::ScalarVolume volume, voxel::load_raw(path, format));
+  out.scalar = std::move(volume);
+  return out;
+}
+
+voxel::TransferFunction default_scan_transfer_function(int bits) {
+  const voxel::IntensityWindow window = bits == 16 ? voxel::IntensityWindow{0.0f, 65535.0f} : voxel::IntensityWindow{};
+  return voxel::TransferFunction::from_points({{0.0f, {0, 0, 0, 0}},
+                                               {40.0f, {0.6f, 0.4f, 0.3f, 0.0f}},
+                                               {160.0f, {0.9f, 0.7f, 0.55f, 0.15f}},
+                                               {255.0f, {1.0f, 0.95f, 0.9f, 0.6f}}},
+                                              window)
+      .value();
+}
+
+}  // namespace rubble::game
