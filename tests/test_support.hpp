@@ -17,9 +17,9 @@ struct AssertionFailure : std::logic_error {
   using std::logic_error::logic_error;
 };
 
-// ../shared/testdata, or $RUBBLE_TESTDATA if set.
+// ../shared/testdata, or $RUBBLE_DATA if set (the one variable the program reads too).
 inline std::filesystem::path testdata_dir() {
-  if (const char* env = std::getenv("RUBBLE_TESTDATA")) return env;
+  if (const char* env = std::getenv("RUBBLE_DATA"); env != nullptr && *env != '\0') return env;
   return RUBBLE_TESTDATA_DIR;
 }
 

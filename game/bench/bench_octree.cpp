@@ -44,6 +44,7 @@ struct BenchOptions {
   int threads = 0;
   bool quick = false;
   std::vector<std::string> only;
+  std::string data_dir;  // empty: default_data_dir()
   SubdivisionRule rule = SubdivisionRule::Exact;  // the production builder's rows
 };
 
@@ -330,7 +331,7 @@ int run_bench_octree(const BenchOptions& opt) {
     run("bonsai", [] { return voxel::make_bonsai(256); });
     run("sphere", [] { return voxel::make_solid_sphere(256); });
   }
-  const auto testdata = std::filesystem::path("../shared/testdata");
+  const auto testdata = data_dir_from(opt.data_dir);
   auto vox_model = [&](const std::string& name, const std::string& file) {
     if (!wanted(name)) return true;
     auto vox = voxel::load_vox(testdata / "vox" / file);
@@ -417,6 +418,7 @@ void register_bench_octree_command(CLI::App& bench) {
   cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)");
   cmd->add_flag("--quick", opt->quick, "Small volumes only (for tests)");
   add_rule_option(cmd, opt->rule);
+  add_data_option(cmd, opt->data_dir);
   cmd->callback([opt] { exit_code() = run_bench_octree(*opt); });
 }
 

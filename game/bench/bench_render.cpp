@@ -44,7 +44,7 @@ struct BenchOptions {
   int height = 240;
   int frames = 4;
   bool skip_cpu = false;
-  std::string testdata = std::getenv("RUBBLE_TESTDATA") ? std::getenv("RUBBLE_TESTDATA") : "../shared/testdata";
+  std::string data_dir;  // empty: default_data_dir()
 };
 
 // A lumpy rock with craters: a deterministic solid object of side n with empty space around and
@@ -201,7 +201,7 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
   cases.push_back(solid_case("solid_64", make_rock(64, 64)));
   cases.push_back(solid_case("solid_256", make_rock(256, 256)));
 
-  const std::filesystem::path data(o.testdata);
+  const std::filesystem::path data = data_dir_from(o.data_dir);
   RUBBLE_TRY(LoadedVolume brain, load_volume_file(data / "raw" / "mni152_gm_197x233x189_u8.raw.gz", {}));
   for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
     BenchCase bc;
@@ -318,7 +318,7 @@ void register_bench_render_command(CLI::App& bench) {
   cmd->add_option("--height", opt->height, "image height")->check(CLI::Range(16, 4096))->capture_default_str();
   cmd->add_option("--frames", opt->frames, "camera positions per case")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--no-cpu", opt->skip_cpu, "skip the CPU ray caster");
-  cmd->add_option("--testdata", opt->testdata, "the shared test data directory")->capture_default_str();
+  add_data_option(cmd, opt->data_dir);
   cmd->callback([opt] { exit_code() = run_bench(*opt); });
 }
 

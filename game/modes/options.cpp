@@ -4,6 +4,15 @@
 
 namespace rubble::game {
 
+CLI::Option* add_data_option(CLI::App* cmd, std::string& dir) {
+  return cmd->add_option("--data", dir,
+                         "Shared test data directory (vox/, raw/); default $RUBBLE_DATA, else ../shared/testdata");
+}
+
+std::filesystem::path data_dir_from(const std::string& option) {
+  return option.empty() ? default_data_dir() : std::filesystem::path(option);
+}
+
 int& exit_code() {
   static int code = 0;
   return code;

@@ -13,6 +13,7 @@
 
 #include "rubble/core/result.hpp"
 #include "rubble/octree/octree.hpp"
+#include "scene.hpp"
 #include "volume_files.hpp"
 
 namespace rubble::game {
@@ -31,6 +32,12 @@ inline CLI::Option* add_rule_option(CLI::App* cmd, octree::SubdivisionRule& rule
       ->transform(CLI::CheckedTransformer(names))
       ->default_str("exact");
 }
+
+// `--data DIR`: the shared test data (vox/, raw/) that scenes and benchmarks read; empty means
+// default_data_dir() ($RUBBLE_DATA, else the checkout's ../shared/testdata). Every command that
+// reads the test data takes this one option and resolves it with data_dir_from.
+CLI::Option* add_data_option(CLI::App* cmd, std::string& dir);
+std::filesystem::path data_dir_from(const std::string& option);
 
 // "WIDTHxHEIGHT" (1..8192 each), as --size takes it.
 Result<glm::ivec2> parse_size(const std::string& text);

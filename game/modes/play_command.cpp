@@ -102,7 +102,7 @@ int run_play(const PlayOptions& o) {
     return 0;
   }
   if (o.window && (o.headless || o.no_render)) return fail("--window cannot be combined with --headless or --no-render");
-  const std::filesystem::path data = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
+  const std::filesystem::path data = data_dir_from(o.data_dir);
   auto scene = make_scene(o.scene, data);
   if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
 
@@ -158,7 +158,7 @@ void register_play_command(CLI::App& app) {
   play->add_option("--scene", opt->scene, "Scene to run: a shipped scene's name (--list-scenes) or a scene file (.json)")
       ->capture_default_str();
   play->add_flag("--list-scenes", opt->list_scenes, "List the scenes and exit");
-  play->add_option("--data", opt->data_dir, "Shared test data directory (vox/, raw/); default $RUBBLE_DATA or ../shared/testdata");
+  add_data_option(play, opt->data_dir);
   play->add_option("--out", opt->out, "Headless: where screenshot.png, cost.json and cost.txt go")->capture_default_str();
   play->add_option("--size", opt->size, "Image size WIDTHxHEIGHT (default 320x240 headless, 800x500 in a window)");
   play->add_option("--frames", opt->frames,

@@ -26,7 +26,7 @@ add_test(NAME render_cli_rejects_solid_raw
   COMMAND rubble render ${RUBBLE_TESTDATA_DIR}/raw/mni152_gm_197x233x189_u8.raw.gz --mode solid --out x.png)
 set_tests_properties(render_cli_rejects_solid_raw PROPERTIES WILL_FAIL TRUE)
 add_test(NAME render_bench_smoke
-  COMMAND rubble bench render --width 64 --height 48 --frames 1 --testdata ${RUBBLE_TESTDATA_DIR}
+  COMMAND rubble bench render --width 64 --height 48 --frames 1 --data ${RUBBLE_TESTDATA_DIR}
           --json ${CMAKE_CURRENT_BINARY_DIR}/bench_render_smoke.json)
 # In the rubble binary the two exit-time blocks of lsan.supp show as "<unknown module>", which no
 # suppression matches, so leak checking is off for these processes (ASan and UBSan stay on); the
