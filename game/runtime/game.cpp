@@ -19,6 +19,8 @@ physics::SimulationSettings simulation_settings(const Scene& scene, const GameSe
   s.loop.policy = settings.overrun;
   s.projectile_damage_radius = scene.damage_radius;
   s.projectile_penetration = scene.penetration;
+  s.world.substeps = scene.settings.physics_substeps;
+  s.world.solver_iterations = scene.settings.solver_iterations;
   return s;
 }
 
@@ -33,7 +35,10 @@ Game::Game(Scene scene, const GameSettings& settings)
       settings_(settings),
       profiler_(240, 512),
       simulation_(simulation_settings(scene_, settings)),
-      octrees_(settings.octree_backend, settings.octree_threads) {
+      octrees_(scene_.settings.octree_dedicated_thread ? octree::BuildScheduler::Backend::DedicatedThread
+                                                       : settings.octree_backend,
+               settings.octree_threads > 0 ? settings.octree_threads : scene_.settings.octree_workers,
+               {scene_.settings.octree_max_depth, scene_.settings.octree_threshold}) {
   const SceneCamera& c = scene_.camera;
   camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
 }

@@ -8,8 +8,9 @@
 
 namespace rubble::game {
 
-ObjectOctrees::ObjectOctrees(octree::BuildScheduler::Backend backend, int threads)
+ObjectOctrees::ObjectOctrees(octree::BuildScheduler::Backend backend, int threads, const octree::BuildSettings& build)
     : scheduler_(backend, threads),
+      build_settings_(build),
       solid_alpha_(std::make_shared<const octree::AlphaLut>(octree::AlphaLut::solid8())) {}
 
 void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const VolumeLookup& volumes,
@@ -92,7 +93,7 @@ void ObjectOctrees::submit(Tracked& t, const voxel::MaterialVolume& volume, floa
                                                        octree::ProgressiveSettings{}, t.complete_octree);
     ++stats_.incremental_builds;
   } else {
-    build = std::make_shared<octree::ProgressiveBuild>(reader, octree::BuildSettings{});
+    build = std::make_shared<octree::ProgressiveBuild>(reader, build_settings_);
   }
   // The scheduler cancels the object's queued or running build (it is stale now); a
   // complete one is still delivered.

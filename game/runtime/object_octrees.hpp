@@ -55,8 +55,9 @@ class ObjectOctrees {
   static constexpr std::uint64_t kMaxCancelAgeFrames = 8;
 
   // threads: worker threads of the pool (0 = hardware threads - 1).
+  // build: the depth and threshold of every object's octree.
   explicit ObjectOctrees(octree::BuildScheduler::Backend backend = octree::BuildScheduler::Backend::Pool,
-                         int threads = 0);
+                         int threads = 0, const octree::BuildSettings& build = {});
 
   // Where the volumes live: the physics world's bodies, or a scene's static objects when the
   // scene has nothing that moves (and so no physics). Null for an object that is gone.
@@ -126,6 +127,7 @@ class ObjectOctrees {
                std::uint64_t frame);
 
   octree::BuildScheduler scheduler_;
+  octree::BuildSettings build_settings_;
   std::shared_ptr<const octree::AlphaLut> solid_alpha_;
   std::unordered_map<std::uint64_t, Tracked> objects_;
   std::vector<OctreePublication> publications_;

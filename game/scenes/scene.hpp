@@ -50,6 +50,17 @@ struct SceneCamera {
   float distance = 2.5f;        // in radii
 };
 
+// How a scene wants its octrees built and its physics stepped (a scene file's `settings`).
+// Unset values keep the game's defaults; the command line (play --threads) wins over the scene.
+struct SceneSettings {
+  float octree_threshold = 0.0f;     // alpha 0..1 above which a voxel counts
+  int octree_max_depth = -1;         // -1: full depth (exact to the voxel)
+  bool octree_dedicated_thread = false;  // one dedicated worker thread instead of the pool
+  int octree_workers = 0;            // pool threads; 0: hardware threads - 1
+  int physics_substeps = 4;          // internal steps per 1/60 s step (4 = 240 Hz)
+  int solver_iterations = 10;
+};
+
 struct Scene {
   std::string name;
   std::string description;
@@ -59,6 +70,7 @@ struct Scene {
   bool ground = true;
   double duration_s = 8.0;             // a headless run's length
   SceneCamera camera;
+  SceneSettings settings;
   float projectile_radius = 0.02f;
   float projectile_mass = 0.05f;
   float damage_radius = 0.25f;         // metres carved where a projectile hits

@@ -383,6 +383,35 @@ Result<SceneCamera> parse_camera(const Reader& r, const json& c, const std::stri
   return cam;
 }
 
+Result<SceneSettings> parse_settings(const Reader& r, const json& s, const std::string& path) {
+  RUBBLE_TRY_VOID(r.only_keys(s, path, {"octree", "physics"}));
+  SceneSettings out;
+  if (const json* o = r.find(s, "octree")) {
+    const std::string p = Reader::child(path, "octree");
+    RUBBLE_TRY_VOID(r.only_keys(*o, p, {"threshold", "max_depth", "build", "workers"}));
+    RUBBLE_TRY(const double threshold, r.number(*o, p, "threshold", 0.0, 1.0, 0.0));
+    out.octree_threshold = static_cast<float>(threshold);
+    RUBBLE_TRY(out.octree_max_depth, r.integer(*o, p, "max_depth", -1, 16, -1));
+    RUBBLE_TRY(const std::string build, r.string(*o, p, "build", std::string("pool")));
+    if (build == "main_thread" || build == "octants")
+      return r.fail(Reader::child(p, "build"), "\"", build, "\" is measured by bench octree but not run by the game loop yet; "
+                    "use \"pool\" or \"dedicated_thread\"");
+    if (build != "pool" && build != "dedicated_thread")
+      return r.fail(Reader::child(p, "build"), "expected \"pool\" or \"dedicated_thread\", got \"", build, "\"");
+    out.octree_dedicated_thread = build == "dedicated_thread";
+    RUBBLE_TRY(out.octree_workers, r.integer(*o, p, "workers", 0, 256, 0));
+  }
+  if (const json* ph = r.find(s, "physics")) {
+    const std::string p = Reader::child(path, "physics");
+    RUBBLE_TRY_VOID(r.only_keys(*ph, p, {"rate_hz", "solver_iterations"}));
+    RUBBLE_TRY(const int rate, r.integer(*ph, p, "rate_hz", 60, 960, 240));
+    if (rate % 60 != 0) return r.fail(Reader::child(p, "rate_hz"), "expected a multiple of the 60 Hz game step, got ", rate);
+    out.physics_substeps = rate / 60;
+    RUBBLE_TRY(out.solver_iterations, r.integer(*ph, p, "solver_iterations", 1, 100, 10));
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<Scene> parse_scene(std::string_view text, std::string_view source, const ScenePaths& paths,
@@ -390,7 +419,7 @@ Result<Scene> parse_scene(std::string_view text, std::string_view source, const 
   RUBBLE_TRY(const json doc, parse_json(text, source));
   const Reader r(source);
   RUBBLE_TRY_VOID(r.only_keys(doc, "", {"name", "description", "duration_s", "camera", "replay", "ground",
-                                        "projectile", "objects"}));
+                                        "projectile", "settings", "objects"}));
   Scene s;
   RUBBLE_TRY(s.name, r.string(doc, "", "name"));
   RUBBLE_TRY(s.description, r.string(doc, "", "description", std::string()));
@@ -408,6 +437,9 @@ Result<Scene> parse_scene(std::string_view text, std::string_view source, const 
     s.projectile_mass = static_cast<float>(mass);
     s.damage_radius = static_cast<float>(crater);
     s.penetration = static_cast<float>(penetration);
+  }
+  if (const json* settings = r.find(doc, "settings")) {
+    RUBBLE_TRY(s.settings, parse_settings(r, *settings, "settings"));
   }
   RUBBLE_TRY(const json* objects, r.required(doc, "", "objects"));
   if (!objects->is_array()) return r.fail("objects", "expected an array of objects, got ", shown(*objects));

@@ -146,6 +146,49 @@ TEST_F(SceneFileTest, AWallAVoxPropAndARawStatue) {
   run_frames(std::move(s).value(), 60);
 }
 
+TEST_F(SceneFileTest, SettingsReachTheGame) {
+  std::string text = scene_with(statue());
+  text.replace(text.find("\"objects\""), 9,
+               R"("settings": {"octree": {"threshold": 0.2, "max_depth": 4, "build": "dedicated_thread"},
+                               "physics": {"rate_hz": 120, "solver_iterations": 5}},
+                  "objects")");
+  auto s = load(text);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  const SceneSettings& st = s.value().settings;
+  EXPECT_FLOAT_EQ(st.octree_threshold, 0.2f);
+  EXPECT_EQ(st.octree_max_depth, 4);
+  EXPECT_TRUE(st.octree_dedicated_thread);
+  EXPECT_EQ(st.physics_substeps, 2);
+  EXPECT_EQ(st.solver_iterations, 5);
+  GameSettings gs;
+  gs.render = false;
+  auto game = Game::create(std::move(s).value(), gs);
+  ASSERT_TRUE(game.ok()) << game.error().message;
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(game.value()->frame(1.0 / 60.0).ok());
+  game.value()->finish_octrees();
+  EXPECT_EQ(game.value()->octrees().threads(), 1);
+  EXPECT_EQ(game.value()->world()->settings().substeps, 2);
+  EXPECT_EQ(game.value()->world()->settings().solver_iterations, 5);
+  std::vector<physics::BodyHandle> bodies;
+  game.value()->world()->living_bodies(bodies);
+  int checked = 0;
+  for (physics::BodyHandle h : bodies) {
+    if (auto tree = game.value()->octrees().published(h)) {
+      EXPECT_EQ(tree->depth, std::min(4, tree->max_level));
+      EXPECT_FLOAT_EQ(tree->threshold, 0.2f);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3);
+  // What the game loop cannot run yet is refused, not ignored.
+  std::string octants = scene_with(statue());
+  octants.replace(octants.find("\"objects\""), 9, R"("settings": {"octree": {"build": "octants"}}, "objects")");
+  expect_refused(octants, {"settings.octree.build", "not run by the game loop yet"});
+  std::string rate = scene_with(statue());
+  rate.replace(rate.find("\"objects\""), 9, R"("settings": {"physics": {"rate_hz": 100}}, "objects")");
+  expect_refused(rate, {"settings.physics.rate_hz", "multiple of the 60 Hz"});
+}
+
 TEST_F(SceneFileTest, BadFilesNameTheFileThePathAndWhatWasExpected) {
   const std::string file = (dir_ / "mine.json").string();
   // Not JSON at all.
