@@ -153,6 +153,7 @@ Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view s
   node.id = r.i32();
   auto attributes = r.dict();
   if (auto it = attributes.find("_name"); it != attributes.end()) node.name = it->second;
+  if (auto it = attributes.find("_hidden"); it != attributes.end()) node.hidden = it->second == "1";
   if (c.id == "nTRN") {
     node.kind = VoxSceneNode::Kind::Transform;
     node.children.push_back(r.i32());
@@ -164,6 +165,10 @@ Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view s
     for (std::int32_t f = 0; f < frames && !r.failed(); ++f) {
       auto frame = r.dict();
       if (f != 0) continue;
+      if (auto rot = frame.find("_r"); rot != frame.end()) {
+        const int packed = std::atoi(rot->second.c_str());
+        if (packed >= 0 && packed < 128) node.rotation = static_cast<std::uint8_t>(packed);
+      }
       if (auto t = frame.find("_t"); t != frame.end()) {
         int tx = 0, ty = 0, tz = 0;
         if (std::sscanf(t->second.c_str(), "%d %d %d", &tx, &ty, &tz) == 3)
@@ -258,6 +263,11 @@ Result<VoxFile> parse_vox(std::span<const std::uint8_t> bytes, std::string_view 
       if (auto ok = parse_scene_chunk(c, file, source); !ok) return ok.error();
     } else if (c.id == "LAYR") {
       ++file.layer_count;
+      ByteReader r(c.content, c.offset + 12);
+      const std::int32_t id = r.i32();
+      auto attributes = r.dict();
+      if (r.failed()) return make_error(source, ": LAYR chunk at byte ", c.offset, " is cut off or corrupt");
+      if (auto it = attributes.find("_hidden"); it != attributes.end() && it->second == "1") file.hidden_layers.push_back(id);
     }
     // Anything else (MATT, MATL, rOBJ, rCAM, NOTE, IMAP, ...) is skipped by its length.
   }

@@ -37,8 +37,11 @@ std::vector<SceneInfo> scene_list() {
 }
 
 Result<Scene> make_scene(std::string_view name, const std::filesystem::path& data_dir) {
-  const bool is_file = name.find('/') != std::string_view::npos ||
-                       (name.size() > 5 && name.substr(name.size() - 5) == ".json");
+  const auto ends_with = [&](std::string_view ext) {
+    return name.size() > ext.size() && name.substr(name.size() - ext.size()) == ext;
+  };
+  if (ends_with(".vox")) return load_vox_scene(std::filesystem::path(name));
+  const bool is_file = name.find('/') != std::string_view::npos || ends_with(".json");
   if (is_file) return load_scene_file(std::filesystem::path(name), data_dir);
   const std::filesystem::path path = default_assets_dir() / "scenes" / (std::string(name) + ".json");
   if (!std::filesystem::is_regular_file(path)) {

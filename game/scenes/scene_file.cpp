@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -252,7 +253,7 @@ Result<void> within_budget(const Reader& r, const std::string& path, glm::ivec3 
 
 Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, const std::string& path,
                                           const ScenePaths& paths, const std::string& name, const SceneLimits& limits) {
-  if (!src.is_object()) return r.fail(path, "expected an object with one of vox, raw or generator, got ", shown(src));
+  if (!src.is_object()) return r.fail(path, "expected an object with one of vox, vox_scene, raw or generator, got ", shown(src));
   const int kinds = (r.find(src, "vox") ? 1 : 0) + (r.find(src, "raw") ? 1 : 0) + (r.find(src, "generator") ? 1 : 0);
   if (kinds != 1) return r.fail(path, "expected exactly one of vox, raw or generator, got ", shown(src));
 
@@ -344,17 +345,50 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
 // [SECTION] Scenes
 //-----------------------------------------------------------------------------
 
-Result<SceneObject> parse_object(const Reader& r, const json& o, const std::string& path, const ScenePaths& paths,
-                                 const SceneLimits& limits) {
+// One object per model of a MagicaVoxel scene graph, placed as the file places them, the low
+// corner of them all at `at`. kind "auto": walls for the models that reach the lowest level
+// (they stand on the ground), props for the rest.
+std::vector<SceneObject> vox_scene_objects(const voxel::VoxFile& vox, const std::string& name, const std::string& kind,
+                                           const SceneObject& like) {
+  struct Placed {
+    voxel::MaterialVolume volume;
+    glm::ivec3 low;
+  };
+  std::vector<Placed> placed;
+  glm::ivec3 lo(std::numeric_limits<int>::max());
+  int i = 0;
+  for (const voxel::VoxPlacedModel& p : vox.placed_models()) {
+    Placed m;
+    m.volume = vox.placed_material(p, m.low);
+    m.volume.name = name + "/" + (p.name.empty() ? "model " + std::to_string(p.model) : p.name) + " " + std::to_string(i++);
+    lo = glm::min(lo, m.low);
+    placed.push_back(std::move(m));
+  }
+  std::vector<SceneObject> out;
+  for (Placed& m : placed) {
+    SceneObject o = like;
+    o.is_static = kind == "wall" || (kind == "auto" && m.low.y == lo.y);
+    o.position = like.position + glm::dvec3(m.low - lo) * static_cast<double>(like.voxel_size);
+    o.volume = std::move(m.volume);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, const std::string& path,
+                                              const ScenePaths& paths, const SceneLimits& limits) {
   RUBBLE_TRY_VOID(r.only_keys(o, path, {"name", "kind", "source", "voxel_size_m", "position_m", "yaw_deg",
                                         "density_kg_m3"}));
   SceneObject obj;
   RUBBLE_TRY(const std::string name, r.string(o, path, "name"));
   RUBBLE_TRY(const std::string kind, r.string(o, path, "kind"));
+  RUBBLE_TRY(const json* source, r.required(o, path, "source"));
+  const bool vox_scene = source->is_object() && r.find(*source, "vox_scene");
   if (kind == "static")
     return r.fail(Reader::child(path, "kind"), "\"static\" (never breaks) is not supported yet: use \"wall\" (breaks, never moves)");
-  if (kind != "prop" && kind != "wall")
-    return r.fail(Reader::child(path, "kind"), "expected \"prop\" (moves) or \"wall\" (breaks, never moves), got \"", kind, "\"");
+  if (kind != "prop" && kind != "wall" && !(vox_scene && kind == "auto"))
+    return r.fail(Reader::child(path, "kind"), "expected \"prop\" (moves) or \"wall\" (breaks, never moves)",
+                  vox_scene ? " or \"auto\" (walls for what stands on the ground)" : "", ", got \"", kind, "\"");
   obj.is_static = kind == "wall";
   RUBBLE_TRY(const double voxel_size, r.number(o, path, "voxel_size_m", 1e-3, 10.0));
   obj.voxel_size = static_cast<float>(voxel_size);
@@ -362,9 +396,20 @@ Result<SceneObject> parse_object(const Reader& r, const json& o, const std::stri
   RUBBLE_TRY(obj.yaw_degrees, r.number(o, path, "yaw_deg", -3600.0, 3600.0, 0.0));
   RUBBLE_TRY(const double density, r.number(o, path, "density_kg_m3", 1.0, 1e5, 1000.0));
   obj.density = static_cast<float>(density);
-  RUBBLE_TRY(const json* source, r.required(o, path, "source"));
-  RUBBLE_TRY(obj.volume, load_source(r, *source, Reader::child(path, "source"), paths, name, limits));
-  return obj;
+  const std::string spath = Reader::child(path, "source");
+  if (vox_scene) {
+    RUBBLE_TRY_VOID(r.only_keys(*source, spath, {"vox_scene"}));
+    RUBBLE_TRY(const auto file, r.file(*source, spath, "vox_scene", paths));
+    auto vox = voxel::load_vox(file);
+    if (!vox) return at_path(r, Reader::child(spath, "vox_scene"), vox.error());
+    std::vector<SceneObject> objects = vox_scene_objects(vox.value(), name, kind, obj);
+    if (objects.empty()) return r.fail(Reader::child(spath, "vox_scene"), "the scene graph shows no model (all hidden?)");
+    return objects;
+  }
+  RUBBLE_TRY(obj.volume, load_source(r, *source, spath, paths, name, limits));
+  std::vector<SceneObject> one;
+  one.push_back(std::move(obj));
+  return one;
 }
 
 Result<SceneCamera> parse_camera(const Reader& r, const json& c, const std::string& path) {
@@ -451,17 +496,45 @@ Result<Scene> parse_scene(std::string_view text, std::string_view source, const 
     const std::string path = "objects[" + std::to_string(i) + "]";
     SceneLimits left = limits;
     left.max_voxels = limits.max_voxels - voxels;
-    RUBBLE_TRY(SceneObject o, parse_object(r, (*objects)[i], path, paths, left));
-    if (!names.insert(o.volume.name).second) return r.fail(path + ".name", "\"", o.volume.name, "\" names two objects");
-    voxels += o.volume.indices.voxel_count();
-    if (voxels > limits.max_voxels)
-      return r.fail(path, "the scene's objects hold ", voxels, " voxels, over the limit of ", limits.max_voxels);
-    s.objects.push_back(std::move(o));
+    RUBBLE_TRY(std::vector<SceneObject> made, parse_object(r, (*objects)[i], path, paths, left));
+    for (SceneObject& o : made) {
+      if (!names.insert(o.volume.name).second) return r.fail(path + ".name", "\"", o.volume.name, "\" names two objects");
+      voxels += o.volume.indices.voxel_count();
+      if (voxels > limits.max_voxels)
+        return r.fail(path, "the scene's objects hold ", voxels, " voxels, over the limit of ", limits.max_voxels);
+      s.objects.push_back(std::move(o));
+    }
+    if (s.objects.size() > static_cast<std::size_t>(limits.max_objects))
+      return r.fail(path, "at most ", limits.max_objects, " objects, got ", s.objects.size());
   }
   if (r.find(doc, "replay")) {
     RUBBLE_TRY(const auto replay, r.file(doc, "", "replay", paths));
     RUBBLE_TRY_VOID(load_replay(replay, s));
   }
+  return s;
+}
+
+Result<Scene> load_vox_scene(const std::filesystem::path& path, float voxel_size) {
+  RUBBLE_TRY(const voxel::VoxFile vox, voxel::load_vox(path));
+  Scene s;
+  s.name = path.stem().string();
+  s.description = "every model of " + path.filename().string() + " as the file places it";
+  SceneObject like;
+  like.voxel_size = voxel_size;
+  s.objects = vox_scene_objects(vox, s.name, "auto", like);
+  if (s.objects.empty()) return make_error(path.string(), ": the scene graph shows no model (all hidden?)");
+  // On the ground, centred on the origin in x and z, the camera on the middle of it all.
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
+  for (const SceneObject& o : s.objects) {
+    lo = glm::min(lo, o.position);
+    hi = glm::max(hi, o.position + glm::dvec3(o.volume.indices.dims()) * static_cast<double>(voxel_size));
+  }
+  const glm::dvec3 shift(-0.5 * (lo.x + hi.x), -lo.y, -0.5 * (lo.z + hi.z));
+  for (SceneObject& o : s.objects) o.position += shift;
+  const glm::dvec3 size = hi - lo;
+  s.camera.target = glm::vec3(0.0f, static_cast<float>(0.4 * size.y), 0.0f);
+  s.camera.radius = std::max(0.5f, static_cast<float>(0.5 * glm::length(size)));
+  s.camera.distance = 2.2f;
   return s;
 }
 

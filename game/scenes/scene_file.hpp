@@ -33,6 +33,10 @@ struct SceneLimits {
 Result<Scene> parse_scene(std::string_view json_text, std::string_view source, const ScenePaths& paths,
                           const SceneLimits& limits = {});
 Result<Scene> load_scene_file(const std::filesystem::path& path, const std::filesystem::path& data_dir);
+// A MagicaVoxel file played as a scene (`play --scene FILE.vox`): every model of its scene
+// graph an object where the file places it (hidden nodes and layers left out), walls for what
+// stands on the ground and props for the rest, on the ground and centred; no replay.
+Result<Scene> load_vox_scene(const std::filesystem::path& path, float voxel_size = 0.05f);
 
 // Reads a replay (JSON lines): a header {"rubble_replay": 1, "scene": ..., "seed": N,
 // "tick_hz": 60, "ticks": N}, then events in tick order: {"tick": N, "fire": {"from": [x,y,z],

@@ -13,6 +13,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (file) {
     for (std::size_t i = 0; i < file.value().models.size(); ++i)
       (void)file.value().material(i, "fuzz").validate();
+    // The scene graph walked and each placed model turned (a malformed graph may loop).
+    int placed = 0;
+    for (const auto& p : file.value().placed_models()) {
+      if (++placed > 64) break;
+      glm::ivec3 low;
+      (void)file.value().placed_material(p, low).validate();
+    }
   }
   return 0;
 }

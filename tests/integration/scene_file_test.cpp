@@ -10,6 +10,7 @@
 #include "rubble/voxel/raw_io.hpp"
 #include "scene_file.hpp"
 #include "test_support.hpp"
+#include "vox_builder.hpp"
 
 namespace rubble::game {
 namespace {
@@ -258,6 +259,77 @@ TEST(SceneFiles, TheReadmeExampleLoadsAsWritten) {
   EXPECT_EQ(scene.value().objects.size(), 3u);
   EXPECT_EQ(scene.value().shots.size(), 1u);
   EXPECT_EQ(scene.value().blasts.size(), 1u);
+  std::filesystem::remove_all(dir);
+}
+
+// A version-200 file: model 0 (2x2x2, standing on the ground), model 1 (4x2x1, turned 90
+// degrees about .vox's up axis and lifted), and model 0 again on a hidden layer.
+std::vector<std::uint8_t> vox_scene_file() {
+  using test::VoxBuilder;
+  auto trn = [](int id, int child, int layer, const std::string& t, const std::string& r) {
+    std::vector<std::uint8_t> c = VoxBuilder::ints({id, 0});  // id, no node attributes
+    for (int v : {child, -1, layer, 1}) VoxBuilder::append_int(c, v);
+    VoxBuilder::append_int(c, r.empty() ? 1 : 2);
+    VoxBuilder::append_string(c, "_t");
+    VoxBuilder::append_string(c, t);
+    if (!r.empty()) {
+      VoxBuilder::append_string(c, "_r");
+      VoxBuilder::append_string(c, r);
+    }
+    return c;
+  };
+  std::vector<std::uint8_t> layer1 = VoxBuilder::ints({1, 1});
+  VoxBuilder::append_string(layer1, "_hidden");
+  VoxBuilder::append_string(layer1, "1");
+  VoxBuilder::append_int(layer1, -1);
+  return VoxBuilder()
+      .size(2, 2, 2).xyzi({{0, 0, 0, 1}, {1, 1, 1, 2}})
+      .size(4, 2, 1).xyzi({{0, 0, 0, 3}, {3, 1, 0, 3}, {2, 0, 0, 4}})
+      .chunk("nTRN", trn(0, 1, -1, "0 0 0", ""))
+      .chunk("nGRP", VoxBuilder::ints({1, 0, 3, 2, 4, 6}))
+      .chunk("nTRN", trn(2, 3, 0, "0 0 1", ""))
+      .chunk("nSHP", VoxBuilder::ints({3, 0, 1, 0, 0}))
+      .chunk("nTRN", trn(4, 5, 0, "10 0 20", "17"))
+      .chunk("nSHP", VoxBuilder::ints({5, 0, 1, 1, 0}))
+      .chunk("nTRN", trn(6, 7, 1, "-8 0 1", ""))
+      .chunk("nSHP", VoxBuilder::ints({7, 0, 1, 0, 0}))
+      .chunk("LAYR", VoxBuilder::ints({0, 0, -1}))
+      .chunk("LAYR", layer1)
+      .build(200);
+}
+
+TEST(SceneFiles, AMagicaVoxelSceneImportsWhole) {
+  const auto dir = test::scratch_dir("vox-scene");
+  const auto bytes = vox_scene_file();
+  {
+    std::ofstream out(dir / "yard.vox", std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }
+  // Played directly: two objects (the third is on a hidden layer), the one on the ground a wall.
+  auto played = make_scene((dir / "yard.vox").string(), test::testdata_dir());
+  ASSERT_TRUE(played.ok()) << played.error().message;
+  ASSERT_EQ(played.value().objects.size(), 2u);
+  const SceneObject& ground = played.value().objects[0];
+  const SceneObject& lifted = played.value().objects[1];
+  EXPECT_TRUE(ground.is_static);
+  EXPECT_FALSE(lifted.is_static);
+  EXPECT_EQ(ground.volume.indices.dims(), glm::ivec3(2));
+  EXPECT_EQ(lifted.volume.indices.dims(), glm::ivec3(2, 1, 4)) << "turned 90 degrees about the up axis";
+  std::size_t solid = 0;
+  for (std::uint8_t v : lifted.volume.indices.data()) solid += v != 0 ? 1 : 0;
+  EXPECT_EQ(solid, 3u);
+  EXPECT_NEAR(ground.position.y, 0.0, 1e-9) << "on the ground";
+  EXPECT_NEAR(lifted.position.y - ground.position.y, 20 * 0.05, 1e-6) << "its low voxel 20 up, the ground one at 0";
+  run_frames(std::move(played).value(), 30);
+  // In a scene file, as one object of several models, with the file's kind.
+  write_text(dir / "s.json", R"({"name": "s", "camera": {"target": [0, 0, 0], "azimuth_deg": 0, "elevation_deg": 10,
+    "distance_m": 3}, "objects": [{"name": "yard", "kind": "wall", "source": {"vox_scene": "yard.vox"},
+    "voxel_size_m": 0.1, "position_m": [1, 0, 2]}]})");
+  auto scene = load_scene_file(dir / "s.json", test::testdata_dir());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene.value().objects.size(), 2u);
+  EXPECT_TRUE(scene.value().objects[1].is_static);
+  EXPECT_NE(scene.value().objects[0].volume.name.find("yard/"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

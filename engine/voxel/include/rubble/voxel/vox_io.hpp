@@ -9,6 +9,7 @@
 // size (sx, sy, sz) lands at (x, z, sy - 1 - y) in a volume of dims (sx, sz, sy): x stays,
 // .vox's up (z) becomes our up (y), and .vox's y becomes our -z.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -44,7 +45,24 @@ struct VoxSceneNode {
   std::vector<int> children;     // transform: its one child; group: its children
   std::vector<int> model_ids;    // shape: the models it shows (one per animation frame)
   glm::ivec3 translation{0};     // transform: "_t" of its first frame, .vox axes
+  // transform: "_r" of its first frame, MagicaVoxel's packed rotation (bits 0-1: column of
+  // row 0's non-zero entry, bits 2-3: row 1's, bits 4-6: signs of rows 0-2); 4 = identity.
+  std::uint8_t rotation = 4;
   int layer = -1;                // transform: layer id
+  bool hidden = false;           // the node's "_hidden" attribute
+};
+
+// The rotation of a transform node as a matrix of -1/0/1 (row-major, .vox axes); identity for
+// a byte that names no rotation.
+std::array<glm::ivec3, 3> vox_rotation_rows(std::uint8_t packed);
+
+// A model of the scene graph where it stands: the model, the rotation and translation (of the
+// model's centre, .vox axes) accumulated from the root, and the name of its nearest named node.
+struct VoxPlacedModel {
+  int model = 0;
+  std::array<glm::ivec3, 3> rotation{glm::ivec3(1, 0, 0), glm::ivec3(0, 1, 0), glm::ivec3(0, 0, 1)};
+  glm::ivec3 translation{0};
+  std::string name;
 };
 
 struct VoxFile {
@@ -56,9 +74,16 @@ struct VoxFile {
   std::map<std::string, int> chunk_counts;  // every chunk id seen, MAIN included
   std::vector<VoxSceneNode> scene;
   int layer_count = 0;
+  std::vector<int> hidden_layers;  // ids of LAYR chunks whose "_hidden" is 1
 
   // Model i as a material volume with the file's palette.
   MaterialVolume material(std::size_t i, std::string_view name) const;
+  // Every model the scene graph shows, walked from the root (node 0), leaving out hidden nodes
+  // and hidden layers; without a scene graph, every model at the origin.
+  std::vector<VoxPlacedModel> placed_models() const;
+  // Model `p.model` turned and moved as placed, in our axes: the volume, and the voxel (our
+  // axes, may be negative) where its low corner lands.
+  MaterialVolume placed_material(const VoxPlacedModel& p, glm::ivec3& low_corner) const;
 };
 
 // Parses .vox bytes; `source` names the file in errors.
