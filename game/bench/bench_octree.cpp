@@ -13,6 +13,7 @@
 
 #include "rubble/core/stats.hpp"
 #include "benchmarks.hpp"
+#include "json_file.hpp"
 #include "options.hpp"
 #include "volume_files.hpp"
 #include "rubble/core/rng.hpp"
@@ -389,13 +390,8 @@ int run_bench_octree(const BenchOptions& opt) {
   }
   root["volumes"] = volumes;
   if (!opt.json_path.empty()) {
-    const auto parent = std::filesystem::path(opt.json_path).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    std::ofstream out(opt.json_path);
-    out << root.dump(2) << "\n";
-    if (!out) {
-      std::fprintf(stderr, "rubble bench octree: cannot write %s\n", opt.json_path.c_str());
+    if (auto ok = write_json_file(opt.json_path, root); !ok) {
+      std::fprintf(stderr, "rubble bench octree: %s\n", ok.error().message.c_str());
       return 1;
     }
     std::printf("\nbench octree: wrote %s (plot: tools/plot_octree.py %s)\n", opt.json_path.c_str(), opt.json_path.c_str());

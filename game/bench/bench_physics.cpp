@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks.hpp"
+#include "json_file.hpp"
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/physics/islands.hpp"
@@ -269,12 +270,10 @@ double shape_build_ms(int n, std::uint64_t seed) {
 
 int write_json(const json& out, const std::string& path) {
   if (path.empty()) return 0;
-  std::ofstream f(path);
-  if (!f) {
-    std::cerr << "rubble bench physics: cannot write " << path << "\n";
+  if (auto ok = write_json_file(path, out); !ok) {
+    std::cerr << "rubble bench physics: " << ok.error().message << "\n";
     return 1;
   }
-  f << out.dump(2) << "\n";
   std::printf("\nwrote %s\n", path.c_str());
   return 0;
 }

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks.hpp"
+#include "json_file.hpp"
 #include "options.hpp"
 #include "volume_files.hpp"
 #include "rubble/core/clock.hpp"
@@ -296,10 +297,8 @@ int run_bench(const BenchOptions& o) {
     std::fflush(stdout);
   }
   if (!o.json_path.empty()) {
-    std::ofstream f(o.json_path);
-    f << out.dump(2) << "\n";
-    if (!f) {
-      std::fprintf(stderr, "rubble bench render: cannot write %s\n", o.json_path.c_str());
+    if (auto ok = write_json_file(o.json_path, out); !ok) {
+      std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
       return 1;
     }
     std::printf("wrote %s\n", o.json_path.c_str());

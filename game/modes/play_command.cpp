@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 #include "game.hpp"
+#include "json_file.hpp"
 #include "renderer.hpp"
 #include "play_window.hpp"
 #include "rubble/core/file.hpp"
@@ -80,7 +81,7 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
     if (auto ok = render::write_png(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
     std::printf("wrote %s\n", (out / "screenshot.png").string().c_str());
   }
-  if (auto ok = write_file_text(out / "cost.json", report.dump(2) + "\n"); !ok) return fail(ok.error().message);
+  if (auto ok = write_json_file(out / "cost.json", report); !ok) return fail(ok.error().message);
   if (auto ok = write_file_text(out / "cost.txt", game.costs().table()); !ok) return fail(ok.error().message);
   std::printf("wrote %s and %s\n", (out / "cost.json").string().c_str(), (out / "cost.txt").string().c_str());
   return 0;
