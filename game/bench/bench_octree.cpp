@@ -14,6 +14,7 @@
 #include "rubble/core/stats.hpp"
 #include "benchmarks.hpp"
 #include "json_file.hpp"
+#include "octree_results.hpp"
 #include "options.hpp"
 #include "volume_files.hpp"
 #include "rubble/core/rng.hpp"
@@ -77,44 +78,40 @@ glm::ivec3 surface_point(const voxel::DenseVolume<T>& v, const AlphaLut& lut, Rn
   return d / 2;
 }
 
-json builder_row(const std::string& name, int threads, int depth, double ms, std::size_t nodes, std::size_t bytes) {
-  return {{"name", name}, {"threads", threads}, {"depth", depth}, {"median_ms", ms}, {"nodes", nodes}, {"bytes", bytes}};
-}
-
 template <class T>
-json bench_volume(const Context& ctx, const std::string& name, const voxel::DenseVolume<T>& volume, const AlphaLut& lut) {
+OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, const voxel::DenseVolume<T>& volume, const AlphaLut& lut) {
   const glm::ivec3 dims = volume.dims();
   const int L = max_level_for(dims);
   const bool big = volume.voxel_count() > (1u << 22);
   const int repeats = ctx.opt.repeats;
   const int seed_repeats = big ? 1 : std::max(1, repeats / 2);
-  json out;
-  out["name"] = name;
-  out["dims"] = {dims.x, dims.y, dims.z};
+  OctreeVolumeResult out;
+  out.name = name;
+  out.dims = dims;
   const auto alpha = alpha_of(volume, lut);
   std::size_t nonempty = 0;
   for (auto a : alpha) nonempty += a > 0 ? 1 : 0;
-  out["nonempty_fraction"] = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
+  out.nonempty_fraction = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
   std::fprintf(stderr, "bench octree: %s %s ...\n", name.c_str(), voxel::dims_string(dims).c_str());
 
   // --- builders ------------------------------------------------------------------------------
-  json builders = json::array();
+  std::vector<OctreeBuilderRow>& builders = out.builders;
   const BuildSettings full{-1, 0.0f, ctx.rule};
   // The seed builders are the study's, whatever the rule of the rubble rows.
   const BuildSettings seed_full{-1, 0.0f, SubdivisionRule::Study};
   for (SeedBuilder b : {SeedBuilder::BfsRecursive, SeedBuilder::BfsQueue, SeedBuilder::Dfs, SeedBuilder::Octants}) {
     SeedOctree seed;
     const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, seed_full, b); });
-    builders.push_back(builder_row(seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes()));
+    builders.push_back({seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes(), {}, {}});
   }
   Octree tree;
   const double rubble_ms = median_ms(repeats, [&] { tree = build_octree(volume, lut, full); });
-  builders.push_back(builder_row("rubble", ctx.threads, tree.depth, rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes()));
-  builders.back()["bytes_per_voxel"] = static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count());
-  builders.back()["bricks"] = tree.bricks.size();
+  builders.push_back({"rubble", ctx.threads, tree.depth, rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes(),
+                      static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count()), tree.bricks.size()});
   Octree octants_tree;
   const double octants_ms = median_ms(repeats, [&] { octants_tree = build_octree_octants(volume, lut, full); });
-  builders.push_back(builder_row("rubble-octants", 8, octants_tree.depth, octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(), octants_tree.bytes()));
+  builders.push_back({"rubble-octants", 8, octants_tree.depth, octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(),
+                      octants_tree.bytes(), {}, {}});
   {
     std::vector<double> nano_ms, vdb_ms;
     PeerBuild nano, vdb;
@@ -124,14 +121,12 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
       vdb = openvdb_copy_from_dense(alpha, dims);
       vdb_ms.push_back(vdb.ms);
     }
-    builders.push_back(builder_row("nanovdb-gridbuilder", 1, 0, median(nano_ms), nano.nodes, nano.bytes));
-    builders.push_back(builder_row("openvdb-copyfromdense", ctx.threads, 0, median(vdb_ms), vdb.nodes, vdb.bytes));
+    builders.push_back({"nanovdb-gridbuilder", 1, 0, median(nano_ms), nano.nodes, nano.bytes, {}, {}});
+    builders.push_back({"openvdb-copyfromdense", ctx.threads, 0, median(vdb_ms), vdb.nodes, vdb.bytes, {}, {}});
   }
-  out["builders"] = builders;
 
   // --- the exact rule against the study's: build time and what each decodes to ---------------
   const auto errors = error_per_depth(volume, lut, tree);
-  json rules = json::array();
   double rule_ms[2] = {0.0, 0.0};
   for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
     Octree t;
@@ -140,29 +135,22 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
     if (rule == ctx.rule) t = tree;
     rule_ms[static_cast<int>(rule)] = ms;
     const std::uint64_t wrong = (rule == ctx.rule ? errors : error_per_depth(volume, lut, t)).back().misclassified_voxels;
-    rules.push_back({{"rule", subdivision_rule_name(rule)}, {"median_ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
-                     {"bytes", t.bytes()}, {"misclassified_voxels", wrong},
-                     {"misclassified_fraction", static_cast<double>(wrong) / static_cast<double>(volume.voxel_count())}});
+    out.rules.push_back({subdivision_rule_name(rule), ms, t.nodes.size() + t.bricks.size(), t.bytes(), wrong,
+                         static_cast<double>(wrong) / static_cast<double>(volume.voxel_count())});
   }
-  out["rules"] = rules;
-  out["exact_over_study_ms"] = rule_ms[1] > 0 ? rule_ms[0] / rule_ms[1] : 0.0;
+  out.exact_over_study_ms = rule_ms[1] > 0 ? rule_ms[0] / rule_ms[1] : 0.0;
 
   // --- error and time per depth ----------------------------------------------------------------
-  json per_depth = json::array();
   for (int d = 0; d <= L; ++d) {
     Octree t;
     const double ms = median_ms(repeats, [&] { t = build_octree(volume, lut, {d, 0.0f, ctx.rule}); });
     SeedOctree s;
     const double seed_ms = median_ms(1, [&] { s = build_seed_octree(volume, lut, {d, 0.0f, SubdivisionRule::Study}, SeedBuilder::Dfs); });
-    per_depth.push_back({{"depth", d}, {"ms", ms}, {"nodes", t.nodes.size() + t.bricks.size()},
-                         {"alpha_mae", errors[static_cast<std::size_t>(d)].alpha_mae},
-                         {"misclassified_fraction", errors[static_cast<std::size_t>(d)].misclassified_fraction},
-                         {"seed_dfs_ms", seed_ms}, {"seed_nodes", s.node_count}});
+    out.per_depth.push_back({d, ms, t.nodes.size() + t.bricks.size(), errors[static_cast<std::size_t>(d)].alpha_mae,
+                             errors[static_cast<std::size_t>(d)].misclassified_fraction, seed_ms, s.node_count});
   }
-  out["per_depth"] = per_depth;
 
   // --- craters: incremental update against a full rebuild --------------------------------------
-  json craters = json::array();
   Rng rng(77);
   for (float radius : {4.0f, 8.0f}) {
     std::vector<double> pyramid_ms, emit_ms, rebuild_ms;
@@ -186,14 +174,11 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
       rebuild_ms.push_back(median_ms(1, [&] { rebuilt = build_octree(v, lut, full); }));
       identical = identical && updated.nodes == rebuilt.nodes && updated.bricks == rebuilt.bricks;
     }
-    craters.push_back({{"radius", radius}, {"update_ms", median(pyramid_ms) + median(emit_ms)},
-                       {"pyramid_update_ms", median(pyramid_ms)}, {"emit_ms", median(emit_ms)},
-                       {"full_rebuild_ms", median(rebuild_ms)}, {"identical", identical}});
+    out.crater.push_back({radius, median(pyramid_ms) + median(emit_ms), median(pyramid_ms), median(emit_ms),
+                          median(rebuild_ms), identical});
   }
-  out["crater"] = craters;
 
   // --- progressive builds ------------------------------------------------------------------------
-  json progressive = json::array();
   auto snapshot = std::make_shared<const voxel::DenseVolume<T>>(volume);
   auto lut_ptr = std::make_shared<const AlphaLut>(lut);
   auto make_reader = [&] { return std::make_shared<SnapshotAlphaReader<T>>(snapshot, lut_ptr); };
@@ -216,10 +201,9 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
       }
       game_ms += kFrameMs;  // the rest of the frame goes to the game
     }
-    progressive.push_back({{"mode", "main-thread"}, {"budget_ms", budget}, {"first_level_ms", first_level},
-                           {"full_ms", game_ms}, {"work_ms", work_ms}, {"frames", overruns.size()},
-                           {"p99_overrun_ms", percentile(overruns, 99.0)},
-                           {"max_overrun_ms", overruns.empty() ? 0.0 : *std::max_element(overruns.begin(), overruns.end())}});
+    out.progressive.push_back({"main-thread", {}, budget, first_level, game_ms, work_ms, overruns.size(),
+                               percentile(overruns, 99.0),
+                               overruns.empty() ? 0.0 : *std::max_element(overruns.begin(), overruns.end())});
   }
   for (auto backend : {BuildScheduler::Backend::DedicatedThread, BuildScheduler::Backend::Pool}) {
     BuildScheduler scheduler(backend, ctx.threads > 1 ? ctx.threads - 1 : 1);
@@ -234,73 +218,56 @@ json bench_volume(const Context& ctx, const std::string& name, const voxel::Dens
     const double full_ms = ns_to_ms(now_ns() - t0);
     if (first_level < 0) first_level = full_ms;
     scheduler.wait_idle();
-    progressive.push_back({{"mode", backend == BuildScheduler::Backend::Pool ? "pool" : "dedicated-worker"},
-                           {"threads", scheduler.threads()}, {"budget_ms", nullptr}, {"first_level_ms", first_level},
-                           {"full_ms", full_ms}, {"p99_overrun_ms", nullptr}, {"max_overrun_ms", nullptr}});
+    out.progressive.push_back({backend == BuildScheduler::Backend::Pool ? "pool" : "dedicated-worker",
+                               scheduler.threads(), {}, first_level, full_ms, {}, {}, {}, {}});
   }
-  progressive.push_back({{"mode", "octants"}, {"threads", 8}, {"budget_ms", nullptr}, {"first_level_ms", octants_ms},
-                         {"full_ms", octants_ms}, {"p99_overrun_ms", nullptr}, {"max_overrun_ms", nullptr}});
-  out["progressive"] = progressive;
+  out.progressive.push_back({"octants", 8, {}, octants_ms, octants_ms, {}, {}, {}, {}});
 
   // --- rotation adaptation -----------------------------------------------------------------------
-  json rotation = json::array();
   if (!big || ctx.opt.quick) {
     const std::vector<float> angles = ctx.opt.quick ? std::vector<float>{5, 45} : std::vector<float>{1, 5, 10, 15, 30, 45, 60, 90};
     for (float a : angles) {
       const RotationError r = measure_rotation(volume, lut, full, a);
-      rotation.push_back({{"angle_deg", a}, {"rotate_ms", r.rotate_ms}, {"rebuild_ms", r.rebuild_ms},
-                          {"gap_fraction", r.gap_fraction}, {"overlap_fraction", r.overlap_fraction}, {"leaves", r.leaves}});
+      out.rotation.push_back({a, r.rotate_ms, r.rebuild_ms, r.gap_fraction, r.overlap_fraction, r.leaves});
     }
   }
-  out["rotation"] = rotation;
   return out;
 }
 
-void print_volume(const json& v) {
-  std::printf("\n== %s %dx%dx%d, %.1f %% non-empty\n", v["name"].get<std::string>().c_str(), v["dims"][0].get<int>(),
-              v["dims"][1].get<int>(), v["dims"][2].get<int>(), 100.0 * v["nonempty_fraction"].get<double>());
-  double seed_ms = 0, nano_ms = 0, vdb_ms = 0, rubble_ms = 0;
-  for (const auto& b : v["builders"]) {
-    const std::string n = b["name"];
-    if (n == "seed-bfs-recursive") seed_ms = b["median_ms"];
-    if (n == "nanovdb-gridbuilder") nano_ms = b["median_ms"];
-    if (n == "openvdb-copyfromdense") vdb_ms = b["median_ms"];
-    if (n == "rubble") rubble_ms = b["median_ms"];
-  }
+void print_volume(const OctreeVolumeResult& v) {
+  std::printf("\n== %s %dx%dx%d, %.1f %% non-empty\n", v.name.c_str(), v.dims.x, v.dims.y, v.dims.z,
+              100.0 * v.nonempty_fraction);
+  const auto ms_of = [&](const char* n) { return v.builder(n) ? v.builder(n)->median_ms : 0.0; };
+  const double seed_ms = ms_of("seed-bfs-recursive"), nano_ms = ms_of("nanovdb-gridbuilder");
+  const double vdb_ms = ms_of("openvdb-copyfromdense"), rubble_ms = ms_of("rubble");
   std::printf("%-22s %7s %5s %11s %10s %12s %11s\n", "builder", "threads", "depth", "median ms", "nodes", "bytes", "vs seed");
-  for (const auto& b : v["builders"]) {
-    const double ms = b["median_ms"];
-    std::printf("%-22s %7d %5d %11.3f %10zu %12zu %10.1fx\n", b["name"].get<std::string>().c_str(), b["threads"].get<int>(),
-                b["depth"].get<int>(), ms, b["nodes"].get<std::size_t>(), b["bytes"].get<std::size_t>(), ms > 0 ? seed_ms / ms : 0.0);
-  }
+  for (const auto& b : v.builders)
+    std::printf("%-22s %7d %5d %11.3f %10zu %12zu %10.1fx\n", b.name.c_str(), b.threads, b.depth, b.median_ms, b.nodes,
+                b.bytes, b.median_ms > 0 ? seed_ms / b.median_ms : 0.0);
   std::printf("rubble: %.0fx faster than seed-bfs-recursive, %.1fx than NanoVDB GridBuilder, %.1fx than OpenVDB copyFromDense\n",
               seed_ms / rubble_ms, nano_ms / rubble_ms, vdb_ms / rubble_ms);
-  for (const auto& r : v["rules"])
-    std::printf("rule %-5s %9.3f ms %10zu nodes %12zu bytes, at full depth %zu voxels misclassified (%.5f %%)\n",
-                r["rule"].get<std::string>().c_str(), r["median_ms"].get<double>(), r["nodes"].get<std::size_t>(),
-                r["bytes"].get<std::size_t>(), r["misclassified_voxels"].get<std::size_t>(),
-                100.0 * r["misclassified_fraction"].get<double>());
-  std::printf("exactness costs %.2fx the study rule's build time\n", v["exact_over_study_ms"].get<double>());
+  for (const auto& r : v.rules)
+    std::printf("rule %-5s %9.3f ms %10zu nodes %12zu bytes, at full depth %llu voxels misclassified (%.5f %%)\n",
+                r.rule.c_str(), r.median_ms, r.nodes, r.bytes, static_cast<unsigned long long>(r.misclassified_voxels),
+                100.0 * r.misclassified_fraction);
+  std::printf("exactness costs %.2fx the study rule's build time\n", v.exact_over_study_ms);
   std::printf("%5s %10s %10s %9s %12s %14s\n", "depth", "ms", "seed ms", "nodes", "alpha MAE", "misclassified");
-  for (const auto& d : v["per_depth"])
-    std::printf("%5d %10.3f %10.3f %9zu %12.5f %14.5f\n", d["depth"].get<int>(), d["ms"].get<double>(), d["seed_dfs_ms"].get<double>(),
-                d["nodes"].get<std::size_t>(), d["alpha_mae"].get<double>(), d["misclassified_fraction"].get<double>());
-  for (const auto& c : v["crater"])
-    std::printf("crater r=%-2.0f update %.4f ms (pyramid %.4f + emit %.4f), full rebuild %.3f ms, identical: %s\n",
-                c["radius"].get<double>(), c["update_ms"].get<double>(), c["pyramid_update_ms"].get<double>(),
-                c["emit_ms"].get<double>(), c["full_rebuild_ms"].get<double>(), c["identical"].get<bool>() ? "yes" : "NO");
-  for (const auto& p : v["progressive"]) {
-    std::printf("progressive %-16s", p["mode"].get<std::string>().c_str());
-    if (!p["budget_ms"].is_null()) std::printf(" budget %.1f ms", p["budget_ms"].get<double>());
-    std::printf(" first level %.3f ms, full %.3f ms", p["first_level_ms"].get<double>(), p["full_ms"].get<double>());
-    if (!p["p99_overrun_ms"].is_null())
-      std::printf(", overrun p99 %.4f ms max %.4f ms", p["p99_overrun_ms"].get<double>(), p["max_overrun_ms"].get<double>());
+  for (const auto& d : v.per_depth)
+    std::printf("%5d %10.3f %10.3f %9zu %12.5f %14.5f\n", d.depth, d.ms, d.seed_dfs_ms, d.nodes, d.alpha_mae,
+                d.misclassified_fraction);
+  for (const auto& c : v.crater)
+    std::printf("crater r=%-2.0f update %.4f ms (pyramid %.4f + emit %.4f), full rebuild %.3f ms, identical: %s\n", c.radius,
+                c.update_ms, c.pyramid_update_ms, c.emit_ms, c.full_rebuild_ms, c.identical ? "yes" : "NO");
+  for (const auto& p : v.progressive) {
+    std::printf("progressive %-16s", p.mode.c_str());
+    if (p.budget_ms) std::printf(" budget %.1f ms", *p.budget_ms);
+    std::printf(" first level %.3f ms, full %.3f ms", p.first_level_ms, p.full_ms);
+    if (p.p99_overrun_ms) std::printf(", overrun p99 %.4f ms max %.4f ms", *p.p99_overrun_ms, p.max_overrun_ms.value_or(0.0));
     std::printf("\n");
   }
-  for (const auto& r : v["rotation"])
-    std::printf("rotation %4.0f deg: rotate %.3f ms vs rebuild %.3f ms, gaps %.4f, overlaps %.4f\n", r["angle_deg"].get<double>(),
-                r["rotate_ms"].get<double>(), r["rebuild_ms"].get<double>(), r["gap_fraction"].get<double>(),
-                r["overlap_fraction"].get<double>());
+  for (const auto& r : v.rotation)
+    std::printf("rotation %4.0f deg: rotate %.3f ms vs rebuild %.3f ms, gaps %.4f, overlaps %.4f\n", r.angle_deg, r.rotate_ms,
+                r.rebuild_ms, r.gap_fraction, r.overlap_fraction);
 }
 
 int run_bench_octree(const BenchOptions& opt) {
@@ -317,7 +284,7 @@ int run_bench_octree(const BenchOptions& opt) {
   root["hardware_threads"] = hw;
   root["repeats"] = opt.repeats;
   root["rule"] = subdivision_rule_name(ctx.rule);
-  json volumes = json::array();
+  std::vector<OctreeVolumeResult> volumes;
   const AlphaLut ramp = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
   const AlphaLut solid = AlphaLut::solid8();
   auto run = [&](const std::string& name, auto make) {
@@ -388,7 +355,8 @@ int run_bench_octree(const BenchOptions& opt) {
     }
     print_volume(volumes.back());
   }
-  root["volumes"] = volumes;
+  root["volumes"] = json::array();
+  for (const OctreeVolumeResult& v : volumes) root["volumes"].push_back(to_json(v));
   if (!opt.json_path.empty()) {
     if (auto ok = write_json_file(opt.json_path, root); !ok) {
       std::fprintf(stderr, "rubble bench octree: %s\n", ok.error().message.c_str());

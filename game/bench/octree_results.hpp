@@ -1,0 +1,139 @@
+#pragma once
+// What `rubble bench octree` measures, as types: the benchmark fills these, prints its tables
+// from them and writes them with one to_json each (the fields are listed in docs/octree.md).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+namespace rubble::game {
+
+struct OctreeBuilderRow {
+  std::string name;
+  int threads = 1;
+  int depth = 0;
+  double median_ms = 0.0;
+  std::size_t nodes = 0;  // rubble: nodes + bricks; VDB: active voxels
+  std::size_t bytes = 0;
+  std::optional<double> bytes_per_voxel;  // rubble only
+  std::optional<std::size_t> bricks;      // rubble only
+};
+
+struct OctreeRuleRow {
+  std::string rule;
+  double median_ms = 0.0;
+  std::size_t nodes = 0, bytes = 0;
+  std::uint64_t misclassified_voxels = 0;
+  double misclassified_fraction = 0.0;
+};
+
+struct OctreeDepthRow {
+  int depth = 0;
+  double ms = 0.0;
+  std::size_t nodes = 0;
+  double alpha_mae = 0.0, misclassified_fraction = 0.0;
+  double seed_dfs_ms = 0.0;
+  std::size_t seed_nodes = 0;
+};
+
+struct OctreeCraterRow {
+  double radius = 0.0;
+  double update_ms = 0.0, pyramid_update_ms = 0.0, emit_ms = 0.0, full_rebuild_ms = 0.0;
+  bool identical = false;
+};
+
+struct OctreeProgressiveRow {
+  std::string mode;
+  std::optional<int> threads;
+  std::optional<double> budget_ms;  // main thread only
+  double first_level_ms = 0.0, full_ms = 0.0;
+  std::optional<double> work_ms;
+  std::optional<std::size_t> frames;
+  std::optional<double> p99_overrun_ms, max_overrun_ms;  // main thread only
+};
+
+struct OctreeRotationRow {
+  double angle_deg = 0.0, rotate_ms = 0.0, rebuild_ms = 0.0, gap_fraction = 0.0, overlap_fraction = 0.0;
+  std::size_t leaves = 0;
+};
+
+struct OctreeVolumeResult {
+  std::string name;
+  glm::ivec3 dims{0};
+  double nonempty_fraction = 0.0;
+  std::vector<OctreeBuilderRow> builders;
+  std::vector<OctreeRuleRow> rules;
+  double exact_over_study_ms = 0.0;
+  std::vector<OctreeDepthRow> per_depth;
+  std::vector<OctreeCraterRow> crater;
+  std::vector<OctreeProgressiveRow> progressive;
+  std::vector<OctreeRotationRow> rotation;
+
+  // The builder row of this name (the benchmark always has the seed, rubble and VDB rows).
+  const OctreeBuilderRow* builder(const std::string& n) const {
+    for (const auto& b : builders)
+      if (b.name == n) return &b;
+    return nullptr;
+  }
+};
+
+namespace detail {
+template <class T>
+nlohmann::json optional_json(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+}  // namespace detail
+
+inline nlohmann::json to_json(const OctreeVolumeResult& v) {
+  using nlohmann::json;
+  using detail::optional_json;
+  json out;
+  out["name"] = v.name;
+  out["dims"] = {v.dims.x, v.dims.y, v.dims.z};
+  out["nonempty_fraction"] = v.nonempty_fraction;
+  out["builders"] = json::array();
+  for (const auto& b : v.builders) {
+    json row{{"name", b.name}, {"threads", b.threads}, {"depth", b.depth}, {"median_ms", b.median_ms},
+             {"nodes", b.nodes}, {"bytes", b.bytes}};
+    if (b.bytes_per_voxel) row["bytes_per_voxel"] = *b.bytes_per_voxel;
+    if (b.bricks) row["bricks"] = *b.bricks;
+    out["builders"].push_back(row);
+  }
+  out["rules"] = json::array();
+  for (const auto& r : v.rules)
+    out["rules"].push_back({{"rule", r.rule}, {"median_ms", r.median_ms}, {"nodes", r.nodes}, {"bytes", r.bytes},
+                            {"misclassified_voxels", r.misclassified_voxels},
+                            {"misclassified_fraction", r.misclassified_fraction}});
+  out["exact_over_study_ms"] = v.exact_over_study_ms;
+  out["per_depth"] = json::array();
+  for (const auto& d : v.per_depth)
+    out["per_depth"].push_back({{"depth", d.depth}, {"ms", d.ms}, {"nodes", d.nodes}, {"alpha_mae", d.alpha_mae},
+                                {"misclassified_fraction", d.misclassified_fraction}, {"seed_dfs_ms", d.seed_dfs_ms},
+                                {"seed_nodes", d.seed_nodes}});
+  out["crater"] = json::array();
+  for (const auto& c : v.crater)
+    out["crater"].push_back({{"radius", c.radius}, {"update_ms", c.update_ms}, {"pyramid_update_ms", c.pyramid_update_ms},
+                             {"emit_ms", c.emit_ms}, {"full_rebuild_ms", c.full_rebuild_ms}, {"identical", c.identical}});
+  out["progressive"] = json::array();
+  for (const auto& p : v.progressive) {
+    json row{{"mode", p.mode}, {"budget_ms", optional_json(p.budget_ms)}, {"first_level_ms", p.first_level_ms},
+             {"full_ms", p.full_ms}, {"p99_overrun_ms", optional_json(p.p99_overrun_ms)},
+             {"max_overrun_ms", optional_json(p.max_overrun_ms)}};
+    if (p.threads) row["threads"] = *p.threads;
+    if (p.work_ms) row["work_ms"] = *p.work_ms;
+    if (p.frames) row["frames"] = *p.frames;
+    out["progressive"].push_back(row);
+  }
+  out["rotation"] = json::array();
+  for (const auto& r : v.rotation)
+    out["rotation"].push_back({{"angle_deg", r.angle_deg}, {"rotate_ms", r.rotate_ms}, {"rebuild_ms", r.rebuild_ms},
+                               {"gap_fraction", r.gap_fraction}, {"overlap_fraction", r.overlap_fraction},
+                               {"leaves", r.leaves}});
+  return out;
+}
+
+}  // namespace rubble::game
