@@ -14,6 +14,7 @@
 #include "renderer.hpp"
 #include "play_window.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
 
 namespace rubble::game {
@@ -24,33 +25,31 @@ int fail(const std::string& message) {
   return 1;
 }
 
-// The headline of a run, for people.
-void print_summary(const Game& game, const nlohmann::json& report) {
-  const auto& o = report["octrees"];
-  const auto& g = report["game"];
+// The headline of a run, for people, from the game's own counters.
+void print_summary(const Game& game) {
+  const OctreeSyncStats& o = game.octrees().stats();
+  const GameCounters& g = game.counters();
+  const std::vector<double> frames(o.edit_to_complete_frames.begin(), o.edit_to_complete_frames.end());
+  const std::vector<double> first(o.create_to_first_level_frames.begin(), o.create_to_first_level_frames.end());
   std::printf("\n%s", game.costs().table().c_str());
   std::printf("octrees: %llu builds (%llu incremental, %llu superseded), %llu publications; edit to complete "
               "octree on screen: median %.0f frames (%.2f ms), p99 %.0f frames; new object to first level: "
               "median %.0f frames\n",
-              o["builds_submitted"].get<unsigned long long>(), o["incremental_builds"].get<unsigned long long>(),
-              o["builds_superseded"].get<unsigned long long>(), o["publications"].get<unsigned long long>(),
-              o["edit_to_complete_frames"]["median"].get<double>(), o["edit_to_complete_ms"]["median"].get<double>(),
-              o["edit_to_complete_frames"]["p99"].get<double>(), o["create_to_first_level_frames"]["median"].get<double>());
-  if (report["physics"].get<bool>())
+              static_cast<unsigned long long>(o.builds_submitted), static_cast<unsigned long long>(o.incremental_builds),
+              static_cast<unsigned long long>(o.builds_superseded), static_cast<unsigned long long>(o.publications),
+              median(frames), median(o.edit_to_complete_ms), percentile(frames, 99.0), median(first));
+  if (const physics::PhysicsWorld* w = game.simulation().existing_world())
     std::printf("game: %llu shots, %llu blasts, %llu damage events, %llu new bodies, %llu debris islands; at most "
                 "%zu bodies and %zu voxel objects\n",
-                g["shots"].get<unsigned long long>(), g["blasts"].get<unsigned long long>(),
-                g["damage_events"].get<unsigned long long>(), g["new_bodies"].get<unsigned long long>(),
-                report["stability"]["debris_islands"].get<unsigned long long>(), g["max_bodies"].get<std::size_t>(),
-                g["max_voxel_objects"].get<std::size_t>());
+                static_cast<unsigned long long>(g.shots), static_cast<unsigned long long>(g.blasts),
+                static_cast<unsigned long long>(g.damage_events), static_cast<unsigned long long>(g.new_bodies),
+                static_cast<unsigned long long>(w->counters().debris_islands), g.max_bodies, g.max_voxel_objects);
   else
     std::printf("game: nothing in this scene moves, so no physics world was created\n");
-  if (report["renderer"].is_string())
-    std::printf("renderer: %s, GPU time by %s%s\n", report["renderer"].get<std::string>().c_str(),
-                report["gpu_timing_method"].get<std::string>().c_str(),
-                game.has_renderer() && game.gl_context()->is_software()
-                    ? " (a software rasteriser: render.gpu is CPU work on the same cores)"
-                    : "");
+  if (const Renderer* r = game.renderer())
+    std::printf("renderer: %s, GPU time by %s%s\n", game.gl_context()->renderer().c_str(),
+                render::timing_method_name(r->timing_method()),
+                game.gl_context()->is_software() ? " (a software rasteriser: render.gpu is CPU work on the same cores)" : "");
   else
     std::printf("renderer: none (--no-render)\n");
 }
@@ -72,7 +71,7 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
     }
   }
   const nlohmann::json report = game.report_json();
-  print_summary(game, report);
+  print_summary(game);
   if (game.has_renderer() && frames == 0) {
     std::printf("no frames run, so no screenshot\n");
   } else if (game.has_renderer()) {
