@@ -39,9 +39,7 @@ using namespace rubble::octree;
 struct BenchOptions {
   std::string json_path;
   std::vector<std::string> inputs;
-  std::vector<int> dims;
-  int bits = 0;
-  std::string endian;
+  RawOptions raw;  // the .raw format of the --input files
   int repeats = 5;
   int threads = 0;
   bool quick = false;
@@ -326,7 +324,7 @@ int run_bench_octree(const BenchOptions& opt) {
     }
   }
   for (const std::string& input : opt.inputs) {
-    const RawOverrides raw = raw_overrides_from(opt.dims, {}, opt.bits, opt.endian);
+    const RawOverrides raw = opt.raw.overrides();
     const std::string name = std::filesystem::path(input).filename().string();
     if (input.size() > 4 && input.substr(input.size() - 4) == ".vox") {
       auto vox = voxel::load_vox(input);
@@ -374,9 +372,7 @@ void register_bench_octree_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand("octree", "Octree builds against the 2011 builders and NanoVDB/OpenVDB");
   cmd->add_option("--json", opt->json_path, "Write the results as JSON here");
   cmd->add_option("--input", opt->inputs, "Also benchmark this volume (.vox or .raw)")->check(CLI::ExistingFile);
-  cmd->add_option("--dims", opt->dims, ".raw input: dimensions X Y Z")->expected(3);
-  cmd->add_option("--bits", opt->bits, ".raw input: bits per voxel")->check(CLI::IsMember({8, 16}));
-  cmd->add_option("--endian", opt->endian, ".raw input: byte order")->check(CLI::IsMember({"little", "big"}));
+  add_raw_options(cmd, opt->raw);
   cmd->add_option("--repeats", opt->repeats, "Repeats per timing (median reported)")->check(CLI::Range(1, 1000));
   cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(CLI::Range(1, 256));
   cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)");

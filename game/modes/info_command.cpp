@@ -161,23 +161,16 @@ int run_info(const std::vector<std::string>& files, const RawOverrides& raw, boo
 void register_info_command(CLI::App& app) {
   struct Options {
     std::vector<std::string> files;
-    std::vector<int> dims;
-    std::vector<float> spacing;
-    int bits = 0;
-    std::string endian;
+    RawOptions raw;
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* info = app.add_subcommand("info", "Print what a volume file (.vox, .raw, .raw.gz) holds");
   info->add_option("files", opt->files, "Volume files")->required()->check(CLI::ExistingFile);
-  info->add_option("--dims", opt->dims, ".raw: dimensions X Y Z")->expected(3);
-  info->add_option("--spacing", opt->spacing, ".raw: voxel spacing X Y Z")->expected(3);
-  info->add_option("--bits", opt->bits, ".raw: bits per voxel")->check(CLI::IsMember({8, 16}));
-  info->add_option("--endian", opt->endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
+  add_raw_options(info, opt->raw);
   info->add_flag("--json", opt->json, "Print JSON instead of text");
   info->callback([opt] {
-    const RawOverrides raw = raw_overrides_from(opt->dims, opt->spacing, opt->bits, opt->endian);
-    exit_code() = run_info(opt->files, raw, opt->json);
+    exit_code() = run_info(opt->files, opt->raw.overrides(), opt->json);
   });
 }
 

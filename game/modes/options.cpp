@@ -30,8 +30,14 @@ Result<glm::ivec2> parse_size(const std::string& text) {
   }
 }
 
-RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
-                                const std::string& endian) {
+void add_raw_options(CLI::App* cmd, RawOptions& raw) {
+  cmd->add_option("--dims", raw.dims, ".raw: dimensions X Y Z")->expected(3);
+  cmd->add_option("--spacing", raw.spacing, ".raw: voxel spacing X Y Z")->expected(3);
+  cmd->add_option("--bits", raw.bits, ".raw: bits per voxel")->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--endian", raw.endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
+}
+
+RawOverrides RawOptions::overrides() const {
   RawOverrides raw;
   if (dims.size() == 3) raw.dims = glm::ivec3(dims[0], dims[1], dims[2]);
   if (spacing.size() == 3) raw.spacing = glm::vec3(spacing[0], spacing[1], spacing[2]);

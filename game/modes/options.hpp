@@ -42,8 +42,15 @@ std::filesystem::path data_dir_from(const std::string& option);
 // "WIDTHxHEIGHT" (1..8192 each), as --size takes it.
 Result<glm::ivec2> parse_size(const std::string& text);
 
-// The .raw overrides from command-line values as CLI11 collects them (empty / 0 = not given).
-RawOverrides raw_overrides_from(const std::vector<int>& dims, const std::vector<float>& spacing, int bits,
-                                const std::string& endian);
+// The .raw format options (--dims X Y Z, --spacing X Y Z, --bits 8|16, --endian little|big) as
+// CLI11 collects them (empty / 0 = not given), for every command that reads a .raw.
+struct RawOptions {
+  std::vector<int> dims;
+  std::vector<float> spacing;
+  int bits = 0;
+  std::string endian;
+  RawOverrides overrides() const;
+};
+void add_raw_options(CLI::App* cmd, RawOptions& raw);
 
 }  // namespace rubble::game

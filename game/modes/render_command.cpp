@@ -27,10 +27,7 @@ namespace {
 
 struct RenderOptions {
   std::string file;
-  std::vector<int> dims;
-  std::vector<float> spacing;
-  int bits = 0;
-  std::string endian;
+  RawOptions raw;
   std::string mode = "solid";
   std::string renderer = "octree";
   octree::SubdivisionRule rule = octree::SubdivisionRule::Exact;
@@ -68,7 +65,7 @@ int run_render(const RenderOptions& o) {
     std::fprintf(stderr, "rubble render: %s\n", message.c_str());
     return 1;
   };
-  const RawOverrides raw = raw_overrides_from(o.dims, o.spacing, o.bits, o.endian);
+  const RawOverrides raw = o.raw.overrides();
   auto camera_args = parse_floats(o.camera, 3, "--camera");
   if (!camera_args) return fail(camera_args.error().message);
   auto rotation = parse_floats(o.rotate, 3, "--rotate");
@@ -164,10 +161,7 @@ void register_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render one volume file headless to a PNG");
   cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--dims", opt->dims, ".raw: dimensions X Y Z")->expected(3);
-  cmd->add_option("--spacing", opt->spacing, ".raw: voxel spacing X Y Z")->expected(3);
-  cmd->add_option("--bits", opt->bits, ".raw: bits per voxel")->check(CLI::IsMember({8, 16}));
-  cmd->add_option("--endian", opt->endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
+  add_raw_options(cmd, opt->raw);
   cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw)")
       ->check(CLI::IsMember({"solid", "volume", "iso"}))
       ->capture_default_str();

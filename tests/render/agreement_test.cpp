@@ -127,19 +127,8 @@ TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
   const std::uint8_t iso = 120;
   const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
   const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
-  for (RenderMode mode : {RenderMode::Volume, RenderMode::Isosurface}) {
-    RenderSettings s = settings(mode, Traversal::BruteForce);
-    s.iso_value = float(iso) / 255.0f;
-    const auto brute = render_gpu(vol, nullptr, {model}, camera, s);
-    s.traversal = Traversal::Octree;
-    const auto oct = render_gpu(vol, mode == RenderMode::Volume ? &alpha_tree : &iso_tree, {model}, camera, s);
-    const double rmse = render::compare_images(brute.image, oct.image).rmse;
-    EXPECT_LE(rmse, kGoldenRmse) << render::render_mode_name(mode);
-    EXPECT_LT(oct.steps.mean, brute.steps.mean) << render::render_mode_name(mode);
-    EXPECT_EQ(oct.steps.capped, 0u);
-    std::printf("%s: octree vs brute RMSE %.3f, steps/ray brute %.2f octree %.2f\n", render::render_mode_name(mode),
-                rmse, brute.steps.mean, oct.steps.mean);
-  }
+  for (const ModeSteps& steps : expect_scalar_agreement(vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f, "blob"))
+    EXPECT_LT(steps.octree, steps.brute) << "the octree should skip empty space";
 }
 
 }  // namespace

@@ -105,6 +105,29 @@ void expect_matches_golden(const std::string& name, const render::Image& image) 
   EXPECT_LE(d.rmse, kGoldenRmse) << name << ": RMSE " << d.rmse << " against " << golden << ", render in " << out;
 }
 
+std::array<ModeSteps, 2> expect_scalar_agreement(const render::GpuVolume& volume, const render::GpuOctree& alpha_tree,
+                                                 const render::GpuOctree& iso_tree, const glm::mat4& model,
+                                                 const render::Camera& camera, float iso_value, const std::string& what) {
+  std::array<ModeSteps, 2> out;
+  int i = 0;
+  for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
+    render::RenderSettings s;
+    s.mode = mode;
+    s.traversal = render::Traversal::BruteForce;
+    s.iso_value = iso_value;
+    const auto brute = render_gpu(volume, nullptr, {model}, camera, s);
+    s.traversal = render::Traversal::Octree;
+    const auto oct = render_gpu(volume, mode == render::RenderMode::Volume ? &alpha_tree : &iso_tree, {model}, camera, s);
+    const double rmse = render::compare_images(brute.image, oct.image).rmse;
+    EXPECT_LE(rmse, kGoldenRmse) << what << " " << render::render_mode_name(mode);
+    EXPECT_EQ(oct.steps.capped, 0u) << what << " " << render::render_mode_name(mode);
+    std::printf("%-24s %-6s: octree vs brute RMSE %.3f, steps/ray brute %.2f octree %.2f\n", what.c_str(),
+                render::render_mode_name(mode), rmse, brute.steps.mean, oct.steps.mean);
+    out[static_cast<std::size_t>(i++)] = {brute.steps.mean, oct.steps.mean};
+  }
+  return out;
+}
+
 std::size_t covered_pixels(const render::Image& image, const render::RenderSettings& settings) {
   const auto bg = [&](float c) { return static_cast<int>(std::lround(c * 255.0f)); };
   std::size_t n = 0;

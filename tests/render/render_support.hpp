@@ -2,6 +2,7 @@
 // Shared by the render tests: one headless GL context per test process, small synthetic
 // volumes, GPU and CPU renders of them, and golden-image checks.
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -55,6 +56,16 @@ render::Camera orbit_camera(glm::ivec3 dims, float azimuth, float elevation, flo
 // Compares with tests/render/golden/NAME.png (or rewrites it when RUBBLE_UPDATE_GOLDENS=1);
 // the render is also written to the build tree's render-output/ to look at.
 void expect_matches_golden(const std::string& name, const render::Image& image);
+
+// Volume and iso modes of a scalar object drawn by the octree caster (with the tree of each
+// mode) and by brute force: each within the golden tolerance, no ray capped. Returns the
+// steps per ray, brute force and octree, per mode (volume first).
+struct ModeSteps {
+  double brute = 0.0, octree = 0.0;
+};
+std::array<ModeSteps, 2> expect_scalar_agreement(const render::GpuVolume& volume, const render::GpuOctree& alpha_tree,
+                                                 const render::GpuOctree& iso_tree, const glm::mat4& model,
+                                                 const render::Camera& camera, float iso_value, const std::string& what);
 
 // Pixels that differ from the background colour of `settings`.
 std::size_t covered_pixels(const render::Image& image, const render::RenderSettings& settings);

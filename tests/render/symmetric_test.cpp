@@ -122,22 +122,9 @@ TEST(Symmetric, VolumeAndIsoShapesMatchBruteForce) {
     const glm::mat4 model = render::object_model(dims, glm::vec3(1), glm::vec3(0));
     const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
     const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
-    for (View view : {kViews[1], kViews[3]}) {
-      const auto camera = orbit_camera(dims, view.azimuth, view.elevation, 2.0f);
-      for (RenderMode mode : {RenderMode::Volume, RenderMode::Isosurface}) {
-        RenderSettings s = settings(mode, Traversal::BruteForce);
-        s.iso_value = float(iso) / 255.0f;
-        const auto brute = render_gpu(vol, nullptr, {model}, camera, s);
-        s.traversal = Traversal::Octree;
-        const auto oct = render_gpu(vol, mode == RenderMode::Volume ? &alpha_tree : &iso_tree, {model}, camera, s);
-        const double rmse = render::compare_images(brute.image, oct.image).rmse;
-        EXPECT_LE(rmse, kGoldenRmse) << shape.name << " " << render::render_mode_name(mode);
-        EXPECT_EQ(oct.steps.capped, 0u);
-        std::printf("%-12s %-6s az %3.0f: octree vs brute RMSE %.3f, steps/ray brute %.2f octree %.2f\n",
-                    shape.name.c_str(), render::render_mode_name(mode), view.azimuth, rmse, brute.steps.mean,
-                    oct.steps.mean);
-      }
-    }
+    for (View view : {kViews[1], kViews[3]})
+      expect_scalar_agreement(vol, alpha_tree, iso_tree, model, orbit_camera(dims, view.azimuth, view.elevation, 2.0f),
+                              float(iso) / 255.0f, shape.name + " az " + std::to_string(int(view.azimuth)));
     // Empty space is skipped: the scalar octrees are not one node (but the checkerboard's, whose
     // one-voxel dilation fills the box: nothing there can be skipped).
     if (shape.name != "checkerboard") {
