@@ -194,4 +194,20 @@ Drift measure_drift(const PhysicsWorld& world, const SceneBodies& scene) {
   return d;
 }
 
+const std::vector<NamedScenario>& stability_scenarios() {
+  static const std::vector<NamedScenario> table = {
+      {"crate_stack", [](PhysicsWorld& w, Rng& rng) { return build_crate_stack(w, 10, glm::dvec3(0.0), rng); }, true, true},
+      {"box_pyramid", [](PhysicsWorld& w, Rng& rng) { return build_box_pyramid(w, 15, rng); }, true, false},
+      {"heavy_on_light", [](PhysicsWorld& w, Rng& rng) { return build_heavy_on_light(w, 100.0, rng); }, true, false},
+      {"blast", [](PhysicsWorld& w, Rng& rng) { return build_blast(w, 300, rng); }, false, false},
+  };
+  return table;
+}
+
+const NamedScenario* find_stability_scenario(std::string_view name) {
+  for (const NamedScenario& s : stability_scenarios())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
 }  // namespace rubble::physics

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks.hpp"
+#include "rubble/core/stats.hpp"
 #include "json_file.hpp"
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
@@ -34,20 +35,13 @@ struct BenchOptions {
   bool quick = false;        // 60/240 Hz x 10 iterations only
   std::vector<int> rates{60, 120, 240, 480};
   std::vector<int> iterations{5, 10, 20};
-  std::vector<int> scenarios{1, 2, 3, 7};
+  std::vector<std::string> scenarios{"crate_stack", "box_pyramid", "heavy_on_light", "blast"};
   bool table_only = false;   // skip targets, fracture and peers
 };
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
-
 // What one scenario run under one setting measured.
 struct Measure {
-  int scenario = 0;
+  std::string scenario;
   int bodies = 0;
   double median_ms = 0, p99_ms = 0;
   double max_penetration = 0;
@@ -56,21 +50,15 @@ struct Measure {
   std::uint64_t tunnels = 0;
 };
 
-Measure run_scenario(int scenario, const WorldSettings& base, const BenchOptions& opt) {
+Measure run_scenario(const NamedScenario& scenario, const WorldSettings& base, const BenchOptions& opt) {
   WorldSettings s = base;
-  s.sleeping = scenario == 7;  // stacks are judged awake, as in the suite
+  s.sleeping = !scenario.resting;  // stacks are judged awake, as in the suite
   PhysicsWorld world(s);
   world.add_ground_plane(0.0);
   Rng rng(opt.seed);
-  SceneBodies scene;
-  switch (scenario) {
-    case 1: scene = build_crate_stack(world, 10, glm::dvec3(0.0), rng); break;
-    case 2: scene = build_box_pyramid(world, 15, rng); break;
-    case 3: scene = build_heavy_on_light(world, 100.0, rng); break;
-    default: scene = build_blast(world, 300, rng); break;
-  }
+  const SceneBodies scene = scenario.build(world, rng);
   Measure m;
-  m.scenario = scenario;
+  m.scenario = scenario.name;
   m.bodies = static_cast<int>(scene.bodies.size());
   const double e0 = world.total_energy();
   double e_max = e0;
@@ -88,8 +76,8 @@ Measure run_scenario(int scenario, const WorldSettings& base, const BenchOptions
   m.max_penetration = world.counters().max_penetration_ever_m;
   m.energy_gain = (e_max - e0) / std::max(1e-9, std::abs(e0));
   m.tunnels = world.counters().tunnelling_events;
-  if (scenario != 7) {
-    if (scenario == 1) {  // the top crate
+  if (scenario.resting) {
+    if (scenario.drift_of_top) {  // the top crate
       const glm::dvec3 d = world.state(scene.bodies.back()).position - scene.start.back();
       m.drift = glm::length(d);
     } else {
@@ -291,7 +279,7 @@ int run(const BenchOptions& opt) {
   }
   std::printf("Work-precision table (%.1f s simulated per scenario; step = one 1/60 s fixed step)\n",
               opt.seconds);
-  std::printf("%5s %5s %4s %6s | %9s %9s | %12s %10s %11s %7s\n", "hz", "iters", "scen", "bodies",
+  std::printf("%5s %5s %-14s %6s | %9s %9s | %12s %10s %11s %7s\n", "hz", "iters", "scenario", "bodies",
               "median_ms", "p99_ms", "max_pen_m", "drift_m", "energy_gain", "tunnels");
   json settings = json::array();
   for (int hz : rates)
@@ -299,15 +287,15 @@ int run(const BenchOptions& opt) {
       WorldSettings s;
       s.substeps = hz / 60;
       s.solver_iterations = it;
-      for (int scenario : opt.scenarios) {
-        const Measure m = run_scenario(scenario, s, opt);
-        std::printf("%5d %5d %4d %6d | %9.3f %9.3f | %12.6f %10s %11.5f %7llu\n", hz, it, scenario,
+      for (const std::string& name : opt.scenarios) {
+        const Measure m = run_scenario(*find_stability_scenario(name), s, opt);
+        std::printf("%5d %5d %-14s %6d | %9.3f %9.3f | %12.6f %10s %11.5f %7llu\n", hz, it, name.c_str(),
                     m.bodies, m.median_ms, m.p99_ms, m.max_penetration,
                     m.drift ? std::to_string(*m.drift).substr(0, 8).c_str() : "-", m.energy_gain,
                     static_cast<unsigned long long>(m.tunnels));
         settings.push_back({{"hz", hz},
                             {"iterations", it},
-                            {"scenario", scenario},
+                            {"scenario", m.scenario},
                             {"bodies", m.bodies},
                             {"step_ms_median", m.median_ms},
                             {"step_ms_p99", m.p99_ms},
@@ -421,8 +409,9 @@ void register_bench_physics_command(CLI::App& bench) {
   cmd->add_option("--rates", opt->rates, "Internal rates in Hz (multiples of 60)")
       ->check(CLI::IsMember({60, 120, 180, 240, 300, 360, 420, 480, 600, 960}));
   cmd->add_option("--iterations", opt->iterations, "Solver iterations")->check(CLI::Range(1, 200));
-  cmd->add_option("--scenarios", opt->scenarios, "Stability scenarios for the table")
-      ->check(CLI::IsMember({1, 2, 3, 7}));
+  std::vector<std::string> names;
+  for (const NamedScenario& s : stability_scenarios()) names.emplace_back(s.name);
+  cmd->add_option("--scenarios", opt->scenarios, "Stability scenarios for the table, by name")->check(CLI::IsMember(names));
   cmd->add_flag("--table-only", opt->table_only, "Only the work-precision table");
   cmd->callback([opt] { exit_code() = run(*opt); });
 }

@@ -3,6 +3,7 @@
 // benchmark measures exactly what the tests judge. Lengths in metres, y up, ground at y = 0.
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "rubble/core/rng.hpp"
@@ -41,6 +42,19 @@ SceneBodies build_blast(PhysicsWorld& world, int count, Rng& rng);
 
 // Case 8: `count` crates in a grid (6 x 6 x 6 for 216), dropped from a few centimetres.
 SceneBodies build_crate_field(PhysicsWorld& world, int count, Rng& rng);
+
+// The stability scenarios by name, as the work-precision table runs them (Box2D's
+// benchmark/main.c names its scenes, it does not number them): crate_stack (case 1, 10 crates),
+// box_pyramid (case 2, 15 layers), heavy_on_light (case 3, 100:1), blast (case 7, 300 pieces).
+struct NamedScenario {
+  const char* name;
+  SceneBodies (*build)(PhysicsWorld& world, Rng& rng);
+  bool resting;     // a structure that should stay put: judged by its drift, awake
+  bool drift_of_top;  // drift of the last body only (the top of a stack)
+};
+const std::vector<NamedScenario>& stability_scenarios();
+// The scenario of that name, or null.
+const NamedScenario* find_stability_scenario(std::string_view name);
 
 // Largest horizontal / vertical displacement of any body from its start (after settling).
 struct Drift {
