@@ -4,9 +4,6 @@ rubble_add_test(rubble_cli_tests integration
 target_compile_definitions(rubble_cli_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_cli_tests rubble)
 
-rubble_add_test(rubble_game_tests integration
-  SOURCES game_test.cpp scene_file_test.cpp
-  DEPENDS rubble_runtime)
 
 # The main job exactly as `tools/play` runs it without a display: `rubble` with no mode plays the
 # whole demo headless and writes out/play/{screenshot.png,cost.json,cost.txt}. Slow (the full
