@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "rubble/voxel/vox_io.hpp"
 
@@ -53,6 +54,13 @@ struct Walker {
     switch (n.kind) {
       case VoxSceneNode::Kind::Transform: {
         if (n.hidden || layer_hidden(n.layer)) return;
+        // Offsets beyond any real scene (MagicaVoxel's world is +-1024) would overflow below:
+        // such a subtree is left out.
+        constexpr int kFar = 1 << 24;
+        const auto far = [](glm::ivec3 v) {  // no abs(): INT_MIN has none
+          return glm::any(glm::greaterThan(v, glm::ivec3(kFar))) || glm::any(glm::lessThan(v, glm::ivec3(-kFar)));
+        };
+        if (far(n.translation) || far(t)) return;
         const Rows r = mul(rot, vox_rotation_rows(n.rotation));
         const glm::ivec3 moved = mul(rot, n.translation) + t;
         for (int c : n.children) visit(c, r, moved, here, depth + 1);
