@@ -5,8 +5,6 @@
 #include <tbb/global_control.h>
 
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>

@@ -53,20 +53,33 @@ Result<Scene> make_scene(std::string_view name, const std::filesystem::path& dat
   return load_scene_file(path, data_dir);
 }
 
+namespace {
+
+// The one rule for the folders the program reads: the environment variable if set, else the
+// checkout's folder this build was made from (if it is still there), else a path relative to
+// the working directory.
+std::filesystem::path locate_dir(const char* env_var, const char* built_in, const char* fallback) {
+  if (const char* env = std::getenv(env_var); env != nullptr && *env != '\0') return env;
+  if (built_in != nullptr && std::filesystem::exists(built_in)) return built_in;
+  return fallback;
+}
+
+}  // namespace
+
 std::filesystem::path default_data_dir() {
-  if (const char* env = std::getenv("RUBBLE_DATA"); env != nullptr && *env != '\0') return env;
 #ifdef RUBBLE_DEFAULT_DATA_DIR
-  if (std::filesystem::exists(RUBBLE_DEFAULT_DATA_DIR)) return RUBBLE_DEFAULT_DATA_DIR;
+  return locate_dir("RUBBLE_DATA", RUBBLE_DEFAULT_DATA_DIR, "../shared/testdata");
+#else
+  return locate_dir("RUBBLE_DATA", nullptr, "../shared/testdata");
 #endif
-  return "../shared/testdata";
 }
 
 std::filesystem::path default_assets_dir() {
-  if (const char* env = std::getenv("RUBBLE_ASSETS"); env != nullptr && *env != '\0') return env;
 #ifdef RUBBLE_DEFAULT_ASSETS_DIR
-  if (std::filesystem::exists(RUBBLE_DEFAULT_ASSETS_DIR)) return RUBBLE_DEFAULT_ASSETS_DIR;
+  return locate_dir("RUBBLE_ASSETS", RUBBLE_DEFAULT_ASSETS_DIR, "assets");
+#else
+  return locate_dir("RUBBLE_ASSETS", nullptr, "assets");
 #endif
-  return "assets";
 }
 
 }  // namespace rubble::game

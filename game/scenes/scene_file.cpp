@@ -11,9 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
