@@ -109,8 +109,7 @@ TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
 TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
   voxel::MaterialVolume object = physics::solid_volume({128, 128, 64});
   {
-    // Random voxels: no two children average the same, so the tree is as big as it gets
-    // (a regular checkerboard would collapse under the 2011 rule).
+    // Random voxels: nothing is uniform, so the tree is as big as it gets.
     Rng rng(5);
     for (auto& v : object.indices.mutable_data()) v = (rng.next_u64() & 1) ? 1 : 0;
   }
@@ -121,6 +120,9 @@ TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
       {physics::VolumeEvent::Kind::Created, h, {glm::ivec3(0), object.indices.dims()}, object.indices.version()}};
   // A frame lasts a quarter of a full build of this volume, so without the rule no build
   // would ever finish: each is cancelled by the next frame's edit.
+  // Timed warm: the first build also pays for page faults and cold caches, and a frame sized
+  // on it could outlast a whole worker build (then nothing is ever superseded).
+  (void)full_build(object.indices);
   const std::int64_t t0 = now_ns();
   (void)full_build(object.indices);
   const auto frame_time = std::chrono::nanoseconds((now_ns() - t0) / 4);
