@@ -148,6 +148,27 @@ void PhysicsWorld::add_ground_plane(double height) {
   w.ground_objects.push_back(std::move(object));
 }
 
+Result<void> PhysicsWorld::add_scenery(const voxel::Volume8& volume, float voxel_size, glm::dvec3 corner,
+                                       glm::dquat orientation) {
+  Impl& w = *impl_;
+  if (!(voxel_size > 0.0f)) return make_error("scenery: voxel size must be positive (got ", voxel_size, " m)");
+  w.boxes_scratch.clear();
+  merge_voxel_boxes(volume, {glm::ivec3(0), volume.dims()}, w.boxes_scratch, w.merge_scratch);
+  if (w.boxes_scratch.empty()) return make_error("scenery: the volume holds no solid voxels");
+  btTransform identity;
+  identity.setIdentity();
+  VoxelCompound compound = build_voxel_compound(w.boxes_scratch, voxel_size, identity, w.settings.box_margin);
+  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, compound.shape.get());
+  info.m_startWorldTransform = btTransform(bt(orientation), w.to_bullet(corner));
+  info.m_friction = w.settings.default_friction;
+  auto object = std::make_unique<btRigidBody>(info);
+  object->setUserIndex(-1);
+  w.world.addRigidBody(object.get(), kGroupStatic, kMaskAll ^ kGroupStatic);
+  w.scenery_shapes.push_back(std::move(compound));
+  w.ground_objects.push_back(std::move(object));
+  return success();
+}
+
 BodyHandle PhysicsWorld::add_box(const BoxDesc& desc) {
   Impl& w = *impl_;
   RUBBLE_ASSERT(desc.half_extents.x > 0 && desc.half_extents.y > 0 && desc.half_extents.z > 0,

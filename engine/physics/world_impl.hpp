@@ -79,7 +79,8 @@ struct PhysicsWorld::Impl {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::vector<std::unique_ptr<btCollisionShape>> ground_shapes;
-  std::vector<std::unique_ptr<btRigidBody>> ground_objects;
+  std::vector<std::unique_ptr<btRigidBody>> ground_objects;  // the plane and scenery (user index -1)
+  std::vector<VoxelCompound> scenery_shapes;
 
   std::vector<Body> bodies;
   std::vector<std::uint32_t> free_slots;

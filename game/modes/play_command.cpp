@@ -135,17 +135,13 @@ int run_play(const PlayOptions& o) {
   game.value()->debug_view.collision_shapes = o.shapes;
   game.value()->debug_view.octree_level = o.octree_level;
   if (!o.quiet) {
+    // The first line says what the scene made the game create (and so what the run pays for).
     const Game& g = *game.value();
+    std::printf("%s\n", g.created().line().c_str());
     std::printf("rubble play: scene '%s' (%s), %s", g.scene().name.c_str(), g.scene().description.c_str(),
                 window ? "in a window" : o.no_render ? "no renderer" : "headless");
     if (g.has_renderer()) std::printf(", %dx%d", g.renderer()->width(), g.renderer()->height());
     std::printf("\n");
-    const auto c = g.created_json();
-    std::string programs;
-    for (const auto& p : c["gl_programs"]) programs += (programs.empty() ? "" : ", ") + p.get<std::string>();
-    std::printf("created: physics %s; octree workers: %d; GL programs: %s\n",
-                g.has_physics() ? "on" : "off (nothing moves)", g.octrees().threads(),
-                programs.empty() ? "none (no renderer)" : programs.c_str());
   }
   if (window) return run_window(*game.value(), o);
   return run_headless(*game.value(), o, frames);

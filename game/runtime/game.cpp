@@ -63,34 +63,41 @@ Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& sett
 }
 
 Result<void> Game::load() {
-  if (!scene_.needs_physics()) {
-    // Nothing moves: the objects live here and no physics world is ever made.
-    for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-      statics_.push_back(std::move(scene_.objects[i]));
-      const auto& vol = statics_.back().volume.indices;
-      static_events_.push_back({physics::VolumeEvent::Kind::Created,
-                                {static_cast<std::uint32_t>(i), 1}, {glm::ivec3(0), vol.dims()}, vol.version()});
-    }
-    scene_.objects.clear();
-    return success();
+  physics::PhysicsWorld* w = nullptr;
+  if (scene_.needs_physics()) {
+    w = &simulation_.world();
+    if (scene_.ground) w->add_ground_plane(0.0);
+    bodies_ = std::make_unique<PhysicsVolumes>(*w);
   }
-  physics::PhysicsWorld& w = simulation_.world();
-  if (scene_.ground) w.add_ground_plane(0.0);
   for (SceneObject& o : scene_.objects) {
+    // Without physics nothing can move or break: every object is static, and no world is made.
+    if (w == nullptr || o.kind == ObjectKind::Static) {
+      if (w != nullptr)
+        if (auto ok = w->add_scenery(o.volume.indices, o.voxel_size, o.position, yaw(o.yaw_degrees)); !ok)
+          return make_error("scene '", scene_.name, "': ", o.volume.name, ": ", ok.error().message);
+      statics_.add(std::move(o));
+      continue;
+    }
     physics::VoxelBodyDesc d;
-    const std::string name = o.volume.name;
     d.volume = std::move(o.volume);
     d.voxel_size = o.voxel_size;
     d.density = o.density;
     d.orientation = yaw(o.yaw_degrees);
     d.position = o.position;
-    d.is_static = o.is_static;
-    auto h = w.add_voxel_body(std::move(d));
+    d.is_static = o.kind == ObjectKind::Wall;
+    d.anchor = o.anchor;
+    auto h = w->add_voxel_body(std::move(d));
     if (!h) return make_error("scene '", scene_.name, "': ", h.error().message);
+    ++loaded_bodies_;
   }
   scene_.objects.clear();
-  w.set_focus(glm::dvec3(scene_.camera.target));
+  if (w != nullptr) w->set_focus(glm::dvec3(scene_.camera.target));
   return success();
+}
+
+std::optional<ObjectId> Game::object_of(physics::BodyHandle body) const {
+  if (!bodies_) return std::nullopt;
+  return objects_.find(*bodies_, PhysicsVolumes::key_of(body));
 }
 
 double Game::scene_time() const {
@@ -158,31 +165,9 @@ void Game::expire_projectiles() {
   });
 }
 
-const voxel::MaterialVolume* Game::volume_of(physics::BodyHandle h) const {
-  if (!statics_.empty()) return h.index < statics_.size() ? &statics_[h.index].volume : nullptr;
-  const physics::PhysicsWorld* w = simulation_.existing_world();
-  return w != nullptr && w->alive(h) ? w->volume(h) : nullptr;
-}
-
-std::optional<glm::mat4> Game::model_of(physics::BodyHandle h) const {
-  if (!statics_.empty()) {
-    if (h.index >= statics_.size()) return std::nullopt;
-    const SceneObject& o = statics_[h.index];
-    glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(o.position));
-    m = m * glm::mat4_cast(glm::quat(yaw(o.yaw_degrees)));
-    return glm::scale(m, glm::vec3(o.voxel_size));
-  }
-  const physics::PhysicsWorld* world = simulation_.existing_world();
-  if (world == nullptr || !world->alive(h) || world->volume(h) == nullptr) return std::nullopt;
-  const physics::PhysicsWorld& w = *world;
-  glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(w.volume_corner(h)));
-  m = m * glm::mat4_cast(glm::quat(w.volume_orientation(h)));
-  return glm::scale(m, glm::vec3(w.voxel_size(h)));
-}
-
-float Game::screen_size(physics::BodyHandle h) const {
-  const voxel::MaterialVolume* v = volume_of(h);
-  const auto model = model_of(h);
+float Game::screen_size(ObjectId id) const {
+  const voxel::MaterialVolume* v = objects_.volume(id);
+  const auto model = objects_.model(id);
   if (v == nullptr || !model) return 0.0f;
   const glm::vec3 half = glm::vec3(v->indices.dims()) * 0.5f;
   const glm::vec3 centre = glm::vec3(*model * glm::vec4(half, 1.0f));
@@ -194,16 +179,12 @@ float Game::screen_size(physics::BodyHandle h) const {
 }
 
 void Game::sync_octrees() {
-  const ObjectOctrees::VolumeLookup lookup = [this](physics::BodyHandle h) { return volume_of(h); };
-  const ObjectOctrees::ScreenSize size = [this](physics::BodyHandle h) { return screen_size(h); };
-  if (!statics_.empty()) {
-    octrees_.schedule(static_events_, lookup, counters_.frames, size);
-    static_events_.clear();
-  } else if (simulation_.has_world()) {
-    physics::PhysicsWorld& w = simulation_.world();
-    octrees_.schedule(w.volume_events(), lookup, counters_.frames, size);
-    w.clear_volume_events();
-  }
+  object_events_.clear();
+  objects_.collect(statics_, object_events_);
+  if (bodies_) objects_.collect(*bodies_, object_events_);
+  const ObjectOctrees::VolumeLookup lookup = [this](ObjectId id) { return objects_.volume(id); };
+  const ObjectOctrees::ScreenSize size = [this](ObjectId id) { return screen_size(id); };
+  octrees_.schedule(object_events_, lookup, counters_.frames, size);
   const auto published = octrees_.collect(counters_.frames);
   if (renderer_) renderer_->objects().apply(published, octrees_.removed());
 }
@@ -211,8 +192,8 @@ void Game::sync_octrees() {
 Result<void> Game::render_frame() {
   std::vector<render::RenderObject>& objects = render_objects_;
   objects.clear();
-  renderer_->objects().for_each([&](physics::BodyHandle h, const GpuObject& o) {
-    const auto model = model_of(h);
+  renderer_->objects().for_each([&](ObjectId id, const GpuObject& o) {
+    const auto model = objects_.model(id);
     if (!model) return;
     objects.push_back({&o.volume, &o.octree, *model, o.draw_level});
   });
@@ -246,8 +227,8 @@ Result<void> Game::render_frame() {
     }
   }
   if (debug_view.octree_level >= 0) {
-    renderer_->objects().for_each([&](physics::BodyHandle h, const GpuObject& o) {
-      const auto model = model_of(h);
+    renderer_->objects().for_each([&](ObjectId id, const GpuObject& o) {
+      const auto model = objects_.model(id);
       if (model && o.uploaded) render::add_octree_level(lines, *o.uploaded, debug_view.octree_level, *model);
     });
   }
@@ -297,7 +278,7 @@ Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {
 }
 
 void Game::finish_octrees() {
-  octrees_.finish([this](physics::BodyHandle h) { return volume_of(h); }, counters_.frames);
+  octrees_.finish([this](ObjectId id) { return objects_.volume(id); }, counters_.frames);
   const auto published = octrees_.collect(counters_.frames);
   if (renderer_) renderer_->objects().apply(published, octrees_.removed());
 }
@@ -313,25 +294,46 @@ Result<render::Image> Game::screenshot() const {
   return renderer_->read_image();
 }
 
-nlohmann::json Game::created_json() const {
-  using nlohmann::json;
-  json c;
-  c["physics_world"] = simulation_.has_world();
-  c["octree_worker_threads"] = octrees_.threads();
-  c["renderer"] = renderer_ != nullptr;
-  c["gl_programs"] = renderer_ ? json(renderer_->program_names()) : json::array();
-  // Every drawn object has a 3D texture of its palette indices and a 1D texture of its
-  // palette; no scene object carries a transfer function.
+CreatedSubsystems Game::created() const {
+  CreatedSubsystems c;
+  c.physics_world = simulation_.has_world();
+  c.octree_worker_threads = octrees_.threads();
+  c.renderer = renderer_ != nullptr;
+  if (renderer_) c.gl_programs = renderer_->program_names();
+  c.static_objects = statics_.size();
+  c.physics_objects = loaded_bodies_;
   const std::uint64_t objects = renderer_ ? renderer_->objects().stats().objects_created : 0;
-  c["textures"] = {{"volume_3d", objects}, {"palette_1d", objects}, {"transfer_function_1d", 0}};
+  c.volume_textures = c.palette_textures = objects;
   return c;
+}
+
+nlohmann::json CreatedSubsystems::to_json() const {
+  return {{"physics_world", physics_world},
+          {"octree_worker_threads", octree_worker_threads},
+          {"renderer", renderer},
+          {"gl_programs", gl_programs},
+          {"objects", {{"static", static_objects}, {"physics", physics_objects}}},
+          {"textures", {{"volume_3d", volume_textures}, {"palette_1d", palette_textures},
+                        {"transfer_function_1d", transfer_function_textures}}}};
+}
+
+std::string CreatedSubsystems::line() const {
+  std::string programs;
+  for (const std::string& p : gl_programs) programs += (programs.empty() ? "" : ", ") + p;
+  std::string out = "created: physics " + std::string(physics_world ? "world" : "none (nothing moves or breaks)");
+  out += "; octree workers: " + std::to_string(octree_worker_threads);
+  out += "; objects: " + std::to_string(static_objects) + " static, " + std::to_string(physics_objects) + " in physics";
+  out += "; GL programs: " + (renderer ? (programs.empty() ? std::string("none") : programs) : std::string("none (no renderer)"));
+  out += "; textures: " + std::string(renderer ? "a 3D volume and a 1D palette per object drawn, no transfer functions"
+                                               : "none");
+  return out;
 }
 
 nlohmann::json Game::report_json() const {
   using nlohmann::json;
   json j;
   j["scene"] = scene_.name;
-  j["created"] = created_json();
+  j["created"] = created().to_json();
   j["scene_time_s"] = scene_time();
   j["frames"] = counters_.frames;
   j["fixed_steps"] = simulation_.loop().total_steps();

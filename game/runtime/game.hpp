@@ -13,12 +13,16 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "cost_report.hpp"
 #include "object_octrees.hpp"
+#include "object_registry.hpp"
+#include "physics_volumes.hpp"
+#include "static_objects.hpp"
 #include "rubble/core/profile.hpp"
 #include "rubble/physics/simulation.hpp"
 #include "rubble/render/camera.hpp"
@@ -69,6 +73,23 @@ struct GameCounters {
   std::size_t max_voxel_objects = 0;
 };
 
+// What a scene made the game create (cost.json's `created` and the run's first log line), so
+// that a benchmark shows what it paid for.
+struct CreatedSubsystems {
+  bool physics_world = false;
+  int octree_worker_threads = 0;
+  bool renderer = false;
+  std::vector<std::string> gl_programs;
+  std::size_t static_objects = 0;  // in the store of objects that never move or break
+  std::size_t physics_objects = 0;  // voxel bodies made at load (pieces that break off come later)
+  // Every drawn object has a 3D texture of its palette indices and a 1D texture of its palette;
+  // no scene object carries a transfer-function texture (a .raw's is baked into its palette).
+  std::uint64_t volume_textures = 0, palette_textures = 0, transfer_function_textures = 0;
+
+  nlohmann::json to_json() const;
+  std::string line() const;  // "created: physics off (nothing moves); ..."
+};
+
 class Game {
  public:
   // Fails when the renderer cannot start (no display for a window, no GL 4.5, a shader that
@@ -111,13 +132,19 @@ class Game {
   const GpuObjects* gpu_objects() const;
   const GameCounters& counters() const { return counters_; }
   physics::PhysicsWorld* world() { return simulation_.has_world() ? &simulation_.world() : nullptr; }
+  // The voxel objects: ids and where each lives. The id of a physics body's object, if it has
+  // one (projectiles and boxes do not).
+  const ObjectRegistry& objects() const { return objects_; }
+  std::optional<ObjectId> object_of(physics::BodyHandle body) const;
+  // The objects that never move or break.
+  const StaticObjects& static_objects() const { return statics_; }
   const physics::Simulation& simulation() const { return simulation_; }
   const FrameProfiler& profiler() const { return profiler_; }
   // Everything a run's report holds: costs, octree delays, physics counters, settings.
   nlohmann::json report_json() const;
-  // What this scene made the game create (cost.json's `created`): the physics world or not,
-  // octree worker threads, the GL programs and the objects' textures.
-  nlohmann::json created_json() const;
+  // What this scene made the game create: the physics world or not, octree worker threads,
+  // the GL programs, the objects and their textures (so far).
+  CreatedSubsystems created() const;
   // The voxel objects drawn last frame.
   std::size_t drawn_objects() const { return drawn_objects_; }
 
@@ -129,10 +156,7 @@ class Game {
   void expire_projectiles();
   void sync_octrees();
   Result<void> render_frame();
-  const voxel::MaterialVolume* volume_of(physics::BodyHandle h) const;
-  // Voxel coordinates -> world for an object drawn this frame, or nullopt if it is gone.
-  std::optional<glm::mat4> model_of(physics::BodyHandle h) const;
-  float screen_size(physics::BodyHandle h) const;
+  float screen_size(ObjectId id) const;
 
   struct LiveProjectile {
     physics::BodyHandle body;
@@ -146,8 +170,11 @@ class Game {
   physics::Simulation simulation_;
   ObjectOctrees octrees_;
   std::unique_ptr<Renderer> renderer_;
-  std::vector<SceneObject> statics_;                 // scenes without physics
-  std::vector<physics::VolumeEvent> static_events_;  // their Created events, sent once
+  ObjectRegistry objects_;
+  StaticObjects statics_;                  // static objects; every object when nothing moves
+  std::unique_ptr<PhysicsVolumes> bodies_;  // the world's voxel bodies, with a world
+  std::vector<ObjectEvent> object_events_;  // reused each frame
+  std::size_t loaded_bodies_ = 0;           // voxel bodies the scene put in the world
   std::size_t next_shot_ = 0, next_blast_ = 0;
   std::vector<LiveProjectile> projectiles_;
   std::vector<physics::BodyHandle> scratch_bodies_;

@@ -19,11 +19,11 @@ std::size_t first_difference(const std::vector<T>& a, const std::vector<T>& b) {
 
 }  // namespace
 
-void GpuObjects::apply(std::span<const OctreePublication> publications, std::span<const physics::BodyHandle> removed) {
+void GpuObjects::apply(std::span<const OctreePublication> publications, std::span<const ObjectId> removed) {
   RUBBLE_PROFILE_SCOPE("gpu.upload");
-  for (const physics::BodyHandle h : removed) objects_.erase(key(h));
+  for (const ObjectId h : removed) objects_.erase(h.key());
   for (const OctreePublication& p : publications) {
-    auto it = objects_.find(key(p.body));
+    auto it = objects_.find(p.object.key());
     if (it == objects_.end()) {
       GpuObject o;
       voxel::MaterialVolume material;
@@ -32,7 +32,7 @@ void GpuObjects::apply(std::span<const OctreePublication> publications, std::spa
       o.volume = render::GpuVolume::from_material(material);
       stats_.texture_bytes += p.snapshot->data().size();
       ++stats_.objects_created;
-      it = objects_.emplace(key(p.body), std::move(o)).first;
+      it = objects_.emplace(p.object.key(), std::move(o)).first;
     } else {
       stats_.texture_bytes += it->second.volume.update_region(*p.snapshot, p.dirty);
     }
@@ -55,8 +55,8 @@ void GpuObjects::apply(std::span<const OctreePublication> publications, std::spa
   }
 }
 
-const GpuObject* GpuObjects::find(physics::BodyHandle body) const {
-  auto it = objects_.find(key(body));
+const GpuObject* GpuObjects::find(ObjectId object) const {
+  auto it = objects_.find(object.key());
   return it == objects_.end() ? nullptr : &it->second;
 }
 

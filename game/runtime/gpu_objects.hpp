@@ -31,18 +31,17 @@ struct GpuUploadStats {
 class GpuObjects {
  public:
   // Applies what ObjectOctrees published this frame and drops what was removed.
-  void apply(std::span<const OctreePublication> publications, std::span<const physics::BodyHandle> removed);
+  void apply(std::span<const OctreePublication> publications, std::span<const ObjectId> removed);
   // The object's GPU resources, or null before its first publication.
-  const GpuObject* find(physics::BodyHandle body) const;
+  const GpuObject* find(ObjectId object) const;
   std::size_t size() const { return objects_.size(); }
   const GpuUploadStats& stats() const { return stats_; }
   template <class F>
   void for_each(F&& f) const {
-    for (const auto& [k, o] : objects_) f(physics::BodyHandle{static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k >> 32)}, o);
+    for (const auto& [k, o] : objects_) f(ObjectId::from_key(k), o);
   }
 
  private:
-  static std::uint64_t key(physics::BodyHandle h) { return (static_cast<std::uint64_t>(h.generation) << 32) | h.index; }
   std::unordered_map<std::uint64_t, GpuObject> objects_;
   GpuUploadStats stats_;
 };

@@ -13,24 +13,24 @@ ObjectOctrees::ObjectOctrees(octree::BuildScheduler::Backend backend, int thread
       build_settings_(build),
       solid_alpha_(std::make_shared<const octree::AlphaLut>(octree::AlphaLut::solid8())) {}
 
-void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const VolumeLookup& volumes,
+void ObjectOctrees::schedule(std::span<const ObjectEvent> events, const VolumeLookup& volumes,
                              std::uint64_t frame, const ScreenSize& screen_size) {
   RUBBLE_PROFILE_SCOPE("octree.schedule");
   const std::int64_t now = now_ns();
   dirty_keys_.clear();
-  for (const physics::VolumeEvent& e : events) {
-    const std::uint64_t k = key(e.body);
+  for (const ObjectEvent& e : events) {
+    const std::uint64_t k = e.object.key();
     switch (e.kind) {
-      case physics::VolumeEvent::Kind::Created: {
+      case ObjectEvent::Kind::Created: {
         Tracked& t = objects_[k];
         t = Tracked{};
-        t.body = e.body;
+        t.object = e.object;
         t.created_frame = frame;
-        if (const voxel::MaterialVolume* vol = volumes(e.body)) t.palette = vol->palette;
+        if (const voxel::MaterialVolume* vol = volumes(e.object)) t.palette = vol->palette;
         dirty_keys_.push_back(k);
         break;
       }
-      case physics::VolumeEvent::Kind::Edited: {
+      case ObjectEvent::Kind::Edited: {
         auto it = objects_.find(k);
         if (it == objects_.end()) break;
         const Edit edit{e.version, e.dirty, now, frame};
@@ -39,11 +39,11 @@ void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const
         dirty_keys_.push_back(k);
         break;
       }
-      case physics::VolumeEvent::Kind::Destroyed: {
+      case ObjectEvent::Kind::Destroyed: {
         auto it = objects_.find(k);
         if (it == objects_.end()) break;
         for (InFlight& f : it->second.in_flight) f.build->cancel();
-        if (it->second.ever_published) removed_pending_.push_back(e.body);
+        if (it->second.ever_published) removed_pending_.push_back(e.object);
         objects_.erase(it);
         break;
       }
@@ -59,7 +59,7 @@ void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const
     auto it = objects_.find(k);
     if (it == objects_.end()) continue;
     Tracked& t = it->second;
-    const voxel::MaterialVolume* vol = volumes(t.body);
+    const voxel::MaterialVolume* vol = volumes(t.object);
     if (vol == nullptr) continue;
     // Not shown up to date for too long (edits keep cancelling its builds): let the build in
     // flight finish and send the newer edits after it.
@@ -73,7 +73,7 @@ void ObjectOctrees::schedule(std::span<const physics::VolumeEvent> events, const
       deferred_keys_.push_back(k);
       continue;
     }
-    const float priority = screen_size ? screen_size(t.body) : static_cast<float>(vol->indices.data().size());
+    const float priority = screen_size ? screen_size(t.object) : static_cast<float>(vol->indices.data().size());
     submit(t, *vol, priority);
   }
 }
@@ -100,7 +100,7 @@ void ObjectOctrees::submit(Tracked& t, const voxel::MaterialVolume& volume, floa
   stats_.builds_superseded += static_cast<std::uint64_t>(
       std::count_if(t.in_flight.begin(), t.in_flight.end(), [](const InFlight& f) { return !f.build->done(); }));
   const std::int64_t edit_time = t.edits_unshown.empty() ? now_ns() : t.edits_unshown.front().time_ns;
-  scheduler_.submit(key(t.body), build, priority, edit_time);
+  scheduler_.submit(t.object.key(), build, priority, edit_time);
   std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled() && !f.build->done(); });
   t.in_flight.push_back({std::move(build), snapshot});
   ++stats_.builds_submitted;
@@ -130,7 +130,7 @@ void ObjectOctrees::take_finished(Tracked& t, const std::shared_ptr<octree::Prog
 void ObjectOctrees::publish(Tracked& t, const InFlight& from, std::shared_ptr<const octree::Octree> tree,
                             std::uint64_t frame) {
   OctreePublication p;
-  p.body = t.body;
+  p.object = t.object;
   p.octree = std::move(tree);
   p.snapshot = from.snapshot;
   p.palette = &t.palette;
@@ -191,8 +191,8 @@ void ObjectOctrees::finish(const VolumeLookup& volumes, std::uint64_t frame) {
   }
 }
 
-std::shared_ptr<const octree::Octree> ObjectOctrees::published(physics::BodyHandle body) const {
-  auto it = objects_.find(key(body));
+std::shared_ptr<const octree::Octree> ObjectOctrees::published(ObjectId object) const {
+  auto it = objects_.find(object.key());
   if (it == objects_.end()) return nullptr;
   return it->second.ever_complete ? it->second.complete_octree : nullptr;
 }

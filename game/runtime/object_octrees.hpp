@@ -1,12 +1,12 @@
 #pragma once
-// ObjectOctrees: keeps one octree per voxel object in step with its volume. The physics world
-// says what changed (VolumeEvents); each frame this snapshots the changed volumes, queues
-// progressive builds on the BuildScheduler (a newer edit cancels the stale build), and hands
-// the main thread what is ready to publish: new objects level by level as soon as their coarse
-// levels exist, edited objects once their rebuild is complete (until then the previous
-// complete octree stays on screen). The texture and the octree of a publication come from the
-// same snapshot, so what is drawn is always one consistent version of the volume. Workers only
-// read snapshots; Bullet and GL stay on the main thread.
+// ObjectOctrees: keeps one octree per voxel object in step with its volume. The volume sources
+// say what changed (ObjectEvents, from the ObjectRegistry); each frame this snapshots the
+// changed volumes, queues progressive builds on the BuildScheduler (a newer edit cancels the
+// stale build), and hands the main thread what is ready to publish: new objects level by level
+// as soon as their coarse levels exist, edited objects once their rebuild is complete (until
+// then the previous complete octree stays on screen). The texture and the octree of a
+// publication come from the same snapshot, so what is drawn is always one consistent version
+// of the volume. Workers only read snapshots; Bullet and GL stay on the main thread.
 
 #include <cstdint>
 #include <functional>
@@ -17,13 +17,14 @@
 
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/octree_builder.hpp"
-#include "rubble/physics/physics_world.hpp"
+#include "object_id.hpp"
+#include "rubble/voxel/material_volume.hpp"
 
 namespace rubble::game {
 
 // One object's octree (and the snapshot it was built from) ready to be shown.
 struct OctreePublication {
-  physics::BodyHandle body;
+  ObjectId object;
   std::shared_ptr<const octree::Octree> octree;
   std::shared_ptr<const voxel::Volume8> snapshot;  // the voxels `octree` describes
   const voxel::Palette* palette = nullptr;         // valid until the next ObjectOctrees call
@@ -59,26 +60,25 @@ class ObjectOctrees {
   explicit ObjectOctrees(octree::BuildScheduler::Backend backend = octree::BuildScheduler::Backend::Pool,
                          int threads = 0, const octree::BuildSettings& build = {});
 
-  // Where the volumes live: the physics world's bodies, or a scene's static objects when the
-  // scene has nothing that moves (and so no physics). Null for an object that is gone.
-  using VolumeLookup = std::function<const voxel::MaterialVolume*(physics::BodyHandle)>;
+  // Where the volumes live (the ObjectRegistry's lookup). Null for an object that is gone.
+  using VolumeLookup = std::function<const voxel::MaterialVolume*(ObjectId)>;
   // Ranks builds: larger (e.g. projected pixels) first.
-  using ScreenSize = std::function<float(physics::BodyHandle)>;
+  using ScreenSize = std::function<float(ObjectId)>;
 
   // Takes the volume events since the last call, snapshots every changed volume once and
   // queues its build. Without `screen_size` builds are ranked by voxel count. `frame` numbers
   // the frame for the delay figures.
-  void schedule(std::span<const physics::VolumeEvent> events, const VolumeLookup& volumes, std::uint64_t frame,
+  void schedule(std::span<const ObjectEvent> events, const VolumeLookup& volumes, std::uint64_t frame,
                 const ScreenSize& screen_size = {});
 
   // What became ready since the last call: finished builds and new coarse levels of objects
   // not yet complete. The spans stay valid until the next call.
   std::span<const OctreePublication> collect(std::uint64_t frame);
   // Objects destroyed since the last collect(): drop their GPU resources.
-  std::span<const physics::BodyHandle> removed() const { return removed_; }
+  std::span<const ObjectId> removed() const { return removed_; }
 
   // The newest complete octree of the object, or null.
-  std::shared_ptr<const octree::Octree> published(physics::BodyHandle body) const;
+  std::shared_ptr<const octree::Octree> published(ObjectId object) const;
   // Blocks until every queued build has finished (tests, end of a headless run).
   void wait_idle() { scheduler_.wait_idle(); }
   // Blocks until every edit so far is built, those that waited for an old build included;
@@ -100,8 +100,8 @@ class ObjectOctrees {
     std::uint64_t frame = 0;
   };
   struct Tracked {
-    physics::BodyHandle body;
-    voxel::Palette palette;  // a copy: the body (and its volume) may go before a publication is used
+    ObjectId object;
+    voxel::Palette palette;  // a copy: the object (and its volume) may go before a publication is used
     // Builds queued or running; the last one is the newest. Cancelled ones are dropped.
     std::vector<InFlight> in_flight;
     // From the last complete build: its pyramid (never shared with a running build: each
@@ -118,9 +118,6 @@ class ObjectOctrees {
     bool ever_complete = false;
     std::uint64_t created_frame = 0;
   };
-  std::uint64_t key(physics::BodyHandle h) const {
-    return (static_cast<std::uint64_t>(h.generation) << 32) | h.index;
-  }
   void submit(Tracked& t, const voxel::MaterialVolume& volume, float priority);
   void take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build, std::uint64_t frame);
   void publish(Tracked& t, const InFlight& from, std::shared_ptr<const octree::Octree> tree,
@@ -131,7 +128,7 @@ class ObjectOctrees {
   std::shared_ptr<const octree::AlphaLut> solid_alpha_;
   std::unordered_map<std::uint64_t, Tracked> objects_;
   std::vector<OctreePublication> publications_;
-  std::vector<physics::BodyHandle> removed_, removed_pending_;
+  std::vector<ObjectId> removed_, removed_pending_;
   std::vector<std::uint64_t> dirty_keys_, deferred_keys_;
   OctreeSyncStats stats_;
 };

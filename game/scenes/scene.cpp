@@ -13,7 +13,7 @@ namespace rubble::game {
 bool Scene::needs_physics() const {
   if (!shots.empty() || !blasts.empty()) return true;
   for (const SceneObject& o : objects)
-    if (!o.is_static) return true;
+    if (o.kind == ObjectKind::Prop) return true;
   return false;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // Scenes: what a run of the game holds. A scene lists its voxel objects (props that move,
 // walls that break), the scripted shots and blasts of its replay, and where the camera looks.
-// A scene whose objects are all static and that has no shots or blasts needs no physics; the
-// game then never creates a physics world. Scenes are data: assets/scenes/NAME.json, read by
+// A scene with no props and no shots or blasts needs no physics (nothing can move or break);
+// the game then never creates a physics world. Scenes are data: assets/scenes/NAME.json, read by
 // scene_file.hpp.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -14,17 +15,24 @@
 #include <glm/vec3.hpp>
 
 #include "rubble/core/result.hpp"
+#include "rubble/voxel/dirty_box.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
 namespace rubble::game {
 
+// prop: a dynamic body. wall: static and destructible; pieces that lose the anchor fall.
+// static: never moves or breaks (scenery; drawn, and collided with when there is physics).
+enum class ObjectKind : std::uint8_t { Prop, Wall, Static };
+
 struct SceneObject {
   voxel::MaterialVolume volume;
+  ObjectKind kind = ObjectKind::Prop;
   float voxel_size = 0.1f;   // metres
   float density = 600.0f;    // kg/m^3
   glm::dvec3 position{0.0};  // world position of the volume's low corner
   double yaw_degrees = 0.0;  // about +y
-  bool is_static = false;    // a wall: breaks, never moves
+  // Walls: the voxels in this box hold the wall up. Empty: its bottom layer (y == 0).
+  voxel::DirtyBox anchor;
 };
 
 // A projectile fired at `time_s` (scene time) from `from` with `velocity`.

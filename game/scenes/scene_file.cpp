@@ -365,7 +365,7 @@ std::vector<SceneObject> vox_scene_objects(const voxel::VoxFile& vox, const std:
   std::vector<SceneObject> out;
   for (Placed& m : placed) {
     SceneObject o = like;
-    o.is_static = kind == "wall" || (kind == "auto" && m.low.y == lo.y);
+    if (kind == "auto") o.kind = m.low.y == lo.y ? ObjectKind::Wall : ObjectKind::Prop;
     o.position = like.position + glm::dvec3(m.low - lo) * static_cast<double>(like.voxel_size);
     o.volume = std::move(m.volume);
     out.push_back(std::move(o));
@@ -373,21 +373,51 @@ std::vector<SceneObject> vox_scene_objects(const voxel::VoxFile& vox, const std:
   return out;
 }
 
+// A wall's `anchored`: true (its bottom layer holds it up, the default) or the voxel box
+// {"min": [x, y, z], "max": [x, y, z]} (half-open) that does.
+Result<voxel::DirtyBox> parse_anchor(const Reader& r, const json& v, const std::string& path) {
+  constexpr const char* kExpected = "expected true (the bottom layer holds the wall up) or {\"min\": [x, y, z], "
+                                    "\"max\": [x, y, z]} (the voxels that do)";
+  if (v.is_boolean()) {
+    if (v.get<bool>()) return voxel::DirtyBox{};
+    return r.fail(path, "a wall that nothing holds up would fall whole: use kind \"prop\" for that");
+  }
+  if (!v.is_object()) return r.fail(path, kExpected, ", got ", shown(v));
+  RUBBLE_TRY_VOID(r.only_keys(v, path, {"min", "max"}));
+  RUBBLE_TRY(const glm::dvec3 lo, r.vec3(v, path, "min", 1e6));
+  RUBBLE_TRY(const glm::dvec3 hi, r.vec3(v, path, "max", 1e6));
+  const voxel::DirtyBox box{glm::ivec3(lo), glm::ivec3(hi)};
+  if (glm::dvec3(box.min) != lo || glm::dvec3(box.max) != hi)
+    return r.fail(path, "min and max are voxel coordinates: whole numbers");
+  if (box.empty()) return r.fail(path, "the anchor box is empty (max must exceed min on every axis)");
+  return box;
+}
+
 Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, const std::string& path,
                                               const ScenePaths& paths, const SceneLimits& limits) {
   RUBBLE_TRY_VOID(r.only_keys(o, path, {"name", "kind", "source", "voxel_size_m", "position_m", "yaw_deg",
-                                        "density_kg_m3"}));
+                                        "density_kg_m3", "anchored"}));
   SceneObject obj;
   RUBBLE_TRY(const std::string name, r.string(o, path, "name"));
   RUBBLE_TRY(const std::string kind, r.string(o, path, "kind"));
   RUBBLE_TRY(const json* source, r.required(o, path, "source"));
   const bool vox_scene = source->is_object() && r.find(*source, "vox_scene");
-  if (kind == "static")
-    return r.fail(Reader::child(path, "kind"), "\"static\" (never breaks) is not supported yet: use \"wall\" (breaks, never moves)");
-  if (kind != "prop" && kind != "wall" && !(vox_scene && kind == "auto"))
-    return r.fail(Reader::child(path, "kind"), "expected \"prop\" (moves) or \"wall\" (breaks, never moves)",
+  if (kind == "prop") {
+    obj.kind = ObjectKind::Prop;
+  } else if (kind == "wall") {
+    obj.kind = ObjectKind::Wall;
+  } else if (kind == "static") {
+    obj.kind = ObjectKind::Static;
+  } else if (!(vox_scene && kind == "auto")) {
+    return r.fail(Reader::child(path, "kind"),
+                  "expected \"prop\" (moves), \"wall\" (breaks, never moves) or \"static\" (never moves or breaks)",
                   vox_scene ? " or \"auto\" (walls for what stands on the ground)" : "", ", got \"", kind, "\"");
-  obj.is_static = kind == "wall";
+  }
+  if (const json* anchored = r.find(o, "anchored")) {
+    if (kind != "wall")
+      return r.fail(Reader::child(path, "anchored"), "only walls are anchored (this object is a ", kind, ")");
+    RUBBLE_TRY(obj.anchor, parse_anchor(r, *anchored, Reader::child(path, "anchored")));
+  }
   RUBBLE_TRY(const double voxel_size, r.number(o, path, "voxel_size_m", 1e-3, 10.0));
   obj.voxel_size = static_cast<float>(voxel_size);
   RUBBLE_TRY(obj.position, r.vec3(o, path, "position_m", 1e5));
@@ -405,6 +435,10 @@ Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, co
     return objects;
   }
   RUBBLE_TRY(obj.volume, load_source(r, *source, spath, paths, name, limits));
+  const glm::ivec3 dims = obj.volume.indices.dims();
+  if (!obj.anchor.empty() && obj.anchor.clamped(dims).empty())
+    return r.fail(Reader::child(path, "anchored"), "the anchor box lies outside the object's ", dims.x, "x", dims.y,
+                  "x", dims.z, " voxels");
   std::vector<SceneObject> one;
   one.push_back(std::move(obj));
   return one;

@@ -5,11 +5,15 @@
 
 #include <chrono>
 #include <cstring>
+#include <map>
 #include <thread>
 #include <nlohmann/json.hpp>
 
 #include "game.hpp"
 #include "object_octrees.hpp"
+#include "object_registry.hpp"
+#include "physics_volumes.hpp"
+#include "static_objects.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/rng.hpp"
 #include "rubble/octree/build.hpp"
@@ -29,9 +33,25 @@ bool same_octree(const octree::Octree& a, const octree::Octree& b) {
 
 octree::Octree full_build(const voxel::Volume8& v) { return octree::build_octree(v, octree::AlphaLut::solid8(), {}); }
 
-ObjectOctrees::VolumeLookup lookup_in(physics::PhysicsWorld& w) {
-  return [&w](physics::BodyHandle h) { return w.alive(h) ? w.volume(h) : nullptr; };
-}
+// A physics world whose voxel bodies reach the octree jobs as the game's do: through
+// PhysicsVolumes and an ObjectRegistry.
+struct WorldObjects {
+  physics::PhysicsWorld world;
+  PhysicsVolumes volumes{world};
+  ObjectRegistry registry;
+  std::vector<ObjectEvent> events;
+
+  // The world's events since the last call, as object events.
+  std::span<const ObjectEvent> take_events() {
+    events.clear();
+    registry.collect(volumes, events);
+    return events;
+  }
+  ObjectOctrees::VolumeLookup lookup() {
+    return [this](ObjectId id) { return registry.volume(id); };
+  }
+  ObjectId id(physics::BodyHandle h) const { return registry.find(volumes, PhysicsVolumes::key_of(h)).value(); }
+};
 
 physics::BodyHandle add_wall(physics::PhysicsWorld& world, glm::ivec3 dims) {
   physics::VoxelBodyDesc wall;
@@ -42,21 +62,107 @@ physics::BodyHandle add_wall(physics::PhysicsWorld& world, glm::ivec3 dims) {
 }
 
 // Hands the world's events to the octree jobs, waits for them and collects at `frame` + 1.
-std::span<const OctreePublication> build_now(ObjectOctrees& octrees, physics::PhysicsWorld& world,
-                                             std::uint64_t frame) {
-  octrees.schedule(world.volume_events(), lookup_in(world), frame);
-  world.clear_volume_events();
+std::span<const OctreePublication> build_now(ObjectOctrees& octrees, WorldObjects& objects, std::uint64_t frame) {
+  octrees.schedule(objects.take_events(), objects.lookup(), frame);
   octrees.wait_idle();
   return octrees.collect(frame + 1);
 }
 
+// A source whose objects the test creates and destroys by hand.
+class HandSource final : public VolumeSource {
+ public:
+  void create(Key k) { volumes_[k] = physics::solid_volume({2, 2, 2}); events_.push_back({ObjectEvent::Kind::Created, k, {}, 1}); }
+  void edit(Key k) { events_.push_back({ObjectEvent::Kind::Edited, k, {}, 2}); }
+  void destroy(Key k) { volumes_.erase(k); events_.push_back({ObjectEvent::Kind::Destroyed, k, {}, 0}); }
+  void take_events(std::vector<Event>& out) override {
+    out.insert(out.end(), events_.begin(), events_.end());
+    events_.clear();
+  }
+  const voxel::MaterialVolume* volume(Key k) const override {
+    auto it = volumes_.find(k);
+    return it == volumes_.end() ? nullptr : &it->second;
+  }
+  std::optional<glm::mat4> model(Key k) const override {
+    return volumes_.contains(k) ? std::optional(glm::mat4(1.0f)) : std::nullopt;
+  }
+
+ private:
+  std::map<Key, voxel::MaterialVolume> volumes_;
+  std::vector<Event> events_;
+};
+
+TEST(ObjectRegistry, IdsAreReusedUnderANewGenerationAndStaleOnesNeverResolve) {
+  HandSource a, b;
+  ObjectRegistry registry;
+  std::vector<ObjectEvent> events;
+  a.create(7);
+  b.create(7);  // the same key in another source is another object
+  registry.collect(a, events);
+  registry.collect(b, events);
+  ASSERT_EQ(events.size(), 2u);
+  const ObjectId in_a = events[0].object, in_b = events[1].object;
+  EXPECT_NE(in_a, in_b);
+  EXPECT_EQ(registry.size(), 2u);
+  EXPECT_EQ(registry.volume(in_a), a.volume(7));
+  EXPECT_EQ(registry.volume(in_b), b.volume(7));
+  EXPECT_EQ(registry.find(a, 7), in_a);
+  EXPECT_FALSE(registry.find(a, 8).has_value());
+
+  events.clear();
+  a.edit(7);
+  a.edit(99);  // never created: not an object of ours
+  a.destroy(7);
+  registry.collect(a, events);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].kind, ObjectEvent::Kind::Edited);
+  EXPECT_EQ(events[1].kind, ObjectEvent::Kind::Destroyed);
+  EXPECT_EQ(events[1].object, in_a);
+  EXPECT_EQ(registry.volume(in_a), nullptr);
+  EXPECT_FALSE(registry.model(in_a).has_value());
+  EXPECT_EQ(registry.size(), 1u);
+
+  // The freed slot comes back with a new generation: the old id still resolves to nothing.
+  events.clear();
+  a.create(8);
+  registry.collect(a, events);
+  ASSERT_EQ(events.size(), 1u);
+  const ObjectId reused = events[0].object;
+  EXPECT_EQ(reused.index, in_a.index);
+  EXPECT_NE(reused.generation, in_a.generation);
+  EXPECT_EQ(registry.volume(in_a), nullptr);
+  EXPECT_EQ(registry.volume(reused), a.volume(8));
+}
+
+TEST(StaticObjects, EachObjectIsCreatedOnceWhereTheScenePutsIt) {
+  StaticObjects store;
+  SceneObject o;
+  o.volume = physics::solid_volume({4, 2, 2});
+  o.voxel_size = 0.5f;
+  o.position = {1.0, 2.0, 3.0};
+  o.yaw_degrees = 90.0;
+  store.add(o);
+  std::vector<VolumeSource::Event> events;
+  store.take_events(events);
+  store.take_events(events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, ObjectEvent::Kind::Created);
+  EXPECT_EQ(events[0].dirty, (voxel::DirtyBox{glm::ivec3(0), glm::ivec3(4, 2, 2)}));
+  // Voxel (4, 0, 0), the far end of the x edge, turned 90 degrees about +y: 2 m along -z.
+  const glm::vec4 end = *store.model(0) * glm::vec4(4.0f, 0.0f, 0.0f, 1.0f);
+  EXPECT_NEAR(end.x, 1.0f, 1e-5f);
+  EXPECT_NEAR(end.y, 2.0f, 1e-5f);
+  EXPECT_NEAR(end.z, 1.0f, 1e-5f);
+  EXPECT_EQ(store.volume(1), nullptr);
+}
+
 TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
-  physics::PhysicsWorld world;
+  WorldObjects objects;
+  physics::PhysicsWorld& world = objects.world;
   world.add_ground_plane();
   const physics::BodyHandle h = add_wall(world, {40, 24, 6});
 
   ObjectOctrees octrees(octree::BuildScheduler::Backend::Pool, 1);
-  auto first = build_now(octrees, world, 0);
+  auto first = build_now(octrees, objects, 0);
   ASSERT_FALSE(first.empty());
   const OctreePublication& p = first.back();
   EXPECT_TRUE(p.first);
@@ -69,7 +175,7 @@ TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
   const glm::dvec3 hit = world.volume_corner(h) + glm::dvec3(1.0, 0.3, 0.15);
   const physics::FractureReport r = world.apply_damage({h, hit, 0.2f, {}});
   ASSERT_GT(r.voxels_removed, 0u);
-  auto second = build_now(octrees, world, 2);
+  auto second = build_now(octrees, objects, 2);
   ASSERT_FALSE(second.empty());
   const OctreePublication& q = second.back();
   EXPECT_FALSE(q.first);
@@ -82,24 +188,24 @@ TEST(ObjectOctrees, CreatedThenEditedObjectsArePublishedAsFullRebuildsWouldBe) {
 }
 
 TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
-  physics::PhysicsWorld world;
+  WorldObjects objects;
+  physics::PhysicsWorld& world = objects.world;
   const physics::BodyHandle h = add_wall(world, {64, 64, 8});
   ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
-  octrees.schedule(world.volume_events(), lookup_in(world), 0);
-  world.clear_volume_events();
+  octrees.schedule(objects.take_events(), objects.lookup(), 0);
+  const ObjectId id = objects.id(h);
   // Edits in quick succession, each scheduled before the last build could be collected.
   for (int i = 0; i < 5; ++i) {
     const glm::dvec3 hit = world.volume_corner(h) + glm::dvec3(0.4 + 0.5 * i, 1.5, 0.2);
     (void)world.apply_damage({h, hit, 0.15f, {}});
-    octrees.schedule(world.volume_events(), lookup_in(world), static_cast<std::uint64_t>(i + 1));
-    world.clear_volume_events();
+    octrees.schedule(objects.take_events(), objects.lookup(), static_cast<std::uint64_t>(i + 1));
   }
   octrees.wait_idle();
   (void)octrees.collect(10);
-  ASSERT_NE(octrees.published(h), nullptr);
+  ASSERT_NE(octrees.published(id), nullptr);
   // Whatever was cancelled or finished late, the object ends on its current voxels.
-  EXPECT_EQ(octrees.published(h)->volume_version, world.volume(h)->indices.version());
-  EXPECT_TRUE(same_octree(*octrees.published(h), full_build(world.volume(h)->indices)));
+  EXPECT_EQ(octrees.published(id)->volume_version, world.volume(h)->indices.version());
+  EXPECT_TRUE(same_octree(*octrees.published(id), full_build(world.volume(h)->indices)));
   EXPECT_EQ(octrees.stats().builds_submitted, 6u);
 }
 
@@ -113,11 +219,11 @@ TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
     Rng rng(5);
     for (auto& v : object.indices.mutable_data()) v = (rng.next_u64() & 1) ? 1 : 0;
   }
-  const physics::BodyHandle h{0, 1};
-  const ObjectOctrees::VolumeLookup lookup = [&](physics::BodyHandle) { return &object; };
+  const ObjectId h{0, 1};
+  const ObjectOctrees::VolumeLookup lookup = [&](ObjectId) { return &object; };
   ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
-  std::vector<physics::VolumeEvent> events{
-      {physics::VolumeEvent::Kind::Created, h, {glm::ivec3(0), object.indices.dims()}, object.indices.version()}};
+  std::vector<ObjectEvent> events{
+      {ObjectEvent::Kind::Created, h, {glm::ivec3(0), object.indices.dims()}, object.indices.version()}};
   // A frame lasts a quarter of a full build of this volume, so without the rule no build
   // would ever finish: each is cancelled by the next frame's edit.
   // Timed warm: the first build also pays for page faults and cold caches, and a frame sized
@@ -132,7 +238,7 @@ TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
     (void)octrees.collect(frame);
     const glm::vec3 centre(4.0f + static_cast<float>(frame % 120), 64.0f, 32.0f);
     const voxel::DirtyBox dirty = voxel::set_sphere(object.indices, centre, 2.0f, std::uint8_t{1});
-    events = {{physics::VolumeEvent::Kind::Edited, h, dirty, object.indices.version()}};
+    events = {{ObjectEvent::Kind::Edited, h, dirty, object.indices.version()}};
     std::this_thread::sleep_for(frame_time);
   }
   EXPECT_GT(octrees.stats().builds_superseded, 0u);
@@ -171,7 +277,9 @@ TEST(Game, DemoWithoutARendererBreaksThingsAndKeepsEveryOctreeTrue) {
   for (const physics::BodyHandle h : bodies) {
     const voxel::MaterialVolume* v = w.volume(h);
     if (v == nullptr) continue;
-    auto tree = game.octrees().published(h);
+    const auto id = game.object_of(h);
+    ASSERT_TRUE(id.has_value()) << v->name;
+    auto tree = game.octrees().published(*id);
     ASSERT_NE(tree, nullptr) << v->name;
     EXPECT_EQ(tree->volume_version, v->indices.version()) << v->name;
     EXPECT_TRUE(same_octree(*tree, full_build(v->indices))) << v->name;
@@ -217,6 +325,8 @@ TEST(Game, ASceneWhereNothingMovesCreatesNoPhysics) {
   EXPECT_FALSE(game.value()->has_physics());
   EXPECT_EQ(game.value()->world(), nullptr);
   EXPECT_EQ(game.value()->octrees().tracked(), 3u);
+  EXPECT_EQ(game.value()->objects().size(), 3u);
+  EXPECT_EQ(game.value()->static_objects().size(), 3u);
   for (std::uint32_t i = 0; i < 3; ++i) EXPECT_NE(game.value()->octrees().published({i, 1}), nullptr);
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include "game.hpp"
 #include "rubble/voxel/raw_io.hpp"
@@ -58,7 +59,7 @@ TEST(SceneFiles, CourtyardIsTheHeavyOne) {
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   int props = 0, biggest_side = 0;
   for (const SceneObject& o : scene.value().objects) {
-    props += o.is_static ? 0 : 1;
+    props += o.kind == ObjectKind::Prop ? 1 : 0;
     const glm::ivec3 d = o.volume.indices.dims();
     biggest_side = std::max({biggest_side, d.x, d.y, d.z});
   }
@@ -132,9 +133,9 @@ TEST_F(SceneFileTest, AWallAVoxPropAndARawStatue) {
   const Scene& scene = s.value();
   EXPECT_EQ(scene.name, "mine");
   ASSERT_EQ(scene.objects.size(), 3u);
-  EXPECT_TRUE(scene.objects[0].is_static);
+  EXPECT_EQ(scene.objects[0].kind, ObjectKind::Wall);
   EXPECT_EQ(scene.objects[0].volume.indices.dims(), glm::ivec3(40, 20, 4));
-  EXPECT_FALSE(scene.objects[1].is_static);
+  EXPECT_EQ(scene.objects[1].kind, ObjectKind::Prop);
   EXPECT_EQ(scene.objects[1].volume.name, "sword");
   EXPECT_DOUBLE_EQ(scene.objects[1].yaw_degrees, 20.0);
   const auto& raw = scene.objects[2].volume;
@@ -174,7 +175,9 @@ TEST_F(SceneFileTest, SettingsReachTheGame) {
   game.value()->world()->living_bodies(bodies);
   int checked = 0;
   for (physics::BodyHandle h : bodies) {
-    if (auto tree = game.value()->octrees().published(h)) {
+    const auto id = game.value()->object_of(h);
+    if (!id) continue;
+    if (auto tree = game.value()->octrees().published(*id)) {
       EXPECT_EQ(tree->depth, std::min(4, tree->max_level));
       EXPECT_FLOAT_EQ(tree->threshold, 0.2f);
       ++checked;
@@ -237,6 +240,104 @@ TEST_F(SceneFileTest, BadFilesNameTheFileThePathAndWhatWasExpected) {
   auto s = parse_scene(huge, "huge.json", {dir_, test::testdata_dir()}, {.max_voxels = 1u << 20});
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message.find("objects[0].source.dims"), std::string::npos) << s.error().message;
+}
+
+// Two walls alike but for their anchor, each cut clean across by a blast between its bottom
+// rows and its top: the one held by its bottom layer loses its top, the one hung from its top
+// row keeps it; a prop dropped on
+// a static block comes to rest on it, and the block never changes and is no physics body.
+TEST_F(SceneFileTest, AnchorsDecideWhatFallsAndStaticObjectsNeverChange) {
+  write_text(dir_ / "cut.jsonl",
+             "{\"rubble_replay\": 1, \"scene\": \"cut\", \"seed\": 1, \"tick_hz\": 60, \"ticks\": 90}\n"
+             "{\"tick\": 2, \"blast\": {\"at\": [-0.75, 0.4, 0.05], \"radius\": 0.35, \"impulse\": 1}}\n"
+             "{\"tick\": 2, \"blast\": {\"at\": [0.75, 0.4, 0.05], \"radius\": 0.35, \"impulse\": 1}}\n"
+             "{\"tick\": 3, \"blast\": {\"at\": [0, 0.2, 3.15], \"radius\": 0.3, \"impulse\": 1}}\n");
+  auto s = load(R"({"name": "cut", "duration_s": 1.5, "replay": "cut.jsonl",
+    "camera": {"target": [0, 0.5, 0], "azimuth_deg": 0, "elevation_deg": 10, "distance_m": 4},
+    "objects": [
+      {"name": "standing", "kind": "wall", "source": {"generator": "brick_wall", "dims": [10, 20, 2]},
+       "voxel_size_m": 0.05, "position_m": [-1, 0, 0]},
+      {"name": "hanging", "kind": "wall", "source": {"generator": "brick_wall", "dims": [10, 20, 2]},
+       "voxel_size_m": 0.05, "position_m": [0.5, 0, 0], "anchored": {"min": [0, 19, 0], "max": [10, 20, 2]}},
+      {"name": "block", "kind": "static", "source": {"generator": "brick_wall", "dims": [10, 8, 10]},
+       "voxel_size_m": 0.05, "position_m": [-0.25, 0, 2.9]},
+      {"name": "sword", "kind": "prop", "source": {"vox": "vox/chr_sword.vox"},
+       "voxel_size_m": 0.02, "position_m": [-0.1, 0.8, 3.0]}
+    ]})");
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  ASSERT_EQ(s.value().objects[1].anchor, (voxel::DirtyBox{{0, 19, 0}, {10, 20, 2}}));
+  EXPECT_EQ(s.value().objects[2].kind, ObjectKind::Static);
+  const std::uint64_t block_version = s.value().objects[2].volume.indices.version();
+  GameSettings gs;
+  gs.render = false;
+  gs.octree_threads = 1;
+  auto game = Game::create(std::move(s).value(), gs);
+  ASSERT_TRUE(game.ok()) << game.error().message;
+  Game& g = *game.value();
+  ASSERT_TRUE(g.has_physics());
+  EXPECT_EQ(g.created().static_objects, 1u);
+  EXPECT_EQ(g.created().physics_objects, 3u);
+  while (!g.finished()) ASSERT_TRUE(g.frame(1.0 / 60.0).ok());
+  EXPECT_EQ(g.counters().blasts, 3u);
+  // What is left of each wall above the cut (y >= 15 of 20).
+  physics::PhysicsWorld& w = *g.world();
+  std::vector<physics::BodyHandle> bodies;
+  w.living_bodies(bodies);
+  std::map<std::string, std::size_t> top_voxels;
+  for (const physics::BodyHandle h : bodies) {
+    if (w.state(h).kind != physics::BodyKind::VoxelWall) continue;
+    const voxel::Volume8& v = w.volume(h)->indices;
+    std::size_t n = 0;
+    for (int z = 0; z < v.dims().z; ++z)
+      for (int y = 15; y < v.dims().y; ++y)
+        for (int x = 0; x < v.dims().x; ++x) n += v.get(x, y, z) != 0 ? 1 : 0;
+    top_voxels[w.volume(h)->name] = n;
+  }
+  ASSERT_EQ(top_voxels.size(), 2u);
+  EXPECT_EQ(top_voxels["standing"], 0u) << "cut off from its bottom layer, the top fell";
+  EXPECT_EQ(top_voxels["hanging"], 10u * 5u * 2u) << "hung from its top row, the top stays";
+  // The sword lies on the block (top at 0.4 m), not on the ground: the block collides.
+  bool sword_seen = false;
+  for (const physics::BodyHandle h : bodies) {
+    const voxel::MaterialVolume* v = w.volume(h);
+    if (v == nullptr || v->name != "sword") continue;
+    sword_seen = true;
+    EXPECT_GT(w.state(h).position.y, 0.38) << "the sword fell through the static block";
+  }
+  EXPECT_TRUE(sword_seen);
+  // The block took a blast and is as it was; it lives in the static store, not in physics.
+  ASSERT_EQ(g.static_objects().size(), 1u);
+  EXPECT_EQ(g.static_objects().object(0).volume.name, "block");
+  EXPECT_EQ(g.static_objects().object(0).volume.indices.version(), block_version);
+  for (const physics::BodyHandle h : bodies) {
+    if (const voxel::MaterialVolume* v = w.volume(h)) {
+      EXPECT_NE(v->name, "block");
+    }
+  }
+}
+
+TEST_F(SceneFileTest, AnchorsAndKindsAreChecked) {
+  const std::string file = (dir_ / "mine.json").string();
+  auto with_wall = [&](const std::string& extra) {
+    std::string t = scene_with(statue());
+    t.replace(t.find("\"density_kg_m3\": 1800"), 21, "\"density_kg_m3\": 1800, " + extra);
+    return t;
+  };
+  expect_refused(with_wall(R"("anchored": false)"), {file, "objects[0].anchored", "use kind \"prop\""});
+  expect_refused(with_wall(R"("anchored": "bottom")"), {file, "objects[0].anchored", "expected true"});
+  expect_refused(with_wall(R"("anchored": {"min": [0, 0, 0], "max": [40, 0, 4]})"),
+                 {file, "objects[0].anchored", "empty"});
+  expect_refused(with_wall(R"("anchored": {"min": [0, 0.5, 0], "max": [40, 1, 4]})"),
+                 {file, "objects[0].anchored", "whole numbers"});
+  expect_refused(with_wall(R"("anchored": {"min": [50, 0, 0], "max": [60, 1, 4]})"),
+                 {file, "objects[0].anchored", "outside the object's 40x20x4 voxels"});
+  expect_refused(with_wall(R"("anchored": {"min": [0, 0, 0]})"), {file, "objects[0].anchored.max", "missing"});
+  std::string prop = scene_with(statue());
+  prop.replace(prop.find("\"yaw_deg\": 20"), 13, "\"yaw_deg\": 20, \"anchored\": true");
+  expect_refused(prop, {file, "objects[1].anchored", "only walls are anchored"});
+  auto ok = load(with_wall(R"("anchored": true)"));
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_TRUE(ok.value().objects[0].anchor.empty()) << "true: the bottom layer, as without the key";
 }
 
 TEST(SceneFiles, TheReadmeExampleLoadsAsWritten) {
@@ -311,8 +412,8 @@ TEST(SceneFiles, AMagicaVoxelSceneImportsWhole) {
   ASSERT_EQ(played.value().objects.size(), 2u);
   const SceneObject& ground = played.value().objects[0];
   const SceneObject& lifted = played.value().objects[1];
-  EXPECT_TRUE(ground.is_static);
-  EXPECT_FALSE(lifted.is_static);
+  EXPECT_EQ(ground.kind, ObjectKind::Wall);
+  EXPECT_EQ(lifted.kind, ObjectKind::Prop);
   EXPECT_EQ(ground.volume.indices.dims(), glm::ivec3(2));
   EXPECT_EQ(lifted.volume.indices.dims(), glm::ivec3(2, 1, 4)) << "turned 90 degrees about the up axis";
   std::size_t solid = 0;
@@ -328,7 +429,7 @@ TEST(SceneFiles, AMagicaVoxelSceneImportsWhole) {
   auto scene = load_scene_file(dir / "s.json", test::testdata_dir());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ASSERT_EQ(scene.value().objects.size(), 2u);
-  EXPECT_TRUE(scene.value().objects[1].is_static);
+  EXPECT_EQ(scene.value().objects[1].kind, ObjectKind::Wall);
   EXPECT_NE(scene.value().objects[0].volume.name.find("yard/"), std::string::npos);
   std::filesystem::remove_all(dir);
 }

@@ -211,7 +211,9 @@ TEST(Cli, AScenePaysOnlyForWhatItNeeds) {
   const auto dir = test::scratch_dir("created");
   const CommandRun viewer = run_rubble("play --scene viewer --no-render --frames 5 --threads 1 --out '" + dir.string() + "'");
   ASSERT_EQ(viewer.exit_code, 0) << viewer.output;
-  EXPECT_NE(viewer.output.find("created: physics off"), std::string::npos) << viewer.output;
+  EXPECT_EQ(viewer.output.rfind("created: physics none (nothing moves or breaks); octree workers: 1; objects: 1 static, "
+                                "0 in physics; GL programs: none (no renderer)", 0), 0u)
+      << "the first line says what was created:\n" << viewer.output;
   std::ifstream in(dir / "cost.json");
   const auto j = nlohmann::json::parse(in);
   ASSERT_TRUE(j.contains("created")) << j.dump();
@@ -219,6 +221,8 @@ TEST(Cli, AScenePaysOnlyForWhatItNeeds) {
   EXPECT_EQ(j["created"]["octree_worker_threads"].get<int>(), 1);
   EXPECT_FALSE(j["created"]["renderer"].get<bool>());
   EXPECT_TRUE(j["created"]["gl_programs"].empty());
+  EXPECT_EQ(j["created"]["objects"]["static"].get<int>(), 1);
+  EXPECT_EQ(j["created"]["objects"]["physics"].get<int>(), 0);
   EXPECT_TRUE(j["physics"].is_boolean() && !j["physics"].get<bool>());
   // The courtyard moves and breaks: it has a physics world.
   const CommandRun courtyard = run_rubble("play --scene courtyard --no-render --frames 5 --threads 1 --out '" + dir.string() + "'");
@@ -226,6 +230,7 @@ TEST(Cli, AScenePaysOnlyForWhatItNeeds) {
   std::ifstream in2(dir / "cost.json");
   const auto k = nlohmann::json::parse(in2);
   EXPECT_TRUE(k["created"]["physics_world"].get<bool>());
+  EXPECT_GE(k["created"]["objects"]["physics"].get<int>(), 100);
   EXPECT_EQ(k["scene"], "courtyard");
   std::filesystem::remove_all(dir);
 }

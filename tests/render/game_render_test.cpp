@@ -62,7 +62,7 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
   EXPECT_GT(later["gpu_upload"]["octree_range_updates"].get<int>(), 0);
   ASSERT_NE(game.gpu_objects(), nullptr);
   int compared = 0;
-  game.gpu_objects()->for_each([&](physics::BodyHandle, const GpuObject& o) {
+  game.gpu_objects()->for_each([&](ObjectId, const GpuObject& o) {
     ASSERT_NE(o.uploaded, nullptr);
     const auto nodes = o.octree.download_nodes(o.uploaded->nodes.size());
     ASSERT_EQ(nodes.size(), o.uploaded->nodes.size());
@@ -73,14 +73,14 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
   EXPECT_GE(compared, 7);
   // And every texture holds its object's voxels as they are now (all builds were finished and
   // published above, so the dirty boxes must have covered every change).
-  physics::PhysicsWorld& world = *game.world();
   int textures = 0;
-  game.gpu_objects()->for_each([&](physics::BodyHandle h, const GpuObject& o) {
-    if (!world.alive(h)) return;
-    const auto voxels = world.volume(h)->indices.data();
+  game.gpu_objects()->for_each([&](ObjectId id, const GpuObject& o) {
+    const voxel::MaterialVolume* v = game.objects().volume(id);
+    if (v == nullptr) return;
+    const auto voxels = v->indices.data();
     const auto gpu = o.volume.download8();
     ASSERT_EQ(gpu.size(), voxels.size());
-    EXPECT_TRUE(std::equal(gpu.begin(), gpu.end(), voxels.begin())) << world.volume(h)->name;
+    EXPECT_TRUE(std::equal(gpu.begin(), gpu.end(), voxels.begin())) << v->name;
     ++textures;
   });
   EXPECT_GE(textures, 7);

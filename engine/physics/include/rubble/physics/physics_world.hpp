@@ -132,6 +132,11 @@ class PhysicsWorld {
 
   // An infinite static ground plane at y = height (world).
   void add_ground_plane(double height = 0.0);
+  // Static scenery from a volume: collides like a wall but is no body, never breaks and sends
+  // no events (hits on it are the ground's). `corner`: world position of voxel 0's low corner.
+  // Fails on a non-positive voxel size or a volume with no solid voxels.
+  Result<void> add_scenery(const voxel::Volume8& volume, float voxel_size, glm::dvec3 corner,
+                           glm::dquat orientation);
   BodyHandle add_box(const BoxDesc& desc);
   BodyHandle add_projectile(const ProjectileDesc& desc);
   // Fails (with a message for the content author) on an empty volume, a non-positive voxel

@@ -1,0 +1,46 @@
+#pragma once
+// ObjectRegistry: hands out the ObjectIds of the game's voxel objects. Every frame it turns
+// each source's events into ObjectEvents (a Created event gives the object a new id, a
+// Destroyed one frees it) and afterwards resolves ids to the source that holds the object.
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "object_id.hpp"
+#include "volume_source.hpp"
+
+namespace rubble::game {
+
+class ObjectRegistry {
+ public:
+  // Appends `source`'s changes since the last call to `out`.
+  void collect(VolumeSource& source, std::vector<ObjectEvent>& out);
+
+  // The object's voxels and placement, or null / nullopt for an id that is gone.
+  const voxel::MaterialVolume* volume(ObjectId id) const;
+  std::optional<glm::mat4> model(ObjectId id) const;
+  // The id of `source`'s object `key`, if it has one.
+  std::optional<ObjectId> find(const VolumeSource& source, VolumeSource::Key key) const;
+  // Living objects.
+  std::size_t size() const { return living_; }
+
+ private:
+  struct Slot {
+    const VolumeSource* source = nullptr;  // null: free
+    VolumeSource::Key key = 0;
+    std::uint32_t generation = 1;
+  };
+  const Slot* slot(ObjectId id) const;
+  std::unordered_map<VolumeSource::Key, std::uint32_t>& keys_of(const VolumeSource& source);
+
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> free_;
+  std::vector<std::pair<const VolumeSource*, std::unordered_map<VolumeSource::Key, std::uint32_t>>> by_source_;
+  std::vector<VolumeSource::Event> scratch_;
+  std::size_t living_ = 0;
+};
+
+}  // namespace rubble::game

@@ -1,0 +1,37 @@
+#pragma once
+// StaticObjects: the store of voxel objects that never move or break (a scene's `static`
+// objects, and every object of a scene with nothing that moves, which then makes no physics
+// world). It is a VolumeSource of its own: an object added here is Created once, and never
+// edited or destroyed.
+
+#include <vector>
+
+#include "scene.hpp"
+#include "volume_source.hpp"
+
+namespace rubble::game {
+
+class StaticObjects final : public VolumeSource {
+ public:
+  // Keeps the object (its voxels are moved in) and announces it at the next take_events().
+  void add(SceneObject object);
+  std::size_t size() const { return objects_.size(); }
+  const SceneObject& object(std::size_t i) const { return objects_[i].object; }
+
+  void take_events(std::vector<Event>& out) override;
+  const voxel::MaterialVolume* volume(Key key) const override;
+  std::optional<glm::mat4> model(Key key) const override;
+
+ private:
+  struct Stored {
+    SceneObject object;
+    glm::mat4 model{1.0f};
+  };
+  std::vector<Stored> objects_;
+  std::size_t announced_ = 0;  // objects_[announced_..] are not yet Created
+};
+
+// Voxel coordinates -> world for an object placed by its low corner and a yaw about +y.
+glm::mat4 placed_model(const SceneObject& object);
+
+}  // namespace rubble::game
