@@ -7,25 +7,26 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include "benchmarks.hpp"
 #include "rubble/core/stats.hpp"
 #include "json_file.hpp"
 #include "options.hpp"
+#include "physics_results.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/physics/islands.hpp"
 #include "rubble/physics/scenarios.hpp"
+#include "rubble/voxel/dense_volume.hpp"
 #include "rubble/voxel/edits.hpp"
 
 namespace rubble::game {
 namespace {
 
 using namespace rubble::physics;
-using nlohmann::json;
 
 struct BenchOptions {
   std::string json_path;
@@ -38,25 +39,15 @@ struct BenchOptions {
   bool table_only = false;   // skip targets, fracture and peers
 };
 
-// What one scenario run under one setting measured.
-struct Measure {
-  std::string scenario;
-  int bodies = 0;
-  double median_ms = 0, p99_ms = 0;
-  double max_penetration = 0;
-  std::optional<double> drift;  // scenarios with a resting structure
-  double energy_gain = 0;       // (max energy - start) / |start|
-  std::uint64_t tunnels = 0;
-};
-
-Measure run_scenario(const NamedScenario& scenario, const WorldSettings& base, const BenchOptions& opt) {
+// One row of the table but its setting (hz, iterations), which the caller fills in.
+PhysicsSettingRow run_scenario(const NamedScenario& scenario, const WorldSettings& base, const BenchOptions& opt) {
   WorldSettings s = base;
   s.sleeping = !scenario.resting;  // stacks are judged awake, as in the suite
   PhysicsWorld world(s);
   world.add_ground_plane(0.0);
   Rng rng(opt.seed);
   const SceneBodies scene = scenario.build(world, rng);
-  Measure m;
+  PhysicsSettingRow m;
   m.scenario = scenario.name;
   m.bodies = static_cast<int>(scene.bodies.size());
   const double e0 = world.total_energy();
@@ -70,17 +61,17 @@ Measure run_scenario(const NamedScenario& scenario, const WorldSettings& base, c
     ms.push_back(ns_to_ms(now_ns() - t0));
     e_max = std::max(e_max, world.total_energy());
   }
-  m.median_ms = percentile(ms, 50);
-  m.p99_ms = percentile(ms, 99);
-  m.max_penetration = world.counters().max_penetration_ever_m;
+  m.step_ms_median = percentile(ms, 50);
+  m.step_ms_p99 = percentile(ms, 99);
+  m.max_penetration_m = world.counters().max_penetration_ever_m;
   m.energy_gain = (e_max - e0) / std::max(1e-9, std::abs(e0));
   m.tunnels = world.counters().tunnelling_events;
   if (scenario.resting) {
     if (scenario.drift_of_top) {  // the top crate
       const glm::dvec3 d = world.state(scene.bodies.back()).position - scene.start.back();
-      m.drift = glm::length(d);
+      m.stack_drift_m = glm::length(d);
     } else {
-      m.drift = measure_drift(world, scene).max_move;
+      m.stack_drift_m = measure_drift(world, scene).max_move;
     }
   }
   return m;
@@ -100,7 +91,7 @@ std::vector<double> time_steps(PhysicsWorld& world, int steps) {
 
 // A wall of `dims` voxels (5 cm) pitted by craters so its shape has many boxes, then split
 // through the middle by one big crater.
-json fracture_case(glm::ivec3 dims, std::uint64_t seed) {
+PhysicsFractureRow fracture_case(glm::ivec3 dims, std::uint64_t seed) {
   PhysicsWorld world;
   world.add_ground_plane(0.0);
   Rng rng(seed);
@@ -114,23 +105,22 @@ json fracture_case(glm::ivec3 dims, std::uint64_t seed) {
                               rng.uniform(1.0f, 2.5f));
   d.voxel_size = 0.05f;
   d.density = 2000.0f;
-  std::uint64_t voxels = 0;
-  for (auto v : d.volume.indices.data()) voxels += v != 0;
+  PhysicsFractureRow row;
+  row.dims = dims;
+  for (auto v : d.volume.indices.data()) row.voxels += v != 0;
   auto wall = world.add_voxel_body(std::move(d));
   RUBBLE_ASSERT(wall.ok(), "fracture bench wall refused");
-  const std::size_t boxes = world.shape_box_count(wall.value());
+  row.shape_boxes = world.shape_box_count(wall.value());
   const glm::dvec3 corner = world.volume_corner(wall.value());
   const float radius = 0.05f * (0.5f * static_cast<float>(std::max(dims.y, dims.z)) + 1.5f);
   const glm::dvec3 centre = corner + 0.05 * (glm::dvec3(dims) * 0.5);
   const FractureReport r = world.apply_damage({wall.value(), centre, radius, glm::vec3(0.0f)});
-  return {{"voxels", voxels},
-          {"dims", {dims.x, dims.y, dims.z}},
-          {"shape_boxes", boxes},
-          {"voxels_removed", r.voxels_removed},
-          {"pieces", r.new_bodies.size() + (r.target_destroyed ? 0 : 1)},
-          {"connectivity_ms", r.connectivity_ms},
-          {"shape_rebuild_ms", r.shape_rebuild_ms},
-          {"carve_ms", r.carve_ms}};
+  row.voxels_removed = r.voxels_removed;
+  row.pieces = r.new_bodies.size() + (r.target_destroyed ? 0 : 1);
+  row.connectivity_ms = r.connectivity_ms;
+  row.shape_rebuild_ms = r.shape_rebuild_ms;
+  row.carve_ms = r.carve_ms;
+  return row;
 }
 
 // A large object hit once, with the local connectivity pass and incremental shapes and with
@@ -144,7 +134,7 @@ struct LocalFractureCase {
   std::vector<voxel::DirtyBox> slots;  // emptied before the object is made: the piece to knock out
 };
 
-json local_fracture_case(const LocalFractureCase& c, std::uint64_t seed) {
+PhysicsLocalFractureRow local_fracture_case(const LocalFractureCase& c, std::uint64_t seed) {
   voxel::MaterialVolume base = solid_volume(c.dims);
   Rng rng(seed);
   for (int i = 0; i < 12; ++i)  // pits on the front face, so the shape has a few more boxes
@@ -153,8 +143,11 @@ json local_fracture_case(const LocalFractureCase& c, std::uint64_t seed) {
                                         rng.uniform(0.0f, static_cast<float>(c.dims.y)), 0.0f),
                               rng.uniform(1.0f, 2.5f));
   for (const voxel::DirtyBox& slot : c.slots) (void)voxel::set_box(base.indices, slot, std::uint8_t{0});
-  std::uint64_t voxels = 0;
-  for (auto v : base.indices.data()) voxels += v != 0;
+  PhysicsLocalFractureRow row;
+  row.name = c.name;
+  row.wall = c.wall;
+  row.dims = c.dims;
+  for (auto v : base.indices.data()) row.voxels += v != 0;
 
   // Connectivity alone on the carved volume: the whole-object pass beside the local one.
   voxel::Volume8 carved = base.indices;
@@ -173,14 +166,10 @@ json local_fracture_case(const LocalFractureCase& c, std::uint64_t seed) {
     local_ms.push_back(ns_to_ms(now_ns() - t0));
   }
 
-  json out = {{"case", c.name},
-              {"kind", c.wall ? "wall" : "prop"},
-              {"dims", {c.dims.x, c.dims.y, c.dims.z}},
-              {"voxels", voxels},
-              {"find_islands_ms", percentile(whole_ms, 50)},
-              {"find_detached_islands_ms", percentile(local_ms, 50)},
-              {"detached_seeds", stats.seeds},
-              {"detached_visited", stats.visited}};
+  row.find_islands_ms = percentile(whole_ms, 50);
+  row.find_detached_islands_ms = percentile(local_ms, 50);
+  row.detached_seeds = stats.seeds;
+  row.detached_visited = stats.visited;
   // The whole damage in a world, both ways; median of 5 fresh worlds each.
   for (const bool local : {true, false}) {
     std::vector<double> conn, shape;
@@ -204,15 +193,17 @@ json local_fracture_case(const LocalFractureCase& c, std::uint64_t seed) {
       conn.push_back(last.connectivity_ms);
       shape.push_back(last.shape_rebuild_ms);
     }
-    out[local ? "local" : "whole"] = {{"connectivity_ms", percentile(conn, 50)},
-                                       {"shape_rebuild_ms", percentile(shape, 50)},
-                                       {"shape_boxes_after", boxes_after}};
-    out["shape_boxes"] = boxes;
-    out["voxels_removed"] = last.voxels_removed;
-    out["pieces"] = last.new_bodies.size() + (last.target_destroyed ? 0 : 1);
-    out["debris_voxels"] = last.debris_voxels;
+    // Field by field: GCC 12 miscompiles `(local ? row.local : row.whole) = {...}` (garbage in `whole`).
+    PhysicsFracturePass& pass = local ? row.local : row.whole;
+    pass.connectivity_ms = percentile(conn, 50);
+    pass.shape_rebuild_ms = percentile(shape, 50);
+    pass.shape_boxes_after = boxes_after;
+    row.shape_boxes = boxes;
+    row.voxels_removed = last.voxels_removed;  // the whole-object run's, which comes last
+    row.pieces = last.new_bodies.size() + (last.target_destroyed ? 0 : 1);
+    row.debris_voxels = last.debris_voxels;
   }
-  return out;
+  return row;
 }
 
 std::vector<LocalFractureCase> local_fracture_cases() {
@@ -255,22 +246,15 @@ double shape_build_ms(int n, std::uint64_t seed) {
   return percentile(ms, 50);
 }
 
-int write_json(const json& out, const std::string& path) {
-  if (path.empty()) return 0;
-  if (auto ok = write_json_file(path, out); !ok) {
-    std::cerr << "rubble bench physics: " << ok.error().message << "\n";
-    return 1;
-  }
-  std::printf("\nwrote %s\n", path.c_str());
-  return 0;
+void print_setting(const PhysicsSettingRow& m) {
+  std::printf("%5d %5d %-14s %6d | %9.3f %9.3f | %12.6f %10s %11.5f %7llu\n", m.hz, m.iterations, m.scenario.c_str(),
+              m.bodies, m.step_ms_median, m.step_ms_p99, m.max_penetration_m,
+              m.stack_drift_m ? std::to_string(*m.stack_drift_m).substr(0, 8).c_str() : "-", m.energy_gain,
+              static_cast<unsigned long long>(m.tunnels));
 }
 
-int run(const BenchOptions& opt) {
-  json out;
-  out["seconds_per_scenario"] = opt.seconds;
-  out["seed"] = opt.seed;
-  out["bullet"] = "Debian libbullet 3.24, single precision";
-
+// The work-precision table: every named scenario under every rate x iterations.
+std::vector<PhysicsSettingRow> run_table(const BenchOptions& opt) {
   std::vector<int> rates = opt.rates, iterations = opt.iterations;
   if (opt.quick) {
     rates = {60, 240};
@@ -280,93 +264,71 @@ int run(const BenchOptions& opt) {
               opt.seconds);
   std::printf("%5s %5s %-14s %6s | %9s %9s | %12s %10s %11s %7s\n", "hz", "iters", "scenario", "bodies",
               "median_ms", "p99_ms", "max_pen_m", "drift_m", "energy_gain", "tunnels");
-  json settings = json::array();
+  std::vector<PhysicsSettingRow> rows;
   for (int hz : rates)
     for (int it : iterations) {
       WorldSettings s;
       s.substeps = hz / 60;
       s.solver_iterations = it;
       for (const std::string& name : opt.scenarios) {
-        const Measure m = run_scenario(*find_stability_scenario(name), s, opt);
-        std::printf("%5d %5d %-14s %6d | %9.3f %9.3f | %12.6f %10s %11.5f %7llu\n", hz, it, name.c_str(),
-                    m.bodies, m.median_ms, m.p99_ms, m.max_penetration,
-                    m.drift ? std::to_string(*m.drift).substr(0, 8).c_str() : "-", m.energy_gain,
-                    static_cast<unsigned long long>(m.tunnels));
-        settings.push_back({{"hz", hz},
-                            {"iterations", it},
-                            {"scenario", m.scenario},
-                            {"bodies", m.bodies},
-                            {"step_ms_median", m.median_ms},
-                            {"step_ms_p99", m.p99_ms},
-                            {"max_penetration_m", m.max_penetration},
-                            {"stack_drift_m", m.drift ? json(*m.drift) : json(nullptr)},
-                            {"energy_gain", m.energy_gain},
-                            {"tunnels", m.tunnels}});
+        PhysicsSettingRow m = run_scenario(*find_stability_scenario(name), s, opt);
+        m.hz = hz;
+        m.iterations = it;
+        print_setting(m);
+        rows.push_back(std::move(m));
       }
       std::fflush(stdout);
     }
-  out["settings"] = settings;
-  if (opt.table_only) return write_json(out, opt.json_path);
+  return rows;
+}
 
-  // Targets from the issue.
-  {
-    WorldSettings s;
-    s.substeps = 2;  // 120 Hz internal
-    PhysicsWorld world(s);
-    world.add_ground_plane(0.0);
-    Rng rng(opt.seed);
-    (void)build_blast(world, 200, rng);
-    const std::vector<double> ms = time_steps(world, 60);
-    out["target_200_bodies_120hz"] = {{"step_ms_median", percentile(ms, 50)},
-                                      {"step_ms_p99", percentile(ms, 99)},
-                                      {"target_ms_p99", 2.0}};
-    std::printf("\n200 active voxel bodies (blast), 120 Hz x 10: median %.3f ms, p99 %.3f ms per step (target p99 <= 2 ms)\n",
-                percentile(ms, 50), percentile(ms, 99));
-  }
-  const double build4096 = shape_build_ms(16, opt.seed);
-  out["shape_build_4096_ms"] = build4096;
-  std::printf("Shape build of a pitted 16^3 (4096-voxel) prop: median %.3f ms (target <= 0.5 ms)\n", build4096);
+// Targets from the issue: 200 voxel bodies at 120 Hz and a 4096-voxel shape build.
+void run_targets(const BenchOptions& opt, PhysicsCosts& out) {
+  WorldSettings s;
+  s.substeps = 2;  // 120 Hz internal
+  PhysicsWorld world(s);
+  world.add_ground_plane(0.0);
+  Rng rng(opt.seed);
+  (void)build_blast(world, 200, rng);
+  const std::vector<double> ms = time_steps(world, 60);
+  PhysicsStepTarget& t = out.target_200_bodies_120hz;
+  t.step_ms_median = percentile(ms, 50);
+  t.step_ms_p99 = percentile(ms, 99);
+  std::printf("\n200 active voxel bodies (blast), 120 Hz x 10: median %.3f ms, p99 %.3f ms per step (target p99 <= %g ms)\n",
+              t.step_ms_median, t.step_ms_p99, t.target_ms_p99);
+  out.shape_build_4096_ms = shape_build_ms(16, opt.seed);
+  std::printf("Shape build of a pitted 16^3 (4096-voxel) prop: median %.3f ms (target <= 0.5 ms)\n",
+              out.shape_build_4096_ms);
+}
 
+void run_fracture(const BenchOptions& opt, PhysicsCosts& out) {
   std::printf("\nFracture (pitted wall split in two by one crater)\n%10s %12s %8s %16s %17s\n", "voxels",
               "dims", "boxes", "connectivity_ms", "shape_rebuild_ms");
-  json fracture = json::array();
   for (glm::ivec3 dims : {glm::ivec3(60, 10, 6), glm::ivec3(64, 16, 4), glm::ivec3(128, 32, 8),
                           glm::ivec3(256, 64, 8)}) {
-    const json f = fracture_case(dims, opt.seed);
-    std::printf("%10llu %12s %8llu %16.3f %17.3f  (pieces %llu)\n",
-                static_cast<unsigned long long>(f["voxels"].get<std::uint64_t>()),
-                (std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" + std::to_string(dims.z)).c_str(),
-                static_cast<unsigned long long>(f["shape_boxes"].get<std::uint64_t>()),
-                f["connectivity_ms"].get<double>(), f["shape_rebuild_ms"].get<double>(),
-                static_cast<unsigned long long>(f["pieces"].get<std::uint64_t>()));
-    fracture.push_back(f);
+    const PhysicsFractureRow& f = out.fracture.emplace_back(fracture_case(dims, opt.seed));
+    std::printf("%10llu %12s %8zu %16.3f %17.3f  (pieces %zu)\n", static_cast<unsigned long long>(f.voxels),
+                voxel::dims_string(f.dims).c_str(), f.shape_boxes, f.connectivity_ms, f.shape_rebuild_ms, f.pieces);
   }
-  out["fracture"] = fracture;
 
   std::printf("\nLocal vs whole-object fracture (same run; connectivity alone: median of 21; apply_damage: median of 5 worlds)\n"
               "%-44s %8s %6s %6s | %13s %11s %8s | %9s %9s | %9s %9s\n",
               "case", "voxels", "boxes", "pieces", "find_islands", "local_pass", "visited", "conn_loc", "conn_all",
               "shape_inc", "shape_all");
-  json local_cases = json::array();
   for (const LocalFractureCase& c : local_fracture_cases()) {
-    const json f = local_fracture_case(c, opt.seed);
-    std::printf("%-44s %8llu %6llu %6llu | %13.3f %11.4f %8llu | %9.4f %9.3f | %9.3f %9.3f\n", c.name,
-                static_cast<unsigned long long>(f["voxels"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(f["shape_boxes"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(f["pieces"].get<std::uint64_t>()),
-                f["find_islands_ms"].get<double>(), f["find_detached_islands_ms"].get<double>(),
-                static_cast<unsigned long long>(f["detached_visited"].get<std::uint64_t>()),
-                f["local"]["connectivity_ms"].get<double>(), f["whole"]["connectivity_ms"].get<double>(),
-                f["local"]["shape_rebuild_ms"].get<double>(), f["whole"]["shape_rebuild_ms"].get<double>());
+    const PhysicsLocalFractureRow& f = out.fracture_local.emplace_back(local_fracture_case(c, opt.seed));
+    std::printf("%-44s %8llu %6zu %6zu | %13.3f %11.4f %8llu | %9.4f %9.3f | %9.3f %9.3f\n", f.name.c_str(),
+                static_cast<unsigned long long>(f.voxels), f.shape_boxes, f.pieces, f.find_islands_ms,
+                f.find_detached_islands_ms, static_cast<unsigned long long>(f.detached_visited),
+                f.local.connectivity_ms, f.whole.connectivity_ms, f.local.shape_rebuild_ms, f.whole.shape_rebuild_ms);
     std::fflush(stdout);
-    local_cases.push_back(f);
   }
-  out["fracture_local"] = local_cases;
+}
 
-  // Peer anchors: Bullet's BenchmarkDemo scenes, with its settings (60 Hz, 5 iterations) and ours.
+// Peer anchors: Bullet's BenchmarkDemo scenes, with its settings (60 Hz, 5 iterations) and ours.
+void run_peers(const BenchOptions& opt, PhysicsCosts& out) {
   std::printf("\nPeer anchors (Bullet BenchmarkDemo scenes, same run)\n%-28s %6s %5s %5s %9s %9s\n",
               "scene", "bodies", "hz", "iters", "median_ms", "p99_ms");
-  json peers = json::array();
   struct PeerSetting { int hz, it; };
   for (const char* name : {"bullet_pyramid_1240", "bullet_3008_boxes"})
     for (PeerSetting ps : {PeerSetting{60, 5}, PeerSetting{240, 10}}) {
@@ -382,16 +344,33 @@ int run(const BenchOptions& opt) {
       const SceneBodies scene = std::string(name) == "bullet_pyramid_1240" ? build_bullet_pyramid(world, 15)
                                                                             : build_bullet_3008(world);
       const std::vector<double> ms = time_steps(world, static_cast<int>(std::lround(opt.seconds * 60)));
-      std::printf("%-28s %6zu %5d %5d %9.3f %9.3f\n", name, scene.bodies.size(), ps.hz, ps.it,
-                  percentile(ms, 50), percentile(ms, 99));
-      peers.push_back({{"scene", name}, {"bodies", scene.bodies.size()}, {"hz", ps.hz},
-                       {"iterations", ps.it}, {"step_ms_median", percentile(ms, 50)},
-                       {"step_ms_p99", percentile(ms, 99)}});
+      const PhysicsPeerRow& p = out.peers.emplace_back(
+          PhysicsPeerRow{name, scene.bodies.size(), ps.hz, ps.it, percentile(ms, 50), percentile(ms, 99)});
+      std::printf("%-28s %6zu %5d %5d %9.3f %9.3f\n", p.scene.c_str(), p.bodies, p.hz, p.iterations,
+                  p.step_ms_median, p.step_ms_p99);
       std::fflush(stdout);
     }
-  out["peers"] = peers;
+}
 
-  return write_json(out, opt.json_path);
+int run(const BenchOptions& opt) {
+  PhysicsBenchResult result;
+  result.seconds_per_scenario = opt.seconds;
+  result.seed = opt.seed;
+  result.bullet = "Debian libbullet 3.24, single precision";
+  result.settings = run_table(opt);
+  if (!opt.table_only) {
+    PhysicsCosts& costs = result.costs.emplace();
+    run_targets(opt, costs);
+    run_fracture(opt, costs);
+    run_peers(opt, costs);
+  }
+  if (opt.json_path.empty()) return 0;
+  if (auto ok = write_json_file(opt.json_path, to_json(result)); !ok) {
+    std::cerr << "rubble bench physics: " << ok.error().message << "\n";
+    return 1;
+  }
+  std::printf("\nwrote %s\n", opt.json_path.c_str());
+  return 0;
 }
 
 }  // namespace

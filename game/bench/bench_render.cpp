@@ -11,13 +11,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "benchmarks.hpp"
 #include "json_file.hpp"
 #include "options.hpp"
+#include "render_results.hpp"
 #include "volume_files.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/rng.hpp"
@@ -34,8 +34,6 @@
 
 namespace rubble::game {
 namespace {
-
-using nlohmann::json;
 
 struct BenchOptions {
   std::string json_path;
@@ -95,19 +93,13 @@ struct BenchCase {
   float scene_radius = 1.0f;
 };
 
-struct CaseResult {
-  double octree_ms = 0, bruteforce_ms = 0, cpu_ms = -1;
-  double rmse = 0;
-  double steps_octree = 0, steps_bruteforce = 0, steps_cpu = -1;
-};
-
 double mean(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
-Result<CaseResult> run_case(const BenchCase& bc, const BenchOptions& o, render::RayCaster& caster,
+Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, render::RayCaster& caster,
                             render::TimingMethod method) {
   // Per-volume GPU data and octrees, built before anything is timed.
   std::vector<render::GpuVolume> volumes;
@@ -172,15 +164,22 @@ Result<CaseResult> run_case(const BenchCase& bc, const BenchOptions& o, render::
       if (!cpu_image.rgba.empty()) (void)render::write_png(dir / (bc.name + "_cpu.png"), cpu_image);
     }
   }
-  CaseResult r;
+  RenderCaseRow r;
+  r.name = bc.name;
+  r.mode = render::render_mode_name(bc.mode);
+  r.width = o.width;
+  r.height = o.height;
+  r.objects = bc.models.size();
+  if (bc.mode != render::RenderMode::Solid) r.step_voxels = s.step;
   r.octree_ms = mean(t_oct);
   r.bruteforce_ms = mean(t_brute);
-  r.rmse = mean(rmse);
-  r.steps_octree = mean(st_oct);
-  r.steps_bruteforce = mean(st_brute);
+  r.speedup = r.octree_ms > 0 ? r.bruteforce_ms / r.octree_ms : 0.0;
+  r.image_rmse = mean(rmse);
+  r.steps_per_ray.octree = mean(st_oct);
+  r.steps_per_ray.bruteforce = mean(st_brute);
   if (!t_cpu.empty()) {
     r.cpu_ms = mean(t_cpu);
-    r.steps_cpu = mean(st_cpu);
+    r.steps_per_ray.cpu = mean(st_cpu);
   }
   return r;
 }
@@ -238,6 +237,23 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
   return cases;
 }
 
+// An optional figure in the table: its first 8 characters, or "-" where it was not measured.
+std::string cell(const std::optional<double>& v) { return v ? str(*v).substr(0, 8) : "-"; }
+
+void print_header(const RenderBenchResult& r) {
+  std::printf("renderer: %s; GPU times: %s; %dx%d, %d frames per case\n", r.renderer.c_str(), r.timing_method.c_str(),
+              r.width, r.height, r.frames);
+  std::printf("%-13s %-7s %10s %14s %9s %8s %8s %13s %13s %9s\n", "case", "mode", "octree_ms", "bruteforce_ms", "cpu_ms",
+              "speedup", "rmse", "steps_octree", "steps_brute", "steps_cpu");
+}
+
+void print_case(const RenderCaseRow& c) {
+  std::printf("%-13s %-7s %10.2f %14.2f %9s %8.2f %8.3f %13.2f %13.2f %9s\n", c.name.c_str(), c.mode.c_str(),
+              c.octree_ms, c.bruteforce_ms, cell(c.cpu_ms).c_str(), c.speedup, c.image_rmse, c.steps_per_ray.octree,
+              c.steps_per_ray.bruteforce, cell(c.steps_per_ray.cpu).c_str());
+  std::fflush(stdout);
+}
+
 int run_bench(const BenchOptions& o) {
   auto context = render::GlContext::create({.width = o.width, .height = o.height, .headless = true});
   if (!context) {
@@ -252,51 +268,26 @@ int run_bench(const BenchOptions& o) {
     std::fprintf(stderr, "rubble bench render: %s\n", cases.error().message.c_str());
     return 1;
   }
-  json out;
-  out["renderer"] = context.value()->renderer();
-  out["gl_version"] = context.value()->version();
-  out["timing_method"] = render::timing_method_name(method);
-  out["cpu_timing_method"] = "wall time of the multi-threaded CPU ray caster";
-  out["width"] = o.width;
-  out["height"] = o.height;
-  out["frames"] = o.frames;
-  out["cases"] = json::array();
-  std::printf("renderer: %s; GPU times: %s; %dx%d, %d frames per case\n", context.value()->renderer().c_str(),
-              render::timing_method_name(method), o.width, o.height, o.frames);
-  std::printf("%-13s %-7s %10s %14s %9s %8s %8s %13s %13s %9s\n", "case", "mode", "octree_ms", "bruteforce_ms", "cpu_ms",
-              "speedup", "rmse", "steps_octree", "steps_brute", "steps_cpu");
+  RenderBenchResult result;
+  result.renderer = context.value()->renderer();
+  result.gl_version = context.value()->version();
+  result.timing_method = render::timing_method_name(method);
+  result.cpu_timing_method = "wall time of the multi-threaded CPU ray caster";
+  result.width = o.width;
+  result.height = o.height;
+  result.frames = o.frames;
+  print_header(result);
   for (const BenchCase& bc : cases.value()) {
     auto r = run_case(bc, o, caster.value(), method);
     if (!r) {
       std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
       return 1;
     }
-    const CaseResult& c = r.value();
-    const double speedup = c.octree_ms > 0 ? c.bruteforce_ms / c.octree_ms : 0.0;
-    json j;
-    j["name"] = bc.name;
-    j["mode"] = render::render_mode_name(bc.mode);
-    j["width"] = o.width;
-    j["height"] = o.height;
-    j["objects"] = bc.models.size();
-    j["step_voxels"] = bc.mode == render::RenderMode::Solid ? json(nullptr) : json(1.0);
-    j["octree_ms"] = c.octree_ms;
-    j["bruteforce_ms"] = c.bruteforce_ms;
-    j["cpu_ms"] = c.cpu_ms >= 0 ? json(c.cpu_ms) : json(nullptr);
-    j["speedup"] = speedup;
-    j["image_rmse"] = c.rmse;
-    j["steps_per_ray"] = {{"octree", c.steps_octree},
-                          {"bruteforce", c.steps_bruteforce},
-                          {"cpu", c.steps_cpu >= 0 ? json(c.steps_cpu) : json(nullptr)}};
-    out["cases"].push_back(j);
-    std::printf("%-13s %-7s %10.2f %14.2f %9s %8.2f %8.3f %13.2f %13.2f %9s\n", bc.name.c_str(),
-                render::render_mode_name(bc.mode), c.octree_ms, c.bruteforce_ms,
-                c.cpu_ms >= 0 ? str(c.cpu_ms).substr(0, 8).c_str() : "-", speedup, c.rmse, c.steps_octree,
-                c.steps_bruteforce, c.steps_cpu >= 0 ? str(c.steps_cpu).substr(0, 8).c_str() : "-");
-    std::fflush(stdout);
+    result.cases.push_back(std::move(r.value()));
+    print_case(result.cases.back());
   }
   if (!o.json_path.empty()) {
-    if (auto ok = write_json_file(o.json_path, out); !ok) {
+    if (auto ok = write_json_file(o.json_path, to_json(result)); !ok) {
       std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
       return 1;
     }

@@ -10,6 +10,8 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "optional_json.hpp"
+
 namespace rubble::game {
 
 struct OctreeBuilderRow {
@@ -80,13 +82,6 @@ struct OctreeVolumeResult {
     return nullptr;
   }
 };
-
-namespace detail {
-template <class T>
-nlohmann::json optional_json(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-}  // namespace detail
 
 inline nlohmann::json to_json(const OctreeVolumeResult& v) {
   using nlohmann::json;

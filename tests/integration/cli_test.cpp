@@ -205,6 +205,54 @@ TEST(Cli, BenchOctreeWritesTheDocumentedJson) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, BenchPhysicsWritesTheDocumentedJson) {
+  // The keys docs/physics.md lists; the scenarios one with a resting structure and one without.
+  const auto dir = test::scratch_dir("bench-physics");
+  const std::string out = (dir / "physics.json").string();
+  const CommandRun r = run_rubble("bench physics --quick --seconds 0.1 --scenarios crate_stack blast --json '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Peer anchors"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"seconds_per_scenario", "seed", "bullet", "settings", "target_200_bodies_120hz",
+                          "shape_build_4096_ms", "fracture", "fracture_local", "peers"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["settings"].size(), 4u);  // 60 and 240 Hz x 10 iterations x 2 scenarios
+  for (const auto& s : j["settings"])
+    for (const char* key : {"hz", "iterations", "scenario", "bodies", "step_ms_median", "step_ms_p99",
+                            "max_penetration_m", "stack_drift_m", "energy_gain", "tunnels"})
+      EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_TRUE(j["settings"][0]["stack_drift_m"].is_number());
+  EXPECT_TRUE(j["settings"][1]["stack_drift_m"].is_null());  // the blast
+  for (const char* key : {"step_ms_median", "step_ms_p99", "target_ms_p99"})
+    EXPECT_TRUE(j["target_200_bodies_120hz"].contains(key)) << key;
+  ASSERT_EQ(j["fracture"].size(), 4u);
+  for (const char* key : {"voxels", "dims", "shape_boxes", "voxels_removed", "pieces", "connectivity_ms",
+                          "shape_rebuild_ms", "carve_ms"})
+    EXPECT_TRUE(j["fracture"][0].contains(key)) << key;
+  ASSERT_EQ(j["fracture_local"].size(), 5u);
+  const auto& local = j["fracture_local"][0];
+  for (const char* key : {"case", "kind", "dims", "voxels", "shape_boxes", "voxels_removed", "pieces", "debris_voxels",
+                          "find_islands_ms", "find_detached_islands_ms", "detached_seeds", "detached_visited"})
+    EXPECT_TRUE(local.contains(key)) << key;
+  for (const char* pass : {"local", "whole"})
+    for (const char* key : {"connectivity_ms", "shape_rebuild_ms", "shape_boxes_after"})
+      EXPECT_TRUE(local[pass].contains(key)) << pass << "." << key;
+  ASSERT_EQ(j["peers"].size(), 4u);
+  for (const char* key : {"scene", "bodies", "hz", "iterations", "step_ms_median", "step_ms_p99"})
+    EXPECT_TRUE(j["peers"][0].contains(key)) << key;
+  // --table-only: the table and nothing after it, in the run and in the file.
+  const CommandRun t = run_rubble("bench physics --table-only --seconds 0.1 --rates 60 --iterations 5 "
+                                  "--scenarios crate_stack --json '" + out + "'");
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  std::ifstream in2(out);
+  const auto k = nlohmann::json::parse(in2);
+  EXPECT_EQ(k["settings"].size(), 1u);
+  for (const char* key : {"target_200_bodies_120hz", "shape_build_4096_ms", "fracture", "fracture_local", "peers"})
+    EXPECT_FALSE(k.contains(key)) << key;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, AScenePaysOnlyForWhatItNeeds) {
   // The viewer (one scalar volume, nothing moves): no physics world, the octree workers asked
   // for and no more, no GL program without a renderer. The run says so first, and cost.json too.

@@ -1,0 +1,66 @@
+#pragma once
+// What `rubble bench render` measures, as types: the benchmark fills these, prints its table
+// from them and writes them with one to_json (the fields are listed in docs/render.md).
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optional_json.hpp"
+
+namespace rubble::game {
+
+// Mean ray-marching steps per ray that entered a box, per renderer.
+struct RenderStepsPerRay {
+  double octree = 0.0, bruteforce = 0.0;
+  std::optional<double> cpu;  // as cpu_ms
+};
+
+// One case: its frames drawn by each renderer, the times and steps averaged over the frames.
+struct RenderCaseRow {
+  std::string name, mode;
+  int width = 0, height = 0;
+  std::size_t objects = 0;
+  std::optional<double> step_voxels;  // sample spacing: volume and iso cases only (solid ignores it)
+  double octree_ms = 0.0, bruteforce_ms = 0.0;
+  std::optional<double> cpu_ms;  // solid cases without --no-cpu
+  double speedup = 0.0;          // bruteforce_ms / octree_ms
+  double image_rmse = 0.0;       // octree against brute-force frames
+  RenderStepsPerRay steps_per_ray;
+};
+
+struct RenderBenchResult {
+  std::string renderer, gl_version;
+  std::string timing_method, cpu_timing_method;  // how GPU and CPU times were taken
+  int width = 0, height = 0, frames = 0;
+  std::vector<RenderCaseRow> cases;
+};
+
+inline nlohmann::json to_json(const RenderBenchResult& r) {
+  using nlohmann::json;
+  using detail::optional_json;
+  json out;
+  out["renderer"] = r.renderer;
+  out["gl_version"] = r.gl_version;
+  out["timing_method"] = r.timing_method;
+  out["cpu_timing_method"] = r.cpu_timing_method;
+  out["width"] = r.width;
+  out["height"] = r.height;
+  out["frames"] = r.frames;
+  out["cases"] = json::array();
+  for (const auto& c : r.cases)
+    out["cases"].push_back({{"name", c.name}, {"mode", c.mode}, {"width", c.width}, {"height", c.height},
+                            {"objects", c.objects}, {"step_voxels", optional_json(c.step_voxels)},
+                            {"octree_ms", c.octree_ms}, {"bruteforce_ms", c.bruteforce_ms},
+                            {"cpu_ms", optional_json(c.cpu_ms)}, {"speedup", c.speedup},
+                            {"image_rmse", c.image_rmse},
+                            {"steps_per_ray", {{"octree", c.steps_per_ray.octree},
+                                               {"bruteforce", c.steps_per_ray.bruteforce},
+                                               {"cpu", optional_json(c.steps_per_ray.cpu)}}}});
+  return out;
+}
+
+}  // namespace rubble::game
