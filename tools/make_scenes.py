@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Writes the shipped scenes that are too long to keep by hand: courtyard and stack
-(assets/scenes/*.json) and their replays (assets/replays/*.jsonl). The files are data; this
+(assets/scenes/*.json) and their replays (assets/replays/*.jsonl), and the stability suite's
+named scenarios as scenes (crate_stack, box_pyramid, heavy_on_light, blast), laid out as
+engine/physics/scenarios.cpp builds them. The files are data; this
 script is only how they were made, so rerunning it reproduces them exactly.
 
     tools/make_scenes.py [--assets DIR]
@@ -131,6 +133,106 @@ def stack(assets):
     write_scene(assets, scene, events, 1)
 
 
+def corner_of(centre, half, yaw_deg):
+    """The low corner that puts a box of half extents `half`, turned `yaw_deg` about +y about
+    its corner (as scenes place objects), with its centre at `centre`."""
+    c, s = math.cos(math.radians(yaw_deg)), math.sin(math.radians(yaw_deg))
+    hx, hy, hz = half
+    return [centre[0] - (c * hx + s * hz), centre[1] - hy, centre[2] - (-s * hx + c * hz)]
+
+
+def write_plain_scene(assets, scene):
+    path = os.path.join(assets, "scenes", scene["name"] + ".json")
+    with open(path, "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
+    print("make_scenes: wrote %s (%d objects)" % (path, len(scene["objects"])))
+
+
+def stability_scene(name, description, duration, camera, objects, settings=None):
+    scene = {"name": name, "description": description, "duration_s": duration, "camera": camera, "objects": objects}
+    if settings:
+        scene["settings"] = settings
+    return scene
+
+
+def crate_stack(assets):
+    # Case 1: ten 8^3 crates of 0.1 m voxels (0.8 m, 500 kg/m^3), each nudged by up to 1 mm and 0.5 deg.
+    rng = random.Random(1)
+    objects = []
+    for i in range(10):
+        centre = [rng.uniform(-0.001, 0.001), 0.8 * (i + 0.5), rng.uniform(-0.001, 0.001)]
+        yaw = round(rng.uniform(-0.5, 0.5), 3)
+        objects.append(obj("crate %d" % (i + 1), "prop", {"generator": "box", "dims": [8, 8, 8]}, 0.1,
+                           corner_of(centre, (0.4, 0.4, 0.4), yaw), yaw, 500))
+    write_plain_scene(assets, stability_scene(
+        "crate_stack", "stability case 1: a tower of ten 0.8 m crates that must stand (top drift under 1 cm)", 10,
+        {"target": [0, 4, 0], "radius_m": 4.5, "azimuth_deg": 25, "elevation_deg": 10, "distance_m": 14}, objects))
+
+
+def box_pyramid(assets):
+    # Case 2: a square pyramid of 15 layers of 2 m boxes (1240), flush layers, 1 mm gaps in a
+    # layer, each nudged by up to 1 mm. Judged at 120 Hz, as the suite's slow test does.
+    rng = random.Random(1)
+    objects = []
+    layers, size, gap = 15, 2.0, 0.001
+    for layer in range(layers):
+        n = layers - layer
+        offset = -0.5 * (n - 1) * (size + gap)
+        for j in range(n):
+            for i in range(n):
+                centre = [offset + i * (size + gap) + rng.uniform(-0.001, 0.001), size * (layer + 0.5),
+                          offset + j * (size + gap) + rng.uniform(-0.001, 0.001)]
+                objects.append(obj("box %d.%d.%d" % (layer + 1, j + 1, i + 1), "prop",
+                                   {"generator": "box", "dims": [2, 2, 2]}, 1.0,
+                                   corner_of(centre, (1.0, 1.0, 1.0), 0.0), 0, 1))
+    write_plain_scene(assets, stability_scene(
+        "box_pyramid", "stability case 2: Bullet's 15-layer pyramid of 1240 2 m boxes, which must stand "
+        "(top drop under 1 cm, no box moves 5 cm); physics at 120 Hz", 10,
+        {"target": [0, 12, 0], "radius_m": 18, "azimuth_deg": 30, "elevation_deg": 15, "distance_m": 60},
+        objects, {"physics": {"rate_hz": 120}}))
+
+
+def heavy_on_light(assets):
+    # Case 3: a light 0.4 m crate (100 kg/m^3) under one 100 times as heavy, nudged by 1 mm and 0.5 deg.
+    rng = random.Random(1)
+    objects = [obj("light crate", "prop", {"generator": "box", "dims": [4, 4, 4]}, 0.1,
+                   corner_of([0, 0.2, 0], (0.2, 0.2, 0.2), 0.0), 0, 100)]
+    centre = [rng.uniform(-0.001, 0.001), 0.6, rng.uniform(-0.001, 0.001)]
+    yaw = round(rng.uniform(-0.5, 0.5), 3)
+    objects.append(obj("heavy crate", "prop", {"generator": "box", "dims": [4, 4, 4]}, 0.1,
+                       corner_of(centre, (0.2, 0.2, 0.2), yaw), yaw, 10000))
+    write_plain_scene(assets, stability_scene(
+        "heavy_on_light", "stability case 3: a crate 100 times heavier on a light one (no sinking in, "
+        "lateral drift under 1 cm)", 4,
+        {"target": [0, 0.4, 0], "radius_m": 0.6, "azimuth_deg": 30, "elevation_deg": 15, "distance_m": 2.5}, objects))
+
+
+def blast_scene(assets):
+    # Case 7: 300 debris pieces (1 to 4 voxels of 5 cm per axis, 800 kg/m^3) on a loose 0.25 m
+    # lattice around (0, 1.5, 0), sent outward at 10..30 m/s.
+    rng = random.Random(1)
+    count, pitch, centre = 300, 0.25, (0.0, 1.5, 0.0)
+    side = int(math.ceil(count ** (1.0 / 3.0)))
+    objects = []
+    for made in range(count):
+        i, j, k = made % side, (made // side) % side, made // (side * side)
+        p = [centre[a] + ([i, j, k][a] - 0.5 * (side - 1)) * pitch for a in range(3)]
+        dims = [rng.randint(1, 4) for _ in range(3)]
+        d = [p[a] - centre[a] + rng.uniform(-0.1, 0.1) for a in range(3)]
+        length = math.sqrt(sum(x * x for x in d))
+        d = [0.0, 1.0, 0.0] if length < 1e-6 else [x / length for x in d]
+        speed = rng.uniform(10.0, 30.0)
+        o = obj("debris %d" % (made + 1), "prop", {"generator": "box", "dims": dims}, 0.05,
+                [p[a] - dims[a] * 0.025 for a in range(3)], 0, 800)
+        o["velocity_mps"] = [round(x * speed, 4) for x in d]
+        objects.append(o)
+    write_plain_scene(assets, stability_scene(
+        "blast", "stability case 7: 300 debris pieces thrown outward at 10-30 m/s (no NaN, nothing through "
+        "the floor)", 3,
+        {"target": [0, 1, 0], "radius_m": 6, "azimuth_deg": 20, "elevation_deg": 25, "distance_m": 24}, objects))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     here = os.path.dirname(os.path.abspath(__file__))
@@ -140,6 +242,10 @@ def main():
         os.makedirs(os.path.join(args.assets, sub), exist_ok=True)
     courtyard(args.assets)
     stack(args.assets)
+    crate_stack(args.assets)
+    box_pyramid(args.assets)
+    heavy_on_light(args.assets)
+    blast_scene(args.assets)
 
 
 if __name__ == "__main__":

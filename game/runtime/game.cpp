@@ -84,6 +84,7 @@ Result<void> Game::load() {
     d.density = o.density;
     d.orientation = yaw(o.yaw_degrees);
     d.position = o.position;
+    d.linear_velocity = o.kind == ObjectKind::Prop ? o.velocity : glm::vec3(0.0f);
     d.is_static = o.kind == ObjectKind::Wall;
     d.anchor = o.anchor;
     auto h = w->add_voxel_body(std::move(d));

@@ -31,6 +31,7 @@ struct SceneObject {
   float density = 600.0f;    // kg/m^3
   glm::dvec3 position{0.0};  // world position of the volume's low corner
   double yaw_degrees = 0.0;  // about +y
+  glm::vec3 velocity{0.0f};  // props: m/s at the start
   // Walls: the voxels in this box hold the wall up. Empty: its bottom layer (y == 0).
   voxel::DirtyBox anchor;
 };

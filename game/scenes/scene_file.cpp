@@ -299,6 +299,12 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
     RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "dims"), dims, limits));
     return brick_wall(dims, name);
   }
+  if (generator == "box") {
+    RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "dims"}));
+    RUBBLE_TRY(const glm::ivec3 dims, r.dims(src, path, "dims", limits.max_generated_axis));
+    RUBBLE_TRY_VOID(within_budget(r, Reader::child(path, "dims"), dims, limits));
+    return solid_box(dims, name);
+  }
   if (generator == "crate") {
     RUBBLE_TRY_VOID(r.only_keys(src, path, {"generator", "size"}));
     RUBBLE_TRY(const int size, r.integer(src, path, "size", 2, limits.max_generated_axis));
@@ -336,7 +342,7 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
     return solid_from_scalar(scalar, iso, tf, name);
   }
   return r.fail(gpath, "unknown generator \"", generator,
-                "\" (known: brick_wall, crate, barrel, building, nucleon, fuel, bonsai)");
+                "\" (known: brick_wall, box, crate, barrel, building, nucleon, fuel, bonsai)");
 }
 
 //-----------------------------------------------------------------------------
@@ -396,7 +402,7 @@ Result<voxel::DirtyBox> parse_anchor(const Reader& r, const json& v, const std::
 Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, const std::string& path,
                                               const ScenePaths& paths, const SceneLimits& limits) {
   RUBBLE_TRY_VOID(r.only_keys(o, path, {"name", "kind", "source", "voxel_size_m", "position_m", "yaw_deg",
-                                        "density_kg_m3", "anchored"}));
+                                        "density_kg_m3", "velocity_mps", "anchored"}));
   SceneObject obj;
   RUBBLE_TRY(const std::string name, r.string(o, path, "name"));
   RUBBLE_TRY(const std::string kind, r.string(o, path, "kind"));
@@ -424,6 +430,12 @@ Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, co
   RUBBLE_TRY(obj.yaw_degrees, r.number(o, path, "yaw_deg", -3600.0, 3600.0, 0.0));
   RUBBLE_TRY(const double density, r.number(o, path, "density_kg_m3", 1.0, 1e5, 1000.0));
   obj.density = static_cast<float>(density);
+  if (r.find(o, "velocity_mps")) {
+    if (kind != "prop" && kind != "auto")
+      return r.fail(Reader::child(path, "velocity_mps"), "only props move (this object is a ", kind, ")");
+    RUBBLE_TRY(const glm::dvec3 v, r.vec3(o, path, "velocity_mps", 1000.0));
+    obj.velocity = glm::vec3(v);
+  }
   const std::string spath = Reader::child(path, "source");
   if (vox_scene) {
     RUBBLE_TRY_VOID(r.only_keys(*source, spath, {"vox_scene"}));

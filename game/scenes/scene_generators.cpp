@@ -35,6 +35,13 @@ voxel::MaterialVolume brick_wall(glm::ivec3 dims, std::string name) {
   return m;
 }
 
+voxel::MaterialVolume solid_box(glm::ivec3 dims, std::string name) {
+  voxel::MaterialVolume m = empty_volume(dims, std::move(name));
+  m.palette.colours[1] = {200, 160, 100, 255};
+  for (auto& v : m.indices.mutable_data()) v = 1;
+  return m;
+}
+
 voxel::MaterialVolume crate(int n, std::string name) {
   RUBBLE_ASSERT(n >= 2, "a crate needs at least 2 voxels a side");
   voxel::MaterialVolume m = empty_volume(glm::ivec3(n), std::move(name));

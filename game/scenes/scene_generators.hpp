@@ -14,6 +14,9 @@ namespace rubble::game {
 // shades so the courses read at a distance. `dims` must be positive.
 voxel::MaterialVolume brick_wall(glm::ivec3 dims, std::string name);
 
+// A solid box of one colour (the stability scenarios' crates and debris). `dims` positive.
+voxel::MaterialVolume solid_box(glm::ivec3 dims, std::string name);
+
 // A wooden crate of side `n` voxels (n >= 2): dark edges, lighter planks.
 voxel::MaterialVolume crate(int n, std::string name);
 

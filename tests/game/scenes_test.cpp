@@ -357,7 +357,9 @@ TEST(SceneFiles, TheReadmeExampleLoadsAsWritten) {
              "{\"tick\": 120, \"blast\": {\"at\": [0, 0.5, 0], \"radius\": 0.6, \"impulse\": 400}}\n");
   auto scene = load_scene_file(dir / "backyard.json", test::testdata_dir());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
-  EXPECT_EQ(scene.value().objects.size(), 3u);
+  ASSERT_EQ(scene.value().objects.size(), 4u);
+  EXPECT_EQ(scene.value().objects[0].anchor, (voxel::DirtyBox{{0, 0, 0}, {60, 1, 6}}));
+  EXPECT_EQ(scene.value().objects[3].kind, ObjectKind::Static);
   EXPECT_EQ(scene.value().shots.size(), 1u);
   EXPECT_EQ(scene.value().blasts.size(), 1u);
   std::filesystem::remove_all(dir);

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers of the stability suite: run a world for a while, percentiles over seeds, printing
+// Helpers of the stability suite: run a world for a while, worst cases over seeds, printing
 // the figures each case measured (ctest shows them with --output-on-failure or -V).
 
 #include <gtest/gtest.h>
@@ -20,14 +20,6 @@ inline int steps_for(const physics::PhysicsWorld& world, double seconds) {
 
 inline void run_for(physics::PhysicsWorld& world, double seconds) {
   for (int i = steps_for(world, seconds); i > 0; --i) world.step();
-}
-
-// Nearest-rank percentile (p in 0..100) of `values`.
-inline double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
 inline double max_of(const std::vector<double>& v) {
