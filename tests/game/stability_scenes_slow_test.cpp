@@ -1,6 +1,6 @@
 // The stability suite's pyramid as the shipped scene (assets/scenes/box_pyramid.json), through
-// the game's frame loop at the scene's 120 Hz: slow (label `slow` too): 7 s in release here, far longer
-// under the sanitizers.
+// the game's frame loop at the scene's 120 Hz. Labelled `slow` too: 7 s in release here, far
+// longer under the sanitizers.
 
 #include "stability_scenes.hpp"
 
