@@ -9,6 +9,7 @@
 #include "rubble/core/stats.hpp"
 #include "renderer.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/hash.hpp"
 #include "rubble/render/gpu_timer.hpp"
 
 namespace rubble::game {
@@ -35,10 +36,13 @@ Game::Game(Scene scene, const GameSettings& settings)
       settings_(settings),
       profiler_(240, 512),
       simulation_(simulation_settings(scene_, settings)),
-      octrees_(scene_.settings.octree_dedicated_thread ? octree::BuildScheduler::Backend::DedicatedThread
-                                                       : settings.octree_backend,
-               settings.octree_threads > 0 ? settings.octree_threads : scene_.settings.octree_workers,
-               {scene_.settings.octree_max_depth, scene_.settings.octree_threshold}) {
+      octrees_(ObjectOctreesSettings{
+          scene_.settings.octree_dedicated_thread ? octree::BuildScheduler::Backend::DedicatedThread
+                                                  : settings.octree_backend,
+          settings.octree_threads > 0 ? settings.octree_threads : scene_.settings.octree_workers,
+          {scene_.settings.octree_max_depth, scene_.settings.octree_threshold},
+          settings.strategy,
+          settings.octree_units_per_tick}) {
   const SceneCamera& c = scene_.camera;
   camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
 }
@@ -124,12 +128,43 @@ void Game::fire(glm::dvec3 from, glm::vec3 velocity) {
 
 void Game::run_script() {
   const double t = scene_time();
-  while (next_shot_ < scene_.shots.size() && scene_.shots[next_shot_].time_s <= t) {
-    const ScriptedShot& s = scene_.shots[next_shot_++];
-    fire(s.from, s.velocity);
+  if (simulation_.has_world()) {
+    while (next_shot_ < scene_.shots.size() && scene_.shots[next_shot_].time_s <= t) {
+      const ScriptedShot& s = scene_.shots[next_shot_++];
+      fire(s.from, s.velocity);
+    }
+    while (next_blast_ < scene_.blasts.size() && scene_.blasts[next_blast_].time_s <= t)
+      apply_blast(scene_.blasts[next_blast_++]);
+    while (next_carve_ < scene_.carves.size() && scene_.carves[next_carve_].time_s <= t)
+      apply_carve(scene_.carves[next_carve_++]);
   }
-  while (next_blast_ < scene_.blasts.size() && scene_.blasts[next_blast_].time_s <= t)
-    apply_blast(scene_.blasts[next_blast_++]);
+  while (next_clip_ < scene_.clips.size() && scene_.clips[next_clip_].time_s <= t) apply_clip(scene_.clips[next_clip_++]);
+  while (next_camera_ < scene_.camera_moves.size() && scene_.camera_moves[next_camera_].time_s <= t) {
+    const SceneCamera& c = scene_.camera_moves[next_camera_++].camera;
+    camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
+  }
+}
+
+void Game::apply_carve(const ScriptedCarve& carve) {
+  physics::PhysicsWorld& w = simulation_.world();
+  ++counters_.carves;
+  w.living_bodies(scratch_bodies_);
+  for (const physics::BodyHandle h : scratch_bodies_) {
+    const voxel::MaterialVolume* v = w.volume(h);
+    if (v == nullptr) continue;
+    // The sphere against the body's bounding sphere: the carve itself removes only what it reaches.
+    const double reach = 0.5 * glm::length(glm::dvec3(v->indices.dims())) * w.voxel_size(h);
+    const glm::dvec3 centre = w.volume_corner(h) + w.volume_orientation(h) * (glm::dvec3(v->indices.dims()) * (0.5 * w.voxel_size(h)));
+    if (glm::length(centre - carve.point) > reach + carve.radius) continue;
+    simulation_.queue_damage({h, carve.point, carve.radius, glm::vec3(0.0f)});
+  }
+}
+
+void Game::apply_clip(const ScriptedClip& clip) {
+  const auto i = statics_.find(clip.object);
+  if (!i) return;  // the replay parser checked the name against the scene
+  ++counters_.clips;
+  statics_.clip(*i, clip.axis, clip.percent);
 }
 
 void Game::apply_blast(const ScriptedBlast& blast) {
@@ -174,8 +209,10 @@ float Game::screen_size(ObjectId id) const {
   const glm::vec3 centre = glm::vec3(*model * glm::vec4(half, 1.0f));
   const float radius = glm::length(glm::vec3(*model * glm::vec4(half, 0.0f)));
   const float d = std::max(glm::length(centre - camera.eye), 1e-3f);
-  const float pixels = radius / (d * std::tan(glm::radians(camera.fov_y_degrees) * 0.5f)) * 0.5f *
-                       static_cast<float>(settings_.height);
+  // Ranked at a fixed image height, not the run's: a replay's octree jobs then share their
+  // work-unit budget the same way at every --size and without a renderer.
+  constexpr float kRankingHeight = 1000.0f;
+  const float pixels = radius / (d * std::tan(glm::radians(camera.fov_y_degrees) * 0.5f)) * 0.5f * kRankingHeight;
   return pixels * pixels;  // about the area it covers
 }
 
@@ -243,10 +280,8 @@ Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {
   {
     RUBBLE_PROFILE_SCOPE("input");
     if (hooks && hooks->input) hooks->input();
-    if (simulation_.has_world()) {
-      expire_projectiles();
-      run_script();
-    }
+    if (simulation_.has_world()) expire_projectiles();
+    run_script();
   }
   {
     RUBBLE_PROFILE_SCOPE("simulation");
@@ -293,6 +328,42 @@ void Game::show_image() {
 Result<render::Image> Game::screenshot() const {
   if (!renderer_) return make_error("this run does not render (it was started without a renderer)");
   return renderer_->read_image();
+}
+
+StateHashes Game::hashes() const {
+  StateHashes h;
+  if (const physics::PhysicsWorld* w = simulation_.existing_world()) {
+    StateHasher p;
+    w->hash_state(p);
+    h.physics = p.digest();
+  }
+  StateHasher v;
+  objects_.for_each([&](ObjectId id, const voxel::MaterialVolume* m) {
+    v.add(id.key());
+    if (m == nullptr) return;
+    v.add(m->indices.dims());
+    v.add(m->indices.version());
+    v.add_span(std::span<const std::uint8_t>(m->indices.data()));
+  });
+  h.volumes = v.digest();
+  StateHasher o;
+  octrees_.for_each_shown([&](ObjectId id, const octree::Octree* t) {
+    o.add(id.key());
+    if (t == nullptr) return;
+    o.add(t->volume_version);
+    o.add(t->ready_level);
+    o.add(t->complete);
+    o.add_span(std::span<const octree::Node>(t->nodes));
+    o.add_span(std::span<const std::uint64_t>(t->bricks));
+  });
+  h.octrees = o.digest();
+  StateHasher all;
+  all.add(simulation_.loop().total_steps());
+  all.add(h.physics);
+  all.add(h.volumes);
+  all.add(h.octrees);
+  h.state = all.digest();
+  return h;
 }
 
 CreatedSubsystems Game::created() const {
@@ -367,7 +438,8 @@ nlohmann::json Game::report_json() const {
                        {"octree_range_updates", u.octree_range_updates},
                        {"octree_full_uploads", u.octree_full_uploads}, {"objects_created", u.objects_created}};
   }
-  j["game"] = {{"shots", counters_.shots}, {"blasts", counters_.blasts}, {"damage_events", counters_.damage_events},
+  j["game"] = {{"shots", counters_.shots}, {"blasts", counters_.blasts}, {"carves", counters_.carves},
+               {"clips", counters_.clips}, {"damage_events", counters_.damage_events},
                {"new_bodies", counters_.new_bodies}, {"max_bodies", counters_.max_bodies},
                {"max_voxel_objects", counters_.max_voxel_objects}};
   if (simulation_.has_world()) {

@@ -46,6 +46,9 @@ struct GameSettings {
   int height = 240;
   int octree_threads = 0;    // 0: hardware threads - 1
   octree::BuildScheduler::Backend octree_backend = octree::BuildScheduler::Backend::Pool;
+  RebuildStrategy strategy = RebuildStrategy::KeepComplete;
+  // Replays: octree work counted in units per tick instead of wall time (ObjectOctreesSettings).
+  std::uint32_t octree_units_per_tick = 0;
   OverrunPolicy overrun = OverrunPolicy::DropTime;
   bool debug_lines = true;   // tracers, ground grid
 };
@@ -67,6 +70,8 @@ struct GameCounters {
   std::uint64_t frames = 0;
   std::uint64_t shots = 0;
   std::uint64_t blasts = 0;
+  std::uint64_t carves = 0;
+  std::uint64_t clips = 0;
   std::uint64_t damage_events = 0;
   std::uint64_t new_bodies = 0;
   std::size_t max_bodies = 0;
@@ -88,6 +93,18 @@ struct CreatedSubsystems {
 
   nlohmann::json to_json() const;
   std::string line() const;  // "created: physics off (nothing moves); ..."
+};
+
+// Hashes of a run's state, by subsystem, for a replay's checkpoints: the same replay gives the
+// same hashes on every run and thread count, and the first that differs says where it went
+// wrong.
+struct StateHashes {
+  std::uint64_t physics = 0;  // every body's pose and velocity (0 without a physics world)
+  std::uint64_t volumes = 0;  // every object's voxels and edit version
+  std::uint64_t octrees = 0;  // what every object shows: its last published octree
+  std::uint64_t state = 0;    // all three and the tick
+
+  bool operator==(const StateHashes&) const = default;
 };
 
 class Game {
@@ -145,6 +162,7 @@ class Game {
   // What this scene made the game create: the physics world or not, octree worker threads,
   // the GL programs, the objects and their textures (so far).
   CreatedSubsystems created() const;
+  StateHashes hashes() const;
   // The voxel objects drawn last frame.
   std::size_t drawn_objects() const { return drawn_objects_; }
 
@@ -153,6 +171,8 @@ class Game {
   Result<void> load();
   void run_script();
   void apply_blast(const ScriptedBlast& blast);
+  void apply_carve(const ScriptedCarve& carve);
+  void apply_clip(const ScriptedClip& clip);
   void expire_projectiles();
   void sync_octrees();
   Result<void> render_frame();
@@ -175,7 +195,7 @@ class Game {
   std::unique_ptr<PhysicsVolumes> bodies_;  // the world's voxel bodies, with a world
   std::vector<ObjectEvent> object_events_;  // reused each frame
   std::size_t loaded_bodies_ = 0;           // voxel bodies the scene put in the world
-  std::size_t next_shot_ = 0, next_blast_ = 0;
+  std::size_t next_shot_ = 0, next_blast_ = 0, next_carve_ = 0, next_clip_ = 0, next_camera_ = 0;
   std::vector<LiveProjectile> projectiles_;
   std::vector<physics::BodyHandle> scratch_bodies_;
   std::vector<physics::ShapeBox> scratch_boxes_;

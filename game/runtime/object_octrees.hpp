@@ -8,16 +8,20 @@
 // publication come from the same snapshot, so what is drawn is always one consistent version
 // of the volume. Workers only read snapshots; Bullet and GL stay on the main thread.
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/octree_builder.hpp"
 #include "object_id.hpp"
+#include "work_unit_runner.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
 namespace rubble::game {
@@ -30,6 +34,27 @@ struct OctreePublication {
   const voxel::Palette* palette = nullptr;         // valid until the next ObjectOctrees call
   voxel::DirtyBox dirty;  // voxels changed since the previous publication (all of it when first)
   bool first = false;     // the object's first publication: create its GPU resources
+};
+
+// What an edited object shows while its octree is rebuilt.
+enum class RebuildStrategy : std::uint8_t {
+  KeepComplete,  // Rubble's default: the previous complete octree until the incremental rebuild is complete
+  Incremental,   // Rubble's incremental rebuild, each level shown as soon as it is complete
+  Study,         // the 2011 study's: a rebuild from scratch, each level shown as it completes, and a
+                 // new edit restarts it
+};
+std::string_view strategy_name(RebuildStrategy s);  // "keep-complete", "incremental", "study"
+std::optional<RebuildStrategy> strategy_from_name(std::string_view name);
+
+struct ObjectOctreesSettings {
+  octree::BuildScheduler::Backend backend = octree::BuildScheduler::Backend::Pool;
+  int threads = 0;                  // worker threads (0 = hardware threads - 1)
+  octree::BuildSettings build;      // every object's octree depth and threshold
+  RebuildStrategy strategy = RebuildStrategy::KeepComplete;
+  // 0: builds run as fast as the workers go (play). N > 0 (replays): each tick the builds in
+  // flight share N work units, so what is published when depends on the replay alone, never
+  // on the machine, the thread count or the pacing.
+  std::uint32_t units_per_tick = 0;
 };
 
 // Counters and delays for the cost report.
@@ -46,6 +71,12 @@ struct OctreeSyncStats {
   std::vector<double> edit_to_complete_ms;
   // Per created object: frames from creation to its first visible level.
   std::vector<int> create_to_first_level_frames;
+  // Per edit: frames from the edit to the first level of its rebuild on screen (the strategies
+  // that show levels; keep-complete shows none before the complete octree).
+  std::vector<int> edit_to_first_level_frames;
+  std::uint64_t builds_completed = 0;
+  std::uint64_t work_units = 0;              // units run (work-unit budget only)
+  std::vector<std::uint64_t> nodes_built_per_frame;  // work-unit budget only, one per collect()
 };
 
 class ObjectOctrees {
@@ -59,6 +90,8 @@ class ObjectOctrees {
   // build: the depth and threshold of every object's octree.
   explicit ObjectOctrees(octree::BuildScheduler::Backend backend = octree::BuildScheduler::Backend::Pool,
                          int threads = 0, const octree::BuildSettings& build = {});
+  explicit ObjectOctrees(const ObjectOctreesSettings& settings);
+  ~ObjectOctrees();
 
   // Where the volumes live (the ObjectRegistry's lookup). Null for an object that is gone.
   using VolumeLookup = std::function<const voxel::MaterialVolume*(ObjectId)>;
@@ -79,19 +112,37 @@ class ObjectOctrees {
 
   // The newest complete octree of the object, or null.
   std::shared_ptr<const octree::Octree> published(ObjectId object) const;
-  // Blocks until every queued build has finished (tests, end of a headless run).
-  void wait_idle() { scheduler_.wait_idle(); }
+  // What the object shows now: its last publication (partial or complete), or null.
+  std::shared_ptr<const octree::Octree> shown(ObjectId object) const;
+  // Every tracked object, in key order, with what it shows (null before its first level).
+  template <class F>
+  void for_each_shown(F&& f) const {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(objects_.size());
+    for (const auto& [k, t] : objects_) keys.push_back(k);
+    std::sort(keys.begin(), keys.end());
+    for (const std::uint64_t k : keys) f(ObjectId::from_key(k), objects_.at(k).shown.get());
+  }
+  // Blocks until every queued build has finished (tests, end of a headless run); with a
+  // work-unit budget, runs the builds in flight to completion.
+  void wait_idle();
   // Blocks until every edit so far is built, those that waited for an old build included;
   // collect() then publishes them.
   void finish(const VolumeLookup& volumes, std::uint64_t frame);
   std::size_t tracked() const { return objects_.size(); }
-  int threads() const { return scheduler_.threads(); }
+  int threads() const;
+  RebuildStrategy strategy() const { return settings_.strategy; }
+  std::uint32_t units_per_tick() const { return settings_.units_per_tick; }
   const OctreeSyncStats& stats() const { return stats_; }
 
  private:
   struct InFlight {
     std::shared_ptr<octree::ProgressiveBuild> build;
     std::shared_ptr<const voxel::Volume8> snapshot;
+    float priority = 0.0f;
+    int published_level = -1;  // of this build's partial publications
+    std::uint64_t first_edit_frame = 0;  // the oldest edit it carries (edit to first level)
+    bool counts_first_level = false;     // an edit's rebuild whose first level is still to show
   };
   struct Edit {
     std::uint64_t version = 0;
@@ -114,6 +165,7 @@ class ObjectOctrees {
     std::vector<Edit> edits_since_complete;
     std::vector<Edit> edits_unshown;
     int published_level = -1;  // of a partial publication; depth once complete
+    std::shared_ptr<const octree::Octree> shown;  // the last publication
     bool ever_published = false;
     bool ever_complete = false;
     std::uint64_t created_frame = 0;
@@ -122,8 +174,15 @@ class ObjectOctrees {
   void take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build, std::uint64_t frame);
   void publish(Tracked& t, const InFlight& from, std::shared_ptr<const octree::Octree> tree,
                std::uint64_t frame);
+  void publish_partial_levels(std::uint64_t frame);
+  std::vector<std::uint64_t> sorted_keys() const;
+  void collect_budgeted(std::uint64_t frame);
+  void start_budgeted_tick();
 
-  octree::BuildScheduler scheduler_;
+  ObjectOctreesSettings settings_;
+  std::unique_ptr<octree::BuildScheduler> scheduler_;  // null with a work-unit budget
+  std::unique_ptr<WorkUnitRunner> runner_;             // with a work-unit budget
+  std::vector<std::pair<std::shared_ptr<octree::ProgressiveBuild>, std::size_t>> tick_nodes_;  // nodes at tick start
   octree::BuildSettings build_settings_;
   std::shared_ptr<const octree::AlphaLut> solid_alpha_;
   std::unordered_map<std::uint64_t, Tracked> objects_;

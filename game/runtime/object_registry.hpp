@@ -26,6 +26,14 @@ class ObjectRegistry {
   std::optional<ObjectId> find(const VolumeSource& source, VolumeSource::Key key) const;
   // Living objects.
   std::size_t size() const { return living_; }
+  // Every living object in id order, with its voxels.
+  template <class F>
+  void for_each(F&& f) const {
+    for (std::uint32_t i = 0; i < slots_.size(); ++i) {
+      const Slot& s = slots_[i];
+      if (s.source != nullptr) f(ObjectId{i, s.generation}, s.source->volume(s.key));
+    }
+  }
 
  private:
   struct Slot {

@@ -1,9 +1,12 @@
 #pragma once
 // StaticObjects: the store of voxel objects that never move or break (a scene's `static`
 // objects, and every object of a scene with nothing that moves, which then makes no physics
-// world). It is a VolumeSource of its own: an object added here is Created once, and never
-// edited or destroyed.
+// world). It is a VolumeSource of its own: an object added here is Created once and never
+// destroyed; nothing in the game breaks it, only a replay's clip (the 2011 study's deformation
+// of a viewed volume) edits it.
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "scene.hpp"
@@ -17,6 +20,11 @@ class StaticObjects final : public VolumeSource {
   void add(SceneObject object);
   std::size_t size() const { return objects_.size(); }
   const SceneObject& object(std::size_t i) const { return objects_[i].object; }
+  // The object of that name, or none.
+  std::optional<std::size_t> find(const std::string& name) const;
+  // Empties the first `percent` of object `i` along `axis` (voxel::clip_along_axis) and
+  // announces the edit. Returns whether any voxel changed.
+  bool clip(std::size_t i, int axis, float percent);
 
   void take_events(std::vector<Event>& out) override;
   const voxel::MaterialVolume* volume(Key key) const override;
@@ -29,6 +37,7 @@ class StaticObjects final : public VolumeSource {
   };
   std::vector<Stored> objects_;
   std::size_t announced_ = 0;  // objects_[announced_..] are not yet Created
+  std::vector<Event> edits_;   // since the last take_events()
 };
 
 // Voxel coordinates -> world for an object placed by its low corner and a yaw about +y.

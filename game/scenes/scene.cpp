@@ -11,7 +11,7 @@
 namespace rubble::game {
 
 bool Scene::needs_physics() const {
-  if (!shots.empty() || !blasts.empty()) return true;
+  if (!shots.empty() || !blasts.empty() || !carves.empty()) return true;
   for (const SceneObject& o : objects)
     if (o.kind == ObjectKind::Prop) return true;
   return false;

@@ -51,6 +51,42 @@ struct ScriptedBlast {
   float impulse = 50.0f;  // N s at the centre, falling off with distance
 };
 
+// A sphere of voxels removed from every object it touches (a replay's `carve`; nothing is pushed).
+struct ScriptedCarve {
+  double time_s = 0.0;
+  glm::dvec3 point{0.0};
+  float radius = 0.2f;
+};
+
+// The 2011 study's deformation (a replay's `clip`): the first `percent` of the named object
+// along `axis` (0 x, 1 y, 2 z) emptied.
+struct ScriptedClip {
+  double time_s = 0.0;
+  std::string object;
+  int axis = 0;
+  float percent = 0.0f;
+};
+
+// A replay's checkpoint: the state hashes its recording saw at the end of tick `tick`.
+struct ReplayCheck {
+  std::int64_t tick = 0;
+  std::uint64_t state = 0, physics = 0, volumes = 0, octrees = 0;
+};
+
+// A replay file's header.
+struct ReplayHeader {
+  std::string scene;         // the scene it plays: a shipped scene's name or a scene file
+  std::uint64_t seed = 0;
+  double tick_hz = 60.0;
+  std::int64_t ticks = 0;    // its length
+  std::string build;         // the build that recorded it (record writes it; optional)
+  std::string scene_hash;    // of the scene and its assets when recorded (optional)
+  // What the checks were recorded with (record writes them): the octree hashes hold for this
+  // rebuild strategy and work-unit budget only.
+  std::string strategy;
+  std::uint32_t octree_budget = 0;
+};
+
 struct SceneCamera {
   glm::vec3 target{0.0f};
   float radius = 3.0f;          // of the scene around the target
@@ -76,6 +112,15 @@ struct Scene {
   std::vector<SceneObject> objects;
   std::vector<ScriptedShot> shots;     // sorted by time
   std::vector<ScriptedBlast> blasts;   // sorted by time
+  std::vector<ScriptedCarve> carves;   // sorted by time
+  std::vector<ScriptedClip> clips;     // sorted by time
+  struct CameraMove {
+    double time_s = 0.0;
+    SceneCamera camera;
+  };
+  std::vector<CameraMove> camera_moves;  // sorted by time
+  std::vector<ReplayCheck> checks;       // sorted by tick
+  ReplayHeader replay;                   // of the replay loaded into the scene, if any
   bool ground = true;
   double duration_s = 8.0;             // a headless run's length
   SceneCamera camera;

@@ -592,9 +592,17 @@ Result<Scene> load_scene_file(const std::filesystem::path& path, const std::file
 // [SECTION] Replays
 //-----------------------------------------------------------------------------
 
+// A 64-bit hash written as 16 hex digits (a checkpoint's).
+static Result<std::uint64_t> parse_hash(const Reader& r, const json& obj, const std::string& path, std::string_view key) {
+  RUBBLE_TRY(const std::string hex, r.string(obj, path, key));
+  const std::string p = Reader::child(path, key);
+  if (hex.empty() || hex.size() > 16 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    return r.fail(p, "expected a hash of 1 to 16 hex digits, got \"", hex, "\"");
+  return std::stoull(hex, nullptr, 16);
+}
+
 Result<void> parse_replay(std::string_view text, std::string_view source, Scene& scene) {
-  std::vector<ScriptedShot> shots;
-  std::vector<ScriptedBlast> blasts;
+  Scene events;  // only its event lists; moved into `scene` once the whole file is good
   double tick_hz = 0.0;
   std::int64_t last_tick = -1;
   std::size_t line_no = 0, begin = 0;
@@ -613,10 +621,23 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
       if (!j.is_object() || !j.contains("rubble_replay"))
         return r.fail("(header)", "the first line must be the header {\"rubble_replay\": 1, \"tick_hz\": 60, ...}, got ",
                       shown(j));
-      RUBBLE_TRY_VOID(r.only_keys(j, "", {"rubble_replay", "scene", "seed", "tick_hz", "ticks", "build", "scene_hash"}));
+      RUBBLE_TRY_VOID(r.only_keys(j, "", {"rubble_replay", "scene", "seed", "tick_hz", "ticks", "build", "scene_hash",
+                                          "strategy", "octree_budget"}));
       RUBBLE_TRY(const int version, r.integer(j, "", "rubble_replay", 1, 1 << 20));
       if (version != 1) return r.fail("rubble_replay", "version ", version, " is not supported (this build reads 1)");
       RUBBLE_TRY(tick_hz, r.number(j, "", "tick_hz", 1.0, 10000.0));
+      ReplayHeader& h = events.replay;
+      h.tick_hz = tick_hz;
+      RUBBLE_TRY(h.scene, r.string(j, "", "scene", std::string()));
+      RUBBLE_TRY(const double seed, r.number(j, "", "seed", 0.0, 9.007199254740992e15, 0.0));
+      h.seed = static_cast<std::uint64_t>(seed);
+      RUBBLE_TRY(const int ticks, r.integer(j, "", "ticks", 0, 1 << 30, 0));
+      h.ticks = ticks;
+      RUBBLE_TRY(h.build, r.string(j, "", "build", std::string()));
+      RUBBLE_TRY(h.scene_hash, r.string(j, "", "scene_hash", std::string()));
+      RUBBLE_TRY(h.strategy, r.string(j, "", "strategy", std::string()));
+      RUBBLE_TRY(const int budget, r.integer(j, "", "octree_budget", 0, 1 << 24, 0));
+      h.octree_budget = static_cast<std::uint32_t>(budget);
       header = true;
       continue;
     }
@@ -624,16 +645,17 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
     if (tick < last_tick) return r.fail("tick", "events must be in tick order: ", tick, " after ", last_tick);
     last_tick = tick;
     const double t = tick / tick_hz;
+    if (!j.is_object() || j.size() != 2)
+      return r.fail("(event)", "expected {\"tick\": N, KIND: {...}} with one of fire, blast, carve, clip, camera, check; got ",
+                    shown(j));
     if (const json* fire = r.find(j, "fire")) {
-      RUBBLE_TRY_VOID(r.only_keys(j, "", {"tick", "fire"}));
       RUBBLE_TRY_VOID(r.only_keys(*fire, "fire", {"from", "to", "speed"}));
       RUBBLE_TRY(const glm::dvec3 from, r.vec3(*fire, "fire", "from", 1e5));
       RUBBLE_TRY(const glm::dvec3 to, r.vec3(*fire, "fire", "to", 1e5));
       RUBBLE_TRY(const double speed, r.number(*fire, "fire", "speed", 0.1, 1e4));
       if (glm::length(to - from) < 1e-6) return r.fail("fire.to", "must differ from fire.from");
-      shots.push_back({t, from, glm::vec3(glm::normalize(to - from) * speed)});
+      events.shots.push_back({t, from, glm::vec3(glm::normalize(to - from) * speed)});
     } else if (const json* blast = r.find(j, "blast")) {
-      RUBBLE_TRY_VOID(r.only_keys(j, "", {"tick", "blast"}));
       RUBBLE_TRY_VOID(r.only_keys(*blast, "blast", {"at", "radius", "impulse"}));
       ScriptedBlast b;
       b.time_s = t;
@@ -642,14 +664,66 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
       RUBBLE_TRY(const double impulse, r.number(*blast, "blast", "impulse", 0.0, 1e6, b.impulse));
       b.radius = static_cast<float>(radius);
       b.impulse = static_cast<float>(impulse);
-      blasts.push_back(b);
+      events.blasts.push_back(b);
+    } else if (const json* carve = r.find(j, "carve")) {
+      RUBBLE_TRY_VOID(r.only_keys(*carve, "carve", {"at", "radius"}));
+      ScriptedCarve c;
+      c.time_s = t;
+      RUBBLE_TRY(c.point, r.vec3(*carve, "carve", "at", 1e5));
+      RUBBLE_TRY(const double radius, r.number(*carve, "carve", "radius", 1e-3, 100.0));
+      c.radius = static_cast<float>(radius);
+      events.carves.push_back(c);
+    } else if (const json* clip = r.find(j, "clip")) {
+      RUBBLE_TRY_VOID(r.only_keys(*clip, "clip", {"object", "axis", "percent"}));
+      ScriptedClip c;
+      c.time_s = t;
+      RUBBLE_TRY(c.object, r.string(*clip, "clip", "object"));
+      RUBBLE_TRY(const std::string axis, r.string(*clip, "clip", "axis"));
+      if (axis != "x" && axis != "y" && axis != "z")
+        return r.fail("clip.axis", "expected \"x\", \"y\" or \"z\", got \"", axis, "\"");
+      c.axis = axis[0] - 'x';
+      RUBBLE_TRY(const double percent, r.number(*clip, "clip", "percent", 0.0, 100.0));
+      c.percent = static_cast<float>(percent);
+      events.clips.push_back(c);
+    } else if (const json* camera = r.find(j, "camera")) {
+      RUBBLE_TRY(const SceneCamera cam, parse_camera(r, *camera, "camera"));
+      events.camera_moves.push_back({t, cam});
+    } else if (const json* check = r.find(j, "check")) {
+      RUBBLE_TRY_VOID(r.only_keys(*check, "check", {"state", "physics", "volumes", "octrees"}));
+      ReplayCheck c;
+      c.tick = tick;
+      RUBBLE_TRY(c.state, parse_hash(r, *check, "check", "state"));
+      RUBBLE_TRY(c.physics, parse_hash(r, *check, "check", "physics"));
+      RUBBLE_TRY(c.volumes, parse_hash(r, *check, "check", "volumes"));
+      RUBBLE_TRY(c.octrees, parse_hash(r, *check, "check", "octrees"));
+      events.checks.push_back(c);
     } else {
-      return r.fail("(event)", "expected a \"fire\" or \"blast\" event, got ", shown(j));
+      return r.fail("(event)", "expected one of fire, blast, carve, clip, camera, check beside \"tick\", got ", shown(j));
     }
   }
   if (!header) return make_error(source, ": empty replay (the first line is the header {\"rubble_replay\": 1, ...})");
-  scene.shots = std::move(shots);
-  scene.blasts = std::move(blasts);
+  // Clips name objects: they must be the scene's (its static ones: the study's deformation
+  // of a viewed volume; walls and props break by carves, shots and blasts).
+  events.objects.swap(scene.objects);
+  const bool physics = events.needs_physics();
+  events.objects.swap(scene.objects);
+  for (const ScriptedClip& c : events.clips) {
+    const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                 [&](const SceneObject& o) { return o.volume.name == c.object; });
+    if (it == scene.objects.end())
+      return make_error(source, ": clip at ", c.time_s * tick_hz, ": no object named \"", c.object, "\" in scene '",
+                        scene.name, "'");
+    if (it->kind != ObjectKind::Static && physics)
+      return make_error(source, ": clip at ", c.time_s * tick_hz, ": \"", c.object,
+                        "\" is a physics object; clips edit static objects (break walls and props with carve)");
+  }
+  scene.shots = std::move(events.shots);
+  scene.blasts = std::move(events.blasts);
+  scene.carves = std::move(events.carves);
+  scene.clips = std::move(events.clips);
+  scene.camera_moves = std::move(events.camera_moves);
+  scene.checks = std::move(events.checks);
+  scene.replay = std::move(events.replay);
   return success();
 }
 

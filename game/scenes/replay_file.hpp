@@ -1,0 +1,22 @@
+#pragma once
+// Replay files (JSON lines, docs/formats.md): the scene a replay names, loaded with the
+// replay's events in place of its own, and the writer `rubble record` uses. The reader is
+// parse_replay in scene_file.hpp.
+
+#include <filesystem>
+#include <string>
+
+#include "rubble/core/result.hpp"
+#include "scene.hpp"
+
+namespace rubble::game {
+
+// The scene the replay's header names (a shipped scene, or a scene file relative to the
+// replay's folder), with the replay's events and checks instead of its own.
+Result<Scene> load_replay_scene(const std::filesystem::path& replay, const std::filesystem::path& data_dir);
+
+// A replay's text: `header` as the first line, then every event and check of `events` merged
+// in tick order (ticks = time_s * tick_hz, rounded). Checks come last in their tick.
+std::string replay_text(const ReplayHeader& header, const Scene& events);
+
+}  // namespace rubble::game
