@@ -4,6 +4,11 @@ rubble_add_test(rubble_game_tests integration
   SOURCES runtime_test.cpp scenes_test.cpp
   DEPENDS rubble_runtime)
 
+# The replay report's statistics and files, from hand-built runs (no scene, no GPU).
+rubble_add_test(rubble_replay_report_tests unit
+  SOURCES replay_report_test.cpp
+  DEPENDS rubble_bench rubble_runtime)
+
 # The stability suite's scenarios as shipped scenes, judged by its criteria (label `stability`);
 # the pyramid (7 s in release, far longer under the sanitizers) is its own binary labelled `slow` too.
 rubble_add_test(rubble_stability_scene_tests stability
