@@ -77,6 +77,22 @@ std::vector<std::int32_t> decode_leaves(const Octree& tree) {
   return out;
 }
 
+std::vector<std::uint8_t> drawn_voxels(const Octree& tree) {
+  const glm::ivec3 d = tree.dims;
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(d.x) * d.y * d.z, 0);
+  for_each_node(tree, [&](const NodeRecord& r) {
+    const bool block = !tree.complete && r.level == tree.ready_level;
+    if (r.subdivided && !block) return;
+    if (r.level == 0 && !tree.root_filled) return;  // every other node exists because it holds content
+    const int size = tree.side() >> r.level;
+    const glm::ivec3 lo = r.cell * size, hi = glm::min(lo + size, d);
+    for (int z = lo.z; z < hi.z; ++z)
+      for (int y = lo.y; y < hi.y; ++y)
+        for (int x = lo.x; x < hi.x; ++x) out[(static_cast<std::size_t>(z) * d.y + y) * d.x + x] = 1;
+  });
+  return out;
+}
+
 std::vector<NodeRecord> node_records(const Octree& tree) {
   std::vector<NodeRecord> out;
   for_each_node(tree, [&](const NodeRecord& r) { out.push_back(r); });

@@ -124,6 +124,7 @@ void Game::fire(glm::dvec3 from, glm::vec3 velocity) {
   p.linear_velocity = velocity;
   projectiles_.push_back({simulation_.world().add_projectile(p), scene_time()});
   ++counters_.shots;
+  played_.shots.push_back({scene_time(), from, velocity});
 }
 
 void Game::run_script() {
@@ -148,6 +149,7 @@ void Game::run_script() {
 void Game::apply_carve(const ScriptedCarve& carve) {
   physics::PhysicsWorld& w = simulation_.world();
   ++counters_.carves;
+  played_.carves.push_back({scene_time(), carve.point, carve.radius});
   w.living_bodies(scratch_bodies_);
   for (const physics::BodyHandle h : scratch_bodies_) {
     const voxel::MaterialVolume* v = w.volume(h);
@@ -164,12 +166,14 @@ void Game::apply_clip(const ScriptedClip& clip) {
   const auto i = statics_.find(clip.object);
   if (!i) return;  // the replay parser checked the name against the scene
   ++counters_.clips;
+  played_.clips.push_back({scene_time(), clip.object, clip.axis, clip.percent});
   statics_.clip(*i, clip.axis, clip.percent);
 }
 
 void Game::apply_blast(const ScriptedBlast& blast) {
   physics::PhysicsWorld& w = simulation_.world();
   ++counters_.blasts;
+  played_.blasts.push_back({scene_time(), blast.point, blast.radius, blast.impulse});
   w.living_bodies(scratch_bodies_);
   for (const physics::BodyHandle h : scratch_bodies_) {
     const physics::BodyState s = w.state(h);

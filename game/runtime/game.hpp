@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,7 @@ class Game {
   bool has_physics() const { return simulation_.has_world(); }
   bool has_renderer() const { return renderer_ != nullptr; }
   const Renderer* renderer() const { return renderer_.get(); }
+  Renderer* renderer() { return renderer_.get(); }
   render::GlContext* gl_context();
   const render::GlContext* gl_context() const;
 
@@ -163,6 +165,11 @@ class Game {
   // the GL programs, the objects and their textures (so far).
   CreatedSubsystems created() const;
   StateHashes hashes() const;
+  // Every shot, blast, carve and clip the game has run so far, scripted or the player's, at
+  // the scene time it ran (what `record` writes); only the event lists are filled.
+  const Scene& played() const { return played_; }
+  // The object events of the last frame (creations, edits, removals), in order.
+  std::span<const ObjectEvent> frame_events() const { return object_events_; }
   // The voxel objects drawn last frame.
   std::size_t drawn_objects() const { return drawn_objects_; }
 
@@ -195,6 +202,7 @@ class Game {
   std::unique_ptr<PhysicsVolumes> bodies_;  // the world's voxel bodies, with a world
   std::vector<ObjectEvent> object_events_;  // reused each frame
   std::size_t loaded_bodies_ = 0;           // voxel bodies the scene put in the world
+  Scene played_;
   std::size_t next_shot_ = 0, next_blast_ = 0, next_carve_ = 0, next_clip_ = 0, next_camera_ = 0;
   std::vector<LiveProjectile> projectiles_;
   std::vector<physics::BodyHandle> scratch_bodies_;

@@ -14,17 +14,17 @@
 namespace rubble::game {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 json vec(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
 
-std::string hex(std::uint64_t h) {
+}  // namespace
+
+std::string hash_hex(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
-
-}  // namespace
 
 Result<Scene> load_replay_scene(const std::filesystem::path& replay, const std::filesystem::path& data_dir) {
   RUBBLE_TRY(const auto bytes, read_file_bytes(replay, 64u << 20));
@@ -91,8 +91,8 @@ std::string replay_text(const ReplayHeader& h, const Scene& e) {
     const ReplayCheck& c = e.checks[i];
     lines.push_back({c.tick, 5, i,
                      {{"tick", c.tick},
-                      {"check", {{"state", hex(c.state)}, {"physics", hex(c.physics)}, {"volumes", hex(c.volumes)},
-                                 {"octrees", hex(c.octrees)}}}}});
+                      {"check", {{"state", hash_hex(c.state)}, {"physics", hash_hex(c.physics)}, {"volumes", hash_hex(c.volumes)},
+                                 {"octrees", hash_hex(c.octrees)}}}}});
   }
   std::stable_sort(lines.begin(), lines.end(), [](const Line& a, const Line& b) {
     return a.tick != b.tick ? a.tick < b.tick : a.order != b.order ? a.order < b.order : a.index < b.index;

@@ -4,6 +4,7 @@
 // parse_replay in scene_file.hpp.
 
 #include <filesystem>
+#include <cstdint>
 #include <string>
 
 #include "rubble/core/result.hpp"
@@ -18,5 +19,8 @@ Result<Scene> load_replay_scene(const std::filesystem::path& replay, const std::
 // A replay's text: `header` as the first line, then every event and check of `events` merged
 // in tick order (ticks = time_s * tick_hz, rounded). Checks come last in their tick.
 std::string replay_text(const ReplayHeader& header, const Scene& events);
+
+// A hash as a check line writes it: 16 lower-case hex digits.
+std::string hash_hex(std::uint64_t hash);
 
 }  // namespace rubble::game

@@ -9,6 +9,8 @@
 #include "rubble/octree/error_metrics.hpp"
 #include "rubble/octree/inspect.hpp"
 #include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/alpha_reader.hpp"
+#include "rubble/octree/progressive_build.hpp"
 #include "symmetric_shapes.hpp"
 
 namespace rubble::octree {
@@ -173,6 +175,49 @@ TEST(ExactOctree, DepthCapIsLossyAndMeasured) {
   const auto errors = error_per_depth(v, lut, full);
   EXPECT_GT(errors[3].misclassified_voxels, 0u);
   EXPECT_EQ(errors.back().misclassified_voxels, 0u);
+}
+
+// What a tree draws: a complete tree exactly the volume's solid voxels; each published level of
+// a progressive build the blocks of that level's cells that hold content (so coarser levels
+// cover more, and every level covers the solid voxels).
+TEST(ExactOctree, DrawnVoxelsOfCompleteAndPartialTrees) {
+  const AlphaLut lut = AlphaLut::solid8();
+  const auto v = test::shape_volume(test::symmetric_shapes().front(), 40);  // the ball, 40^3 in a 64^3 tree
+  const auto solid = [&](std::size_t i) { return v.data()[i] != 0; };
+  const Octree full = build_octree(v, lut, {});
+  const auto drawn = drawn_voxels(full);
+  ASSERT_EQ(drawn.size(), v.data().size());
+  for (std::size_t i = 0; i < drawn.size(); ++i) ASSERT_EQ(drawn[i] != 0, solid(i)) << i;
+
+  auto reader = std::make_shared<SnapshotAlphaReader<std::uint8_t>>(std::make_shared<const voxel::Volume8>(v),
+                                                                   std::make_shared<const AlphaLut>(lut));
+  ProgressiveBuild build(reader, BuildSettings{}, ProgressiveSettings{.voxels_per_unit = 512, .cells_per_unit = 64, .nodes_per_unit = 8});
+  int last_level = -1;
+  std::size_t last_count = drawn.size() + 1;
+  while (build.step()) {
+    const auto t = build.latest();
+    if (!t || t->complete || t->ready_level == last_level) continue;
+    last_level = t->ready_level;
+    const auto partial = drawn_voxels(*t);
+    const int size = t->side() >> t->ready_level;
+    std::size_t count = 0;
+    for (int z = 0; z < v.dims().z; ++z)
+      for (int y = 0; y < v.dims().y; ++y)
+        for (int x = 0; x < v.dims().x; ++x) {
+          // Expected: the voxel's level-k cell holds a solid voxel.
+          const glm::ivec3 lo = glm::ivec3(x, y, z) / size * size, hi = glm::min(lo + size, v.dims());
+          bool any = false;
+          for (int cz = lo.z; cz < hi.z && !any; ++cz)
+            for (int cy = lo.y; cy < hi.y && !any; ++cy)
+              for (int cx = lo.x; cx < hi.x && !any; ++cx) any = v.get(cx, cy, cz) != 0;
+          const std::size_t i = (static_cast<std::size_t>(z) * v.dims().y + y) * v.dims().x + x;
+          ASSERT_EQ(partial[i] != 0, any) << "level " << t->ready_level << " voxel " << x << "," << y << "," << z;
+          count += partial[i];
+        }
+    EXPECT_LE(count, last_count) << "a finer level never draws more";
+    last_count = count;
+  }
+  EXPECT_GT(last_level, 1);
 }
 
 }  // namespace

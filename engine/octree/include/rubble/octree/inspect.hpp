@@ -46,6 +46,11 @@ inline constexpr std::int32_t kEmptyVoxel = -1;
 inline constexpr std::int32_t kBrickVoxel = -2;
 std::vector<std::int32_t> decode_leaves(const Octree& tree);
 
+// Which voxels the tree draws, one byte per voxel (1: filled, same order as decode_leaves): a
+// complete tree's filled leaves; a partial one (a progressive build's levels so far) also
+// draws every node of its ready level as one block, as the ray caster does.
+std::vector<std::uint8_t> drawn_voxels(const Octree& tree);
+
 // Sorted records of every node.
 std::vector<NodeRecord> node_records(const Octree& tree);
 // Sorted records of the seed octree; averages of levels >= blank_from_level become -1 (pass

@@ -1,0 +1,244 @@
+// `rubble replay FILE` and `rubble record --scene S --out FILE`: scripted replays played
+// deterministically, verified against their checks, measured and reported (docs/replay.md).
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "benchmarks.hpp"
+#include "options.hpp"
+#include "replay_checks.hpp"
+#include "replay_file.hpp"
+#include "replay_report.hpp"
+#include "replay_run.hpp"
+#include "rubble/core/file.hpp"
+#include "rubble/core/hash.hpp"
+#include "scene_file.hpp"
+
+namespace rubble::game {
+namespace {
+
+int fail(const char* command, const std::string& message) {
+  std::fprintf(stderr, "rubble %s: %s\n", command, message.c_str());
+  return 1;
+}
+
+// A content hash of what a scene loads (every object's voxels, palette and placement), so a
+// replay can say when its scene changed since it was recorded.
+std::string scene_content_hash(const Scene& s) {
+  StateHasher h;
+  for (const SceneObject& o : s.objects) {
+    h.add_bytes(o.volume.name.data(), o.volume.name.size());
+    h.add(o.kind);
+    h.add(o.position);
+    h.add(o.yaw_degrees);
+    h.add(o.voxel_size);
+    h.add(o.volume.indices.dims());
+    h.add_span(std::span<const std::uint8_t>(o.volume.indices.data()));
+    h.add(o.volume.palette.colours);
+  }
+  return hash_hex(h.digest());
+}
+
+const std::map<std::string, RebuildStrategy>& strategy_names() {
+  static const std::map<std::string, RebuildStrategy> names{
+      {"keep-complete", RebuildStrategy::KeepComplete}, {"incremental", RebuildStrategy::Incremental},
+      {"study", RebuildStrategy::Study}};
+  return names;
+}
+
+struct ReplayOptions {
+  std::string file, data_dir, report_dir, size = "320x240", strategy;
+  bool headless = false, paced = false, timedemo = false, verify = false, no_render = false, quiet = false;
+  bool measure_error = false;
+  int threads = 0, warmup = 30;
+  std::uint32_t budget = 0;
+};
+
+// One play of the replay with `strategy`, its progress on one line.
+Result<ReplayPlay> play_once(const ReplayOptions& o, RebuildStrategy strategy, std::uint32_t budget, bool compare_octrees) {
+  RUBBLE_TRY(Scene scene, load_replay_scene(o.file, data_dir_from(o.data_dir)));
+  RUBBLE_TRY(const glm::ivec2 size, parse_size(o.size));
+  ReplayPlayOptions p;
+  p.pacing = o.paced ? Pacing::Paced : Pacing::Timedemo;
+  p.threads = o.threads;
+  p.strategy = strategy;
+  p.octree_budget = budget;
+  p.render = !o.no_render;
+  p.size = size;
+  p.measure_error = o.measure_error;
+  p.compare_octrees = compare_octrees;
+  const std::string label(strategy_name(strategy));
+  if (!o.quiet)
+    p.progress = [&](std::int64_t tick, std::int64_t ticks) {
+      if (tick % 60 == 0 || tick == ticks) {
+        std::printf("\r  %s: tick %lld/%lld", label.c_str(), static_cast<long long>(tick), static_cast<long long>(ticks));
+        std::fflush(stdout);
+      }
+    };
+  auto play = play_replay(std::move(scene), p);
+  if (!o.quiet) std::printf("\n");
+  return play;
+}
+
+int run_replay(const ReplayOptions& o) {
+  if (o.paced && o.timedemo) return fail("replay", "--paced and --timedemo exclude each other");
+  Scene header_only;
+  {
+    auto probe = load_replay_scene(o.file, data_dir_from(o.data_dir));
+    if (!probe) return fail("replay", probe.error().message);
+    header_only.replay = probe.value().replay;
+    if (!header_only.replay.scene_hash.empty() && header_only.replay.scene_hash != scene_content_hash(probe.value()))
+      std::printf("rubble replay: warning: the scene's content changed since this replay was recorded; its checks "
+                  "may not match\n");
+  }
+  const ReplayHeader& h = header_only.replay;
+  // The checks hold for the strategy and budget they were recorded with.
+  const RebuildStrategy recorded = strategy_from_name(h.strategy).value_or(RebuildStrategy::KeepComplete);
+  const std::uint32_t budget = o.budget > 0 ? o.budget : h.octree_budget > 0 ? h.octree_budget : kDefaultOctreeBudget;
+  std::vector<RebuildStrategy> strategies;
+  if (o.strategy == "all")
+    strategies = {RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
+  else
+    strategies = {o.strategy.empty() ? recorded : strategy_names().at(o.strategy)};
+  std::printf("rubble replay: %s (scene '%s', %lld ticks), %s, octree budget %u units a tick, strategy %s%s\n",
+              o.file.c_str(), h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo",
+              budget, o.strategy.empty() ? std::string(strategy_name(recorded)).c_str() : o.strategy.c_str(),
+              o.no_render ? ", no renderer" : "");
+  std::vector<ReplayPlay> plays;
+  for (RebuildStrategy s : strategies) {
+    const bool comparable = s == recorded && budget == (h.octree_budget > 0 ? h.octree_budget : kDefaultOctreeBudget);
+    auto play = play_once(o, s, budget, comparable);
+    if (!play) return fail("replay", play.error().message);
+    plays.push_back(std::move(play).value());
+  }
+  const ReplayPlay& main = plays.front();
+  const auto& costs = main.game->costs();
+  const SeriesSummary f = summarise(costs.frame_ms());
+  std::printf("frames %zu: frame median %.2f ms, p99 %.2f ms, max %.2f ms, %zu over 16.67 ms\n", costs.frames(), f.median,
+              f.p99, f.max, f.over_budget);
+  std::printf("checks: %d of %d matched; final state hash %s\n", main.checks_ok, main.checks_compared,
+              main.checks.empty() ? "-" : hash_hex(main.checks.back().state).c_str());
+  int status = 0;
+  if (main.first_mismatch) {
+    const ReplayMismatch& m = *main.first_mismatch;
+    std::printf("first mismatch: tick %lld, %s hash %s (recorded %s)\n", static_cast<long long>(m.tick), m.subsystem.c_str(),
+                hash_hex(m.got).c_str(), hash_hex(m.expected).c_str());
+    if (o.verify) {
+      std::fprintf(stderr, "rubble replay: verify failed: the %s state diverged at tick %lld\n", m.subsystem.c_str(),
+                   static_cast<long long>(m.tick));
+      status = 3;
+    }
+  } else if (o.verify && main.checks_compared == 0) {
+    std::fprintf(stderr, "rubble replay: --verify: the replay has no check lines (record writes them)\n");
+    status = 3;
+  } else if (o.verify) {
+    std::printf("verify: every check matched\n");
+  }
+  if (!o.report_dir.empty()) {
+    ReplayRun run = replay_run_of(main, o.file, o.paced ? Pacing::Paced : Pacing::Timedemo,
+                                  static_cast<std::size_t>(std::max(0, o.warmup)));
+    run.error_vs_time.clear();
+    for (const ReplayPlay& p : plays)
+      if (o.measure_error) run.error_vs_time.push_back(p.error);
+    if (auto ok = write_replay_report(run, o.report_dir); !ok) return fail("replay", ok.error().message);
+    std::printf("wrote %s/report.md (summary.json, frames.csv, plots)\n", o.report_dir.c_str());
+  }
+  return status;
+}
+
+struct RecordOptions {
+  std::string scene = "demo", out, from, data_dir, strategy = "keep-complete";
+  std::int64_t ticks = -1;
+  std::uint32_t budget = kDefaultOctreeBudget;
+  int threads = 0;
+};
+
+int run_record(const RecordOptions& o) {
+  const auto data = data_dir_from(o.data_dir);
+  // The session: the scene's scripted replay (or another replay's events), played headless;
+  // what the game ran is what is written.
+  auto scene = o.from.empty() ? make_scene(o.scene, data) : load_replay_scene(o.from, data);
+  if (!scene) return fail("record", scene.error().message);
+  ReplayHeader h;
+  h.scene = o.from.empty() ? o.scene : scene.value().replay.scene;
+  h.seed = scene.value().replay.seed;
+  h.tick_hz = 60.0;
+  h.build = "rubble 0.1.0 (" __DATE__ ")";
+  h.scene_hash = scene_content_hash(scene.value());
+  h.strategy = o.strategy;
+  h.octree_budget = o.budget;
+  ReplayPlayOptions p;
+  p.render = false;
+  p.threads = o.threads;
+  p.strategy = strategy_names().at(o.strategy);
+  p.octree_budget = o.budget;
+  p.ticks = o.ticks;
+  auto session = play_replay(std::move(scene).value(), p);
+  if (!session) return fail("record", session.error().message);
+  h.ticks = session.value().ticks;
+  // The checks come from playing the written events back exactly as `replay` will.
+  const std::filesystem::path out(o.out);
+  if (auto ok = write_file_text(out, replay_text(h, session.value().game->played())); !ok)
+    return fail("record", ok.error().message);
+  auto again = load_replay_scene(out, data);
+  if (!again) return fail("record", again.error().message);
+  p.ticks = h.ticks;
+  auto checked = play_replay(std::move(again).value(), p);
+  if (!checked) return fail("record", checked.error().message);
+  Scene events = checked.value().game->played();
+  events.checks = checked.value().checks;
+  if (auto ok = write_file_text(out, replay_text(h, events)); !ok) return fail("record", ok.error().message);
+  std::printf("rubble record: wrote %s: %zu shots, %zu blasts, %zu carves, %zu clips, %zu checks over %lld ticks\n",
+              o.out.c_str(), events.shots.size(), events.blasts.size(), events.carves.size(), events.clips.size(),
+              events.checks.size(), static_cast<long long>(h.ticks));
+  return 0;
+}
+
+}  // namespace
+
+void register_replay_commands(CLI::App& app) {
+  auto r = std::make_shared<ReplayOptions>();
+  CLI::App* replay = app.add_subcommand("replay", "Play a replay file deterministically: verify its checks, measure, report");
+  replay->add_option("file", r->file, "The replay (.jsonl)")->required()->check(CLI::ExistingFile);
+  replay->add_flag("--headless", r->headless, "Never open a window (replays always run headless for now)");
+  replay->add_flag("--paced", r->paced, "Run at 60 Hz against the frame budget (workers compete with the main thread)");
+  replay->add_flag("--timedemo", r->timedemo, "Run as fast as it goes (the default)");
+  replay->add_option("--threads", r->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
+  replay->add_option("--strategy", r->strategy,
+                     "Rebuild strategy: keep-complete, incremental, study, or all (one run each; default: the "
+                     "replay's)")
+      ->check(CLI::IsMember({"keep-complete", "incremental", "study", "all"}));
+  replay->add_option("--octree-budget", r->budget, "Octree work units per tick (default: the replay's, else " +
+                                                       std::to_string(kDefaultOctreeBudget) + ")")
+      ->check(CLI::PositiveNumber);
+  replay->add_option("--report", r->report_dir, "Write summary.json, frames.csv, plots and report.md here");
+  replay->add_flag("--verify", r->verify, "Exit 3 unless every check line matches (names the first tick and subsystem)");
+  replay->add_flag("--no-render", r->no_render, "No renderer: simulation and octrees only");
+  replay->add_flag("--measure-error", r->measure_error,
+                   "Error against run time after each deformation of a large object (renders each one twice a frame)");
+  replay->add_option("--size", r->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  replay->add_option("--warmup", r->warmup, "Frames left out of the statistics")->capture_default_str()->check(CLI::NonNegativeNumber);
+  replay->add_flag("--quiet", r->quiet, "No progress line");
+  add_data_option(replay, r->data_dir);
+  replay->callback([r] { exit_code() = run_replay(*r); });
+
+  auto c = std::make_shared<RecordOptions>();
+  CLI::App* record = app.add_subcommand("record", "Record a replay file with checks: a scene's scripted session, headless");
+  record->add_option("--scene", c->scene, "The scene (its own replay is the session)")->capture_default_str();
+  record->add_option("--from", c->from, "Re-record another replay's events (and its scene) instead")->check(CLI::ExistingFile);
+  record->add_option("--out", c->out, "The replay to write (.jsonl)")->required();
+  record->add_option("--ticks", c->ticks, "Length (default: the scene's or the replay's)")->check(CLI::PositiveNumber);
+  record->add_option("--octree-budget", c->budget, "Octree work units per tick the checks hold for")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  record->add_option("--strategy", c->strategy, "Rebuild strategy the checks hold for")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"keep-complete", "incremental", "study"}));
+  record->add_option("--threads", c->threads, "Octree worker threads (the checks do not depend on it)");
+  add_data_option(record, c->data_dir);
+  record->callback([c] { exit_code() = run_record(*c); });
+}
+
+}  // namespace rubble::game
