@@ -233,6 +233,51 @@ def blast_scene(assets):
         {"target": [0, 1, 0], "radius_m": 6, "azimuth_deg": 20, "elevation_deg": 25, "distance_m": 24}, objects))
 
 
+def write_events(assets, name, ticks, events):
+    """A hand-written replay (events only): `tools/record_replays` adds its checks."""
+    events.sort(key=lambda e: e["tick"])
+    path = os.path.join(assets, "replays", name + ".jsonl")
+    with open(path, "w") as f:
+        f.write(json.dumps({"rubble_replay": 1, "scene": name, "seed": 1, "tick_hz": TICK_HZ, "ticks": ticks}) + "\n")
+        for e in events:
+            f.write(json.dumps(e) + "\n")
+    print("make_scenes: wrote %s (%d events)" % (path, len(events)))
+
+
+def orbit(tick, target, radius, azimuth, elevation, distance):
+    return {"tick": tick, "camera": {"target": target, "radius_m": radius, "azimuth_deg": azimuth,
+                                     "elevation_deg": elevation, "distance_m": distance}}
+
+
+def viewer_replay(assets):
+    # The study's deformation: the brain clipped along x, 5 % more every 20 ticks up to 60 %,
+    # the camera turning slowly round it.
+    events = [{"tick": 20 * (k + 1), "clip": {"object": "brain", "axis": "x", "percent": 5 * (k + 1)}} for k in range(12)]
+    events += [orbit(10 * k, [0.985, 1.165, 0.945], 1.8, 35 + 2 * k, 20, 3.6) for k in range(1, 27)]
+    write_events(assets, "viewer", 270, events)
+
+
+def study_replay(assets):
+    # Each of the study's three data sets clipped along x in turn, 10 % steps.
+    events = []
+    for i, name in enumerate(("nucleon", "fuel", "bonsai")):
+        for k in range(5):
+            events.append({"tick": 10 + 60 * i + 10 * k, "clip": {"object": name, "axis": "x", "percent": 10 * (k + 1)}})
+    write_events(assets, "study", 200, events)
+
+
+def gallery_replay(assets):
+    # Nothing moves: a turn of the camera round the three models.
+    write_events(assets, "gallery", 240, [orbit(6 * k, [0, 1, 0], 3, 30 + 9 * k, 20, 5.4) for k in range(1, 40)])
+
+
+def stability_replays(assets):
+    # The stability scenes play without events: their replays are their checks, so a change
+    # to the physics shows as a hash that no longer matches. The pyramid's is short (1240 bodies).
+    for name, ticks in (("crate_stack", 600), ("box_pyramid", 120), ("heavy_on_light", 240), ("blast", 180)):
+        write_events(assets, name, ticks, [])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     here = os.path.dirname(os.path.abspath(__file__))
@@ -246,6 +291,10 @@ def main():
     box_pyramid(args.assets)
     heavy_on_light(args.assets)
     blast_scene(args.assets)
+    viewer_replay(args.assets)
+    study_replay(args.assets)
+    gallery_replay(args.assets)
+    stability_replays(args.assets)
 
 
 if __name__ == "__main__":

@@ -118,6 +118,11 @@ int run_replay(const ReplayOptions& o) {
   const SeriesSummary f = summarise(costs.frame_ms());
   std::printf("frames %zu: frame median %.2f ms, p99 %.2f ms, max %.2f ms, %zu over 16.67 ms\n", costs.frames(), f.median,
               f.p99, f.max, f.over_budget);
+  const OctreeSyncStats& os = main.game->octrees().stats();
+  if (os.work_units > 0)
+    std::printf("octree work: %llu units in %.1f ms of worker time (%.1f us a unit, %.2f ms a tick)\n",
+                static_cast<unsigned long long>(os.work_units), os.work_ms, 1000.0 * os.work_ms / static_cast<double>(os.work_units),
+                os.work_ms / static_cast<double>(std::max<std::size_t>(1, costs.frames())));
   std::printf("checks: %d of %d matched; final state hash %s\n", main.checks_ok, main.checks_compared,
               main.checks.empty() ? "-" : hash_hex(main.checks.back().state).c_str());
   int status = 0;

@@ -21,7 +21,9 @@
 namespace rubble::game {
 
 // Work units (ProgressiveSettings: about 8K voxels, 4K cells or 256 nodes each) the octree
-// jobs get a tick unless told otherwise: about 4 ms of one core here (2026-12, docs/replay.md).
+// jobs get a tick unless told otherwise: about 1 ms of one core here (a unit took 4 to 11 us in
+// the courtyard and viewer replays, 2026-12-15, docs/replay.md), so it fits a 60 Hz frame with
+// room to spare, and a large object still takes frames to rebuild (the strategies differ).
 inline constexpr std::uint32_t kDefaultOctreeBudget = 96;
 
 enum class Pacing { Timedemo, Paced };  // as fast as it goes, or at 60 Hz against the frame budget

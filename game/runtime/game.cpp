@@ -133,6 +133,8 @@ void Game::run_script() {
     while (next_shot_ < scene_.shots.size() && scene_.shots[next_shot_].time_s <= t) {
       const ScriptedShot& s = scene_.shots[next_shot_++];
       fire(s.from, s.velocity);
+      played_.shots.back().to = s.to;  // as the replay named it
+      played_.shots.back().speed = s.speed;
     }
     while (next_blast_ < scene_.blasts.size() && scene_.blasts[next_blast_].time_s <= t)
       apply_blast(scene_.blasts[next_blast_++]);
@@ -143,6 +145,7 @@ void Game::run_script() {
   while (next_camera_ < scene_.camera_moves.size() && scene_.camera_moves[next_camera_].time_s <= t) {
     const SceneCamera& c = scene_.camera_moves[next_camera_++].camera;
     camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
+    played_.camera_moves.push_back({t, c});
   }
 }
 

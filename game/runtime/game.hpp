@@ -165,8 +165,9 @@ class Game {
   // the GL programs, the objects and their textures (so far).
   CreatedSubsystems created() const;
   StateHashes hashes() const;
-  // Every shot, blast, carve and clip the game has run so far, scripted or the player's, at
-  // the scene time it ran (what `record` writes); only the event lists are filled.
+  // Every shot, blast, carve, clip and scripted camera move the game has run so far, scripted
+  // or the player's, at the scene time it ran (what `record` writes); only the event lists are
+  // filled.
   const Scene& played() const { return played_; }
   // The object events of the last frame (creations, edits, removals), in order.
   std::span<const ObjectEvent> frame_events() const { return object_events_; }

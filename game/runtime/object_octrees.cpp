@@ -269,6 +269,7 @@ void ObjectOctrees::collect_budgeted(std::uint64_t frame) {
   tick_nodes_.clear();
   stats_.nodes_built_per_frame.push_back(nodes);
   stats_.work_units = runner_->units_run();
+  stats_.work_ms = runner_->busy_ms();
   for (const std::uint64_t k : sorted_keys()) {
     Tracked& t = objects_.at(k);
     std::vector<std::shared_ptr<octree::ProgressiveBuild>> done;

@@ -76,6 +76,7 @@ struct OctreeSyncStats {
   std::vector<int> edit_to_first_level_frames;
   std::uint64_t builds_completed = 0;
   std::uint64_t work_units = 0;              // units run (work-unit budget only)
+  double work_ms = 0.0;                      // worker time they took, all threads together
   std::vector<std::uint64_t> nodes_built_per_frame;  // work-unit budget only, one per collect()
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "rubble/core/assert.hpp"
+#include "rubble/core/clock.hpp"
 
 namespace rubble::game {
 
@@ -41,6 +42,11 @@ std::uint64_t WorkUnitRunner::units_run() const {
   return units_run_;
 }
 
+double WorkUnitRunner::busy_ms() const {
+  std::lock_guard lock(mutex_);
+  return ns_to_ms(busy_ns_);
+}
+
 void WorkUnitRunner::work() {
   std::unique_lock lock(mutex_);
   for (;;) {
@@ -48,12 +54,15 @@ void WorkUnitRunner::work() {
     if (stopping_) return;
     const Job job = jobs_[next_++];
     lock.unlock();
+    const std::int64_t t0 = now_ns();
     const std::uint64_t before = job.build->units_done();
     for (std::uint32_t i = 0; i < job.units && job.build->step(); ++i) {
     }
     const std::uint64_t ran = job.build->units_done() - before;
+    const std::int64_t spent = now_ns() - t0;
     lock.lock();
     units_run_ += ran;
+    busy_ns_ += spent;
     if (++finished_ == jobs_.size()) changed_.notify_all();
   }
 }

@@ -35,6 +35,8 @@ class WorkUnitRunner {
   int threads() const { return static_cast<int>(workers_.size()); }
   // Units run over the runner's life (they add up the same on every machine).
   std::uint64_t units_run() const;
+  // Worker time spent running units, all threads together (ms).
+  double busy_ms() const;
 
  private:
   void work();
@@ -45,6 +47,7 @@ class WorkUnitRunner {
   std::size_t next_ = 0;      // the next job to take
   std::size_t finished_ = 0;  // jobs of the batch done
   std::uint64_t units_run_ = 0;
+  std::int64_t busy_ns_ = 0;
   bool stopping_ = false;
   std::vector<std::thread> workers_;
 };

@@ -58,11 +58,12 @@ std::string replay_text(const ReplayHeader& h, const Scene& e) {
   const auto tick_of = [&](double t) { return static_cast<std::int64_t>(std::llround(t * h.tick_hz)); };
   for (std::size_t i = 0; i < e.shots.size(); ++i) {
     const ScriptedShot& s = e.shots[i];
-    const double speed = glm::length(glm::dvec3(s.velocity));
+    // A shot read from a replay keeps its numbers; one the player fired is aimed 1 m ahead.
+    const bool named = s.speed > 0.0;
+    const double speed = named ? s.speed : glm::length(glm::dvec3(s.velocity));
+    const glm::dvec3 to = named ? s.to : s.from + glm::dvec3(s.velocity) / std::max(speed, 1e-9);
     lines.push_back({tick_of(s.time_s), 0, i,
-                     {{"tick", tick_of(s.time_s)},
-                      {"fire", {{"from", vec(s.from)}, {"to", vec(s.from + glm::dvec3(s.velocity) / std::max(speed, 1e-9))},
-                                {"speed", speed}}}}});
+                     {{"tick", tick_of(s.time_s)}, {"fire", {{"from", vec(s.from)}, {"to", vec(to)}, {"speed", speed}}}}});
   }
   for (std::size_t i = 0; i < e.blasts.size(); ++i) {
     const ScriptedBlast& b = e.blasts[i];

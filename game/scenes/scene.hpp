@@ -41,6 +41,10 @@ struct ScriptedShot {
   double time_s = 0.0;
   glm::dvec3 from{0.0};
   glm::vec3 velocity{0.0f};
+  // As a replay names it (velocity = normalize(to - from) * speed), kept so a recording writes
+  // the very numbers it read.
+  glm::dvec3 to{0.0};
+  double speed = 0.0;
 };
 
 // An explosion: carves every voxel object within `radius` of `point` and pushes what moves.

@@ -654,7 +654,7 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
       RUBBLE_TRY(const glm::dvec3 to, r.vec3(*fire, "fire", "to", 1e5));
       RUBBLE_TRY(const double speed, r.number(*fire, "fire", "speed", 0.1, 1e4));
       if (glm::length(to - from) < 1e-6) return r.fail("fire.to", "must differ from fire.from");
-      events.shots.push_back({t, from, glm::vec3(glm::normalize(to - from) * speed)});
+      events.shots.push_back({t, from, glm::vec3(glm::normalize(to - from) * speed), to, speed});
     } else if (const json* blast = r.find(j, "blast")) {
       RUBBLE_TRY_VOID(r.only_keys(*blast, "blast", {"at", "radius", "impulse"}));
       ScriptedBlast b;

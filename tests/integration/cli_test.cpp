@@ -1,7 +1,6 @@
 // Runs the real `rubble` binary the way a user would and checks what it prints and returns.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -9,28 +8,11 @@
 #include <set>
 
 #include "rubble/core/file.hpp"
+#include "run_rubble.hpp"
 #include "test_support.hpp"
 
 namespace rubble {
 namespace {
-
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandRun run_rubble(const std::string& args, const std::string& cwd = "") {
-  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "'" RUBBLE_BINARY "' " + args + " 2>&1";
-  CommandRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 TEST(Cli, HelpListsTheModes) {
   const CommandRun r = run_rubble("--help");

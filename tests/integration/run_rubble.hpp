@@ -1,0 +1,29 @@
+#pragma once
+// Runs the real `rubble` binary (RUBBLE_BINARY) as a user would, for the integration tests.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace rubble {
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline CommandRun run_rubble(const std::string& args, const std::string& cwd = "") {
+  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "'" RUBBLE_BINARY "' " + args + " 2>&1";
+  CommandRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace rubble
