@@ -7,7 +7,7 @@ target_link_libraries(rubble_vdb_peers PUBLIC glm::glm PRIVATE rubble::core ${OP
 rubble_set_warnings(rubble_vdb_peers)
 
 add_library(rubble_bench STATIC bench_octree.cpp bench_physics.cpp bench_render.cpp replay_report.cpp line_plot.cpp
-                         replay_run.cpp error_tracker.cpp replay_command.cpp)
+                         replay_run.cpp error_tracker.cpp replay_command.cpp bench_suite.cpp)
 target_include_directories(rubble_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # stb_easy_font (the plots' text) is third-party: a system include, never compiled with our warnings.
 target_include_directories(rubble_bench SYSTEM PRIVATE /usr/include/stb)

@@ -10,6 +10,7 @@ namespace rubble::game {
 void register_bench_octree_command(CLI::App& bench);
 void register_bench_physics_command(CLI::App& bench);
 void register_bench_render_command(CLI::App& bench);
+void register_bench_suite_command(CLI::App& bench);
 // `rubble replay` and `rubble record` (replay_command.cpp): top-level modes, benchmarks at heart.
 void register_replay_commands(CLI::App& app);
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   rubble::game::register_bench_physics_command(*bench);
   rubble::game::register_bench_render_command(*bench);
   rubble::game::register_bench_octree_command(*bench);
+  rubble::game::register_bench_suite_command(*bench);
 
   try {
     app.parse(argc, argv);

@@ -132,3 +132,26 @@ TEST(Replay, TwoRunsWithoutARendererGiveTheSameLatenciesAndHashes) {
 
 }  // namespace
 }  // namespace rubble
+
+namespace rubble {
+namespace {
+
+TEST(BenchSuite, QuickRunWritesOneReport) {
+  // As the README runs it.
+  const auto dir = test::scratch_dir("suite");
+  const CommandRun r = run_rubble("bench suite --quick --report '" + (dir / "suite").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("[1/9] replay demo, timedemo, keep-complete"), std::string::npos) << r.output;
+  const std::string md = read_text(dir / "suite" / "report.md");
+  for (const char* part : {"| [demo](replays/demo-timedemo-keep-complete/report.md) | timedemo | keep-complete |",
+                           "| [viewer](replays/viewer-timedemo-study/report.md) | timedemo | study |",
+                           "seed-dfs", "## Render and physics"})
+    EXPECT_NE(md.find(part), std::string::npos) << part << " not in\n" << md;
+  EXPECT_TRUE(std::filesystem::exists(dir / "suite" / "replays" / "viewer-timedemo-study" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "suite" / "octree.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "suite" / "physics.json"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rubble

@@ -1,0 +1,180 @@
+// `rubble bench suite --report DIR`: every shipped replay, paced and timedemo, with every
+// rebuild strategy, then bench octree, render and physics, written as one report
+// (DIR/report.md, each run's own report under DIR/replays/, each benchmark's JSON and table).
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "benchmarks.hpp"
+#include "options.hpp"
+#include "replay_file.hpp"
+#include "replay_report.hpp"
+#include "replay_run.hpp"
+#include "rubble/core/file.hpp"
+#include "scene.hpp"
+
+namespace rubble::game {
+namespace {
+
+struct SuiteOptions {
+  std::string report_dir = "out/suite", data_dir;
+  bool quick = false;
+  int threads = 0;
+};
+
+struct SuiteRow {
+  std::string replay, pacing, strategy, dir;
+  ReplaySummary s;
+};
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// Runs another benchmark of this binary, its table into DIR/NAME.txt and its JSON beside it.
+bool run_benchmark(const std::filesystem::path& dir, const std::string& name, const std::string& args) {
+  const std::filesystem::path txt = dir / (name + ".txt"), json = dir / (name + ".json");
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);  // this binary
+  if (ec) return false;
+  const std::string cmd = "'" + self.string() + "' bench " + name + " " + args + " --json '" + json.string() + "' > '" +
+                          txt.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return rc == 0;
+}
+
+int run_suite(const SuiteOptions& o) {
+  const std::filesystem::path dir(o.report_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "replays", ec);
+  if (ec) {
+    std::fprintf(stderr, "rubble bench suite: cannot create %s: %s\n", dir.string().c_str(), ec.message().c_str());
+    return 1;
+  }
+  std::vector<std::filesystem::path> replays;
+  for (const auto& e : std::filesystem::directory_iterator(default_assets_dir() / "replays"))
+    if (e.path().extension() == ".jsonl") replays.push_back(e.path());
+  std::sort(replays.begin(), replays.end());
+  if (o.quick)  // CI: the demo and the viewer (a physics scene and the study's clip sweep)
+    std::erase_if(replays, [](const auto& p) { return p.stem() != "demo" && p.stem() != "viewer"; });
+  const std::vector<Pacing> pacings = o.quick ? std::vector<Pacing>{Pacing::Timedemo} : std::vector<Pacing>{Pacing::Paced, Pacing::Timedemo};
+  const std::vector<RebuildStrategy> strategies{RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
+  const std::size_t total = replays.size() * pacings.size() * strategies.size() + 3;
+  std::size_t step = 0;
+  std::vector<SuiteRow> rows;
+  for (const auto& replay : replays) {
+    for (const Pacing pacing : pacings) {
+      for (const RebuildStrategy strategy : strategies) {
+        const std::string pace = pacing == Pacing::Paced ? "paced" : "timedemo";
+        const std::string name = replay.stem().string() + "-" + pace + "-" + std::string(strategy_name(strategy));
+        std::printf("[%zu/%zu] replay %s, %s, %s\n", ++step, total, replay.stem().string().c_str(), pace.c_str(),
+                    std::string(strategy_name(strategy)).c_str());
+        std::fflush(stdout);
+        auto scene = load_replay_scene(replay, data_dir_from(o.data_dir));
+        if (!scene) {
+          std::fprintf(stderr, "rubble bench suite: %s\n", scene.error().message.c_str());
+          return 1;
+        }
+        ReplayPlayOptions p;
+        p.pacing = pacing;
+        p.threads = o.threads;
+        p.strategy = strategy;
+        p.octree_budget = scene.value().replay.octree_budget > 0 ? scene.value().replay.octree_budget : kDefaultOctreeBudget;
+        p.render = !o.quick;
+        p.measure_error = p.render && pacing == Pacing::Timedemo;  // the extra renders would break the pacing
+        p.compare_octrees = strategy_name(strategy) == scene.value().replay.strategy;
+        auto play = play_replay(std::move(scene).value(), p);
+        if (!play) {
+          std::fprintf(stderr, "rubble bench suite: %s: %s\n", replay.string().c_str(), play.error().message.c_str());
+          return 1;
+        }
+        const ReplayRun run = replay_run_of(play.value(), replay.string(), pacing, 30);
+        if (auto ok = write_replay_report(run, dir / "replays" / name); !ok) {
+          std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
+          return 1;
+        }
+        rows.push_back({replay.stem().string(), pace, std::string(strategy_name(strategy)), "replays/" + name,
+                        summarise_replay(run)});
+      }
+    }
+  }
+  struct Bench {
+    const char* name;
+    std::string args;
+  };
+  const std::vector<Bench> benches =
+      o.quick ? std::vector<Bench>{{"octree", "--only nucleon --quick --repeats 1"},
+                                   {"render", "--width 64 --height 48 --frames 1 --no-cpu"},
+                                   {"physics", "--quick --seconds 0.1 --table-only"}}
+              : std::vector<Bench>{{"octree", ""}, {"render", ""}, {"physics", ""}};
+  std::vector<std::string> failed;
+  for (const Bench& b : benches) {
+    std::printf("[%zu/%zu] bench %s %s\n", ++step, total, b.name, b.args.c_str());
+    std::fflush(stdout);
+    if (!run_benchmark(dir, b.name, b.args)) failed.push_back(b.name);
+  }
+
+  std::string md = "# Rubble benchmark suite\n\n";
+  md += o.quick ? "Quick run (CI): the demo and viewer replays, timedemo, no renderer; small benchmark settings.\n\n"
+                : "Every shipped replay, paced (60 Hz) and timedemo, with each rebuild strategy; then bench octree, "
+                  "render and physics.\n\n";
+  md += "## Replays\n\nEach row links its own report (frame statistics, phases, octree latencies, plots).\n\n";
+  md += "| replay | pacing | strategy | frames | mean ms | p99 ms | 1% low FPS | over 16.67 ms | frames to full p95 | "
+        "error AUC (RMSE x ms) | checks |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const SuiteRow& r : rows) {
+    const std::string auc = r.s.error_vs_time.empty() ? "-" : fmt("%.1f", r.s.error_vs_time.front().auc_ms);
+    md += "| [" + r.replay + "](" + r.dir + "/report.md) | " + r.pacing + " | " + r.strategy + " | " +
+          std::to_string(r.s.frames) + " | " + fmt("%.2f", r.s.frame_ms.mean) + " | " + fmt("%.2f", r.s.frame_ms.p99) +
+          " | " + fmt("%.1f", r.s.low_fps_1pct) + " | " + std::to_string(r.s.over_budget_frames) + " | " +
+          fmt("%.1f", r.s.octree.frames_to_full.p95) + " | " + auc + " | " + std::to_string(r.s.checkpoints_ok) + "/" +
+          std::to_string(r.s.checkpoints_total) + " |\n";
+  }
+  md += "\n## The 2011 study's figures beside Rubble's\n\n"
+        "From `rubble bench octree`: build time per depth for the study's builder (seed DFS) and Rubble's, and the "
+        "progressive modes (main thread in leftover frame time, one worker thread, the study's per-octant threads) "
+        "with their first-level and full times and frame overruns. Its JSON is `octree.json`.\n\n```\n";
+  {
+    auto text = read_file_text(dir / "octree.txt", 16u << 20);
+    md += text ? text.value() : "(bench octree wrote no table)\n";
+  }
+  md += "```\n\n## Render and physics\n\nTables of `rubble bench render` and `rubble bench physics` (JSON beside them):\n\n";
+  for (const char* n : {"render", "physics"}) {
+    auto text = read_file_text(dir / (std::string(n) + ".txt"), 16u << 20);
+    md += "### " + std::string(n) + "\n\n```\n" + (text ? text.value() : std::string("(no table)\n")) + "```\n\n";
+  }
+  if (!failed.empty()) {
+    md += "**Failed:**";
+    for (const auto& f : failed) md += " bench " + f;
+    md += " (see their .txt files).\n";
+  }
+  if (auto ok = write_file_text(dir / "report.md", md); !ok) {
+    std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", (dir / "report.md").string().c_str());
+  if (!failed.empty()) {
+    std::fprintf(stderr, "rubble bench suite: %zu benchmark(s) failed\n", failed.size());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_bench_suite_command(CLI::App& bench) {
+  auto o = std::make_shared<SuiteOptions>();
+  CLI::App* suite = bench.add_subcommand("suite", "Every shipped replay (paced, timedemo, each strategy) and every benchmark, one report");
+  suite->add_option("--report", o->report_dir, "Where report.md and everything it links go")->capture_default_str();
+  suite->add_flag("--quick", o->quick, "CI: two replays, timedemo, no renderer, small benchmarks");
+  suite->add_option("--threads", o->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
+  add_data_option(suite, o->data_dir);
+  suite->callback([o] { exit_code() = run_suite(*o); });
+}
+
+}  // namespace rubble::game
