@@ -457,8 +457,27 @@ TEST(Replay, BadLinesNameTheirLineNumber) {
   EXPECT_NE(no_header.error().message.find("r.jsonl:1: (header): the first line must be the header"), std::string::npos) << no_header.error().message;
   auto unknown = parse_replay(header + "{\"tick\": 1, \"teleport\": {}}\n", "r.jsonl", scene);
   ASSERT_FALSE(unknown.ok());
-  EXPECT_NE(unknown.error().message.find("expected a \"fire\" or \"blast\" event"), std::string::npos) << unknown.error().message;
+  EXPECT_NE(unknown.error().message.find("r.jsonl:2: (event): expected one of fire, blast, carve, clip, camera, check"),
+            std::string::npos)
+      << unknown.error().message;
   EXPECT_EQ(scene.blasts.size(), 1u) << "a refused replay leaves the scene as it was";
+  // The other kinds: each field checked where it is read.
+  const auto refused = [&](const std::string& line, const std::string& part) {
+    auto r = parse_replay(header + line + "\n", "r.jsonl", scene);
+    ASSERT_FALSE(r.ok()) << line;
+    EXPECT_NE(r.error().message.find(part), std::string::npos) << r.error().message;
+  };
+  refused(R"({"tick": 1, "carve": {"at": [0, 1, 0]}})", "r.jsonl:2: carve.radius: missing");
+  refused(R"({"tick": 1, "clip": {"object": "x", "axis": "w", "percent": 10}})", "clip.axis: expected \"x\", \"y\" or \"z\"");
+  refused(R"({"tick": 1, "clip": {"object": "x", "axis": "x", "percent": 140}})", "clip.percent: expected a number in [0, 100]");
+  refused(R"({"tick": 1, "clip": {"object": "ghost", "axis": "x", "percent": 10}})", "no object named \"ghost\"");
+  refused(R"({"tick": 1, "camera": {"target": [0, 0, 0], "azimuth_deg": 0, "elevation_deg": 95, "distance_m": 2}})",
+          "camera.elevation_deg");
+  refused(R"({"tick": 1, "check": {"state": "xyz", "physics": "0", "volumes": "0", "octrees": "0"}})",
+          "check.state: expected a hash of 1 to 16 hex digits");
+  refused(R"({"tick": 1, "fire": {"from": [0, 0, 0], "to": [1, 0, 0], "speed": 3}, "blast": {}})",
+          "expected {\"tick\": N, KIND: {...}} with one of");
+  EXPECT_EQ(scene.blasts.size(), 1u);
 }
 
 }  // namespace
