@@ -1,6 +1,8 @@
 #include "replay_file.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -17,6 +19,16 @@ namespace {
 using json = nlohmann::ordered_json;
 
 json vec(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
+
+// A float as the shortest decimal that reads back as the same float (0.3f is written 0.3, not
+// 0.30000001192092896).
+double shortest(float f) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf - 1, f);
+  *r.ptr = '\0';
+  return std::strtod(buf, nullptr);
+}
+json vec(glm::vec3 v) { return json::array({shortest(v.x), shortest(v.y), shortest(v.z)}); }
 
 }  // namespace
 
@@ -68,25 +80,25 @@ std::string replay_text(const ReplayHeader& h, const Scene& e) {
   for (std::size_t i = 0; i < e.blasts.size(); ++i) {
     const ScriptedBlast& b = e.blasts[i];
     lines.push_back({tick_of(b.time_s), 1, i,
-                     {{"tick", tick_of(b.time_s)}, {"blast", {{"at", vec(b.point)}, {"radius", b.radius}, {"impulse", b.impulse}}}}});
+                     {{"tick", tick_of(b.time_s)}, {"blast", {{"at", vec(b.point)}, {"radius", shortest(b.radius)}, {"impulse", shortest(b.impulse)}}}}});
   }
   for (std::size_t i = 0; i < e.carves.size(); ++i) {
     const ScriptedCarve& c = e.carves[i];
-    lines.push_back({tick_of(c.time_s), 2, i, {{"tick", tick_of(c.time_s)}, {"carve", {{"at", vec(c.point)}, {"radius", c.radius}}}}});
+    lines.push_back({tick_of(c.time_s), 2, i, {{"tick", tick_of(c.time_s)}, {"carve", {{"at", vec(c.point)}, {"radius", shortest(c.radius)}}}}});
   }
   for (std::size_t i = 0; i < e.clips.size(); ++i) {
     const ScriptedClip& c = e.clips[i];
     const std::string axis(1, static_cast<char>('x' + c.axis));
     lines.push_back({tick_of(c.time_s), 3, i,
-                     {{"tick", tick_of(c.time_s)}, {"clip", {{"object", c.object}, {"axis", axis}, {"percent", c.percent}}}}});
+                     {{"tick", tick_of(c.time_s)}, {"clip", {{"object", c.object}, {"axis", axis}, {"percent", shortest(c.percent)}}}}});
   }
   for (std::size_t i = 0; i < e.camera_moves.size(); ++i) {
     const SceneCamera& c = e.camera_moves[i].camera;
     lines.push_back({tick_of(e.camera_moves[i].time_s), 4, i,
                      {{"tick", tick_of(e.camera_moves[i].time_s)},
-                      {"camera", {{"target", vec(glm::dvec3(c.target))}, {"azimuth_deg", c.azimuth_degrees},
-                                  {"elevation_deg", c.elevation_degrees}, {"radius_m", c.radius},
-                                  {"distance_m", c.distance * c.radius}}}}});
+                      {"camera", {{"target", vec(c.target)}, {"azimuth_deg", shortest(c.azimuth_degrees)},
+                                  {"elevation_deg", shortest(c.elevation_degrees)}, {"radius_m", shortest(c.radius)},
+                                  {"distance_m", shortest(c.distance * c.radius)}}}}});
   }
   for (std::size_t i = 0; i < e.checks.size(); ++i) {
     const ReplayCheck& c = e.checks[i];
