@@ -138,14 +138,18 @@ void PhysicsWorld::add_ground_plane(double height) {
   // Only y is offset: a plane is the same at every x and z, and keeping its frame at x = z = 0
   // keeps the contact maths near the local origin (see rebase()).
   t.setOrigin(btVector3(0, static_cast<btScalar>(height - w.origin.y), 0));
-  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape.get());
-  info.m_startWorldTransform = t;
-  info.m_friction = w.settings.default_friction;
-  auto object = std::make_unique<btRigidBody>(info);
-  object->setUserIndex(-1);
-  w.world.addRigidBody(object.get(), kGroupStatic, kMaskAll ^ kGroupStatic);
+  w.add_ground_object(shape.get(), t);
   w.ground_shapes.push_back(std::move(shape));
-  w.ground_objects.push_back(std::move(object));
+}
+
+void PhysicsWorld::Impl::add_ground_object(btCollisionShape* shape, const btTransform& t) {
+  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, shape);
+  info.m_startWorldTransform = t;
+  info.m_friction = settings.default_friction;
+  auto object = std::make_unique<btRigidBody>(info);
+  object->setUserIndex(-1);  // not a body: hits on it are the ground's
+  world.addRigidBody(object.get(), kGroupStatic, kMaskAll ^ kGroupStatic);
+  ground_objects.push_back(std::move(object));
 }
 
 Result<void> PhysicsWorld::add_scenery(const voxel::Volume8& volume, float voxel_size, glm::dvec3 corner,
@@ -158,14 +162,8 @@ Result<void> PhysicsWorld::add_scenery(const voxel::Volume8& volume, float voxel
   btTransform identity;
   identity.setIdentity();
   VoxelCompound compound = build_voxel_compound(w.boxes_scratch, voxel_size, identity, w.settings.box_margin);
-  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, compound.shape.get());
-  info.m_startWorldTransform = btTransform(bt(orientation), w.to_bullet(corner));
-  info.m_friction = w.settings.default_friction;
-  auto object = std::make_unique<btRigidBody>(info);
-  object->setUserIndex(-1);
-  w.world.addRigidBody(object.get(), kGroupStatic, kMaskAll ^ kGroupStatic);
+  w.add_ground_object(compound.shape.get(), btTransform(bt(orientation), w.to_bullet(corner)));
   w.scenery_shapes.push_back(std::move(compound));
-  w.ground_objects.push_back(std::move(object));
   return success();
 }
 

@@ -97,6 +97,8 @@ struct PhysicsWorld::Impl {
   double min_dynamic_mass = 0.0, max_dynamic_mass = 0.0;
 
   BodyHandle allocate(BodyKind kind);
+  // A static collider that is no body (the ground plane, scenery); `shape` must outlive it.
+  void add_ground_object(btCollisionShape* shape, const btTransform& t);
   Body* get(BodyHandle h);
   const Body* get(BodyHandle h) const;
   BodyHandle handle_of(std::uint32_t slot) const { return {slot, bodies[slot].generation}; }
