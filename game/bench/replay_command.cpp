@@ -13,7 +13,6 @@
 #include "replay_report.hpp"
 #include "replay_run.hpp"
 #include "rubble/core/file.hpp"
-#include "rubble/core/hash.hpp"
 #include "scene_file.hpp"
 
 namespace rubble::game {
@@ -22,23 +21,6 @@ namespace {
 int fail(const char* command, const std::string& message) {
   std::fprintf(stderr, "rubble %s: %s\n", command, message.c_str());
   return 1;
-}
-
-// A content hash of what a scene loads (every object's voxels, palette and placement), so a
-// replay can say when its scene changed since it was recorded.
-std::string scene_content_hash(const Scene& s) {
-  StateHasher h;
-  for (const SceneObject& o : s.objects) {
-    h.add_bytes(o.volume.name.data(), o.volume.name.size());
-    h.add(o.kind);
-    h.add(o.position);
-    h.add(o.yaw_degrees);
-    h.add(o.voxel_size);
-    h.add(o.volume.indices.dims());
-    h.add_span(std::span<const std::uint8_t>(o.volume.indices.data()));
-    h.add(o.volume.palette.colours);
-  }
-  return hash_hex(h.digest());
 }
 
 const std::map<std::string, RebuildStrategy>& strategy_names() {
@@ -183,18 +165,9 @@ int run_record(const RecordOptions& o) {
   auto session = play_replay(std::move(scene).value(), p);
   if (!session) return fail("record", session.error().message);
   h.ticks = session.value().ticks;
-  // The checks come from playing the written events back exactly as `replay` will.
-  const std::filesystem::path out(o.out);
-  if (auto ok = write_file_text(out, replay_text(h, session.value().game->played())); !ok)
-    return fail("record", ok.error().message);
-  auto again = load_replay_scene(out, data);
-  if (!again) return fail("record", again.error().message);
-  p.ticks = h.ticks;
-  auto checked = play_replay(std::move(again).value(), p);
-  if (!checked) return fail("record", checked.error().message);
-  Scene events = checked.value().game->played();
-  events.checks = checked.value().checks;
-  if (auto ok = write_file_text(out, replay_text(h, events)); !ok) return fail("record", ok.error().message);
+  auto written = write_recording(h, session.value().game->played(), data, p, o.out);
+  if (!written) return fail("record", written.error().message);
+  const Scene& events = written.value();
   std::printf("rubble record: wrote %s: %zu shots, %zu blasts, %zu carves, %zu clips, %zu checks over %lld ticks\n",
               o.out.c_str(), events.shots.size(), events.blasts.size(), events.carves.size(), events.clips.size(),
               events.checks.size(), static_cast<long long>(h.ticks));

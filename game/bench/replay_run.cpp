@@ -8,6 +8,8 @@
 #include "replay_checks.hpp"
 #include "replay_file.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/file.hpp"
+#include "rubble/core/hash.hpp"
 #include "rubble/render/gpu_timer.hpp"
 
 namespace rubble::game {
@@ -74,6 +76,37 @@ Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& o) {
   }
   if (o.measure_error) play.error = tracker.curve(std::string(strategy_name(o.strategy)));
   return play;
+}
+
+Result<Scene> write_recording(const ReplayHeader& header, const Scene& played, const std::filesystem::path& data_dir,
+                              const ReplayPlayOptions& how, const std::filesystem::path& out) {
+  RUBBLE_TRY_VOID(write_file_text(out, replay_text(header, played)));
+  RUBBLE_TRY(Scene again, load_replay_scene(out, data_dir));
+  ReplayPlayOptions p = how;
+  p.render = false;
+  p.measure_error = false;
+  p.pacing = Pacing::Timedemo;
+  p.ticks = header.ticks;
+  RUBBLE_TRY(const ReplayPlay checked, play_replay(std::move(again), p));
+  Scene events = checked.game->played();
+  events.checks = checked.checks;
+  RUBBLE_TRY_VOID(write_file_text(out, replay_text(header, events)));
+  return events;
+}
+
+std::string scene_content_hash(const Scene& s) {
+  StateHasher h;
+  for (const SceneObject& o : s.objects) {
+    h.add_bytes(o.volume.name.data(), o.volume.name.size());
+    h.add(o.kind);
+    h.add(o.position);
+    h.add(o.yaw_degrees);
+    h.add(o.voxel_size);
+    h.add(o.volume.indices.dims());
+    h.add_span(std::span<const std::uint8_t>(o.volume.indices.data()));
+    h.add(o.volume.palette.colours);
+  }
+  return hash_hex(h.digest());
 }
 
 ReplayRun replay_run_of(const ReplayPlay& play, const std::string& replay, Pacing pacing, std::size_t warmup_frames) {

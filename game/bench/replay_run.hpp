@@ -60,6 +60,17 @@ struct ReplayPlay {
 // Plays `scene` (its events and checks are the replay's).
 Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& options);
 
+// Writes a session's events (`played`, as Game::played() holds them) as a replay of `header`'s
+// scene to `out`, with the checks a replay of it sees: the written file is played back headless
+// exactly as `rubble replay` will (`how`: budget, strategy, threads), and its hashes are written
+// as check lines. Returns the events and checks written.
+Result<Scene> write_recording(const ReplayHeader& header, const Scene& played, const std::filesystem::path& data_dir,
+                              const ReplayPlayOptions& how, const std::filesystem::path& out);
+
+// A content hash of what a scene loads (every object's voxels, palette and placement), so a
+// replay can say when its scene changed since it was recorded.
+std::string scene_content_hash(const Scene& scene);
+
 // What a report needs from a play.
 ReplayRun replay_run_of(const ReplayPlay& play, const std::string& replay, Pacing pacing, std::size_t warmup_frames);
 

@@ -12,6 +12,7 @@
 #include "json_file.hpp"
 #include "renderer.hpp"
 #include "play_window.hpp"
+#include "replay_run.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
@@ -120,6 +121,7 @@ int run_play(const PlayOptions& o) {
     gs.octree_threads = o.threads;
     return Game::create(std::move(s), gs);
   };
+  const std::string scene_hash = o.record.empty() ? std::string() : scene_content_hash(scene.value());
   auto game = start(std::move(scene).value());
   if (!game && window && !o.window) {
     // A display was found but the game did not start in a window (most often: no GL 4.5
@@ -143,8 +145,26 @@ int run_play(const PlayOptions& o) {
     if (g.has_renderer()) std::printf(", %dx%d", g.renderer()->width(), g.renderer()->height());
     std::printf("\n");
   }
-  if (window) return run_window(*game.value(), o);
-  return run_headless(*game.value(), o, frames);
+  const int status = window ? run_window(*game.value(), o) : run_headless(*game.value(), o, frames);
+  if (status != 0 || o.record.empty()) return status;
+  // The session as a replay: its events (the scripted ones and the player's), with the checks
+  // a replay of them sees.
+  ReplayHeader h;
+  h.scene = o.scene;
+  h.seed = game.value()->scene().replay.seed;
+  h.ticks = static_cast<std::int64_t>(game.value()->simulation().loop().total_steps());
+  h.build = "rubble 0.1.0 (" __DATE__ ")";
+  h.scene_hash = scene_hash;
+  h.strategy = std::string(strategy_name(RebuildStrategy::KeepComplete));
+  h.octree_budget = kDefaultOctreeBudget;
+  ReplayPlayOptions how;
+  how.threads = o.threads;
+  auto written = write_recording(h, game.value()->played(), data, how, o.record);
+  if (!written) return fail("--record: " + written.error().message);
+  std::printf("recorded %s: %zu shots, %zu blasts, %zu camera moves, %zu checks over %lld ticks\n", o.record.c_str(),
+              written.value().shots.size(), written.value().blasts.size(), written.value().camera_moves.size(),
+              written.value().checks.size(), static_cast<long long>(h.ticks));
+  return 0;
 }
 
 void register_play_command(CLI::App& app) {
@@ -166,6 +186,8 @@ void register_play_command(CLI::App& app) {
   play->add_flag("--no-render", opt->no_render, "No renderer at all: simulation and octrees only");
   play->add_flag("--quiet", opt->quiet, "No progress lines");
   play->add_flag("--shapes", opt->shapes, "Draw every body's collision boxes over the objects");
+  play->add_option("--record", opt->record,
+                   "Write the session (your shots, blasts and camera, and the scene's script) as a replay with checks");
   play->add_option("--octree-level", opt->octree_level, "Draw the nodes of this octree level (the 2011 study's view)")
       ->check(CLI::Range(0, 12));
   play->callback([opt] { exit_code() = run_play(*opt); });

@@ -24,6 +24,7 @@ struct PlayOptions {
   bool quiet = false;         // no progress lines
   bool shapes = false;        // draw the collision shapes
   int octree_level = -1;      // draw this octree level's nodes (-1: none)
+  std::string record;         // write the session as a replay (with checks) here
 };
 
 int run_play(const PlayOptions& options);

@@ -51,6 +51,7 @@ int run_window(Game& game, const PlayOptions& options) {
   ui::ImGuiLayer& imgui = *layer.value();
   const SceneCamera& c = game.scene().camera;
   Orbit orbit{c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance};
+  SceneCamera noted = c;
   bool running = true, dragging = false;
   int mouse_x = 0, mouse_y = 0;
   std::vector<ui::PhaseTime> phases;
@@ -104,6 +105,13 @@ int run_window(Game& game, const PlayOptions& options) {
       }
     }
     game.camera = orbit.camera();
+    // The player's view is part of a recorded session (play --record).
+    const SceneCamera now{orbit.target, orbit.radius, orbit.azimuth, orbit.elevation, orbit.distance};
+    if (now.azimuth_degrees != noted.azimuth_degrees || now.elevation_degrees != noted.elevation_degrees ||
+        now.distance != noted.distance) {
+      game.note_camera(now);
+      noted = now;
+    }
   };
   hooks.ui = [&] {
     if (!game.has_renderer()) return;

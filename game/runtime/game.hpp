@@ -169,6 +169,8 @@ class Game {
   // or the player's, at the scene time it ran (what `record` writes); only the event lists are
   // filled.
   const Scene& played() const { return played_; }
+  // The player moved the camera (window mode): noted in played() at this scene time.
+  void note_camera(const SceneCamera& c) { played_.camera_moves.push_back({scene_time(), c}); }
   // The object events of the last frame (creations, edits, removals), in order.
   std::span<const ObjectEvent> frame_events() const { return object_events_; }
   // The voxel objects drawn last frame.

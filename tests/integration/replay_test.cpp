@@ -114,6 +114,20 @@ TEST(Replay, AHandWrittenReplayOfEveryEventKindPlaysAndRecords) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Replay, APlayedSessionIsRecordedWithChecksThatVerify) {
+  const auto dir = test::scratch_dir("replay-play");
+  const std::string out = (dir / "stack.jsonl").string();
+  const CommandRun play = run_rubble("play --scene stack --no-render --quiet --frames 120 --out '" + dir.string() +
+                                     "' --record '" + out + "'");
+  ASSERT_EQ(play.exit_code, 0) << play.output;
+  EXPECT_NE(play.output.find("checks over 120 ticks"), std::string::npos) << play.output;
+  const std::string text = read_text(out);
+  EXPECT_EQ(text.rfind("{\"rubble_replay\":1,\"scene\":\"stack\"", 0), 0u) << text;
+  const CommandRun verify = run_rubble("replay '" + out + "' --no-render --quiet --verify --threads 2");
+  EXPECT_EQ(verify.exit_code, 0) << verify.output;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Replay, TwoRunsWithoutARendererGiveTheSameLatenciesAndHashes) {
   const auto dir = test::scratch_dir("replay-twice");
   nlohmann::json runs[2];
