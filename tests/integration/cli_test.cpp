@@ -94,15 +94,6 @@ TEST(Cli, BadFilesGiveAnErrorNamingTheFile) {
   std::filesystem::remove_all(dir);
 }
 
-// `rubble play` headless: GL through SDL's offscreen driver; Mesa keeps a few blocks until
-// exit that LeakSanitizer would blame on us (see tests/render/lsan.supp), so leak checks are
-// off for these child processes.
-CommandRun run_headless(const std::string& args) {
-  ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
-  ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
-  return run_rubble(args, RUBBLE_SOURCE_DIR);
-}
-
 TEST(Cli, PlayHeadlessWritesAScreenshotAndACostReport) {
   const auto dir = test::scratch_dir("play");
   const CommandRun r = run_headless("play --frames 40 --size 64x48 --out '" + dir.string() + "'");

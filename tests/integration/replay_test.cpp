@@ -151,9 +151,9 @@ namespace rubble {
 namespace {
 
 TEST(BenchSuite, QuickRunWritesOneReport) {
-  // As the README runs it.
+  // As the README runs it (bench render draws headless).
   const auto dir = test::scratch_dir("suite");
-  const CommandRun r = run_rubble("bench suite --quick --report '" + (dir / "suite").string() + "'");
+  const CommandRun r = run_headless("bench suite --quick --report '" + (dir / "suite").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("[1/9] replay demo, timedemo, keep-complete"), std::string::npos) << r.output;
   const std::string md = read_text(dir / "suite" / "report.md");

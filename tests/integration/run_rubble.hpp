@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace rubble {
@@ -24,6 +25,15 @@ inline CommandRun run_rubble(const std::string& args, const std::string& cwd = "
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// A command that draws headless: GL through SDL's offscreen driver; Mesa keeps a few blocks
+// until exit that LeakSanitizer would blame on us (see tests/render/lsan.supp), so leak checks
+// are off for these child processes.
+inline CommandRun run_headless(const std::string& args) {
+  ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
+  ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
+  return run_rubble(args, RUBBLE_SOURCE_DIR);
 }
 
 }  // namespace rubble
