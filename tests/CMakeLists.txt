@@ -7,7 +7,7 @@ if(RUBBLE_BUILD_TESTS)
 
   # rubble_add_test(NAME LABEL SOURCES ... DEPENDS ...): one gtest binary, its tests discovered
   # one by one so ctest reports each.
-  function(rubble_add_test name label)
+  function(rubble_test_binary name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES} ${RUBBLE_TESTS_DIR}/test_main.cpp)
     target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest)
@@ -16,7 +16,20 @@ if(RUBBLE_BUILD_TESTS)
       RUBBLE_TESTDATA_DIR="${RUBBLE_TESTDATA_DIR}"
       RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rubble_set_warnings(${name})
+  endfunction()
+
+  function(rubble_add_test name label)
+    rubble_test_binary(${name} ${ARGN})
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endfunction()
+
+  # rubble_add_slow_test(TEST_NAME BINARY LABEL SOURCES ... DEPENDS ...): one ctest test for the
+  # whole binary, labelled LABEL and `slow` (gtest_discover_tests cannot pass a two-label list),
+  # so the sanitizer presets can leave it out.
+  function(rubble_add_slow_test test_name name label)
+    rubble_test_binary(${name} ${ARGN})
+    add_test(NAME ${test_name} COMMAND ${name})
+    set_tests_properties(${test_name} PROPERTIES LABELS "${label};slow")
   endfunction()
 
   include(GoogleTest)

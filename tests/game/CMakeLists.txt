@@ -14,11 +14,6 @@ rubble_add_test(rubble_replay_report_tests unit
 rubble_add_test(rubble_stability_scene_tests stability
   SOURCES stability_scenes_test.cpp
   DEPENDS rubble_runtime)
-add_executable(rubble_stability_scene_slow_tests stability_scenes_slow_test.cpp ${RUBBLE_TESTS_DIR}/test_main.cpp)
-target_link_libraries(rubble_stability_scene_slow_tests PRIVATE rubble_runtime GTest::gtest)
-target_include_directories(rubble_stability_scene_slow_tests PRIVATE ${RUBBLE_TESTS_DIR})
-target_compile_definitions(rubble_stability_scene_slow_tests PRIVATE
-  RUBBLE_TESTDATA_DIR="${RUBBLE_TESTDATA_DIR}" RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rubble_set_warnings(rubble_stability_scene_slow_tests)
-add_test(NAME StabilityScenes.BoxPyramid COMMAND rubble_stability_scene_slow_tests)
-set_tests_properties(StabilityScenes.BoxPyramid PROPERTIES LABELS "stability;slow")
+rubble_add_slow_test(StabilityScenes.BoxPyramid rubble_stability_scene_slow_tests stability
+  SOURCES stability_scenes_slow_test.cpp
+  DEPENDS rubble_runtime)

@@ -6,15 +6,9 @@ rubble_add_test(rubble_stability_tests stability
           local_islands_test.cpp
   DEPENDS rubble::physics)
 
-add_executable(rubble_stability_slow_tests pyramid_test.cpp ${RUBBLE_TESTS_DIR}/test_main.cpp)
-target_link_libraries(rubble_stability_slow_tests PRIVATE rubble::physics GTest::gtest)
-target_include_directories(rubble_stability_slow_tests PRIVATE ${RUBBLE_TESTS_DIR})
-target_compile_definitions(rubble_stability_slow_tests PRIVATE
-  RUBBLE_TESTDATA_DIR="${RUBBLE_TESTDATA_DIR}" RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rubble_set_warnings(rubble_stability_slow_tests)
-# One ctest test for the whole binary: gtest_discover_tests cannot pass a two-label list.
-add_test(NAME StabilityPyramid.Pyramid1240Boxes COMMAND rubble_stability_slow_tests)
-set_tests_properties(StabilityPyramid.Pyramid1240Boxes PROPERTIES LABELS "stability;slow")
+rubble_add_slow_test(StabilityPyramid.Pyramid1240Boxes rubble_stability_slow_tests stability
+  SOURCES pyramid_test.cpp
+  DEPENDS rubble::physics)
 
 # Unit tests of the physics module and the fixed-step loop (label `unit`).
 rubble_add_test(rubble_physics_unit_tests unit
