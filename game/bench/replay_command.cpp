@@ -23,13 +23,6 @@ int fail(const char* command, const std::string& message) {
   return 1;
 }
 
-const std::map<std::string, RebuildStrategy>& strategy_names() {
-  static const std::map<std::string, RebuildStrategy> names{
-      {"keep-complete", RebuildStrategy::KeepComplete}, {"incremental", RebuildStrategy::Incremental},
-      {"study", RebuildStrategy::Study}};
-  return names;
-}
-
 struct ReplayOptions {
   std::string file, data_dir, report_dir, size = "320x240", strategy;
   bool headless = false, paced = false, timedemo = false, verify = false, no_render = false, quiet = false;
@@ -83,7 +76,7 @@ int run_replay(const ReplayOptions& o) {
   if (o.strategy == "all")
     strategies = {RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
   else
-    strategies = {o.strategy.empty() ? recorded : strategy_names().at(o.strategy)};
+    strategies = {o.strategy.empty() ? recorded : strategy_from_name(o.strategy).value()};
   std::printf("rubble replay: %s (scene '%s', %lld ticks), %s, octree budget %u units a tick, strategy %s%s\n",
               o.file.c_str(), h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo",
               budget, o.strategy.empty() ? std::string(strategy_name(recorded)).c_str() : o.strategy.c_str(),
@@ -159,7 +152,7 @@ int run_record(const RecordOptions& o) {
   ReplayPlayOptions p;
   p.render = false;
   p.threads = o.threads;
-  p.strategy = strategy_names().at(o.strategy);
+  p.strategy = strategy_from_name(o.strategy).value();
   p.octree_budget = o.budget;
   p.ticks = o.ticks;
   auto session = play_replay(std::move(scene).value(), p);

@@ -237,9 +237,9 @@ std::span<const OctreePublication> ObjectOctrees::collect(std::uint64_t frame) {
 
 void ObjectOctrees::publish_partial_levels(std::uint64_t frame) {
   // Objects that have never been complete show their coarse levels as they appear; with the
-  // incremental and study strategies, so do edited objects.
-  for (const std::uint64_t k : sorted_keys()) {
-    Tracked& t = objects_.at(k);
+  // incremental and study strategies, so do edited objects. Any order: collect() sorts what
+  // this publishes, so the frame's hot path sorts no keys here.
+  for (auto& [k, t] : objects_) {
     std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled() && !f.build->done(); });
     const bool shows_levels = !t.ever_complete || settings_.strategy != RebuildStrategy::KeepComplete;
     if (!shows_levels || t.in_flight.empty()) continue;

@@ -118,11 +118,7 @@ class ObjectOctrees {
   // Every tracked object, in key order, with what it shows (null before its first level).
   template <class F>
   void for_each_shown(F&& f) const {
-    std::vector<std::uint64_t> keys;
-    keys.reserve(objects_.size());
-    for (const auto& [k, t] : objects_) keys.push_back(k);
-    std::sort(keys.begin(), keys.end());
-    for (const std::uint64_t k : keys) f(ObjectId::from_key(k), objects_.at(k).shown.get());
+    for (const std::uint64_t k : sorted_keys()) f(ObjectId::from_key(k), objects_.at(k).shown.get());
   }
   // Blocks until every queued build has finished (tests, end of a headless run); with a
   // work-unit budget, runs the builds in flight to completion.
