@@ -7,13 +7,17 @@ rubble_add_test(rubble_render_tests render
   DEPENDS rubble::render rubble::octree)
 target_compile_definitions(rubble_render_tests PRIVATE
   RUBBLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-# No display here: SDL's offscreen driver. Mesa and LLVM keep a few allocations until exit,
-# which LeakSanitizer would report as ours; they are suppressed by library, not disabled.
+# No display here: SDL's offscreen driver. Leak checking is off for this binary, as for every
+# other process that opens GL: with llvmpipe loaded, LeakSanitizer's own exit-time tracer
+# crashed (signal 11, "LeakSanitizer has encountered a fatal error") after every test had
+# passed, in one clone of the tree and not in another whose binaries differed only in embedded
+# paths. ASan and UBSan stay on; the engine's code without GL is leak-checked in its own tests.
+# lsan.supp stays for running this binary by hand with leak checks on.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   ${CMAKE_CURRENT_BINARY_DIR}/render_test_env.cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_test_env.cmake
   "foreach(t IN LISTS rubble_render_tests_TESTS)\n"
-  "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0\")\n"
+  "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1\")\n"
   "endforeach()\n")
 
 # The `rubble render` and `rubble bench render` commands run headless end to end.
@@ -29,8 +33,7 @@ add_test(NAME render_bench_smoke
   COMMAND rubble bench render --width 64 --height 48 --frames 1 --data ${RUBBLE_TESTDATA_DIR}
           --json ${CMAKE_CURRENT_BINARY_DIR}/bench_render_smoke.json)
 # In the rubble binary the two exit-time blocks of lsan.supp show as "<unknown module>", which no
-# suppression matches, so leak checking is off for these processes (ASan and UBSan stay on); the
-# gtest binary above keeps it on.
+# suppression matches, so leak checking is off for these processes (ASan and UBSan stay on).
 set_tests_properties(render_cli_solid_vox render_cli_iso_raw render_cli_rejects_solid_raw render_bench_smoke
   PROPERTIES LABELS render ENVIRONMENT
   "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
