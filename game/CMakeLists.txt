@@ -2,6 +2,7 @@
 #   scenes <- runtime <- {bench, modes},  options (modes/) <- {bench, modes}
 # scenes:  scene files, replays, generators, volume files (rubble_scenes; voxel only)
 # runtime: the frame loop, object octrees, GPU objects, renderer, cost report (rubble_runtime)
+# perception: experiments, staircases, the simulated observer, the trial log (rubble_perception)
 # bench:   the benchmarks and their NanoVDB/OpenVDB peers (rubble_bench)
 # modes:   main and the modes of the program, and the options they share (rubble)
 find_package(TBB REQUIRED)
@@ -9,6 +10,7 @@ find_package(SDL2 REQUIRED)
 
 add_subdirectory(scenes)
 add_subdirectory(runtime)
+add_subdirectory(perception)
 
 # The options every command shares; the benchmarks take them too.
 add_library(rubble_options STATIC modes/options.cpp)
@@ -19,8 +21,9 @@ rubble_set_warnings(rubble_options)
 add_subdirectory(bench)
 
 add_executable(rubble modes/main.cpp modes/info_command.cpp modes/render_command.cpp modes/play_command.cpp
-                      modes/play_window.cpp)
-target_link_libraries(rubble PRIVATE rubble_runtime rubble_bench rubble_options rubble::ui SDL2::SDL2
+                      modes/play_window.cpp modes/perceive_command.cpp modes/perceive_stimulus.cpp
+                      modes/perceive_screens.cpp)
+target_link_libraries(rubble PRIVATE rubble_runtime rubble_bench rubble_options rubble_perception rubble::ui SDL2::SDL2
                                      nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(rubble PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 target_include_directories(rubble SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS})

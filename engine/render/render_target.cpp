@@ -56,6 +56,14 @@ Image RenderTarget::read_color() const {
   return im;
 }
 
+void RenderTarget::write_color(const Image& image) {
+  RUBBLE_ASSERT(image.width == width_ && image.height == height_, "RenderTarget::write_color: the image must match the target");
+  Image flipped = image;
+  flipped.flip_rows();  // GL's first row is the bottom one
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(color_, 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, flipped.rgba.data());
+}
+
 std::vector<std::uint32_t> RenderTarget::read_steps() const {
   std::vector<std::uint32_t> steps(static_cast<std::size_t>(width_) * height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);

@@ -9,5 +9,6 @@ namespace rubble::game {
 void register_play_command(CLI::App& app);
 void register_info_command(CLI::App& app);
 void register_render_command(CLI::App& app);
+void register_perceive_command(CLI::App& app);
 
 }  // namespace rubble::game

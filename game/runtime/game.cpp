@@ -53,8 +53,16 @@ Game::~Game() {
 }
 
 Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& settings) {
+  return create(std::move(scene), settings, nullptr);
+}
+
+Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& settings,
+                                           std::unique_ptr<Renderer> renderer) {
   std::unique_ptr<Game> g(new Game(std::move(scene), settings));
-  if (settings.render) {
+  if (settings.render && renderer) {
+    renderer->objects().clear();
+    g->renderer_ = std::move(renderer);
+  } else if (settings.render) {
     render::GlContextSettings gs;
     gs.width = settings.width;
     gs.height = settings.height;
@@ -107,6 +115,11 @@ std::optional<ObjectId> Game::object_of(physics::BodyHandle body) const {
 
 double Game::scene_time() const {
   return static_cast<double>(simulation_.loop().total_steps()) * simulation_.loop().settings().step_seconds;
+}
+
+std::unique_ptr<Renderer> Game::release_renderer() {
+  if (renderer_) renderer_->objects().clear();
+  return std::move(renderer_);
 }
 
 render::GlContext* Game::gl_context() { return renderer_ ? &renderer_->context() : nullptr; }
@@ -230,17 +243,45 @@ void Game::sync_octrees() {
   const ObjectOctrees::VolumeLookup lookup = [this](ObjectId id) { return objects_.volume(id); };
   const ObjectOctrees::ScreenSize size = [this](ObjectId id) { return screen_size(id); };
   octrees_.schedule(object_events_, lookup, counters_.frames, size);
+  if (settings_.octrees_in_frame) octrees_.finish(lookup, counters_.frames);
   const auto published = octrees_.collect(counters_.frames);
+  note_refinements(published);
   if (renderer_) renderer_->objects().apply(published, octrees_.removed());
+}
+
+void Game::note_refinements(std::span<const OctreePublication> published) {
+  if (!settings_.refinement.active()) return;
+  // A new version of an object already shown refines from this frame on; a first publication
+  // (the scene as loaded) is drawn as it is.
+  for (const OctreePublication& p : published)
+    if (!p.first) refined_since_[p.object.key()] = counters_.frames;
+  for (const ObjectId id : octrees_.removed()) refined_since_.erase(id.key());
+  refining_ = false;
+  octrees_.for_each_shown([&](ObjectId id, const octree::Octree* t) {
+    if (t != nullptr && !drawn_levels(id, t->depth).full()) refining_ = true;
+  });
+}
+
+DrawnLevels Game::drawn_levels(ObjectId id, int depth) const {
+  const auto it = refined_since_.find(id.key());
+  if (it == refined_since_.end()) return {depth, depth, 0.0f};
+  return settings_.refinement.at(static_cast<int>(counters_.frames - it->second), depth);
 }
 
 Result<void> Game::render_frame() {
   std::vector<render::RenderObject>& objects = render_objects_;
   objects.clear();
+  blend_objects_.clear();
+  float blend_weight = 0.0f;
   renderer_->objects().for_each([&](ObjectId id, const GpuObject& o) {
     const auto model = objects_.model(id);
     if (!model) return;
-    objects.push_back({&o.volume, &o.octree, *model, o.draw_level});
+    const int depth = o.uploaded ? o.uploaded->depth : o.draw_level;
+    const DrawnLevels d = drawn_levels(id, depth);
+    objects.push_back({&o.volume, &o.octree, *model, std::min(o.draw_level, d.level)});
+    blend_objects_.push_back({&o.volume, &o.octree, *model, std::min(o.draw_level, d.next)});
+    // Objects edited in the same frame fade together; the stimuli edit one.
+    blend_weight = std::max(blend_weight, d.weight_next);
   });
   drawn_objects_ = objects.size();
   render::DebugLines& lines = renderer_->lines();
@@ -277,6 +318,7 @@ Result<void> Game::render_frame() {
       if (model && o.uploaded) render::add_octree_level(lines, *o.uploaded, debug_view.octree_level, *model);
     });
   }
+  if (blend_weight > 0.0f) return renderer_->draw_blended(camera, objects, blend_objects_, blend_weight);
   return renderer_->draw(camera, objects);
 }
 

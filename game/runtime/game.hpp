@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "object_octrees.hpp"
 #include "object_registry.hpp"
 #include "physics_volumes.hpp"
+#include "refinement_schedule.hpp"
 #include "static_objects.hpp"
 #include "rubble/core/profile.hpp"
 #include "rubble/physics/simulation.hpp"
@@ -52,6 +54,11 @@ struct GameSettings {
   std::uint32_t octree_units_per_tick = 0;
   OverrunPolicy overrun = OverrunPolicy::DropTime;
   bool debug_lines = true;   // tracers, ground grid
+  // Every octree build finishes inside the frame that queued it (perception stimuli: what is
+  // drawn when is then set by `refinement` alone, never by the machine).
+  bool octrees_in_frame = false;
+  // How each new version of an object already on screen is drawn, coarse to fine (off: as built).
+  RefinementSchedule refinement;
 };
 
 // What the debug lines show over the objects.
@@ -113,6 +120,12 @@ class Game {
   // Fails when the renderer cannot start (no display for a window, no GL 4.5, a shader that
   // does not build) or a scene object is refused by the physics world.
   static Result<std::unique_ptr<Game>> create(Scene scene, const GameSettings& settings);
+  // The same with the renderer (window or headless context) of an earlier Game, taken with
+  // release_renderer(): a session of many short runs keeps one window. Null: made as usual.
+  static Result<std::unique_ptr<Game>> create(Scene scene, const GameSettings& settings,
+                                              std::unique_ptr<Renderer> renderer);
+  // Hands the renderer over (its objects dropped); the game draws no more.
+  std::unique_ptr<Renderer> release_renderer();
   ~Game();
   Game(const Game&) = delete;
   Game& operator=(const Game&) = delete;
@@ -175,6 +188,8 @@ class Game {
   std::span<const ObjectEvent> frame_events() const { return object_events_; }
   // The voxel objects drawn last frame.
   std::size_t drawn_objects() const { return drawn_objects_; }
+  // Whether this frame drew some object below full detail under GameSettings::refinement.
+  bool refining() const { return refining_; }
 
  private:
   Game(Scene scene, const GameSettings& settings);
@@ -187,6 +202,8 @@ class Game {
   void sync_octrees();
   Result<void> render_frame();
   float screen_size(ObjectId id) const;
+  void note_refinements(std::span<const OctreePublication> published);
+  DrawnLevels drawn_levels(ObjectId id, int depth) const;
 
   struct LiveProjectile {
     physics::BodyHandle body;
@@ -213,6 +230,9 @@ class Game {
   GameCounters counters_;
   std::size_t drawn_objects_ = 0;
   std::vector<render::RenderObject> render_objects_;  // reused each frame
+  std::vector<render::RenderObject> blend_objects_;   // the level faded into (refinement blend)
+  std::unordered_map<std::uint64_t, std::uint64_t> refined_since_;  // object key -> frame its version showed
+  bool refining_ = false;
 };
 
 }  // namespace rubble::game

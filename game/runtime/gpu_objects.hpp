@@ -34,6 +34,8 @@ class GpuObjects {
   void apply(std::span<const OctreePublication> publications, std::span<const ObjectId> removed);
   // The object's GPU resources, or null before its first publication.
   const GpuObject* find(ObjectId object) const;
+  // Drops every object (a renderer handed to a new Game, whose ids start again).
+  void clear() { objects_.clear(); }
   std::size_t size() const { return objects_.size(); }
   const GpuUploadStats& stats() const { return stats_; }
   template <class F>

@@ -1,5 +1,9 @@
 #include "renderer.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+
 #include "rubble/core/profile.hpp"
 
 namespace rubble::game {
@@ -37,6 +41,19 @@ Result<void> Renderer::draw(const render::Camera& camera, std::span<const render
   }
   RUBBLE_PROFILE_SCOPE("render.gpu");
   (void)timer_->end_ms();  // waits for the GPU; the scope above records the time
+  return success();
+}
+
+Result<void> Renderer::draw_blended(const render::Camera& camera, std::span<const render::RenderObject> from,
+                                   std::span<const render::RenderObject> to, float weight) {
+  RUBBLE_TRY_VOID(draw(camera, from));
+  const render::Image a = target_->read_color();
+  RUBBLE_TRY_VOID(draw(camera, to));
+  render::Image b = target_->read_color();
+  const float w = std::clamp(weight, 0.0f, 1.0f);
+  for (std::size_t i = 0; i < b.rgba.size(); ++i)
+    b.rgba[i] = static_cast<std::uint8_t>(std::lround((1.0f - w) * a.rgba[i] + w * b.rgba[i]));
+  target_->write_color(b);
   return success();
 }
 

@@ -33,6 +33,10 @@ class Renderer {
   // Ray casts `objects` (octree traversal, solid mode) and the debug lines into the target.
   // The GPU wait is its own profile scope (render.gpu).
   Result<void> draw(const render::Camera& camera, std::span<const render::RenderObject> objects);
+  // A cross-fade: `from` and `to` drawn in turn and mixed, (1 - weight) * from + weight * to,
+  // into the target (perception stimuli that blend one octree level into the next).
+  Result<void> draw_blended(const render::Camera& camera, std::span<const render::RenderObject> from,
+                            std::span<const render::RenderObject> to, float weight);
   // Window mode: copies the image to the window (the caller swaps after its UI).
   void blit_to_window();
   render::Image read_image() const { return target_->read_color(); }

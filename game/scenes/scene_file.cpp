@@ -1,7 +1,6 @@
 // Scene files and replay files: JSON read into a Scene, every value checked where it is read
 // so that a message can name its JSON path.
 //
-// [SECTION] Reading checked values
 // [SECTION] Object sources (vox, raw, generators)
 // [SECTION] Scenes
 // [SECTION] Replays
@@ -22,6 +21,7 @@
 #include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/transfer_function.hpp"
 #include "rubble/voxel/vox_io.hpp"
+#include "json_reader.hpp"
 #include "scene_generators.hpp"
 
 namespace rubble::game {
@@ -29,167 +29,11 @@ namespace {
 
 using nlohmann::json;
 
-//-----------------------------------------------------------------------------
-// [SECTION] Reading checked values
-//-----------------------------------------------------------------------------
-
-// The value as the file wrote it, short enough for a message (never throws on bad UTF-8).
-std::string shown(const json& j) {
-  std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
-}
-
-std::string join(const std::vector<std::string_view>& names) {
-  std::string out;
-  for (std::string_view n : names) out += std::string(out.empty() ? "" : ", ") + std::string(n);
-  return out;
-}
-
-// Reads the values of one JSON document, naming the file and the JSON path in every error.
-class Reader {
- public:
-  explicit Reader(std::string_view source) : source_(source) {}
-
-  template <class... Parts>
-  Error fail(const std::string& path, const Parts&... parts) const {
-    return make_error(source_, ": ", path, ": ", parts...);
-  }
-
-  // The object at `path` must hold only these keys.
-  Result<void> only_keys(const json& obj, const std::string& path, const std::vector<std::string_view>& known) const {
-    if (!obj.is_object()) return fail(path.empty() ? "(top level)" : path, "expected an object, got ", shown(obj));
-    for (const auto& [key, value] : obj.items())
-      if (std::find(known.begin(), known.end(), key) == known.end())
-        return fail(child(path, key), "unknown key (known: ", join(known), ")");
-    return success();
-  }
-
-  static std::string child(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
-  }
-
-  const json* find(const json& obj, std::string_view key) const {
-    const auto it = obj.find(key);
-    return it == obj.end() ? nullptr : &*it;
-  }
-
-  Result<const json*> required(const json& obj, const std::string& path, std::string_view key) const {
-    const json* v = find(obj, key);
-    if (!v) return fail(child(path, key), "missing (required)");
-    return v;
-  }
-
-  Result<double> number(const json& v, const std::string& path, double lo, double hi) const {
-    if (!v.is_number()) return fail(path, "expected a number in [", lo, ", ", hi, "], got ", shown(v));
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) return fail(path, "expected a number in [", lo, ", ", hi, "], got ", shown(v));
-    return x;
-  }
-  Result<double> number(const json& obj, const std::string& path, std::string_view key, double lo, double hi,
-                        std::optional<double> fallback = std::nullopt) const {
-    const json* v = find(obj, key);
-    if (!v) {
-      if (fallback) return *fallback;
-      return fail(child(path, key), "missing (required): a number in [", lo, ", ", hi, "]");
-    }
-    return number(*v, child(path, key), lo, hi);
-  }
-
-  Result<int> integer(const json& obj, const std::string& path, std::string_view key, int lo, int hi,
-                      std::optional<int> fallback = std::nullopt) const {
-    const json* v = find(obj, key);
-    const std::string p = child(path, key);
-    if (!v) {
-      if (fallback) return *fallback;
-      return fail(p, "missing (required): an integer in [", lo, ", ", hi, "]");
-    }
-    if (!v->is_number_integer() || v->get<std::int64_t>() < lo || v->get<std::int64_t>() > hi)
-      return fail(p, "expected an integer in [", lo, ", ", hi, "], got ", shown(*v));
-    return static_cast<int>(v->get<std::int64_t>());
-  }
-
-  Result<std::string> string(const json& obj, const std::string& path, std::string_view key,
-                             std::optional<std::string> fallback = std::nullopt) const {
-    const json* v = find(obj, key);
-    const std::string p = child(path, key);
-    if (!v) {
-      if (fallback) return *fallback;
-      return fail(p, "missing (required): a string");
-    }
-    if (!v->is_string()) return fail(p, "expected a string, got ", shown(*v));
-    return v->get<std::string>();
-  }
-
-  Result<bool> boolean(const json& obj, const std::string& path, std::string_view key, bool fallback) const {
-    const json* v = find(obj, key);
-    if (!v) return fallback;
-    if (!v->is_boolean()) return fail(child(path, key), "expected true or false, got ", shown(*v));
-    return v->get<bool>();
-  }
-
-  // [x, y, z] of finite numbers within +-limit.
-  Result<glm::dvec3> vec3(const json& obj, const std::string& path, std::string_view key, double limit,
-                          std::optional<glm::dvec3> fallback = std::nullopt) const {
-    const json* v = find(obj, key);
-    const std::string p = child(path, key);
-    if (!v) {
-      if (fallback) return *fallback;
-      return fail(p, "missing (required): [x, y, z] in metres");
-    }
-    if (!v->is_array() || v->size() != 3) return fail(p, "expected [x, y, z], got ", shown(*v));
-    glm::dvec3 out;
-    for (int i = 0; i < 3; ++i) {
-      const json& c = (*v)[static_cast<std::size_t>(i)];
-      if (!c.is_number() || !std::isfinite(c.get<double>()) || std::abs(c.get<double>()) > limit)
-        return fail(p, "expected [x, y, z] of finite numbers within +-", limit, ", got ", shown(*v));
-      out[i] = c.get<double>();
-    }
-    return out;
-  }
-
-  // [x, y, z] of integers in 1..hi.
-  Result<glm::ivec3> dims(const json& obj, const std::string& path, std::string_view key, int hi) const {
-    RUBBLE_TRY(const json* v, required(obj, path, key));
-    const std::string p = child(path, key);
-    const auto bad = [&] { return fail(p, "expected [x, y, z] of integers in 1..", hi, ", got ", shown(*v)); };
-    if (!v->is_array() || v->size() != 3) return bad();
-    glm::ivec3 out;
-    for (int i = 0; i < 3; ++i) {
-      const json& c = (*v)[static_cast<std::size_t>(i)];
-      if (!c.is_number_integer() || c.get<std::int64_t>() < 1 || c.get<std::int64_t>() > hi) return bad();
-      out[i] = static_cast<int>(c.get<std::int64_t>());
-    }
-    return out;
-  }
-
-  // A file named by the scene: absolute, else next to the scene file, else in the data dir.
-  Result<std::filesystem::path> file(const json& obj, const std::string& path, std::string_view key,
-                                     const ScenePaths& paths) const {
-    RUBBLE_TRY(const std::string name, string(obj, path, key));
-    if (name.empty()) return fail(child(path, key), "expected a file name, got an empty string");
-    const std::filesystem::path f(name);
-    if (f.is_absolute()) {
-      if (!std::filesystem::is_regular_file(f)) return fail(child(path, key), "'", name, "' not found");
-      return f;
-    }
-    for (const std::filesystem::path& dir : {paths.scene_dir, paths.data_dir})
-      if (!dir.empty() && std::filesystem::is_regular_file(dir / f)) return dir / f;
-    return fail(child(path, key), "'", name, "' not found (looked in ", paths.scene_dir.string(), " and ",
-                paths.data_dir.string(), ")");
-  }
-
- private:
-  std::string source_;
-};
-
-Result<json> parse_json(std::string_view text, std::string_view source) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
-    return make_error(source, ": not valid JSON (", e.what(), ")");
-  }
-}
+// Checked values are read with JsonReader (json_reader.hpp).
+using Reader = JsonReader;
+using json_read::join;
+using json_read::parse_json;
+using json_read::shown;
 
 //-----------------------------------------------------------------------------
 // [SECTION] Object sources (vox, raw, generators)

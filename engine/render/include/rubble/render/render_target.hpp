@@ -34,6 +34,8 @@ class RenderTarget {
   // Binds it for drawing and clears colour, depth and steps.
   void bind_and_clear(glm::vec4 background);
   Image read_color() const;
+  // Replaces the colour with `image` (same size, top row first): a composited frame.
+  void write_color(const Image& image);
   std::vector<std::uint32_t> read_steps() const;  // top row first
   // Statistics of read_steps(); rays at exactly `step_cap` steps are counted as capped.
   StepStats step_stats(std::uint32_t step_cap) const;
