@@ -255,7 +255,7 @@ int run_perceive(const PerceiveOptions& o) {
       const auto present = [&] { return screens.present_game_frame(g); };
       // The first trial's late interval, a few frames into its refinement, is kept as a picture.
       const auto on_frame = [&](Game& played, int f) {
-        if (!kept_interval && delay > 0 && f == e.lead_frames + delay / 3) {
+        if (!kept_interval && delay == t.delay_frames && f == e.lead_frames + delay / 3) {
           screens.keep_game_frame(played, "interval.png");
           kept_interval = true;
         }

@@ -17,3 +17,10 @@ rubble_add_test(rubble_stability_scene_tests stability
 rubble_add_slow_test(StabilityScenes.BoxPyramid rubble_stability_scene_slow_tests stability
   SOURCES stability_scenes_slow_test.cpp
   DEPENDS rubble_runtime)
+
+# The perception library's rules (staircases, session plan, observer, trial log, experiment
+# files) and the refinement schedule the stimuli are drawn on.
+rubble_add_test(rubble_perception_tests unit
+  SOURCES perception_test.cpp
+  DEPENDS rubble_perception rubble_runtime)
+target_compile_definitions(rubble_perception_tests PRIVATE RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
