@@ -45,11 +45,12 @@ Result<PerceiveScreens> PerceiveScreens::create_window(int width, int height, st
   gs.headless = false;
   gs.title = "Rubble: perception session";
   RUBBLE_TRY(s.renderer_, Renderer::create(gs));
-  RUBBLE_TRY(s.imgui_, ui::ImGuiLayer::create(s.renderer_->context()));
+  s.context_ = &s.renderer_->context();
+  RUBBLE_TRY(s.imgui_, ui::ImGuiLayer::create(*s.context_));
   s.script_ = std::move(key_script);
   s.screenshots_ = std::move(screenshots);
   SDL_DisplayMode mode{};
-  if (SDL_GetWindowDisplayMode(static_cast<SDL_Window*>(s.renderer_->context().sdl_window()), &mode) == 0)
+  if (SDL_GetWindowDisplayMode(static_cast<SDL_Window*>(s.context_->sdl_window()), &mode) == 0)
     s.refresh_hz_ = mode.refresh_rate;
   s.next_tick_ = s.last_present_ = Clock::now();
   return s;
@@ -79,14 +80,14 @@ void PerceiveScreens::keep_window(const char* name) {
   std::error_code ec;
   std::filesystem::create_directories(screenshots_, ec);
   const std::filesystem::path png = screenshots_ / name;
-  if (auto ok = render::write_png(png, renderer_->context().read_window()); !ok)
+  if (auto ok = render::write_png(png, context_->read_window()); !ok)
     log_warning("perceive: ", ok.error().message);
 }
 
 // One UI frame: drawn, kept if asked, shown, then paced to the next tick.
 void PerceiveScreens::show(bool keep, const char* screenshot) {
   if (keep) keep_window(screenshot);
-  renderer_->context().swap();
+  context_->swap();
   pace();
 }
 

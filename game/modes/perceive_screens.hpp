@@ -61,6 +61,8 @@ class PerceiveScreens {
   void keep_window(const char* name);
 
   std::unique_ptr<Renderer> renderer_;
+  // The window's context: it lives with the renderer, which is lent to each interval's Game.
+  render::GlContext* context_ = nullptr;
   std::unique_ptr<ui::ImGuiLayer> imgui_;
   std::deque<std::string> script_;
   std::filesystem::path screenshots_;

@@ -23,4 +23,3 @@ rubble_add_slow_test(StabilityScenes.BoxPyramid rubble_stability_scene_slow_test
 rubble_add_test(rubble_perception_tests unit
   SOURCES perception_test.cpp
   DEPENDS rubble_perception rubble_runtime)
-target_compile_definitions(rubble_perception_tests PRIVATE RUBBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,14 @@ rubble_add_test(rubble_cli_tests integration
 target_compile_definitions(rubble_cli_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_cli_tests rubble)
 
+# `rubble perceive`: simulated sessions fitted by tools/fit_psychometric.py, a session killed
+# and resumed, a scripted session in a window under Xvfb.
+rubble_add_test(rubble_perceive_tests integration
+  SOURCES perceive_test.cpp
+  DEPENDS rubble::core nlohmann_json::nlohmann_json)
+target_compile_definitions(rubble_perceive_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_perceive_tests rubble)
+
 
 # The main job exactly as `tools/play` runs it without a display: `rubble` with no mode plays the
 # whole demo headless and writes out/play/{screenshot.png,cost.json,cost.txt}. Slow (the full
