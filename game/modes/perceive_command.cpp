@@ -281,7 +281,8 @@ int run_perceive(const PerceiveOptions& o) {
     out.correct = a.interval == t.target_interval;
     const double max_ms = std::max(late.max_frame_ms, prompt.max_frame_ms);
     std::string excluded;
-    if (max_ms > e.max_frame_ms) {
+    // Only what a person watches can hitch: headless frames are timed and kept, never excluded.
+    if (screens.windowed() && max_ms > e.max_frame_ms) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "over budget: a %.1f ms frame (limit %.1f ms)", max_ms, e.max_frame_ms);
       excluded = buf;
