@@ -25,3 +25,4 @@ rubble_add_fuzzer(fuzz_transfer_function SOURCES fuzz_transfer_function.cpp DEPE
 rubble_add_fuzzer(fuzz_octree_file SOURCES fuzz_octree_file.cpp DEPENDS rubble::octree CORPUS octree_file)
 rubble_add_fuzzer(fuzz_scene_file SOURCES fuzz_scene_file.cpp DEPENDS rubble_scenes CORPUS scene_file)
 target_compile_definitions(fuzz_scene_file PRIVATE FUZZ_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus/scene_file")
+rubble_add_fuzzer(fuzz_perception SOURCES fuzz_perception.cpp DEPENDS rubble_perception CORPUS perception)
