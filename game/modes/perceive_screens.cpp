@@ -56,6 +56,16 @@ Result<PerceiveScreens> PerceiveScreens::create_window(int width, int height, st
   return s;
 }
 
+// The key script's next key goes into SDL's queue, where poll() finds it as a person's.
+void PerceiveScreens::press_scripted_key() {
+  if (script_.empty()) return;
+  SDL_Event e{};
+  e.type = SDL_KEYDOWN;
+  e.key.keysym.sym = keycode_of(script_.front());
+  script_.pop_front();
+  SDL_PushEvent(&e);
+}
+
 PerceiveScreens::Key PerceiveScreens::poll() {
   Key key = Key::None;
   SDL_Event e;
@@ -75,13 +85,15 @@ PerceiveScreens::Key PerceiveScreens::poll() {
   return key;
 }
 
-void PerceiveScreens::keep_window(const char* name) {
+void PerceiveScreens::keep(const render::Image& image, const char* name) const {
   if (name == nullptr || screenshots_.empty()) return;
   std::error_code ec;
   std::filesystem::create_directories(screenshots_, ec);
-  const std::filesystem::path png = screenshots_ / name;
-  if (auto ok = render::write_png(png, context_->read_window()); !ok)
-    log_warning("perceive: ", ok.error().message);
+  if (auto ok = render::write_png(screenshots_ / name, image); !ok) log_warning("perceive: ", ok.error().message);
+}
+
+void PerceiveScreens::keep_window(const char* name) {
+  if (name != nullptr && !screenshots_.empty()) keep(context_->read_window(), name);
 }
 
 // One UI frame: drawn, kept if asked, shown, then paced to the next tick.
@@ -103,13 +115,7 @@ bool PerceiveScreens::message(const std::string& title, const std::string& text,
   if (!windowed()) return true;
   bool kept = false;
   for (;;) {
-    if (!script_.empty() && kept) {  // the script presses its next key once the screen was shown
-      SDL_Event e{};
-      e.type = SDL_KEYDOWN;
-      e.key.keysym.sym = keycode_of(script_.front());
-      script_.pop_front();
-      SDL_PushEvent(&e);
-    }
+    if (kept) press_scripted_key();  // once the screen was shown
     const Key k = poll();
     if (k == Key::Stop) return false;
     if (k == Key::Continue) return true;
@@ -145,13 +151,7 @@ Answer PerceiveScreens::ask(const char* screenshot) {
   const auto shown = Clock::now();
   bool kept = false;
   for (;;) {
-    if (!script_.empty() && kept) {
-      SDL_Event e{};
-      e.type = SDL_KEYDOWN;
-      e.key.keysym.sym = keycode_of(script_.front());
-      script_.pop_front();
-      SDL_PushEvent(&e);
-    }
+    if (kept) press_scripted_key();
     const Key k = poll();
     if (k == Key::Stop) return {};
     if (k == Key::One || k == Key::Two)
@@ -175,11 +175,7 @@ double PerceiveScreens::present_game_frame(Game& game) {
 
 void PerceiveScreens::keep_game_frame(const Game& game, const char* name) {
   if (name == nullptr || screenshots_.empty()) return;
-  std::error_code ec;
-  std::filesystem::create_directories(screenshots_, ec);
-  auto image = game.screenshot();
-  if (!image) return;
-  if (auto ok = render::write_png(screenshots_ / name, image.value()); !ok) log_warning("perceive: ", ok.error().message);
+  if (auto image = game.screenshot()) keep(image.value(), name);
 }
 
 }  // namespace rubble::game

@@ -56,9 +56,11 @@ class PerceiveScreens {
   PerceiveScreens() = default;
   enum class Key { None, Continue, One, Two, Stop };
   Key poll();
+  void press_scripted_key();
   void show(bool keep, const char* screenshot);
   void pace();
   void keep_window(const char* name);
+  void keep(const render::Image& image, const char* name) const;
 
   std::unique_ptr<Renderer> renderer_;
   // The window's context: it lives with the renderer, which is lent to each interval's Game.
