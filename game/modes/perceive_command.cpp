@@ -231,7 +231,8 @@ int run_perceive(const PerceiveOptions& o) {
     return code;
   };
 
-  if (restored == 0 && !screens.message(e.name, e.instructions, "instructions.png")) return finish("stopped", 0);
+  // A resumed session shows the instructions again: the participant may have been away a while.
+  if (!screens.message(e.name, e.instructions, "instructions.png")) return finish("stopped", 0);
   const SimulatedObserver sim(observer.value_or(ObserverParams{}));
   int shown_this_run = 0;
   bool kept_interval = false;
