@@ -22,19 +22,24 @@ void main() {
   float t_prev = 0.0;
   bool hit = false;
   float t_hit = 0.0;
+  float f_hit = 0.0;
 #ifdef USE_OCTREE
   ivec3 known_min = ivec3(0), known_max = ivec3(0);
+  bool prev_pending = false;  // prev is at t_prev but not sampled yet
+  RayWalk rw = ray_walk(r);
+  OctWalk ow = oct_walk();
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
     float t = sample_t(t_start, k);
     if (t >= t_exit) break;
 #ifdef USE_OCTREE
-    int next = skip_empty(r, t_start, k, known_min, known_max, steps);
+    int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
     if (next != k) {
-      // The sample before the next one is what the brute-force marcher compares with.
+      // The sample before the next one is what the brute-force marcher compares with; it is
+      // only needed at a crossing, so it is taken there (one sample per iteration in the loop).
       k = next - 1;
       t_prev = sample_t(t_start, k);
-      prev = sample_value(r.o + r.d * t_prev);
+      prev_pending = true;
       have_prev = true;
       continue;
     }
@@ -43,15 +48,23 @@ void main() {
     float f = sample_value(r.o + r.d * t);
     if (f >= u_iso) {
       hit = true;
-      t_hit = have_prev ? mix(t_prev, t, (u_iso - prev) / max(f - prev, 1e-9)) : t;
+      t_hit = t;
+      f_hit = f;
       break;
     }
     prev = f;
     t_prev = t;
     have_prev = true;
+#ifdef USE_OCTREE
+    prev_pending = false;
+#endif
   }
   record_steps(steps);
   if (!hit) discard;
+#ifdef USE_OCTREE
+  if (prev_pending) prev = sample_value(r.o + r.d * t_prev);
+#endif
+  if (have_prev) t_hit = mix(t_prev, t_hit, (u_iso - prev) / max(f_hit - prev, 1e-9));
   vec3 p = r.o + r.d * t_hit;
   vec3 g = gradient(p);
   vec3 n = dot(g, g) > 1e-12 ? -g : -r.d;

@@ -22,13 +22,17 @@ void main() {
   bool started_inside = t_enter < 0.0;
   float t = max(t_enter, 0.0);
   ivec3 v = clamp(ivec3(floor(r.o + r.d * t)), ivec3(0), u_dims - 1);
+  RayWalk w = ray_walk(r);
+#ifdef USE_OCTREE
+  OctWalk ow = oct_walk();
+#endif
   int steps = 0;
   bool hit = false;
   while (steps < u_max_steps && inside_dims(v)) {
     ++steps;
 #ifdef USE_OCTREE
     int size_log2;
-    bool filled = octree_lookup(v, size_log2);
+    bool filled = octree_lookup(ow, v, size_log2);
     ivec3 cmin = (v >> size_log2) << size_log2;
     ivec3 cmax = cmin + (1 << size_log2);
 #else
@@ -41,7 +45,7 @@ void main() {
       break;
     }
     started_inside = false;
-    t = leave_cell(r, cmin, cmax, v, axis);
+    t = leave_cell(r, w, cmin, cmax, v, axis);
   }
   record_steps(steps);
   if (!hit) discard;

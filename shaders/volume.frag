@@ -19,12 +19,14 @@ void main() {
   int steps = 0;
 #ifdef USE_OCTREE
   ivec3 known_min = ivec3(0), known_max = ivec3(0);
+  RayWalk rw = ray_walk(r);
+  OctWalk ow = oct_walk();
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
     float t = sample_t(t_start, k);
     if (t >= t_exit) break;
 #ifdef USE_OCTREE
-    int next = skip_empty(r, t_start, k, known_min, known_max, steps);
+    int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
     if (next != k) {
       k = next - 1;
       continue;

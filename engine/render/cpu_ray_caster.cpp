@@ -43,14 +43,22 @@ bool intersect_box(const ObjectRay& r, glm::vec3 bmax, float& t_enter, float& t_
   return t_exit >= std::max(t_enter, 0.0f);
 }
 
-// As leave_cell in shaders/include/cell_walk.glsl.
-float leave_cell(const ObjectRay& r, glm::ivec3 cmin, glm::ivec3 cmax, glm::ivec3& v, int& axis) {
-  glm::vec3 t;
-  for (int i = 0; i < 3; ++i) {
-    if (r.d[i] > 0.0f) t[i] = (float(cmax[i]) - r.o[i]) / r.d[i];
-    else if (r.d[i] < 0.0f) t[i] = (float(cmin[i]) - r.o[i]) / r.d[i];
-    else t[i] = kBig;
+// As RayWalk in shaders/include/cell_walk.glsl: the inverse direction taken once per ray.
+struct RayWalk {
+  glm::vec3 inv{0.0f}, bias{0.0f};
+  explicit RayWalk(const ObjectRay& r) {
+    for (int i = 0; i < 3; ++i) {
+      const bool zero = r.d[i] == 0.0f;
+      inv[i] = zero ? 0.0f : 1.0f / r.d[i];
+      bias[i] = zero ? kBig : -r.o[i] * inv[i];
+    }
   }
+};
+
+// As leave_cell in shaders/include/cell_walk.glsl.
+float leave_cell(const ObjectRay& r, const RayWalk& w, glm::ivec3 cmin, glm::ivec3 cmax, glm::ivec3& v, int& axis) {
+  glm::vec3 t;
+  for (int i = 0; i < 3; ++i) t[i] = std::fma(float(r.d[i] > 0.0f ? cmax[i] : cmin[i]), w.inv[i], w.bias[i]);
   axis = t.x <= t.y ? (t.x <= t.z ? 0 : 2) : (t.y <= t.z ? 1 : 2);
   const float te = t[axis];
   glm::ivec3 next = glm::clamp(glm::ivec3(glm::floor(r.o + r.d * te)), cmin, cmax - 1);
@@ -79,6 +87,7 @@ Hit cast(const CpuRenderObject& obj, const glm::mat4& inv_model, const glm::mat3
   bool started_inside = t_enter < 0.0f;
   float t = std::max(t_enter, 0.0f);
   glm::ivec3 v = glm::clamp(glm::ivec3(glm::floor(r.o + r.d * t)), glm::ivec3(0), dims - 1);
+  const RayWalk w(r);
   while (h.steps < s.max_steps && v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x < dims.x && v.y < dims.y &&
          v.z < dims.z) {
     ++h.steps;
@@ -90,7 +99,7 @@ Hit cast(const CpuRenderObject& obj, const glm::mat4& inv_model, const glm::mat3
       break;
     }
     started_inside = false;
-    t = leave_cell(r, cmin, cmax, v, axis);
+    t = leave_cell(r, w, cmin, cmax, v, axis);
   }
   if (!h.hit) return h;
   const std::uint8_t index = obj.material->indices.get(v.x, v.y, v.z);

@@ -5,6 +5,7 @@
 // glFinish-fenced CPU times on software renderers and timer queries on hardware; the JSON says
 // which (`timing_method`).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -40,6 +41,9 @@ struct BenchOptions {
   std::string images_dir;
   int width = 320;
   int height = 240;
+  // Image sizes, each case drawn at each; --width/--height alone give one size.
+  std::vector<std::string> sizes{"320x240", "800x600"};
+  bool one_size = false;  // --width or --height given
   int frames = 4;
   bool skip_cpu = false;
   std::string data_dir;  // empty: default_data_dir()
@@ -80,6 +84,37 @@ voxel::MaterialVolume make_rock(int n, std::uint64_t seed) {
   return m;
 }
 
+// The rock as a smooth 8-bit scalar field of side n: 128 on its surface, rising inwards and
+// falling outwards over about 3 % of the side, so volume and iso modes have empty space around
+// and inside the box, a soft shell and a solid interior.
+voxel::ScalarVolume make_rock_field(int n, std::uint64_t seed) {
+  auto v = voxel::Volume8::create(glm::ivec3(n)).value();
+  Rng rng(seed);
+  struct Crater { glm::vec3 c; float r; };
+  std::vector<Crater> craters;
+  for (int i = 0; i < 12; ++i) {
+    const glm::vec3 dir = glm::normalize(glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3f);
+    craters.push_back({glm::vec3(0.5f * float(n)) + dir * (0.42f * float(n)), rng.uniform(0.06f, 0.16f) * float(n)});
+  }
+  const float phase = rng.uniform(0.0f, 6.28f);
+  auto data = v.mutable_data();
+  const float c = 0.5f * float(n);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const glm::vec3 p = glm::vec3(x, y, z) + 0.5f;
+        const glm::vec3 q = (p - c) / float(n);
+        const float lumps = 0.035f * std::sin(11.0f * q.x + phase) * std::sin(9.0f * q.y + 1.3f) +
+                            0.03f * std::sin(13.0f * q.z + 2.0f * phase);
+        // Signed distance inside the lumpy ball and outside every crater, in units of the side.
+        float d = 0.4f + lumps - glm::length(q);
+        for (const Crater& k : craters) d = std::min(d, (glm::length(p - k.c) - k.r) / float(n));
+        const float value = 128.0f + d * (127.0f / 0.03f);
+        data[v.index(x, y, z)] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
+      }
+  return v;
+}
+
 // One case: the objects of a scene in the form each renderer takes.
 struct BenchCase {
   std::string name;
@@ -99,8 +134,8 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
-Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, render::RayCaster& caster,
-                            render::TimingMethod method) {
+Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::ivec2 size, render::RayCaster& caster,
+                               render::TimingMethod method) {
   // Per-volume GPU data and octrees, built before anything is timed.
   std::vector<render::GpuVolume> volumes;
   std::vector<octree::Octree> trees;
@@ -127,9 +162,9 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, rende
   s.mode = bc.mode;
   s.iso_value = bc.iso;
   s.step = bc.mode == render::RenderMode::Solid ? 0.5f : 1.0f;
-  render::RenderTarget target(o.width, o.height);
+  render::RenderTarget target(size.x, size.y);
   render::GpuTimer timer(method);
-  std::vector<double> t_oct, t_brute, t_cpu, rmse, st_oct, st_brute, st_cpu;
+  std::vector<double> t_oct, t_brute, t_cpu, rmse, st_oct, st_brute, st_cpu, ns_oct, ns_brute;
   for (render::Traversal tr : {render::Traversal::BruteForce, render::Traversal::Octree}) {
     s.traversal = tr;
     // Compile and first-touch outside the timing.
@@ -144,31 +179,37 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, rende
       s.traversal = k == 0 ? render::Traversal::Octree : render::Traversal::BruteForce;
       timer.begin();
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
-      (k == 0 ? t_oct : t_brute).push_back(timer.end_ms());
+      const double ms = timer.end_ms();
+      (k == 0 ? t_oct : t_brute).push_back(ms);
       images[k] = target.read_color();
-      (k == 0 ? st_oct : st_brute).push_back(target.step_stats(static_cast<std::uint32_t>(s.max_steps)).mean);
+      const render::StepStats st = target.step_stats(static_cast<std::uint32_t>(s.max_steps));
+      (k == 0 ? st_oct : st_brute).push_back(st.mean);
+      // The whole draw over all its steps: fixed costs (clear, fence, shading) included.
+      const double all_steps = st.mean * double(st.rays);
+      (k == 0 ? ns_oct : ns_brute).push_back(all_steps > 0 ? ms * 1e6 / all_steps : 0.0);
     }
     rmse.push_back(render::compare_images(images[0], images[1]).rmse);
     render::Image cpu_image;
     if (!bc.scalar && !o.skip_cpu) {
       render::StepStats cpu_steps;
       const std::int64_t start = now_ns();
-      cpu_image = render::cpu_render_solid(camera, o.width, o.height, cpu_objects, s, 0, &cpu_steps);
+      cpu_image = render::cpu_render_solid(camera, size.x, size.y, cpu_objects, s, 0, &cpu_steps);
       t_cpu.push_back(ns_to_ms(now_ns() - start));
       st_cpu.push_back(cpu_steps.mean);
     }
     if (f == 0 && !o.images_dir.empty()) {
       const std::filesystem::path dir(o.images_dir);
-      (void)render::write_png(dir / (bc.name + "_octree.png"), images[0]);
-      (void)render::write_png(dir / (bc.name + "_bruteforce.png"), images[1]);
-      if (!cpu_image.rgba.empty()) (void)render::write_png(dir / (bc.name + "_cpu.png"), cpu_image);
+      const std::string stem = bc.name + "_" + std::to_string(size.x) + "x" + std::to_string(size.y);
+      (void)render::write_png(dir / (stem + "_octree.png"), images[0]);
+      (void)render::write_png(dir / (stem + "_bruteforce.png"), images[1]);
+      if (!cpu_image.rgba.empty()) (void)render::write_png(dir / (stem + "_cpu.png"), cpu_image);
     }
   }
   RenderCaseRow r;
   r.name = bc.name;
   r.mode = render::render_mode_name(bc.mode);
-  r.width = o.width;
-  r.height = o.height;
+  r.width = size.x;
+  r.height = size.y;
   r.objects = bc.models.size();
   if (bc.mode != render::RenderMode::Solid) r.step_voxels = s.step;
   r.octree_ms = mean(t_oct);
@@ -177,6 +218,8 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, rende
   r.image_rmse = mean(rmse);
   r.steps_per_ray.octree = mean(st_oct);
   r.steps_per_ray.bruteforce = mean(st_brute);
+  r.ns_per_step.octree = mean(ns_oct);
+  r.ns_per_step.bruteforce = mean(ns_brute);
   if (!t_cpu.empty()) {
     r.cpu_ms = mean(t_cpu);
     r.steps_per_ray.cpu = mean(st_cpu);
@@ -215,6 +258,21 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
     cases.push_back(std::move(bc));
   }
 
+  // A 256^3 scalar volume: the rock as a smooth field, iso 128 on its surface.
+  const voxel::ScalarVolume field = make_rock_field(256, 256);
+  for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
+    BenchCase bc;
+    bc.name = mode == render::RenderMode::Volume ? "field256_volume" : "field256_iso";
+    bc.mode = mode;
+    bc.scalar = field;
+    bc.tf = default_scan_transfer_function(8);
+    bc.iso = 128.0f / 255.0f;
+    bc.scene_radius = 0.5f * glm::length(glm::vec3(256.0f));
+    bc.object_volume = {0};
+    bc.models = {render::object_model(glm::ivec3(256), glm::vec3(1.0f))};
+    cases.push_back(std::move(bc));
+  }
+
   // 100 props on a 10 x 10 grid, the testdata models turned every which way.
   BenchCase props;
   props.name = "props_100";
@@ -241,21 +299,35 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
 std::string cell(const std::optional<double>& v) { return v ? str(*v).substr(0, 8) : "-"; }
 
 void print_header(const RenderBenchResult& r) {
-  std::printf("renderer: %s; GPU times: %s; %dx%d, %d frames per case\n", r.renderer.c_str(), r.timing_method.c_str(),
-              r.width, r.height, r.frames);
-  std::printf("%-13s %-7s %10s %14s %9s %8s %8s %13s %13s %9s\n", "case", "mode", "octree_ms", "bruteforce_ms", "cpu_ms",
-              "speedup", "rmse", "steps_octree", "steps_brute", "steps_cpu");
+  std::printf("renderer: %s; GPU times: %s; %d frames per case\n", r.renderer.c_str(), r.timing_method.c_str(), r.frames);
+  std::printf("%-15s %-7s %-8s %10s %14s %9s %8s %8s %13s %13s %9s %8s %8s\n", "case", "mode", "size", "octree_ms",
+              "bruteforce_ms", "cpu_ms", "speedup", "rmse", "steps_octree", "steps_brute", "steps_cpu", "ns_oct", "ns_brute");
 }
 
 void print_case(const RenderCaseRow& c) {
-  std::printf("%-13s %-7s %10.2f %14.2f %9s %8.2f %8.3f %13.2f %13.2f %9s\n", c.name.c_str(), c.mode.c_str(),
-              c.octree_ms, c.bruteforce_ms, cell(c.cpu_ms).c_str(), c.speedup, c.image_rmse, c.steps_per_ray.octree,
-              c.steps_per_ray.bruteforce, cell(c.steps_per_ray.cpu).c_str());
+  const std::string size = std::to_string(c.width) + "x" + std::to_string(c.height);
+  std::printf("%-15s %-7s %-8s %10.2f %14.2f %9s %8.2f %8.3f %13.2f %13.2f %9s %8.2f %8.2f\n", c.name.c_str(),
+              c.mode.c_str(), size.c_str(), c.octree_ms, c.bruteforce_ms, cell(c.cpu_ms).c_str(), c.speedup,
+              c.image_rmse, c.steps_per_ray.octree, c.steps_per_ray.bruteforce, cell(c.steps_per_ray.cpu).c_str(),
+              c.ns_per_step.octree, c.ns_per_step.bruteforce);
   std::fflush(stdout);
 }
 
 int run_bench(const BenchOptions& o) {
-  auto context = render::GlContext::create({.width = o.width, .height = o.height, .headless = true});
+  std::vector<glm::ivec2> sizes;
+  if (o.one_size) {
+    sizes.emplace_back(o.width, o.height);
+  } else {
+    for (const std::string& text : o.sizes) {
+      auto size = parse_size(text);
+      if (!size) {
+        std::fprintf(stderr, "rubble bench render: --sizes: %s\n", size.error().message.c_str());
+        return 1;
+      }
+      sizes.push_back(size.value());
+    }
+  }
+  auto context = render::GlContext::create({.width = sizes[0].x, .height = sizes[0].y, .headless = true});
   if (!context) {
     std::fprintf(stderr, "rubble bench render: %s\n", context.error().message.c_str());
     return 1;
@@ -273,19 +345,21 @@ int run_bench(const BenchOptions& o) {
   result.gl_version = context.value()->version();
   result.timing_method = render::timing_method_name(method);
   result.cpu_timing_method = "wall time of the multi-threaded CPU ray caster";
-  result.width = o.width;
-  result.height = o.height;
+  result.width = sizes[0].x;
+  result.height = sizes[0].y;
+  result.sizes = sizes;
   result.frames = o.frames;
   print_header(result);
-  for (const BenchCase& bc : cases.value()) {
-    auto r = run_case(bc, o, caster.value(), method);
-    if (!r) {
-      std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
-      return 1;
+  for (const BenchCase& bc : cases.value())
+    for (glm::ivec2 size : sizes) {
+      auto r = run_case(bc, o, size, caster.value(), method);
+      if (!r) {
+        std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
+        return 1;
+      }
+      result.cases.push_back(std::move(r.value()));
+      print_case(result.cases.back());
     }
-    result.cases.push_back(std::move(r.value()));
-    print_case(result.cases.back());
-  }
   if (!o.json_path.empty()) {
     if (auto ok = write_json_file(o.json_path, to_json(result)); !ok) {
       std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
@@ -303,12 +377,20 @@ void register_bench_render_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand("render", "Octree vs brute-force vs CPU ray casting on fixed camera paths");
   cmd->add_option("--json", opt->json_path, "write the results as JSON here");
   cmd->add_option("--images", opt->images_dir, "write each case's first-frame images here");
-  cmd->add_option("--width", opt->width, "image width")->check(CLI::Range(16, 4096))->capture_default_str();
-  cmd->add_option("--height", opt->height, "image height")->check(CLI::Range(16, 4096))->capture_default_str();
+  auto* width = cmd->add_option("--width", opt->width, "image width (one size instead of --sizes)")->check(CLI::Range(16, 4096));
+  auto* height = cmd->add_option("--height", opt->height, "image height (one size instead of --sizes)")->check(CLI::Range(16, 4096));
+  cmd->add_option("--sizes", opt->sizes, "image sizes WxH, each case drawn at each")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->excludes(width)
+      ->excludes(height);
   cmd->add_option("--frames", opt->frames, "camera positions per case")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--no-cpu", opt->skip_cpu, "skip the CPU ray caster");
   add_data_option(cmd, opt->data_dir);
-  cmd->callback([opt] { exit_code() = run_bench(*opt); });
+  cmd->callback([opt, width, height] {
+    opt->one_size = width->count() > 0 || height->count() > 0;
+    exit_code() = run_bench(*opt);
+  });
 }
 
 }  // namespace rubble::game

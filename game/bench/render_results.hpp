@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
 #include "optional_json.hpp"
@@ -17,6 +18,12 @@ namespace rubble::game {
 struct RenderStepsPerRay {
   double octree = 0.0, bruteforce = 0.0;
   std::optional<double> cpu;  // as cpu_ms
+};
+
+// Draw time per step (ns): the draw's time over all its rays' steps, so it includes the fixed
+// costs of a draw (clear, fence, shading the hit); comparable between traversals of one case.
+struct RenderNsPerStep {
+  double octree = 0.0, bruteforce = 0.0;
 };
 
 // One case: its frames drawn by each renderer, the times and steps averaged over the frames.
@@ -30,12 +37,14 @@ struct RenderCaseRow {
   double speedup = 0.0;          // bruteforce_ms / octree_ms
   double image_rmse = 0.0;       // octree against brute-force frames
   RenderStepsPerRay steps_per_ray;
+  RenderNsPerStep ns_per_step;
 };
 
 struct RenderBenchResult {
   std::string renderer, gl_version;
   std::string timing_method, cpu_timing_method;  // how GPU and CPU times were taken
-  int width = 0, height = 0, frames = 0;
+  int width = 0, height = 0, frames = 0;  // the first size
+  std::vector<glm::ivec2> sizes;           // every case is drawn at each
   std::vector<RenderCaseRow> cases;
 };
 
@@ -50,6 +59,8 @@ inline nlohmann::json to_json(const RenderBenchResult& r) {
   out["width"] = r.width;
   out["height"] = r.height;
   out["frames"] = r.frames;
+  out["sizes"] = json::array();
+  for (const glm::ivec2& s : r.sizes) out["sizes"].push_back({s.x, s.y});
   out["cases"] = json::array();
   for (const auto& c : r.cases)
     out["cases"].push_back({{"name", c.name}, {"mode", c.mode}, {"width", c.width}, {"height", c.height},
@@ -59,7 +70,9 @@ inline nlohmann::json to_json(const RenderBenchResult& r) {
                             {"image_rmse", c.image_rmse},
                             {"steps_per_ray", {{"octree", c.steps_per_ray.octree},
                                                {"bruteforce", c.steps_per_ray.bruteforce},
-                                               {"cpu", optional_json(c.steps_per_ray.cpu)}}}});
+                                               {"cpu", optional_json(c.steps_per_ray.cpu)}}},
+                            {"ns_per_step", {{"octree", c.ns_per_step.octree},
+                                             {"bruteforce", c.ns_per_step.bruteforce}}}});
   return out;
 }
 

@@ -2,6 +2,16 @@
 // {first_child, child_mask | leaf_mask << 8 | average << 16}, children of a node stored
 // together in octant order (bit = x | y << 1 | z << 2) and only those that exist; below level
 // L-2 the tree is packed as 64-bit bit bricks (bit = x | y << 2 | z << 4 in a 4^3 cell).
+//
+// Traversal state (`OctWalk`), so that a ray's next lookup costs little:
+// * a short stack of registers: the last three nodes the previous lookup went through (no
+//   dynamically indexed array, which llvmpipe turns into memory). The next voxel restarts from
+//   the deepest of them whose cell still contains it (found from the highest bit in which the
+//   two voxels differ), else from the root;
+// * the 4^3 brick of the last lookup as one 64-bit mask in registers, the level L-1 leaves
+//   expanded into it: a voxel inside it is answered without reading memory, and an empty 2^3
+//   octant of it is left in one step.
+// A point lookup needs no child order by ray direction: the child is the octant the voxel is in.
 
 layout(std430, binding = 0) readonly buffer OctreeNodes { uvec2 nodes[]; };
 layout(std430, binding = 1) readonly buffer OctreeBricks { uvec2 bricks[]; };  // (low, high) words
@@ -13,42 +23,101 @@ uniform bool u_oct_root_subdivided;
 uniform bool u_oct_uses_bricks;
 uniform bool u_oct_root_filled;     // a root drawn as one block holds content (Octree::root_filled)
 
+const int kNoLevel = 1 << 20;       // a stack entry that holds no node
+
+struct OctWalk {
+  uvec2 n0, n1, n2;  // nodes on the path of the last lookup, deepest first
+  int l0, l1, l2;    // their levels (kNoLevel: empty)
+  ivec3 last;        // the voxel of the last lookup (every stack node contains it)
+  uvec2 brick;       // the last brick, leaves included: bit x | y << 2 | z << 4
+  ivec3 brick_min;   // its first voxel (far outside when there is none)
+  uvec2 root;        // read once per ray
+};
+
+OctWalk oct_walk() {
+  return OctWalk(uvec2(0u), uvec2(0u), uvec2(0u), kNoLevel, kNoLevel, kNoLevel, ivec3(0), uvec2(0u), ivec3(-1 << 20),
+                 nodes[0]);
+}
+
+// The 2^3 octants set in `m` (4 bits: x | y << 1 of one z half) as bits of a brick word.
+uint expand_octants(uint m) {
+  return (m & 1u) * 0x00330033u | ((m >> 1) & 1u) * 0x00cc00ccu | ((m >> 2) & 1u) * 0x33003300u |
+         ((m >> 3) & 1u) * 0xcc00cc00u;
+}
+
+// Voxel v in the brick in registers: filled, or the size of the empty cell it is in (a voxel,
+// or its whole 2^3 octant when that is empty).
+bool brick_cell(OctWalk w, ivec3 v, out int size_log2) {
+  uint word = (v.z & 2) != 0 ? w.brick.y : w.brick.x;
+  uint vb = uint((v.x & 3) | ((v.y & 3) << 2) | ((v.z & 1) << 4));
+  if (((word >> vb) & 1u) != 0u) {
+    size_log2 = 0;
+    return true;
+  }
+  uint octant = uint((v.x & 2) | ((v.y & 2) << 2));
+  size_log2 = ((word >> octant) & 0x00330033u) == 0u ? 1 : 0;
+  return false;
+}
+
 // The cell of voxel v at the deepest level reached: returns whether it is filled (an existing
 // leaf, a node at the draw level, or a set brick bit) and its size as log2 voxels.
-bool octree_lookup(ivec3 v, out int size_log2) {
+bool octree_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
   int L = u_oct_max_level;
   int limit = min(u_oct_draw_level, u_oct_depth);
-  uvec2 n = nodes[0];
   if (!u_oct_root_subdivided || limit <= 0) {
     size_log2 = L;
     return u_oct_root_filled || (u_oct_root_subdivided && limit <= 0);
   }
-  for (int level = 0; level < L; ++level) {
+  if (all(equal(v >> 2, w.brick_min >> 2))) return brick_cell(w, v, size_log2);
+  // The deepest level whose cell holds both v and the last voxel.
+  ivec3 diff = v ^ w.last;
+  int shared_level = L - 1 - findMSB(diff.x | diff.y | diff.z);
+  if (w.l0 <= shared_level) {
+  } else if (w.l1 <= shared_level) {
+    w.n0 = w.n1; w.l0 = w.l1;
+    w.n1 = w.n2; w.l1 = w.l2;
+    w.l2 = kNoLevel;
+  } else if (w.l2 <= shared_level) {
+    w.n0 = w.n2; w.l0 = w.l2;
+    w.l1 = kNoLevel;
+    w.l2 = kNoLevel;
+  } else {
+    w.n0 = w.root; w.l0 = 0;
+    w.l1 = kNoLevel;
+    w.l2 = kNoLevel;
+  }
+  w.last = v;
+  // Descend to the cell of v; the bricks' level is handled after the loop, so that the loop
+  // body (run for every lane of a SIMD group until the last is done) stays small.
+  uvec2 n = w.n0;
+  int stop = u_oct_uses_bricks ? L - 2 : L;
+  int level = w.l0;
+  for (; level < stop; ++level) {
     int cs = L - level - 1;  // log2 size of the children
-    uint bit = uint(((v.x >> cs) & 1) | (((v.y >> cs) & 1) << 1) | (((v.z >> cs) & 1) << 2));
     uint child_mask = n.y & 0xffu;
-    uint leaf_mask = (n.y >> 8) & 0xffu;
+    uint bit = uint(((v.x >> cs) & 1) | (((v.y >> cs) & 1) << 1) | (((v.z >> cs) & 1) << 2));
     if ((child_mask & (1u << bit)) == 0u) {
       size_log2 = cs;
       return false;
     }
-    bool child_is_leaf = (leaf_mask & (1u << bit)) != 0u || level + 1 >= limit;
-    if (u_oct_uses_bricks && level == L - 2) {
-      // The child is a 2^3 cell of level L-1; its voxels are bits of this node's brick.
-      if (child_is_leaf) {
-        size_log2 = 1;
-        return true;
-      }
-      uvec2 b = bricks[n.x];
-      uint vb = uint((v.x & 3) | ((v.y & 3) << 2) | ((v.z & 3) << 4));
-      size_log2 = 0;
-      return ((vb < 32u ? b.x >> vb : b.y >> (vb - 32u)) & 1u) != 0u;
-    }
-    if (child_is_leaf) {
+    if ((n.y & (0x100u << bit)) != 0u || level + 1 >= limit) {
       size_log2 = cs;
       return true;
     }
     n = nodes[n.x + uint(bitCount(child_mask & ((1u << bit) - 1u)))];
+    w.n2 = w.n1; w.l2 = w.l1;
+    w.n1 = w.n0; w.l1 = w.l0;
+    w.n0 = n; w.l0 = level + 1;
+  }
+  if (u_oct_uses_bricks) {
+    // A node of level L-2: its 4^3 cell into registers, its level L-1 children that are drawn
+    // whole (leaves, or at the draw level) expanded, the voxels of the others from its brick.
+    uint child_mask = n.y & 0xffu;
+    uint whole = level + 1 >= limit ? child_mask : (n.y >> 8) & 0xffu;
+    uvec2 b = (child_mask & ~whole) != 0u ? bricks[n.x] : uvec2(0u);
+    w.brick = b | uvec2(expand_octants(whole & 15u), expand_octants(whole >> 4));
+    w.brick_min = (v >> 2) << 2;
+    return brick_cell(w, v, size_log2);
   }
   size_log2 = 0;
   return true;

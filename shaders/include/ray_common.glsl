@@ -51,16 +51,6 @@ bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_e
   return t_exit >= max(t_enter, 0.0);
 }
 
-// The t at which the ray leaves the box [bmin, bmax] it is in.
-float exit_t(Ray r, vec3 bmin, vec3 bmax) {
-  float t = kBig;
-  for (int i = 0; i < 3; ++i) {
-    if (r.d[i] > 0.0) t = min(t, (bmax[i] - r.o[i]) / r.d[i]);
-    else if (r.d[i] < 0.0) t = min(t, (bmin[i] - r.o[i]) / r.d[i]);
-  }
-  return t;
-}
-
 // Window depth of a point; 0 for a point at or behind the eye (camera inside a filled cell),
 // where clip.w <= 0 would give NaN.
 float depth_at(vec3 p_obj) {

@@ -25,19 +25,21 @@ vec3 gradient(vec3 p) {
 float sample_t(float t_start, int k) { return t_start + (float(k) + 0.5) * u_step; }
 
 #ifdef USE_OCTREE
+#include "cell_walk.glsl"
 #include "octree_lookup.glsl"
 
 // Empty-space skipping over the octree of the dilated visible voxels (render_octree.hpp): a
 // sample in an empty node reads only invisible voxels, so the whole node is skipped.
 // `known_min/max` is the last filled cell looked up, inside which samples are taken without
 // another lookup. Returns the index of the next sample to take (> k) after a skip, or k.
-int skip_empty(Ray r, float t_start, int k, inout ivec3 known_min, inout ivec3 known_max, inout int steps) {
+int skip_empty(Ray r, RayWalk rw, inout OctWalk w, float t_start, int k, inout ivec3 known_min, inout ivec3 known_max,
+               inout int steps) {
   vec3 p = r.o + r.d * sample_t(t_start, k);
   ivec3 v = clamp(ivec3(floor(p)), ivec3(0), u_dims - 1);
   if (all(greaterThanEqual(v, known_min)) && all(lessThan(v, known_max))) return k;
   ++steps;
   int size_log2;
-  bool filled = octree_lookup(v, size_log2);
+  bool filled = octree_lookup(w, v, size_log2);
   ivec3 cmin = (v >> size_log2) << size_log2;
   ivec3 cmax = cmin + (1 << size_log2);
   if (filled) {
@@ -45,7 +47,7 @@ int skip_empty(Ray r, float t_start, int k, inout ivec3 known_min, inout ivec3 k
     known_max = cmax;
     return k;
   }
-  float te = exit_t(r, vec3(cmin), vec3(cmax));
+  float te = exit_t(rw, vec3(cmin), vec3(cmax));
   return max(k + 1, int(ceil((te - t_start) / u_step - 0.5)));
 }
 #endif
