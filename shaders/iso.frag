@@ -30,20 +30,23 @@ void main() {
   OctWalk ow = oct_walk();
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
-    float t = sample_t(t_start, k);
-    if (t >= t_exit) break;
 #ifdef USE_OCTREE
-    int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
-    if (next != k) {
+    // Empty nodes are skipped in a loop of their own, so that the sample below (which a SIMD
+    // group takes for all of its lanes) is paid once per sample, not once per skip.
+    while (steps < u_max_steps && sample_t(t_start, k) < t_exit) {
+      int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
+      if (next == k) break;
       // The sample before the next one is what the brute-force marcher compares with; it is
-      // only needed at a crossing, so it is taken there (one sample per iteration in the loop).
-      k = next - 1;
-      t_prev = sample_t(t_start, k);
+      // only needed at a crossing, so it is taken there, after the loop.
+      k = next;
+      t_prev = sample_t(t_start, k - 1);
       prev_pending = true;
       have_prev = true;
-      continue;
     }
+    if (steps >= u_max_steps) break;
 #endif
+    float t = sample_t(t_start, k);
+    if (t >= t_exit) break;
     ++steps;
     float f = sample_value(r.o + r.d * t);
     if (f >= u_iso) {

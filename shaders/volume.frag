@@ -23,15 +23,18 @@ void main() {
   OctWalk ow = oct_walk();
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
+#ifdef USE_OCTREE
+    // Empty nodes are skipped in a loop of their own: the sampling and shading below, which a
+    // SIMD group runs for all of its lanes, is then paid once per sample taken, not per skip.
+    while (steps < u_max_steps && sample_t(t_start, k) < t_exit) {
+      int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
+      if (next == k) break;
+      k = next;
+    }
+    if (steps >= u_max_steps) break;
+#endif
     float t = sample_t(t_start, k);
     if (t >= t_exit) break;
-#ifdef USE_OCTREE
-    int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
-    if (next != k) {
-      k = next - 1;
-      continue;
-    }
-#endif
     ++steps;
     vec3 p = r.o + r.d * t;
     vec4 c = classify(sample_value(p));
