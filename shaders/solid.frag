@@ -29,13 +29,31 @@ void main() {
   int steps = 0;
   bool hit = false;
   while (steps < u_max_steps && inside_dims(v)) {
-    ++steps;
 #ifdef USE_OCTREE
+    // The voxels of the brick in registers are bit tests, walked in a loop of their own so that
+    // the lookup below (node reads, run for all lanes of a SIMD group) is paid once per brick.
+    bool in_filled = false;
+    while (steps < u_max_steps && inside_dims(v) && all(equal(v >> 2, ow.brick_min >> 2))) {
+      ++steps;
+      int s;
+      in_filled = brick_cell(ow, v, s);
+      if (in_filled) break;
+      started_inside = false;
+      ivec3 bmin = (v >> s) << s;
+      t = leave_cell(r, w, bmin, bmin + (1 << s), v, axis);
+    }
+    if (in_filled) {
+      hit = true;
+      break;
+    }
+    if (steps >= u_max_steps || !inside_dims(v)) break;
+    ++steps;
     int size_log2;
     bool filled = octree_lookup(ow, v, size_log2);
     ivec3 cmin = (v >> size_log2) << size_log2;
     ivec3 cmax = cmin + (1 << size_log2);
 #else
+    ++steps;
     bool filled = texelFetch(u_volume, v, 0).r != 0u;
     ivec3 cmin = v;
     ivec3 cmax = v + 1;
