@@ -99,17 +99,27 @@ voxel::ScalarVolume make_rock_field(int n, std::uint64_t seed) {
   const float phase = rng.uniform(0.0f, 6.28f);
   auto data = v.mutable_data();
   const float c = 0.5f * float(n);
+  // The lumps are separable: one table per axis (the generation is part of the CI smoke run).
+  std::vector<float> sx(n), sy(n), sz(n);
+  for (int i = 0; i < n; ++i) {
+    const float q = (float(i) + 0.5f - c) / float(n);
+    sx[i] = std::sin(11.0f * q + phase);
+    sy[i] = std::sin(9.0f * q + 1.3f);
+    sz[i] = 0.03f * std::sin(13.0f * q + 2.0f * phase);
+  }
+  constexpr float kShell = 0.03f;  // |d| beyond which the value is clamped to 0 or 255
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const glm::vec3 p = glm::vec3(x, y, z) + 0.5f;
         const glm::vec3 q = (p - c) / float(n);
-        const float lumps = 0.035f * std::sin(11.0f * q.x + phase) * std::sin(9.0f * q.y + 1.3f) +
-                            0.03f * std::sin(13.0f * q.z + 2.0f * phase);
-        // Signed distance inside the lumpy ball and outside every crater, in units of the side.
+        const float lumps = 0.035f * sx[x] * sy[y] + sz[z];
+        // Signed distance inside the lumpy ball and outside every crater, in units of the side;
+        // craters only lower it, so they are not looked at where it is already clamped to 0.
         float d = 0.4f + lumps - glm::length(q);
-        for (const Crater& k : craters) d = std::min(d, (glm::length(p - k.c) - k.r) / float(n));
-        const float value = 128.0f + d * (127.0f / 0.03f);
+        if (d > -kShell * (128.0f / 127.0f))
+          for (const Crater& k : craters) d = std::min(d, (glm::length(p - k.c) - k.r) / float(n));
+        const float value = 128.0f + d * (127.0f / kShell);
         data[v.index(x, y, z)] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
       }
   return v;
@@ -120,7 +130,7 @@ struct BenchCase {
   std::string name;
   render::RenderMode mode = render::RenderMode::Solid;
   std::vector<voxel::MaterialVolume> materials;   // solid cases
-  std::optional<voxel::ScalarVolume> scalar;      // volume / iso cases
+  std::shared_ptr<const voxel::ScalarVolume> scalar;  // volume / iso cases (shared by their modes)
   voxel::TransferFunction tf = voxel::TransferFunction::ramp();
   float iso = 0.5f;
   std::vector<std::size_t> object_volume;  // object i draws volume object_volume[i]
@@ -245,21 +255,23 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
 
   const std::filesystem::path data = data_dir_from(o.data_dir);
   RUBBLE_TRY(LoadedVolume brain, load_volume_file(data / "raw" / "mni152_gm_197x233x189_u8.raw.gz", {}));
+  const glm::ivec3 brain_dims = brain.dims();
+  const auto brain_volume = std::make_shared<const voxel::ScalarVolume>(std::move(*brain.scalar));
   for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
     BenchCase bc;
     bc.name = mode == render::RenderMode::Volume ? "brain_volume" : "brain_iso";
     bc.mode = mode;
-    bc.scalar = *brain.scalar;
+    bc.scalar = brain_volume;
     bc.tf = default_scan_transfer_function(8);
     bc.iso = 128.0f / 255.0f;
-    bc.scene_radius = 0.5f * glm::length(glm::vec3(brain.dims()));
+    bc.scene_radius = 0.5f * glm::length(glm::vec3(brain_dims));
     bc.object_volume = {0};
-    bc.models = {render::object_model(brain.dims(), glm::vec3(1.0f))};
+    bc.models = {render::object_model(brain_dims, glm::vec3(1.0f))};
     cases.push_back(std::move(bc));
   }
 
   // A 256^3 scalar volume: the rock as a smooth field, iso 128 on its surface.
-  const voxel::ScalarVolume field = make_rock_field(256, 256);
+  const auto field = std::make_shared<const voxel::ScalarVolume>(make_rock_field(256, 256));
   for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
     BenchCase bc;
     bc.name = mode == render::RenderMode::Volume ? "field256_volume" : "field256_iso";
