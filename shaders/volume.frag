@@ -19,17 +19,22 @@ void main() {
   int steps = 0;
 #ifdef USE_OCTREE
   ivec3 known_min = ivec3(0), known_max = ivec3(0);
+  RayWalk rw = ray_walk(r);
+  OctWalk ow = oct_walk();
 #endif
   for (int k = 0; steps < u_max_steps; ++k) {
+#ifdef USE_OCTREE
+    // Empty nodes are skipped in a loop of their own: the sampling and shading below, which a
+    // SIMD group runs for all of its lanes, is then paid once per sample taken, not per skip.
+    while (steps < u_max_steps && sample_t(t_start, k) < t_exit) {
+      int next = skip_empty(r, rw, ow, t_start, k, known_min, known_max, steps);
+      if (next == k) break;
+      k = next;
+    }
+    if (steps >= u_max_steps) break;
+#endif
     float t = sample_t(t_start, k);
     if (t >= t_exit) break;
-#ifdef USE_OCTREE
-    int next = skip_empty(r, t_start, k, known_min, known_max, steps);
-    if (next != k) {
-      k = next - 1;
-      continue;
-    }
-#endif
     ++steps;
     vec3 p = r.o + r.d * t;
     vec4 c = classify(sample_value(p));
