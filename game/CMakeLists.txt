@@ -11,7 +11,7 @@ add_subdirectory(scenes)
 add_subdirectory(runtime)
 
 # The options every command shares; the benchmarks take them too.
-add_library(rubble_options STATIC modes/options.cpp)
+add_library(rubble_options STATIC modes/options.cpp modes/interrupt.cpp)
 target_include_directories(rubble_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes)
 target_link_libraries(rubble_options PUBLIC rubble_scenes rubble::octree CLI11::CLI11)
 rubble_set_warnings(rubble_options)

@@ -241,6 +241,23 @@ Result<ScalarVolume> load_raw(const std::filesystem::path& path, const RawFormat
   const bool gzip = format.compression == Compression::Gzip ||
                     (format.compression == Compression::Auto && starts_with_gzip_magic(path));
 
+  // The file's size against what the dimensions need, before any buffer is made: a plain file
+  // must match exactly; a gzip file cannot expand more than zlib's ~1032:1, so one too small to
+  // hold the volume is refused without allocating (and decompressing) gigabytes first.
+  const std::uint64_t needed = static_cast<std::uint64_t>(format.dims.x) * static_cast<std::uint64_t>(format.dims.y) *
+                               static_cast<std::uint64_t>(format.dims.z) * bytes_per_voxel;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+  if (ec) return make_error(path.string(), ": cannot read its size (", ec.message(), ")");
+  if (!gzip && file_bytes != needed)
+    return make_error(path.string(), file_bytes < needed ? ": file is truncated: " : ": file is oversized: ", file_bytes,
+                      " bytes, ", needed, " expected for ", dims_string(format.dims), " at ", format.bits,
+                      " bits (wrong dimensions or bit depth?); nothing was allocated");
+  constexpr std::uint64_t kMaxGzipRatio = 1032;
+  if (gzip && needed / kMaxGzipRatio > file_bytes + 1024)
+    return make_error(path.string(), ": file is truncated: ", file_bytes, " gzip bytes cannot hold the ", needed,
+                      " bytes ", dims_string(format.dims), " at ", format.bits,
+                      " bits need (gzip expands at most ~1032:1); nothing was allocated");
+
   auto read_into = [&](std::span<std::uint8_t> bytes) {
     return gzip ? read_gzip_exact(path, bytes) : read_plain_exact(path, bytes);
   };

@@ -223,6 +223,25 @@ Result<VoxFile> parse_vox(std::span<const std::uint8_t> bytes, std::string_view 
   file.chunk_counts["MAIN"] = 1;
   RUBBLE_TRY(const auto chunks, split_chunks(top[0].children, top[0].offset + 12 + top[0].content.size(), source));
 
+  // The memory budget, from the chunk headers alone, before any model or node is made.
+  {
+    std::uint64_t models = 0, nodes = 0, estimate = 0;
+    for (const Chunk& c : chunks) {
+      if (c.id == "SIZE") {
+        RUBBLE_TRY(const glm::ivec3 s, parse_size(c, source, limits));
+        ++models;
+        estimate += static_cast<std::uint64_t>(s.x) * static_cast<std::uint64_t>(s.y) * static_cast<std::uint64_t>(s.z) +
+                    kVoxModelOverheadBytes;
+      } else if (c.id == "nTRN" || c.id == "nGRP" || c.id == "nSHP") {
+        ++nodes;
+        estimate += kVoxNodeOverheadBytes;
+      }
+    }
+    if (estimate > limits.max_memory_bytes)
+      return make_error(source, ": loading it would need about ", (estimate + (1u << 20) - 1) >> 20, " MiB (", models,
+                        " models, ", nodes, " scene nodes), over the import budget of ", limits.max_memory_bytes >> 20,
+                        " MiB");
+  }
   std::uint64_t total_voxels = 0;
   const Chunk* pending_size = nullptr;
   glm::ivec3 size(0);

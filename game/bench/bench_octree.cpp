@@ -324,7 +324,7 @@ int run_bench_octree(const BenchOptions& opt) {
   for (const std::string& input : opt.inputs) {
     const RawOverrides raw = opt.raw.overrides();
     const std::string name = std::filesystem::path(input).filename().string();
-    if (input.size() > 4 && input.substr(input.size() - 4) == ".vox") {
+    if (is_vox_path(input)) {
       auto vox = voxel::load_vox(input);
       if (!vox) {
         std::fprintf(stderr, "rubble bench octree: %s\n", vox.error().message.c_str());
@@ -372,8 +372,9 @@ void register_bench_octree_command(CLI::App& bench) {
   cmd->add_option("--input", opt->inputs, "Also benchmark this volume (.vox or .raw)")->check(CLI::ExistingFile);
   add_raw_options(cmd, opt->raw);
   cmd->add_option("--repeats", opt->repeats, "Repeats per timing (median reported)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(CLI::Range(1, 256));
-  cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)");
+  cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(integer_in(1, kMaxThreads));
+  cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)")
+      ->check(CLI::IsMember({"nucleon", "fuel", "bonsai", "sphere", "menger", "monu1", "brain"}));
   cmd->add_flag("--quick", opt->quick, "Small volumes only (for tests)");
   add_rule_option(cmd, opt->rule);
   add_data_option(cmd, opt->data_dir);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -381,8 +382,8 @@ void register_bench_physics_command(CLI::App& bench) {
       "physics", "Physics work-precision table, fracture costs and Bullet peer scenes");
   cmd->add_option("--json", opt->json_path, "Write the results as JSON to this file");
   cmd->add_option("--seconds", opt->seconds, "Simulated seconds per scenario and setting")
-      ->check(CLI::Range(0.1, 60.0));
-  cmd->add_option("--seed", opt->seed, "Scene seed");
+      ->check(finite_in(0.1, 60.0));
+  cmd->add_option("--seed", opt->seed, "Scene seed")->check(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_flag("--quick", opt->quick, "Only 60 and 240 Hz at 10 iterations");
   cmd->add_option("--rates", opt->rates, "Internal rates in Hz (multiples of 60)")
       ->check(CLI::IsMember({60, 120, 180, 240, 300, 360, 420, 480, 600, 960}));

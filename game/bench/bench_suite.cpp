@@ -172,7 +172,7 @@ void register_bench_suite_command(CLI::App& bench) {
   CLI::App* suite = bench.add_subcommand("suite", "Every shipped replay (paced, timedemo, each strategy) and every benchmark, one report");
   suite->add_option("--report", o->report_dir, "Where report.md and everything it links go")->capture_default_str();
   suite->add_flag("--quick", o->quick, "CI: two replays, timedemo, no renderer, small benchmarks");
-  suite->add_option("--threads", o->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
+  add_threads_option(suite, o->threads, "Octree worker threads (0: cores - 1)");
   add_data_option(suite, o->data_dir);
   suite->callback([o] { exit_code() = run_suite(*o); });
 }

@@ -8,6 +8,7 @@
 
 #include <stb_easy_font.h>
 
+#include "json_file.hpp"
 #include "rubble/core/assert.hpp"
 
 namespace rubble::game {
@@ -230,7 +231,7 @@ render::Image draw_line_plot(const LinePlot& plot) {
 }
 
 Result<void> write_line_plot(const LinePlot& plot, const std::filesystem::path& path) {
-  return render::write_png(path, draw_line_plot(plot));
+  return write_png_file(path, draw_line_plot(plot));
 }
 
 }  // namespace rubble::game

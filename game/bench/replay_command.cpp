@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "benchmarks.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "replay_checks.hpp"
 #include "replay_file.hpp"
@@ -44,6 +45,7 @@ Result<ReplayPlay> play_once(const ReplayOptions& o, RebuildStrategy strategy, s
   p.size = size;
   p.measure_error = o.measure_error;
   p.compare_octrees = compare_octrees;
+  p.stop = [] { return interrupted(); };
   const std::string label(strategy_name(strategy));
   if (!o.quiet)
     p.progress = [&](std::int64_t tick, std::int64_t ticks) {
@@ -81,14 +83,22 @@ int run_replay(const ReplayOptions& o) {
               o.file.c_str(), h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo",
               budget, o.strategy.empty() ? std::string(strategy_name(recorded)).c_str() : o.strategy.c_str(),
               o.no_render ? ", no renderer" : "");
+  // Ctrl-C / SIGTERM end the play at the next tick; what it has is reported, marked
+  // interrupted. Installed before the game starts SDL, which then leaves them alone.
+  install_interrupt_handlers();
   std::vector<ReplayPlay> plays;
   for (RebuildStrategy s : strategies) {
+    if (interrupted()) break;
     const bool comparable = s == recorded && budget == (h.octree_budget > 0 ? h.octree_budget : kDefaultOctreeBudget);
     auto play = play_once(o, s, budget, comparable);
     if (!play) return fail("replay", play.error().message);
     plays.push_back(std::move(play).value());
   }
+  if (plays.empty()) return interrupted_exit_code();
   const ReplayPlay& main = plays.front();
+  if (main.interrupted)
+    std::printf("rubble replay: interrupted by signal %d after %zu of %lld ticks; reporting what it has\n",
+                interrupt_signal(), main.frame_ms.size(), static_cast<long long>(main.ticks));
   const auto& costs = main.game->costs();
   const SeriesSummary f = summarise(costs.frame_ms());
   std::printf("frames %zu: frame median %.2f ms, p99 %.2f ms, max %.2f ms, %zu over 16.67 ms\n", costs.frames(), f.median,
@@ -125,7 +135,7 @@ int run_replay(const ReplayOptions& o) {
     if (auto ok = write_replay_report(run, o.report_dir); !ok) return fail("replay", ok.error().message);
     std::printf("wrote %s/report.md (summary.json, frames.csv, plots)\n", o.report_dir.c_str());
   }
-  return status;
+  return interrupted() ? interrupted_exit_code() : status;
 }
 
 struct RecordOptions {
@@ -176,7 +186,7 @@ void register_replay_commands(CLI::App& app) {
   replay->add_flag("--headless", r->headless, "Never open a window (replays always run headless for now)");
   replay->add_flag("--paced", r->paced, "Run at 60 Hz against the frame budget (workers compete with the main thread)");
   replay->add_flag("--timedemo", r->timedemo, "Run as fast as it goes (the default)");
-  replay->add_option("--threads", r->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
+  add_threads_option(replay, r->threads, "Octree worker threads (0: cores - 1)");
   replay->add_option("--strategy", r->strategy,
                      "Rebuild strategy: keep-complete, incremental, study, or all (one run each; default: the "
                      "replay's)")
@@ -200,14 +210,14 @@ void register_replay_commands(CLI::App& app) {
   record->add_option("--scene", c->scene, "The scene (its own replay is the session)")->capture_default_str();
   record->add_option("--from", c->from, "Re-record another replay's events (and its scene) instead")->check(CLI::ExistingFile);
   record->add_option("--out", c->out, "The replay to write (.jsonl)")->required();
-  record->add_option("--ticks", c->ticks, "Length (default: the scene's or the replay's)")->check(CLI::PositiveNumber);
+  record->add_option("--ticks", c->ticks, "Length (default: the scene's or the replay's)")->check(integer_in(1, 10000000));
   record->add_option("--octree-budget", c->budget, "Octree work units per tick the checks hold for")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   record->add_option("--strategy", c->strategy, "Rebuild strategy the checks hold for")
       ->capture_default_str()
       ->check(CLI::IsMember({"keep-complete", "incremental", "study"}));
-  record->add_option("--threads", c->threads, "Octree worker threads (the checks do not depend on it)");
+  add_threads_option(record, c->threads, "Octree worker threads (the checks do not depend on it)");
   add_data_option(record, c->data_dir);
   record->callback([c] { exit_code() = run_record(*c); });
 }

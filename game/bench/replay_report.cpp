@@ -106,6 +106,7 @@ ReplaySummary summarise_replay(const ReplayRun& run) {
   s.threads = run.threads;
   s.checkpoints_ok = run.checkpoints_ok, s.checkpoints_total = run.checkpoints_total;
   s.final_hash = run.final_hash;
+  s.interrupted = run.interrupted;
 
   const std::size_t total = run.costs ? run.costs->frames() : 0;
   s.warmup_frames = std::min(run.warmup_frames, total);
@@ -185,6 +186,7 @@ nlohmann::json to_json(const ReplaySummary& s) {
           {"threads", s.threads},
           {"timing_method", s.timing_method},
           {"frames", s.frames},
+          {"interrupted", s.interrupted},
           {"warmup_frames", s.warmup_frames},
           {"budget_ms", kFrameBudgetMs},
           {"frame_ms", {{"mean", f.mean}, {"p50", f.p50}, {"p95", f.p95}, {"p99", f.p99}, {"p999", f.p999}, {"max", f.max}}},

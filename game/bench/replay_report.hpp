@@ -49,6 +49,7 @@ struct ReplayRun {
   int checkpoints_ok = 0, checkpoints_total = 0;
   std::string final_hash;
   std::vector<ErrorCurve> error_vs_time;  // one per strategy measured (may be empty)
+  bool interrupted = false;               // stopped (Ctrl-C, SIGTERM) before the replay's end
 };
 
 // The definitions the statistics use, so the report and the tests name the same numbers.
@@ -89,6 +90,7 @@ struct ErrorCurveStats {
 // The statistics of one run, computed from the frames after the warm-up.
 struct ReplaySummary {
   std::string replay, scene, pacing, strategy, timing_method;
+  bool interrupted = false;
   int threads = 0;
   std::size_t frames = 0;         // measured frames (after the warm-up)
   std::size_t warmup_frames = 0;  // left out (at most the frames the run had)

@@ -38,6 +38,10 @@ Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& o) {
   const auto frame_ns = std::chrono::nanoseconds(16'666'667);
   auto deadline = std::chrono::steady_clock::now() + frame_ns;
   for (std::int64_t tick = 1; tick <= play.ticks; ++tick) {
+    if (o.stop && o.stop()) {
+      play.interrupted = true;
+      break;
+    }
     const std::int64_t t0 = now_ns();
     RUBBLE_TRY_VOID(game.frame(1.0 / 60.0));
     play.frame_ms.push_back(ns_to_ms(now_ns() - t0));
@@ -114,6 +118,7 @@ ReplayRun replay_run_of(const ReplayPlay& play, const std::string& replay, Pacin
   const OctreeSyncStats& s = g.octrees().stats();
   ReplayRun r;
   r.replay = replay;
+  r.interrupted = play.interrupted;
   r.scene = g.scene().name;
   r.pacing = pacing == Pacing::Paced ? "paced" : "timedemo";
   r.strategy = std::string(strategy_name(g.octrees().strategy()));

@@ -39,6 +39,7 @@ struct ReplayPlayOptions {
   bool measure_error = false;
   bool compare_octrees = true;           // false: the checks' octree hashes are not comparable
   std::function<void(std::int64_t tick, std::int64_t ticks)> progress;  // every tick
+  std::function<bool()> stop;            // asked before every tick: true ends the play there (Ctrl-C)
 };
 
 struct ReplayMismatch {
@@ -55,6 +56,7 @@ struct ReplayPlay {
   std::optional<ReplayMismatch> first_mismatch;
   ErrorCurve error;                     // with measure_error
   std::vector<double> frame_ms;         // of game.frame() alone
+  bool interrupted = false;             // stopped by options.stop before its last tick
 };
 
 // Plays `scene` (its events and checks are the replay's).

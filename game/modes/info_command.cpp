@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "json_file.hpp"
 #include "options.hpp"
 
 #include <algorithm>
@@ -101,7 +102,7 @@ Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json
     text << "scene:      " << transforms << " transforms, " << groups << " groups, " << shapes
          << " shapes, " << file.layer_count << " layers (models kept separate)\n";
   }
-  if (as_json) return j.dump(2) + "\n";
+  if (as_json) return json_text(j);
   return text.str();
 }
 
@@ -123,7 +124,7 @@ Result<std::string> describe_raw(const std::filesystem::path& path, const RawOve
            {"nonzero", s.nonzero},
            {"value_range", {s.min, s.max}},
            {"distinct_nonzero_values", s.distinct_nonzero}};
-    return j.dump(2) + "\n";
+    return json_text(j);
   }
   std::ostringstream text;
   text << "file:       " << path.string() << "\n"
@@ -140,7 +141,7 @@ Result<std::string> describe_raw(const std::filesystem::path& path, const RawOve
 }  // namespace
 
 Result<std::string> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw, bool json) {
-  if (has_extension(path, ".vox")) return describe_vox(path, json);
+  if (is_vox_path(path)) return describe_vox(path, json);
   return describe_raw(path, raw, json);
 }
 

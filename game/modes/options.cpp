@@ -1,5 +1,8 @@
 #include "options.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace rubble::game {
@@ -18,21 +21,132 @@ int& exit_code() {
   return code;
 }
 
+bool NumberRange::contains(double v) const {
+  return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+}
+
+std::string NumberRange::text() const {
+  std::ostringstream out;
+  out << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  return out.str();
+}
+
+namespace {
+
+std::string_view trimmed(std::string_view t) {
+  while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+  if (t.size() > 1 && t.front() == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
+  return t;
+}
+
+template <class T>
+std::optional<T> parse_whole(std::string_view text) {
+  text = trimmed(text);
+  if (text.empty()) return std::nullopt;
+  T value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// What a user typed, printable in a message (at most 40 characters).
+std::string shown(std::string_view text) {
+  return std::string(text.substr(0, 40)) + (text.size() > 40 ? "..." : "");
+}
+
+}  // namespace
+
+std::optional<double> parse_number(std::string_view text) { return parse_whole<double>(text); }
+std::optional<std::int64_t> parse_integer(std::string_view text) { return parse_whole<std::int64_t>(text); }
+std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
+  if (!trimmed(text).empty() && trimmed(text).front() == '-') return std::nullopt;
+  return parse_whole<std::uint64_t>(text);
+}
+
+std::string number_problem(std::string_view text, const NumberRange& range) {
+  const auto v = parse_number(text);
+  if (v && range.contains(*v)) return {};
+  return "must be a finite number in " + range.text() + ", got " + shown(text);
+}
+
+CLI::Validator finite_in(double lo, double hi) {
+  const NumberRange range{lo, hi, false};
+  return CLI::Validator([range](std::string& text) { return number_problem(text, range); },
+                        "FINITE in " + range.text());
+}
+
+CLI::Validator positive_finite_at_most(double hi) {
+  const NumberRange range{0.0, hi, true};
+  return CLI::Validator([range](std::string& text) { return number_problem(text, range); },
+                        "FINITE in " + range.text());
+}
+
+CLI::Validator integer_in(std::int64_t lo, std::int64_t hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const auto v = parse_integer(text);
+        if (v && *v >= lo && *v <= hi) return {};
+        return "must be an integer in " + range + ", got " + shown(text);
+      },
+      "INT in " + range);
+}
+
+CLI::Validator unsigned_in(std::uint64_t lo, std::uint64_t hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const auto v = parse_unsigned(text);
+        if (v && *v >= lo && *v <= hi) return {};
+        return "must be an integer in " + range + ", got " + shown(text);
+      },
+      "UINT in " + range);
+}
+
+CLI::Option* add_threads_option(CLI::App* cmd, int& threads, const std::string& help) {
+  return cmd->add_option("--threads", threads, help)->check(integer_in(0, kMaxThreads));
+}
+
+Result<std::vector<float>> parse_number_list(std::string_view text, std::string_view option,
+                                             std::span<const NumberField> fields) {
+  std::vector<float> values;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = i + 1 == fields.size();
+    if ((comma == std::string_view::npos) != last) break;
+    const std::string_view item = text.substr(start, last ? std::string_view::npos : comma - start);
+    if (const std::string problem = number_problem(item, fields[i].range); !problem.empty())
+      return make_error(option, ": ", fields[i].name, " ", problem);
+    values.push_back(static_cast<float>(*parse_number(item)));
+    start = comma + 1;
+  }
+  if (values.size() != fields.size()) {
+    std::string names;
+    for (const NumberField& f : fields) names += (names.empty() ? "" : ",") + std::string(f.name);
+    return make_error(option, ": '", shown(text), "' is not ", fields.size(), " comma-separated numbers (", names,
+                      ")");
+  }
+  return values;
+}
+
 Result<glm::ivec2> parse_size(const std::string& text) {
   const auto x = text.find('x');
-  try {
-    if (x == std::string::npos) throw std::invalid_argument(text);
-    const glm::ivec2 s(std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1)));
-    if (s.x < 1 || s.y < 1 || s.x > 8192 || s.y > 8192) throw std::out_of_range(text);
-    return s;
-  } catch (const std::exception&) {
-    return make_error("--size: '", text, "' is not WIDTHxHEIGHT (1..8192 each)");
+  if (x != std::string::npos) {
+    const auto w = parse_integer(std::string_view(text).substr(0, x));
+    const auto h = parse_integer(std::string_view(text).substr(x + 1));
+    if (w && h && *w >= 1 && *h >= 1 && *w <= 8192 && *h <= 8192)
+      return glm::ivec2(static_cast<int>(*w), static_cast<int>(*h));
   }
+  return make_error("--size: '", shown(text), "' is not WIDTHxHEIGHT (integers in 1..8192 each)");
 }
 
 void add_raw_options(CLI::App* cmd, RawOptions& raw) {
-  cmd->add_option("--dims", raw.dims, ".raw: dimensions X Y Z")->expected(3);
-  cmd->add_option("--spacing", raw.spacing, ".raw: voxel spacing X Y Z")->expected(3);
+  // The same ranges the sidecar takes (raw_io.cpp): dims 1..2^30 (the volume limits come
+  // after), spacing positive, finite and at most 1e6.
+  cmd->add_option("--dims", raw.dims, ".raw: dimensions X Y Z")->expected(3)->check(integer_in(1, 1 << 30));
+  cmd->add_option("--spacing", raw.spacing, ".raw: voxel spacing X Y Z")->expected(3)->check(positive_finite_at_most(1e6));
   cmd->add_option("--bits", raw.bits, ".raw: bits per voxel")->check(CLI::IsMember({8, 16}));
   cmd->add_option("--endian", raw.endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
 }

@@ -1,5 +1,9 @@
 #include "play_command.hpp"
 
+#include <SDL_hints.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +13,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 #include "game.hpp"
+#include "interrupt.hpp"
 #include "json_file.hpp"
 #include "renderer.hpp"
 #include "play_window.hpp"
@@ -54,14 +59,38 @@ void print_summary(const Game& game) {
     std::printf("renderer: none (--no-render)\n");
 }
 
+// The files of one headless run. They are a set: cost.json is written last and names the run
+// (run_id) and the other files with their sizes, so a cost.json on disk means the whole set of
+// that run is there; the previous run's set is removed before the run starts, so a kill leaves
+// nothing, some complete files of this run without their cost.json, or the whole set, never a
+// mixture of two runs or half a file (the writer renames complete temporaries into place).
+void remove_previous_run(const std::filesystem::path& out) {
+  std::error_code ec;
+  // cost.json first: without it, what is left is no longer claimed as a set.
+  for (const char* name : {"cost.json", "cost.txt", "screenshot.png"}) {
+    std::filesystem::remove(out / name, ec);
+    std::filesystem::remove(out / (std::string(name) + ".partial"), ec);
+  }
+}
+
+std::string make_run_id() {
+  return str(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count(),
+             "-", ::getpid());
+}
+
 int run_headless(Game& game, const PlayOptions& o, int frames) {
   const std::filesystem::path out = o.out;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return fail("cannot create " + out.string() + ": " + ec.message());
+  remove_previous_run(out);
+  const std::string run_id = make_run_id();
+  install_interrupt_handlers();
   const int every = std::max(1, frames / 8);
-  for (int i = 0; i < frames; ++i) {
+  int done = 0;
+  for (int i = 0; i < frames && !interrupted(); ++i) {
     if (auto ok = game.frame(1.0 / 60.0); !ok) return fail(ok.error().message);
+    done = i + 1;
     if (!o.quiet && ((i + 1) % every == 0 || i + 1 == frames)) {
       const auto& cpu = game.costs().cpu_frame_ms();
       std::printf("frame %4d/%d  scene %5.2f s  CPU frame %6.2f ms  objects %zu  bodies %zu\n", i + 1, frames,
@@ -70,20 +99,36 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
       std::fflush(stdout);
     }
   }
-  const nlohmann::json report = game.report_json();
+  const bool stopped = interrupted();
+  if (stopped)
+    std::printf("rubble play: interrupted by signal %d after %d of %d frames; writing what it has\n",
+                interrupt_signal(), done, frames);
+  nlohmann::json report = game.report_json();
+  report["run_id"] = run_id;
+  report["seed"] = game.scene().replay.seed;
+  report["frames_requested"] = frames;
+  report["frames_run"] = done;
+  report["interrupted"] = stopped;
   print_summary(game);
-  if (game.has_renderer() && frames == 0) {
+  nlohmann::json files = nlohmann::json::object();
+  std::vector<std::string> written;
+  if (game.has_renderer() && done == 0) {
     std::printf("no frames run, so no screenshot\n");
   } else if (game.has_renderer()) {
     auto image = game.screenshot();
     if (!image) return fail(image.error().message);
-    if (auto ok = render::write_png(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
-    std::printf("wrote %s\n", (out / "screenshot.png").string().c_str());
+    if (auto ok = write_png_file(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
+    written.push_back("screenshot.png");
   }
+  const std::string table = game.costs().table();
+  if (auto ok = write_text_file(out / "cost.txt", table); !ok) return fail(ok.error().message);
+  written.push_back("cost.txt");
+  for (const std::string& name : written) files[name] = std::filesystem::file_size(out / name, ec);
+  report["files"] = files;
   if (auto ok = write_json_file(out / "cost.json", report); !ok) return fail(ok.error().message);
-  if (auto ok = write_file_text(out / "cost.txt", game.costs().table()); !ok) return fail(ok.error().message);
+  if (files.contains("screenshot.png")) std::printf("wrote %s\n", (out / "screenshot.png").string().c_str());
   std::printf("wrote %s and %s\n", (out / "cost.json").string().c_str(), (out / "cost.txt").string().c_str());
-  return 0;
+  return stopped ? interrupted_exit_code() : 0;
 }
 
 }  // namespace
@@ -102,11 +147,17 @@ int run_play(const PlayOptions& o) {
     return 0;
   }
   if (o.window && (o.headless || o.no_render)) return fail("--window cannot be combined with --headless or --no-render");
+  if (o.window && !display_available())
+    return fail("--window: no display to open a window on ($DISPLAY and $WAYLAND_DISPLAY are unset, or "
+                "SDL_VIDEODRIVER=offscreen); leave --window out for a headless run");
   const std::filesystem::path data = data_dir_from(o.data_dir);
   auto scene = make_scene(o.scene, data);
   if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
 
   bool window = !o.no_render && !o.headless && (o.window || display_available());
+  // A headless run stops cleanly on Ctrl-C / SIGTERM (interrupt.hpp), so SDL must leave the
+  // signals to us; in a window SDL turns them into a quit event, which the window loop handles.
+  if (!window) SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
   const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
   if (!o.size.empty())
     if (auto size = parse_size(o.size); !size) return fail(size.error().message);
@@ -179,8 +230,8 @@ void register_play_command(CLI::App& app) {
   play->add_option("--frames", opt->frames,
                    "Frames to run (default: the scene's length headless; a window runs until closed and, with "
                    "--frames, saves window.png at the end)")
-      ->check(CLI::NonNegativeNumber);
-  play->add_option("--threads", opt->threads, "Octree worker threads (0: cores - 1)")->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, 1000000));
+  add_threads_option(play, opt->threads, "Octree worker threads (0: cores - 1)");
   play->add_flag("--headless", opt->headless, "Never open a window");
   play->add_flag("--window", opt->window, "Open a window (fails without a display)");
   play->add_flag("--no-render", opt->no_render, "No renderer at all: simulation and octrees only");
@@ -189,7 +240,7 @@ void register_play_command(CLI::App& app) {
   play->add_option("--record", opt->record,
                    "Write the session (your shots, blasts and camera, and the scene's script) as a replay with checks");
   play->add_option("--octree-level", opt->octree_level, "Draw the nodes of this octree level (the 2011 study's view)")
-      ->check(CLI::Range(0, 12));
+      ->check(integer_in(0, 12));
   play->callback([opt] { exit_code() = run_play(*opt); });
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/clock.hpp"
+#include "json_file.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/ui/frame_costs_panel.hpp"
 #include "rubble/ui/imgui_layer.hpp"
@@ -138,7 +139,7 @@ int run_window(Game& game, const PlayOptions& options) {
       std::error_code ec;
       std::filesystem::create_directories(options.out, ec);
       const std::filesystem::path png = std::filesystem::path(options.out) / "window.png";
-      if (auto ok = render::write_png(png, game.gl_context()->read_window()); ok)
+      if (auto ok = write_png_file(png, game.gl_context()->read_window()); ok)
         std::printf("wrote %s\n", png.string().c_str());
       else
         write_failure = ok.error().message;
@@ -161,7 +162,7 @@ int run_window(Game& game, const PlayOptions& options) {
   std::filesystem::create_directories(options.out, ec);
   const std::filesystem::path report = std::filesystem::path(options.out) / "cost.json";
   std::printf("%s", game.costs().table().c_str());
-  if (auto ok = write_file_text(report, game.report_json().dump(2) + "\n"); !ok) write_failure = ok.error().message;
+  if (auto ok = write_json_file(report, game.report_json()); !ok) write_failure = ok.error().message;
   if (!write_failure.empty()) {
     std::fprintf(stderr, "rubble play: %s\n", write_failure.c_str());
     return 1;

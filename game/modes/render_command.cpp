@@ -7,6 +7,7 @@
 
 #include "volume_files.hpp"
 #include "commands.hpp"
+#include "json_file.hpp"
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/render/camera.hpp"
@@ -19,6 +20,7 @@
 #include "rubble/render/render_octree.hpp"
 #include "rubble/render/render_target.hpp"
 #include "rubble/voxel/raw_io.hpp"
+#include "rubble/voxel/volume_stats.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
 namespace rubble::game {
@@ -43,22 +45,12 @@ struct RenderOptions {
   float step = 0.5f;
 };
 
-Result<std::vector<float>> parse_floats(const std::string& text, std::size_t count, const char* what) {
-  std::vector<float> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stof(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      return make_error(what, ": '", text, "' is not ", count, " comma-separated numbers");
-    }
-  }
-  if (values.size() != count) return make_error(what, ": '", text, "' is not ", count, " comma-separated numbers");
-  return values;
-}
+// The ranges --camera and --rotate take (elevation as a scene file's camera, -90..90 here since
+// the camera handles looking straight down).
+constexpr NumberField kCameraFields[] = {{"azimuth", {-360.0, 360.0}},
+                                         {"elevation", {-90.0, 90.0}},
+                                         {"distance", {0.0, 1000.0, true}}};
+constexpr NumberField kRotateFields[] = {{"x", {-360.0, 360.0}}, {"y", {-360.0, 360.0}}, {"z", {-360.0, 360.0}}};
 
 int run_render(const RenderOptions& o) {
   auto fail = [](const std::string& message) {
@@ -66,9 +58,9 @@ int run_render(const RenderOptions& o) {
     return 1;
   };
   const RawOverrides raw = o.raw.overrides();
-  auto camera_args = parse_floats(o.camera, 3, "--camera");
+  auto camera_args = parse_number_list(o.camera, "--camera", kCameraFields);
   if (!camera_args) return fail(camera_args.error().message);
-  auto rotation = parse_floats(o.rotate, 3, "--rotate");
+  auto rotation = parse_number_list(o.rotate, "--rotate", kRotateFields);
   if (!rotation) return fail(rotation.error().message);
   auto size = parse_size(o.size);
   if (!size) return fail(size.error().message);
@@ -100,7 +92,19 @@ int run_render(const RenderOptions& o) {
     tf = loaded_tf.value();
   }
   const double range = bits == 16 ? 65535.0 : 255.0;
+  if (o.iso > range) return fail(str("--iso ", o.iso, " is above the largest ", bits, "-bit value ", range));
   settings.iso_value = static_cast<float>((o.iso >= 0.0 ? o.iso : 0.5 * range) / range);
+  if (settings.mode == render::RenderMode::Isosurface && o.iso >= 0.0) {
+    // An iso value outside the data's values draws nothing (or the whole box): say so instead
+    // of writing a blank image that looks like a renderer bug.
+    const voxel::VolumeStats s = voxel::compute_stats(*volume.scalar);
+    if (o.iso > static_cast<double>(s.max))
+      return fail(str("--iso ", o.iso, " is above every value in ", o.file, " (", s.min, "..", s.max,
+                      "): the isosurface would be empty"));
+    if (o.iso <= static_cast<double>(s.min))
+      std::fprintf(stderr, "rubble render: warning: --iso %g is at or below every value in %s (%u..%u): the whole box is inside the surface\n",
+                   o.iso, o.file.c_str(), static_cast<unsigned>(s.min), static_cast<unsigned>(s.max));
+  }
 
   const glm::ivec3 dims = volume.dims();
   const glm::vec3 extent = glm::vec3(dims) * volume.spacing();
@@ -144,7 +148,7 @@ int run_render(const RenderOptions& o) {
     image = target.read_color();
     steps = target.step_stats(static_cast<std::uint32_t>(settings.max_steps));
   }
-  if (auto ok = render::write_png(o.out, image); !ok) return fail(ok.error().message);
+  if (auto ok = write_png_file(o.out, image); !ok) return fail(ok.error().message);
   std::printf("rendered %s (%s) in %s mode with the %s ray caster, %dx%d -> %s\n", o.file.c_str(),
               voxel::dims_string(dims).c_str(), o.mode.c_str(), o.renderer.c_str(), size->x, size->y, o.out.c_str());
   std::printf("octree: %d levels, %zu nodes, %zu bricks, %s rule, built in %.2f ms\n", tree.max_level + 1,
@@ -174,12 +178,14 @@ void register_render_command(CLI::App& app) {
   cmd->add_option("--size", opt->size, "image WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--out", opt->out, "PNG to write")->capture_default_str();
   cmd->add_option("--tf", opt->tf_file, "transfer function JSON (volume mode)");
-  cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: half the range)");
-  cmd->add_option("--model", opt->model, ".vox: model index")->capture_default_str();
+  cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: half the range)")
+      ->check(finite_in(0.0, 65535.0));
+  cmd->add_option("--model", opt->model, ".vox: model index")->check(integer_in(0, 1 << 20))->capture_default_str();
   add_rule_option(cmd, opt->rule);
-  cmd->add_option("--level", opt->level, "octree: deepest level to draw (coarser levels as blocks)");
+  cmd->add_option("--level", opt->level, "octree: deepest level to draw (coarser levels as blocks)")
+      ->check(integer_in(0, 16));
   cmd->add_option("--max-steps", opt->max_steps, "step cap per ray")->check(CLI::Range(1, 1 << 20))->capture_default_str();
-  cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(CLI::Range(0.05f, 8.0f))->capture_default_str();
+  cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(finite_in(0.05, 8.0))->capture_default_str();
   cmd->callback([opt] { exit_code() = run_render(*opt); });
 }
 

@@ -7,3 +7,6 @@ target_include_directories(rubble_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rubble_runtime PUBLIC rubble_scenes rubble::physics rubble::render rubble::octree
                                             nlohmann_json::nlohmann_json)
 rubble_set_warnings(rubble_runtime)
+# stb's PNG writer header (its implementation is compiled once, in rubble::render) for the
+# output files (json_file.cpp encodes PNGs in memory and writes them through the checked writer).
+target_include_directories(rubble_runtime SYSTEM PRIVATE /usr/include/stb)

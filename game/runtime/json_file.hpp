@@ -1,17 +1,25 @@
 #pragma once
-// The one way the program writes JSON (cost reports, benchmark results): dumped with invalid
-// UTF-8 replaced, so a file name that is not UTF-8 never aborts a run, into its folder (made if
-// missing) through core's write-to-a-temporary-then-rename, so a failed or killed write never
-// leaves half a file.
+// The one way the program writes its output files (cost reports, screenshots, benchmark
+// results, reports): JSON dumped with invalid UTF-8 replaced, so a file name that is not UTF-8
+// never aborts a run; PNGs encoded in memory; each into its folder (made if missing) through
+// core's checked writer (rubble/core/file.hpp: every write and the close checked, a temporary
+// renamed over the file), so a failed write is an error a mode turns into exit 1 and a killed
+// one never leaves half a file.
 
 #include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "json_text.hpp"
 #include "rubble/core/result.hpp"
+#include "rubble/render/image.hpp"
 
 namespace rubble::game {
 
+// Every JSON the program prints or writes is json_text(value) (json_text.hpp).
 Result<void> write_json_file(const std::filesystem::path& path, const nlohmann::json& value);
+Result<void> write_text_file(const std::filesystem::path& path, const std::string& text);
+Result<void> write_png_file(const std::filesystem::path& path, const render::Image& image);
 
 }  // namespace rubble::game

@@ -1,8 +1,18 @@
 #include "volume_files.hpp"
 
+#include <cctype>
+
 #include "rubble/voxel/vox_io.hpp"
 
 namespace rubble::game {
+
+bool is_vox_path(const std::filesystem::path& path) {
+  const std::string name = path.filename().string();
+  if (name.size() <= 4) return false;
+  std::string ext = name.substr(name.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".vox";
+}
 
 Result<voxel::RawFormat> raw_format_for(const std::filesystem::path& path, const RawOverrides& raw) {
   voxel::RawFormat format;
@@ -30,7 +40,7 @@ glm::vec3 LoadedVolume::spacing() const {
 Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const RawOverrides& raw, int model_index) {
   LoadedVolume out;
   const std::string name = path.filename().string();
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".vox") == 0) {
+  if (is_vox_path(path)) {
     RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
     if (model_index < 0 || static_cast<std::size_t>(model_index) >= file.models.size())
       return make_error(path.string(), ": has ", file.models.size(), " models, no model ", model_index);

@@ -16,6 +16,10 @@
 
 namespace rubble::game {
 
+// The one test of a file's type, for every mode (info, render, bench octree, scenes): a name
+// ending in .vox, in any case (X.VOX too), is MagicaVoxel; anything else is read as a .raw.
+bool is_vox_path(const std::filesystem::path& path);
+
 // .raw options given on the command line; each overrides the sidecar or the file name.
 struct RawOverrides {
   std::optional<glm::ivec3> dims;

@@ -25,3 +25,7 @@ rubble_add_fuzzer(fuzz_transfer_function SOURCES fuzz_transfer_function.cpp DEPE
 rubble_add_fuzzer(fuzz_octree_file SOURCES fuzz_octree_file.cpp DEPENDS rubble::octree CORPUS octree_file)
 rubble_add_fuzzer(fuzz_scene_file SOURCES fuzz_scene_file.cpp DEPENDS rubble_scenes CORPUS scene_file)
 target_compile_definitions(fuzz_scene_file PRIVATE FUZZ_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus/scene_file")
+rubble_add_fuzzer(fuzz_raw_load SOURCES fuzz_raw_load.cpp DEPENDS rubble::voxel CORPUS raw_load)
+rubble_add_fuzzer(fuzz_cli_values SOURCES fuzz_cli_values.cpp DEPENDS rubble_options CORPUS cli_values)
+rubble_add_fuzzer(fuzz_json_text SOURCES fuzz_json_text.cpp DEPENDS nlohmann_json::nlohmann_json CORPUS json_text)
+target_include_directories(fuzz_json_text PRIVATE ${PROJECT_SOURCE_DIR}/game/runtime)

@@ -126,5 +126,30 @@ TEST(File, MissingAndTooLargeFilesGiveMessages) {
   std::filesystem::remove_all(dir);
 }
 
+// The one checked writer (issue 14): a full device, a folder and a missing folder are errors
+// with the reason; a failed write leaves neither half a file nor its temporary; a good one
+// replaces the old file whole.
+TEST(File, TheCheckedWriterReportsEveryFailure) {
+  const std::string text(100000, 'x');
+  auto full = write_file_text("/dev/full", text);
+  ASSERT_FALSE(full);
+  EXPECT_NE(full.error().message.find("/dev/full: write failed after 0 of 100000 bytes"), std::string::npos)
+      << full.error().message;
+  EXPECT_NE(full.error().message.find("No space left on device"), std::string::npos) << full.error().message;
+  EXPECT_TRUE(std::filesystem::exists("/dev/full"));  // written in place, never renamed over
+  const auto dir = test::scratch_dir("writer");
+  auto folder = write_file_text(dir, "x");
+  ASSERT_FALSE(folder);
+  EXPECT_NE(folder.error().message.find("is a folder"), std::string::npos) << folder.error().message;
+  auto missing = write_file_text(dir / "no" / "such" / "a.txt", "x");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("cannot create"), std::string::npos) << missing.error().message;
+  ASSERT_TRUE(write_file_text(dir / "a.txt", "old"));
+  ASSERT_TRUE(write_file_text(dir / "a.txt", "new and longer"));
+  EXPECT_EQ(read_file_text(dir / "a.txt", 100).value(), "new and longer");
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.txt.partial"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace rubble

@@ -28,7 +28,13 @@ struct VoxLimits {
   int max_axis = 1024;
   std::uint64_t max_total_voxels = 1ull << 28;  // dense voxels over all models
   std::uint64_t max_file_bytes = 1ull << 30;
+  // What loading may cost in memory, estimated from the chunks before anything is made: every
+  // model's dense voxels plus kVoxModelOverheadBytes a model and kVoxNodeOverheadBytes a scene
+  // node, so a small file of very many tiny models (200,000 in 9 MB) is refused up front.
+  std::uint64_t max_memory_bytes = 1ull << 28;
 };
+inline constexpr std::uint64_t kVoxModelOverheadBytes = 2048;  // measured: 491 MB for 200,000 1x1x1 models in `rubble info`
+inline constexpr std::uint64_t kVoxNodeOverheadBytes = 512;
 
 struct VoxModel {
   Volume8 indices;              // our axes (see above)
