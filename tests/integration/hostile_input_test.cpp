@@ -28,7 +28,13 @@ namespace {
 
 bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+// The path quoted for the shell (built by appends: GCC 12's -Wrestrict misfires on "'" + s + "'").
+std::string q(const std::filesystem::path& p) {
+  std::string quoted(1, '\'');
+  quoted.append(p.string());
+  quoted.push_back('\'');
+  return quoted;
+}
 
 const std::filesystem::path& teapot() {
   static const std::filesystem::path p = test::testdata_dir() / "vox" / "teapot.vox";
@@ -285,7 +291,7 @@ bool wait_for(const std::filesystem::path& log, const std::string& text, double 
 TEST(HostileInput, SigintEndsAHeadlessRunWithAnInterruptedReport) {
   const auto dir = test::scratch_dir("hostile-sigint");
   const auto out = dir / "out";
-  const pid_t pid = spawn_rubble({"play", "--headless", "--frames", "100000", "--size", "32x24", "--out", out.string()},
+  const pid_t pid = spawn_rubble({"play", "--headless", "--frames", "4000", "--size", "32x24", "--out", out.string()},
                                  dir / "log.txt");
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for(dir / "log.txt", "CPU frame", 60.0)) << slurp(dir / "log.txt");
@@ -300,15 +306,15 @@ TEST(HostileInput, SigintEndsAHeadlessRunWithAnInterruptedReport) {
   ASSERT_TRUE(text.ok()) << text.error().message;
   const auto j = nlohmann::json::parse(text.value());
   EXPECT_TRUE(j["interrupted"].get<bool>());
-  EXPECT_EQ(j["frames_requested"], 100000);
+  EXPECT_EQ(j["frames_requested"], 4000);
   EXPECT_GT(j["frames_run"].get<int>(), 0);
-  EXPECT_LT(j["frames_run"].get<int>(), 100000);
+  EXPECT_LT(j["frames_run"].get<int>(), 4000);
   EXPECT_TRUE(j.contains("seed"));
   EXPECT_GT(std::filesystem::file_size(out / "screenshot.png"), 0u);
   EXPECT_EQ(j["files"]["screenshot.png"], std::filesystem::file_size(out / "screenshot.png"));
 
   // SIGTERM the same, with its own status.
-  const pid_t term = spawn_rubble({"play", "--no-render", "--frames", "1000000", "--out", out.string()}, dir / "log2.txt");
+  const pid_t term = spawn_rubble({"play", "--no-render", "--frames", "40000", "--out", out.string()}, dir / "log2.txt");
   ASSERT_GT(term, 0);
   ASSERT_TRUE(wait_for(dir / "log2.txt", "CPU frame", 60.0)) << slurp(dir / "log2.txt");
   ASSERT_EQ(::kill(term, SIGTERM), 0);
@@ -349,7 +355,9 @@ void expect_nothing_or_a_consistent_set(const std::filesystem::path& out, const 
   SCOPED_TRACE(context);
   const bool json = std::filesystem::exists(out / "cost.json");
   for (const char* name : {"screenshot.png", "cost.txt", "cost.json"})
-    if (std::filesystem::exists(out / name)) EXPECT_GT(std::filesystem::file_size(out / name), 0u) << name;
+    if (std::filesystem::exists(out / name)) {
+      EXPECT_GT(std::filesystem::file_size(out / name), 0u) << name;
+    }
   if (std::filesystem::exists(out / "screenshot.png")) {
     const std::string png = slurp(out / "screenshot.png");
     EXPECT_EQ(png.substr(1, 3), "PNG");
