@@ -399,6 +399,10 @@ TEST(HostileInput, SigkillAtRandomMomentsLeavesNothingOrAConsistentSet) {
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     expect_nothing_or_a_consistent_set(out, "killed after " + std::to_string(delay) + " s of a " +
                                                 std::to_string(whole) + " s run");
+    std::string left;
+    for (const char* name : {"screenshot.png", "cost.txt", "cost.json"})
+      if (std::filesystem::exists(out / name)) left += std::string(" ") + name;
+    std::printf("killed after %.3f s of a %.3f s run: left%s\n", delay, whole, left.empty() ? " nothing" : left.c_str());
   }
   std::filesystem::remove_all(dir);
 }
