@@ -10,7 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "json_text.hpp"
+#include "rubble/voxel/json_parse.hpp"
 #include "rubble/core/file.hpp"
 
 namespace rubble::voxel {

@@ -5,7 +5,7 @@
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
-#include "json_text.hpp"
+#include "rubble/voxel/json_parse.hpp"
 #include "rubble/core/file.hpp"
 
 namespace rubble::voxel {
@@ -48,6 +48,9 @@ Result<std::vector<ControlPoint>> read_points(const json& j, std::string_view so
     if (!e.is_object() || !e.contains("x") || !e.contains("rgba") || !e["x"].is_number() ||
         !e["rgba"].is_array() || e["rgba"].size() != 4)
       return make_error(source, ": point ", i, " must be {\"x\": 0..255, \"rgba\": [r, g, b, a]}");
+    for (auto it = e.begin(); it != e.end(); ++it)
+      if (it.key() != "x" && it.key() != "rgba")
+        return make_error(source, ": point ", i, ": unknown key \"", it.key(), "\" (known: x, rgba)");
     ControlPoint p;
     p.x = static_cast<float>(e["x"].get<double>());
     for (int c = 0; c < 4; ++c) {

@@ -17,6 +17,8 @@
 #include <glm/vector_relational.hpp>
 #include <nlohmann/json.hpp>
 
+#include "rubble/voxel/json_parse.hpp"
+
 #include "rubble/core/file.hpp"
 #include "rubble/voxel/procedural.hpp"
 #include "rubble/voxel/raw_io.hpp"
@@ -184,11 +186,7 @@ class Reader {
 };
 
 Result<json> parse_json(std::string_view text, std::string_view source) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
-    return make_error(source, ": not valid JSON (", e.what(), ")");
-  }
+  return voxel::parse_json_text(text, source);  // the one JSON reader: errors, never throws; no duplicate keys
 }
 
 //-----------------------------------------------------------------------------

@@ -1,11 +1,11 @@
-// Fuzzes the one JSON writer's text (game/runtime/json_text.hpp) with hostile strings: the
+// Fuzzes the one JSON writer's text (game/runtime/json_dump.hpp) with hostile strings: the
 // input split into keys and values (bytes that are not UTF-8, NULs, control characters,
 // overlong and surrogate encodings), as file names and scene names reach the reports. The text
 // must never throw and must always parse back as JSON.
 #include <cstdint>
 #include <string>
 
-#include "json_text.hpp"
+#include "json_dump.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

@@ -235,6 +235,24 @@ TEST(HostileInput, AVoxOfVeryManyTinyModelsIsRefusedByTheMemoryBudget) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(HostileInput, DuplicateKeysAreErrorsNotTheLastValue) {
+  const auto dir = test::scratch_dir("hostile-dup");
+  ASSERT_TRUE(write_file_text(dir / "dup.json", R"({"name": "a", "name": "b", "objects": []})"));
+  const CommandRun scene = run_rubble("play --no-render --frames 1 --scene " + q(dir / "dup.json"));
+  EXPECT_EQ(scene.exit_code, 1) << scene.output;
+  EXPECT_TRUE(has(scene, "key \"name\" appears twice")) << scene.output;
+  ASSERT_TRUE(write_file_text(dir / "dup.jsonl", R"({"rubble_replay": 1, "scene": "demo", "scene": "stack", "tick_hz": 60})"
+                                                 "\n"));
+  const CommandRun replay = run_rubble("replay --no-render " + q(dir / "dup.jsonl"));
+  EXPECT_EQ(replay.exit_code, 1) << replay.output;
+  EXPECT_TRUE(has(replay, "key \"scene\" appears twice")) << replay.output;
+  ASSERT_TRUE(write_file_text(dir / "tf.json", R"({"points": [{"x": 0, "rgba": [0,0,0,0], "a": 1}]})"));
+  const CommandRun tf = run_rubble("render " + q(brain()) + " --mode volume --tf " + q(dir / "tf.json") + " --out /dev/null");
+  EXPECT_EQ(tf.exit_code, 1) << tf.output;
+  EXPECT_TRUE(has(tf, "point 0: unknown key \"a\"")) << tf.output;
+  std::filesystem::remove_all(dir);
+}
+
 // ---- [writes] ---------------------------------------------------------------------------------
 
 TEST(HostileInput, AFailedWriteIsExitOneWithTheReason) {

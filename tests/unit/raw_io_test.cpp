@@ -152,6 +152,7 @@ TEST(RawSidecar, ParsesAndRejectsWithReasons) {
       {R"({"dims":[3,4,5],"spacing":[1,-1,1]})", "positive"},
       {R"({"dims":[3,4,5],"endian":"middle"})", "little"},
       {R"({"dims":[3,4,5],"dim":1})", "unknown key \"dim\""},
+      {R"({"dims":[3,4,5],"dims":[9,9,9]})", "key \"dims\" appears twice"},  // issue 14: not the last silently
       {R"({"dims":[3,4,5],"spacing":[1e99999,1,1]})", "not valid JSON"},  // found by fuzz_raw_sidecar
   };
   for (const auto& [text, expected] : bad) {

@@ -101,6 +101,9 @@ TEST(TransferFunction, JsonRoundTripAndParseErrors) {
       {R"({"points": [{"x": 9, "rgba": [0,0,0,0]}, {"x": 3, "rgba": [0,0,0,0]}]})", "sorted"},
       {R"({"points": [{"x": 0, "rgba": [0,0,0,0]}], "window": [3]})", "[lo, hi]"},
       {R"({"points": [{"x": 0, "rgba": [0,0,0,0]}], "colour": 1})", "unknown key"},
+      // Issue 14: keys inside a point are checked too, and a key given twice is an error.
+      {R"({"points": [{"x": 0, "rgba": [0,0,0,0], "alpha": 1}]})", "point 0: unknown key \"alpha\" (known: x, rgba)"},
+      {R"({"points": [{"x": 0, "x": 9, "rgba": [0,0,0,0]}]})", "key \"x\" appears twice"},
   };
   for (const auto& [text, expected] : bad) {
     auto r = parse_transfer_function(text, "tf.json");
