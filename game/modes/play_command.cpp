@@ -157,7 +157,12 @@ int run_play(const PlayOptions& o) {
   bool window = !o.no_render && !o.headless && (o.window || display_available());
   // A headless run stops cleanly on Ctrl-C / SIGTERM (interrupt.hpp), so SDL must leave the
   // signals to us; in a window SDL turns them into a quit event, which the window loop handles.
-  if (!window) SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+  // Installed before the game starts, so a Ctrl-C while it loads is seen too (run_headless
+  // installs them again, for the fallback from a window that did not open).
+  if (!window) {
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    install_interrupt_handlers();
+  }
   const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
   if (!o.size.empty())
     if (auto size = parse_size(o.size); !size) return fail(size.error().message);
