@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/result.hpp"
+#include "rubble/voxel/json_parse.hpp"
 #include "scene_file.hpp"
 
 namespace rubble::game::json_read {
@@ -173,11 +174,7 @@ class JsonReader {
 };
 
 inline Result<json> parse_json(std::string_view text, std::string_view source) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e999
-    return make_error(source, ": not valid JSON (", e.what(), ")");
-  }
+  return voxel::parse_json_text(text, source);  // the one JSON reader: errors, never throws; no duplicate keys
 }
 
 }  // namespace rubble::game::json_read
