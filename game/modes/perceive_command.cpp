@@ -9,11 +9,14 @@
 #include <cstdio>
 #include <ctime>
 #include <deque>
+#include <limits>
 #include <sstream>
 
+#include <SDL.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "experiment.hpp"
 #include "json_file.hpp"
 #include "options.hpp"
@@ -21,6 +24,7 @@
 #include "perceive_stimulus.hpp"
 #include "play_command.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/voxel/json_parse.hpp"
 #include "scene.hpp"
 #include "session_plan.hpp"
 #include "session_restore.hpp"
@@ -84,13 +88,11 @@ std::string observer_label(const std::optional<ObserverParams>& o) {
 Result<void> write_session_json(const std::filesystem::path& path, const nlohmann::json& run) {
   nlohmann::json doc = {{"rubble_perception_sessions", 1}, {"runs", nlohmann::json::array()}};
   if (std::filesystem::is_regular_file(path)) {
-    if (auto text = read_file_text(path, 16u << 20); text) {
-      try {
-        doc = nlohmann::json::parse(text.value());
-      } catch (const nlohmann::json::exception&) {
-        return make_error(path.string(), ": exists but is not valid JSON; move it away (nothing was overwritten)");
-      }
-    }
+    RUBBLE_TRY(const std::string text, read_file_text(path, 16u << 20));
+    auto parsed = voxel::parse_json_text(text, path.string());
+    if (!parsed || !parsed.value().is_object() || !parsed.value().contains("runs") || !parsed.value()["runs"].is_array())
+      return make_error(path.string(), ": exists but is not a Rubble session file; move it away (nothing was overwritten)");
+    doc = std::move(parsed.value());
   }
   nlohmann::json& runs = doc["runs"];
   bool replaced = false;
@@ -125,16 +127,8 @@ int run_perceive(const PerceiveOptions& o) {
   auto experiment = load_experiment(experiment_path(o.experiment));
   if (!experiment) return fail(experiment.error().message);
   const Experiment& e = experiment.value();
-  std::uint64_t seed = e.seed;
-  if (!o.seed.empty()) {
-    try {
-      std::size_t used = 0;
-      seed = std::stoull(o.seed, &used);
-      if (used != o.seed.size() || o.seed[0] == '-') throw std::invalid_argument(o.seed);
-    } catch (const std::exception&) {
-      return fail("--seed must be a whole number in [0, 2^64), got '" + o.seed + "'");
-    }
-  }
+  // --seed was checked by its validator.
+  const std::uint64_t seed = o.seed.empty() ? e.seed : parse_unsigned(o.seed).value_or(e.seed);
   const auto size = parse_size(o.size);
   if (!size) return fail(size.error().message);
 
@@ -191,10 +185,14 @@ int run_perceive(const PerceiveOptions& o) {
     render::GlContextSettings gs;
     gs.width = size->x;
     gs.height = size->y;
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");  // Ctrl-C is ours (interrupt.hpp), not SDL's
     auto r = Renderer::create(gs);
     if (!r) return fail(r.error().message);
     screens.renderer() = std::move(r.value());
   }
+  // In a window SDL turns Ctrl-C into a quit event (the session stops as with Esc); headless
+  // runs stop at the next trial on SIGINT or SIGTERM.
+  if (!screens.windowed()) install_interrupt_handlers();
 
   nlohmann::json run = {{"run_id", utc_now() + " session " + std::to_string(o.session) + (o.resume ? " resume" : "")},
                         {"participant_id", o.participant},
@@ -224,6 +222,7 @@ int run_perceive(const PerceiveOptions& o) {
     run["end"] = end;
     run["trials_shown"] = plan.trials_shown();
     run["trials_completed"] = plan.completed();
+    run["interrupted"] = interrupted();
     const Result<void> written = write_session_json(session_json, run);
     if (!written) return fail(written.error().message);
     std::printf("perceive: %s; %d trials in %s, session in %s\n", end.c_str(), plan.trials_shown(), csv.c_str(),
@@ -238,6 +237,8 @@ int run_perceive(const PerceiveOptions& o) {
   bool kept_interval = false;
   while (!plan.finished()) {
     if (o.max_trials >= 0 && shown_this_run >= o.max_trials) return finish("paused after --max-trials", 0);
+    if (interrupted())
+      return finish("interrupted by signal " + std::to_string(interrupt_signal()), interrupted_exit_code());
     const TrialSpec t = plan.next();
     const Condition& c = e.conditions[static_cast<std::size_t>(t.condition)];
     if (t.rest_before && !screens.message("A short rest", "Take a break; go on when you are ready.")) return finish("stopped", 0);
@@ -350,23 +351,24 @@ void register_perceive_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--participant", opt->participant, "the participant's pseudonymous code (letters, digits, - and _)")
       ->required();
-  cmd->add_option("--session", opt->session, "the session number")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--session", opt->session, "the session number")->check(integer_in(1, 1000))->capture_default_str();
   cmd->add_option("--out", opt->out, "the folder for trials.csv and session.json")->required();
   cmd->add_flag("--resume", opt->resume, "continue the session from its last completed trial in DIR/trials.csv");
   cmd->add_option("--simulate-observer", opt->observer,
                   "a model observer answers: threshold=T,slope=B,lapse=L[,seed=S] (frames; Weibull, guess rate 0.5)");
   cmd->add_flag("--headless", opt->headless, "no window and no waiting (needs --simulate-observer)");
-  cmd->add_option("--seed", opt->seed, "the session's seed (default: the experiment's)");
+  cmd->add_option("--seed", opt->seed, "the session's seed (default: the experiment's)")
+      ->check(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--viewing-distance-cm", opt->viewing_distance_cm, "the eye-to-screen distance measured by the researcher")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(finite_in(1.0, 1000.0));
   cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT")->capture_default_str();
   add_data_option(cmd, opt->data_dir);
-  cmd->add_option("--threads", opt->threads, "octree worker threads (0: hardware threads - 1)")->check(CLI::Range(0, 256));
+  add_threads_option(cmd, opt->threads, "octree worker threads (0: hardware threads - 1)");
   cmd->add_option("--screenshots", opt->screenshots,
                   "keep pictures of the instruction screen, a fixation mark, an interval and the prompt in DIR");
   cmd->add_option("--keys", opt->keys, "a key script fed to the window (space,1,2,left,right,esc; comma-separated)");
   cmd->add_option("--max-trials", opt->max_trials, "stop after this many trials (resume later with --resume)")
-      ->check(CLI::Range(0, 100000));
+      ->check(integer_in(0, 100000));
   cmd->callback([opt] { exit_code() = run_perceive(*opt); });
 }
 

@@ -2,6 +2,8 @@
 // TrialLog: DIR/trials.csv, one row per trial, appended, flushed and synced (fsync) as each
 // trial ends, so a crash or a kill loses at most the trial being shown. Read back on --resume;
 // a last line cut off mid-write (no newline) is dropped: that trial was never completed.
+// An append cannot go through the program's write-a-temporary-and-rename writer (that would
+// rewrite the whole file per trial), so this one checks every write and the sync itself.
 
 #include <filesystem>
 #include <optional>

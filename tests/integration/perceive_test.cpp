@@ -152,6 +152,36 @@ TEST(Perceive, SessionKilledMidwayResumesWithEveryTrialOnce) {
   fs::remove_all(dir);
 }
 
+TEST(Perceive, SigintStopsAHeadlessSessionAtTheNextTrialAndSaysSo) {
+  const fs::path dir = scratch("sigint");
+  const fs::path experiment = one_condition_experiment(dir);
+  const std::string cmd = "exec '" RUBBLE_BINARY "' perceive --experiment '" + experiment.string() +
+                          "' --participant P06 --headless --simulate-observer threshold=7,slope=3,lapse=0 --out '" +
+                          dir.string() + "' > /dev/null 2>&1";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (lines_of(dir / "trials.csv").size() < 11 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGINT must end the session cleanly, not kill it";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream in(dir / "session.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  const auto& run = s["runs"].back();
+  EXPECT_TRUE(run["interrupted"].get<bool>());
+  EXPECT_EQ(run["end"].get<std::string>(), "interrupted by signal 2");
+  EXPECT_EQ(run["trials_shown"].get<int>() + 1, static_cast<int>(lines_of(dir / "trials.csv").size()))
+      << "every trial shown is in trials.csv";
+  fs::remove_all(dir);
+}
+
 TEST(Perceive, RefusesNamesAsParticipantIdsAndHeadlessWithoutAnObserver) {
   const fs::path dir = scratch("refuse");
   CommandRun r = run_rubble("perceive --participant 'jane.doe@example.org' --out '" + dir.string() + "' --headless "
