@@ -210,9 +210,10 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
     if (f == 0 && !o.images_dir.empty()) {
       const std::filesystem::path dir(o.images_dir);
       const std::string stem = bc.name + "_" + std::to_string(size.x) + "x" + std::to_string(size.y);
-      (void)render::write_png(dir / (stem + "_octree.png"), images[0]);
-      (void)render::write_png(dir / (stem + "_bruteforce.png"), images[1]);
-      if (!cpu_image.rgba.empty()) (void)render::write_png(dir / (stem + "_cpu.png"), cpu_image);
+      // A picture that cannot be written fails the run (exit 1 with the file and the reason).
+      RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_octree.png"), images[0]));
+      RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_bruteforce.png"), images[1]));
+      if (!cpu_image.rgba.empty()) RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_cpu.png"), cpu_image));
     }
   }
   RenderCaseRow r;

@@ -268,6 +268,9 @@ TEST(HostileInput, AFailedWriteIsExitOneWithTheReason) {
   const CommandRun folder = run_headless("render " + q(teapot()) + " --size 32x24 --out /tmp");
   EXPECT_EQ(folder.exit_code, 1) << folder.output;
   EXPECT_TRUE(has(folder, "is a folder")) << folder.output;
+  const CommandRun images = run_headless("bench render --width 32 --height 24 --frames 1 --no-cpu --images /dev/full/x");
+  EXPECT_EQ(images.exit_code, 1) << images.output;
+  EXPECT_TRUE(has(images, "/dev/full/x/solid_64_32x24_octree.png")) << images.output;
 }
 
 // ---- [signals and kills] ----------------------------------------------------------------------
