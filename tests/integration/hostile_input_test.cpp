@@ -198,10 +198,15 @@ TEST(HostileInput, ARawFilesSizeIsCheckedBeforeAnyBuffer) {
 // A .vox of `models` 1x1x1 models of one voxel each: 44 bytes a model.
 std::vector<std::uint8_t> many_tiny_models(std::uint32_t models) {
   std::vector<std::uint8_t> b;
+  b.reserve(20 + std::size_t{models} * 44u);
   auto u32 = [&](std::uint32_t v) {
     for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   };
-  auto id = [&](const char* s) { b.insert(b.end(), s, s + 4); };
+  // Byte by byte: GCC 12 at -O2 (the tsan preset) mistakes a 4-byte insert into this vector
+  // for an overflow (-Wstringop-overflow).
+  auto id = [&](const char* s) {
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(s[i]));
+  };
   id("VOX ");
   u32(150);
   id("MAIN");
@@ -216,7 +221,7 @@ std::vector<std::uint8_t> many_tiny_models(std::uint32_t models) {
     u32(8);
     u32(0);
     u32(1);
-    b.insert(b.end(), {0, 0, 0, 1});
+    for (const int v : {0, 0, 0, 1}) b.push_back(static_cast<std::uint8_t>(v));
   }
   return b;
 }
