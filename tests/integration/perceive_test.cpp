@@ -71,6 +71,19 @@ std::string staircase_summary(const std::string& output) {
   return out;
 }
 
+// Starts `shell_command` and returns its pid once `csv` holds `rows` trials (or after 120 s).
+pid_t start_until_rows(const std::string& shell_command, const fs::path& csv, std::size_t rows) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", shell_command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (pid > 0 && lines_of(csv).size() < rows + 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return pid;
+}
+
 TEST(Perceive, SimulatedObserverThresholdIsRecovered) {
   const fs::path dir = scratch("fit");
   const fs::path experiment = one_condition_experiment(dir);
@@ -114,15 +127,8 @@ TEST(Perceive, SessionKilledMidwayResumesWithEveryTrialOnce) {
   for (std::size_t at_rows : {15u, 45u}) {
     const std::string cmd = "exec '" RUBBLE_BINARY "' " + common + "'" + killed.string() + "'" +
                             (kills > 0 ? " --resume" : "") + " > /dev/null 2>&1";
-    const pid_t pid = ::fork();
+    const pid_t pid = start_until_rows(cmd, killed / "trials.csv", at_rows);
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (lines_of(killed / "trials.csv").size() < at_rows + 1 && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
@@ -158,15 +164,8 @@ TEST(Perceive, SigintStopsAHeadlessSessionAtTheNextTrialAndSaysSo) {
   const std::string cmd = "exec '" RUBBLE_BINARY "' perceive --experiment '" + experiment.string() +
                           "' --participant P06 --headless --simulate-observer threshold=7,slope=3,lapse=0 --out '" +
                           dir.string() + "' > /dev/null 2>&1";
-  const pid_t pid = ::fork();
+  const pid_t pid = start_until_rows(cmd, dir / "trials.csv", 10);
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (lines_of(dir / "trials.csv").size() < 11 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
