@@ -15,6 +15,7 @@
 
 #include "benchmarks.hpp"
 #include "rubble/core/stats.hpp"
+#include "interrupt.hpp"
 #include "json_file.hpp"
 #include "options.hpp"
 #include "physics_results.hpp"
@@ -272,6 +273,7 @@ std::vector<PhysicsSettingRow> run_table(const BenchOptions& opt) {
       s.substeps = hz / 60;
       s.solver_iterations = it;
       for (const std::string& name : opt.scenarios) {
+        if (interrupted()) return rows;
         PhysicsSettingRow m = run_scenario(*find_stability_scenario(name), s, opt);
         m.hz = hz;
         m.iterations = it;
@@ -307,6 +309,7 @@ void run_fracture(const BenchOptions& opt, PhysicsCosts& out) {
               "dims", "boxes", "connectivity_ms", "shape_rebuild_ms");
   for (glm::ivec3 dims : {glm::ivec3(60, 10, 6), glm::ivec3(64, 16, 4), glm::ivec3(128, 32, 8),
                           glm::ivec3(256, 64, 8)}) {
+    if (interrupted()) return;
     const PhysicsFractureRow& f = out.fracture.emplace_back(fracture_case(dims, opt.seed));
     std::printf("%10llu %12s %8zu %16.3f %17.3f  (pieces %zu)\n", static_cast<unsigned long long>(f.voxels),
                 voxel::dims_string(f.dims).c_str(), f.shape_boxes, f.connectivity_ms, f.shape_rebuild_ms, f.pieces);
@@ -317,6 +320,7 @@ void run_fracture(const BenchOptions& opt, PhysicsCosts& out) {
               "case", "voxels", "boxes", "pieces", "find_islands", "local_pass", "visited", "conn_loc", "conn_all",
               "shape_inc", "shape_all");
   for (const LocalFractureCase& c : local_fracture_cases()) {
+    if (interrupted()) return;
     const PhysicsLocalFractureRow& f = out.fracture_local.emplace_back(local_fracture_case(c, opt.seed));
     std::printf("%-44s %8llu %6zu %6zu | %13.3f %11.4f %8llu | %9.4f %9.3f | %9.3f %9.3f\n", f.name.c_str(),
                 static_cast<unsigned long long>(f.voxels), f.shape_boxes, f.pieces, f.find_islands_ms,
@@ -333,6 +337,7 @@ void run_peers(const BenchOptions& opt, PhysicsCosts& out) {
   struct PeerSetting { int hz, it; };
   for (const char* name : {"bullet_pyramid_1240", "bullet_3008_boxes"})
     for (PeerSetting ps : {PeerSetting{60, 5}, PeerSetting{240, 10}}) {
+      if (interrupted()) return;
       WorldSettings s;
       s.substeps = ps.hz / 60;
       s.solver_iterations = ps.it;
@@ -358,20 +363,26 @@ int run(const BenchOptions& opt) {
   result.seconds_per_scenario = opt.seconds;
   result.seed = opt.seed;
   result.bullet = "Debian libbullet 3.24, single precision";
+  install_interrupt_handlers();  // Ctrl-C stops at the next row and keeps the rows so far
   result.settings = run_table(opt);
-  if (!opt.table_only) {
+  if (!opt.table_only && !interrupted()) {
     PhysicsCosts& costs = result.costs.emplace();
     run_targets(opt, costs);
     run_fracture(opt, costs);
     run_peers(opt, costs);
   }
-  if (opt.json_path.empty()) return 0;
+  result.interrupted = interrupted();
+  if (result.interrupted)
+    std::printf("\nrubble bench physics: interrupted by signal %d; keeping the rows measured so far\n",
+                interrupt_signal());
+  const int status = result.interrupted ? interrupted_exit_code() : 0;
+  if (opt.json_path.empty()) return status;
   if (auto ok = write_json_file(opt.json_path, to_json(result)); !ok) {
     std::cerr << "rubble bench physics: " << ok.error().message << "\n";
     return 1;
   }
   std::printf("\nwrote %s\n", opt.json_path.c_str());
-  return 0;
+  return status;
 }
 
 }  // namespace

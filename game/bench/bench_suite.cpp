@@ -2,6 +2,9 @@
 // rebuild strategy, then bench octree, render and physics, written as one report
 // (DIR/report.md, each run's own report under DIR/replays/, each benchmark's JSON and table).
 
+#include <sys/wait.h>
+
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +13,7 @@
 #include <vector>
 
 #include "benchmarks.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "replay_file.hpp"
 #include "replay_report.hpp"
@@ -37,16 +41,25 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// How a benchmark run by the suite ended.
+enum class BenchEnd { Passed, Failed, Interrupted };
+
 // Runs another benchmark of this binary, its table into DIR/NAME.txt and its JSON beside it.
-bool run_benchmark(const std::filesystem::path& dir, const std::string& name, const std::string& args) {
+// std::system ignores SIGINT in this process while the child runs; a Ctrl-C at the terminal
+// reaches the child, which keeps its rows and exits 128 + the signal: that is read as the
+// suite's own interrupt.
+BenchEnd run_benchmark(const std::filesystem::path& dir, const std::string& name, const std::string& args) {
   const std::filesystem::path txt = dir / (name + ".txt"), json = dir / (name + ".json");
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);  // this binary
-  if (ec) return false;
+  if (ec) return BenchEnd::Failed;
   const std::string cmd = "'" + self.string() + "' bench " + name + " " + args + " --json '" + json.string() + "' > '" +
                           txt.string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
-  return rc == 0;
+  if (rc == 0) return BenchEnd::Passed;
+  if (WIFSIGNALED(rc) || (WIFEXITED(rc) && (WEXITSTATUS(rc) == 128 + SIGINT || WEXITSTATUS(rc) == 128 + SIGTERM)))
+    return BenchEnd::Interrupted;
+  return BenchEnd::Failed;
 }
 
 int run_suite(const SuiteOptions& o) {
@@ -68,9 +81,14 @@ int run_suite(const SuiteOptions& o) {
   const std::size_t total = replays.size() * pacings.size() * strategies.size() + 3;
   std::size_t step = 0;
   std::vector<SuiteRow> rows;
+  // Ctrl-C / SIGTERM: the run in progress stops at its next tick, the rest are skipped, and the
+  // report says so (installed before any game starts SDL, which then leaves them alone).
+  install_interrupt_handlers();
+  bool stopped = false;
   for (const auto& replay : replays) {
     for (const Pacing pacing : pacings) {
       for (const RebuildStrategy strategy : strategies) {
+        if (interrupted()) break;
         const std::string pace = pacing == Pacing::Paced ? "paced" : "timedemo";
         const std::string name = replay.stem().string() + "-" + pace + "-" + std::string(strategy_name(strategy));
         std::printf("[%zu/%zu] replay %s, %s, %s\n", ++step, total, replay.stem().string().c_str(), pace.c_str(),
@@ -89,6 +107,7 @@ int run_suite(const SuiteOptions& o) {
         p.render = !o.quick;
         p.measure_error = p.render && pacing == Pacing::Timedemo;  // the extra renders would break the pacing
         p.compare_octrees = strategy_name(strategy) == scene.value().replay.strategy;
+        p.stop = [] { return interrupted(); };
         auto play = play_replay(std::move(scene).value(), p);
         if (!play) {
           std::fprintf(stderr, "rubble bench suite: %s: %s\n", replay.string().c_str(), play.error().message.c_str());
@@ -114,13 +133,21 @@ int run_suite(const SuiteOptions& o) {
                                    {"physics", "--quick --seconds 0.1 --table-only"}}
               : std::vector<Bench>{{"octree", ""}, {"render", ""}, {"physics", ""}};
   std::vector<std::string> failed;
+  stopped = interrupted();
   for (const Bench& b : benches) {
+    if (stopped) break;
     std::printf("[%zu/%zu] bench %s %s\n", ++step, total, b.name, b.args.c_str());
     std::fflush(stdout);
-    if (!run_benchmark(dir, b.name, b.args)) failed.push_back(b.name);
+    const BenchEnd end = run_benchmark(dir, b.name, b.args);
+    if (end == BenchEnd::Failed) failed.push_back(b.name);
+    stopped = end == BenchEnd::Interrupted || interrupted();
   }
 
   std::string md = "# Rubble benchmark suite\n\n";
+  if (stopped)
+    md += "**Interrupted** (Ctrl-C or SIGTERM) after " + std::to_string(step) + " of " + std::to_string(total) +
+          " steps: the rows below are the runs that finished before it; the run it stopped is marked interrupted in "
+          "its own report.\n\n";
   md += o.quick ? "Quick run (CI): the demo and viewer replays, timedemo, no renderer; small benchmark settings.\n\n"
                 : "Every shipped replay, paced (60 Hz) and timedemo, with each rebuild strategy; then bench octree, "
                   "render and physics.\n\n";
@@ -158,6 +185,10 @@ int run_suite(const SuiteOptions& o) {
     return 1;
   }
   std::printf("wrote %s\n", (dir / "report.md").string().c_str());
+  if (stopped) {
+    std::fprintf(stderr, "rubble bench suite: interrupted after %zu of %zu steps\n", step, total);
+    return interrupted() ? interrupted_exit_code() : 128 + SIGINT;
+  }
   if (!failed.empty()) {
     std::fprintf(stderr, "rubble bench suite: %zu benchmark(s) failed\n", failed.size());
     return 1;

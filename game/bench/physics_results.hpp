@@ -88,6 +88,7 @@ struct PhysicsBenchResult {
   std::string bullet;  // the peer library's version
   std::vector<PhysicsSettingRow> settings;
   std::optional<PhysicsCosts> costs;  // absent with --table-only, and so are its keys
+  bool interrupted = false;           // Ctrl-C / SIGTERM: the rows measured before it, no more
 };
 
 inline nlohmann::json to_json(const PhysicsBenchResult& r) {
@@ -98,6 +99,7 @@ inline nlohmann::json to_json(const PhysicsBenchResult& r) {
   out["seconds_per_scenario"] = r.seconds_per_scenario;
   out["seed"] = r.seed;
   out["bullet"] = r.bullet;
+  out["interrupted"] = r.interrupted;
   out["settings"] = json::array();
   for (const auto& s : r.settings)
     out["settings"].push_back({{"hz", s.hz}, {"iterations", s.iterations}, {"scenario", s.scenario},

@@ -375,6 +375,50 @@ TEST(HostileInput, SigintEndsAReplayWithAnInterruptedReport) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(HostileInput, SigintEndsBenchPhysicsWithTheRowsSoFar) {
+  const auto dir = test::scratch_dir("hostile-bench-sigint");
+  const auto json = dir / "physics.json";
+  // 3 rates x 1 iteration count x 3 scenarios; the table is flushed after each rate.
+  const pid_t pid = spawn_rubble({"bench", "physics", "--table-only", "--seconds", "1", "--rates", "60", "240", "960",
+                                  "--iterations", "10", "--scenarios", "crate_stack", "blast", "box_pyramid",
+                                  "--json", json.string()},
+                                 dir / "log.txt");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(dir / "log.txt", "energy_gain", 120.0)) << slurp(dir / "log.txt");
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const std::string log = slurp(dir / "log.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << log;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
+  EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+  auto text = read_file_text(json, 1 << 26);
+  ASSERT_TRUE(text.ok()) << text.error().message << "\n" << log;
+  const auto j = nlohmann::json::parse(text.value());
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_GE(j["settings"].size(), 3u) << "the first rate's rows were printed, so they must be kept";
+  EXPECT_LT(j["settings"].size(), 9u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileInput, SigintEndsBenchSuiteWithAReportThatSaysSo) {
+  const auto dir = test::scratch_dir("hostile-suite-sigint");
+  const pid_t pid = spawn_rubble({"bench", "suite", "--quick", "--report", (dir / "report").string()}, dir / "log.txt");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(dir / "log.txt", "[2/", 120.0)) << slurp(dir / "log.txt");
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const std::string log = slurp(dir / "log.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << log;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
+  EXPECT_EQ(log.find("bench octree"), std::string::npos) << "the benchmarks after the interrupt must not run\n" << log;
+  auto report = read_file_text(dir / "report" / "report.md", 1 << 26);
+  ASSERT_TRUE(report.ok()) << report.error().message << "\n" << log;
+  EXPECT_NE(report.value().find("**Interrupted**"), std::string::npos) << report.value();
+  std::filesystem::remove_all(dir);
+}
+
 // What a killed run leaves in its folder: nothing, or files of that one run, each complete;
 // a cost.json means the whole set, with the sizes it names.
 void expect_nothing_or_a_consistent_set(const std::filesystem::path& out, const std::string& context) {
