@@ -13,7 +13,7 @@ add_subdirectory(runtime)
 add_subdirectory(perception)
 
 # The options every command shares; the benchmarks take them too.
-add_library(rubble_options STATIC modes/options.cpp modes/interrupt.cpp)
+add_library(rubble_options STATIC modes/options.cpp modes/interrupt.cpp modes/input_script.cpp)
 target_include_directories(rubble_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/modes)
 target_link_libraries(rubble_options PUBLIC rubble_scenes rubble::octree CLI11::CLI11)
 rubble_set_warnings(rubble_options)
@@ -22,7 +22,7 @@ add_subdirectory(bench)
 
 add_executable(rubble modes/main.cpp modes/info_command.cpp modes/render_command.cpp modes/play_command.cpp
                       modes/play_window.cpp modes/perceive_command.cpp modes/perceive_stimulus.cpp
-                      modes/perceive_screens.cpp)
+                      modes/perceive_screens.cpp modes/input_script_player.cpp)
 target_link_libraries(rubble PRIVATE rubble_runtime rubble_bench rubble_options rubble_perception rubble::ui SDL2::SDL2
                                      nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(rubble PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)

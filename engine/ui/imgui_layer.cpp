@@ -44,7 +44,21 @@ bool ImGuiLayer::wants_keyboard() const { return ImGui::GetIO().WantCaptureKeybo
 void ImGuiLayer::begin_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
+  if (scripted_) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(static_cast<float>(pointer_x_), static_cast<float>(pointer_y_));
+    for (int i = 0; i < 3; ++i) io.MouseDown[i] = buttons_[i];
+  }
   ImGui::NewFrame();
+}
+
+void ImGuiLayer::set_scripted_pointer(int x, int y, bool left, bool right, bool middle) {
+  scripted_ = true;
+  pointer_x_ = x;
+  pointer_y_ = y;
+  buttons_[0] = left;
+  buttons_[1] = right;
+  buttons_[2] = middle;
 }
 
 void ImGuiLayer::end_frame() {

@@ -27,9 +27,16 @@ class ImGuiLayer {
   void begin_frame();
   void end_frame();
 
+  // A scripted pointer (UI tests): from now on every begin_frame() takes the pointer position
+  // and buttons from here, not from SDL's mouse state, which pushed events never change.
+  void set_scripted_pointer(int x, int y, bool left, bool right, bool middle);
+
  private:
   ImGuiLayer() = default;
   bool initialised_ = false;
+  bool scripted_ = false;
+  int pointer_x_ = 0, pointer_y_ = 0;
+  bool buttons_[3] = {false, false, false};
 };
 
 }  // namespace rubble::ui
