@@ -22,9 +22,11 @@ add_subdirectory(bench)
 
 add_executable(rubble modes/main.cpp modes/info_command.cpp modes/render_command.cpp modes/play_command.cpp
                       modes/play_window.cpp modes/perceive_command.cpp modes/perceive_stimulus.cpp
-                      modes/perceive_screens.cpp modes/input_script_player.cpp)
+                      modes/perceive_screens.cpp modes/input_script_player.cpp
+                      modes/play_hud.cpp)
 target_link_libraries(rubble PRIVATE rubble_runtime rubble_bench rubble_options rubble_perception rubble::ui SDL2::SDL2
                                      nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(rubble PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
-target_include_directories(rubble SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS})
+# The HUD (play_hud.cpp) draws with Dear ImGui itself; rubble::ui links the library.
+target_include_directories(rubble SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS} /usr/include/imgui)
 rubble_set_warnings(rubble)

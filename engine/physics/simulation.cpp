@@ -1,5 +1,7 @@
 #include "rubble/physics/simulation.hpp"
 
+#include <cmath>
+
 #include "rubble/core/profile.hpp"
 
 #include <glm/geometric.hpp>
@@ -16,6 +18,11 @@ Simulation::Simulation(const SimulationSettings& settings)
 PhysicsWorld& Simulation::world() {
   if (!world_) world_.emplace(settings_.world);
   return *world_;
+}
+
+void Simulation::set_projectile_damage_radius(float radius) {
+  RUBBLE_ASSERT(radius > 0.0f && std::isfinite(radius), "a crater radius must be a positive finite number");
+  settings_.projectile_damage_radius = radius;
 }
 
 SimulationFrame Simulation::frame(double frame_seconds) {
@@ -44,6 +51,7 @@ SimulationFrame Simulation::frame(double frame_seconds) {
     for (const DamageEvent& e : applying_) {
       const FractureReport r = world_->apply_damage(e);
       out.new_bodies += r.new_bodies.size();
+      out.debris.insert(out.debris.end(), r.debris.begin(), r.debris.end());
       ++out.damage_events;
     }
     applying_.clear();

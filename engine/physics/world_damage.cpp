@@ -262,6 +262,30 @@ BodyHandle PhysicsWorld::Impl::spawn_piece(voxel::MaterialVolume piece, const Vo
   return h;
 }
 
+// Where a debris island was and how fast that point of the object moved (before it is erased).
+DebrisPiece debris_piece(const PhysicsWorld::Impl& w, const VoxelData& data, const btTransform& vol_to_world,
+                         const Island& island, const btVector3& lin, const btVector3& ang, const btVector3& com) {
+  const glm::vec3 mid = (glm::vec3(island.bounds.min) + glm::vec3(island.bounds.max)) * (0.5f * data.voxel_size);
+  const btVector3 at = vol_to_world(btVector3(mid.x, mid.y, mid.z));
+  const btVector3 v = lin + ang.cross(at - com);
+  DebrisPiece d;
+  d.position = w.to_world(at);
+  d.velocity = glm::vec3(v.x(), v.y(), v.z());
+  d.voxels = island.voxels;
+  // The colour of the first of its voxels in its box (the island's label marks it).
+  const voxel::Volume8& v8 = data.volume.indices;
+  for (int z = island.bounds.min.z; z < island.bounds.max.z && d.colour == 0; ++z)
+    for (int y = island.bounds.min.y; y < island.bounds.max.y && d.colour == 0; ++y)
+      for (int x = island.bounds.min.x; x < island.bounds.max.x; ++x) {
+        const std::uint8_t i = v8.get(x, y, z);
+        if (i == 0 || w.islands.labels[v8.index(x, y, z)] != island.label) continue;
+        const voxel::Rgba8 c = data.volume.palette.colours[i];
+        d.colour = std::uint32_t(c.r) | std::uint32_t(c.g) << 8 | std::uint32_t(c.b) << 16 | 0xff000000u;
+        break;
+      }
+  return d;
+}
+
 FractureReport PhysicsWorld::apply_damage(const DamageEvent& event) {
   RUBBLE_PROFILE_SCOPE("physics.damage");
   Impl& w = *impl_;
@@ -332,6 +356,7 @@ FractureReport PhysicsWorld::apply_damage(const DamageEvent& event) {
       if (island.voxels < static_cast<std::uint64_t>(std::max(0, w.settings.min_island_voxels))) {
         ++report.debris_islands;
         report.debris_voxels += island.voxels;
+        report.debris.push_back(debris_piece(w, data, vol_to_world, island, lin, ang, com));
       } else {
         voxel::MaterialVolume piece = crop_island(data.volume, w.islands, island);
         report.new_bodies.push_back(

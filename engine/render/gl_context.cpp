@@ -54,7 +54,8 @@ Result<std::unique_ptr<GlContext>> GlContext::create(const GlContextSettings& se
   SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
   SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
 
-  const Uint32 flags = SDL_WINDOW_OPENGL | (settings.headless ? SDL_WINDOW_HIDDEN : SDL_WINDOW_SHOWN);
+  const Uint32 flags = SDL_WINDOW_OPENGL | (settings.headless ? SDL_WINDOW_HIDDEN : SDL_WINDOW_SHOWN) |
+                      (settings.resizable && !settings.headless ? Uint32{SDL_WINDOW_RESIZABLE} : Uint32{0});
   SDL_Window* window = SDL_CreateWindow(settings.title.c_str(), SDL_WINDOWPOS_UNDEFINED,
                                         SDL_WINDOWPOS_UNDEFINED, settings.width, settings.height, flags);
   if (window == nullptr) {
@@ -95,6 +96,11 @@ GlContext::~GlContext() {
 
 void GlContext::swap() {
   if (!headless_) SDL_GL_SwapWindow(static_cast<SDL_Window*>(window_));
+}
+
+void GlContext::drawable_size(int& width, int& height) const {
+  width = height = 0;
+  if (!headless_) SDL_GL_GetDrawableSize(static_cast<SDL_Window*>(window_), &width, &height);
 }
 
 Image GlContext::read_window() const {

@@ -89,19 +89,26 @@ Result<InputScript> parse_input_script(std::string_view text, const std::string&
     } else if (event == "button" || event == "click" || event == "drag") {
       if (w.size() < 3 || !is_button(w[2])) return fail("'" + event + "' takes a button: left, right or middle");
       in.name = w[2];
+      // A button or click without a position is where the pointer is (a captured mouse).
       if (event == "button") {
         if (w.size() < 4 || (w[3] != "down" && w[3] != "up")) return fail("'button' takes down or up after the button");
-        if (auto p = ints(4, 2, 0, kMaxCoordinate, v); !p.empty()) return fail(p);
+        in.x = in.y = -1;
+        if (w.size() != 4) {
+          if (auto p = ints(4, 2, 0, kMaxCoordinate, v); !p.empty()) return fail(p);
+          in.x = v[0];
+          in.y = v[1];
+        }
         in.kind = w[3] == "down" ? ScriptedInput::Kind::ButtonDown : ScriptedInput::Kind::ButtonUp;
-        in.x = v[0];
-        in.y = v[1];
         add(in);
       } else if (event == "click") {
-        if (auto p = ints(3, 2, 0, kMaxCoordinate, v); !p.empty()) return fail(p);
-        in.x = v[0];
-        in.y = v[1];
-        in.kind = ScriptedInput::Kind::Move;
-        add(in);
+        in.x = in.y = -1;
+        if (w.size() != 3) {
+          if (auto p = ints(3, 2, 0, kMaxCoordinate, v); !p.empty()) return fail(p);
+          in.x = v[0];
+          in.y = v[1];
+          in.kind = ScriptedInput::Kind::Move;
+          add(in);
+        }
         in.kind = ScriptedInput::Kind::ButtonDown;
         add(in);
         in.kind = ScriptedInput::Kind::ButtonUp;

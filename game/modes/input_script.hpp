@@ -8,7 +8,8 @@
 //   60 look 40 -10                  relative mouse motion (mouse look), pixels
 //   60 move 400 300                 the pointer to a window position (UI)
 //   70 button left down 400 300     a mouse button (left, right, middle) at a position
-//   75 click left 400 300           down this frame, up the next
+//   75 click left 400 300           down this frame, up the next (no position: where the
+//                                   pointer is, as with a captured mouse in first person)
 //   80 drag left 100 200 180 200    down at the first point, moved over 4 frames, up at the second
 //   90 wheel 1                      the wheel, clicks (negative: towards the user)
 //   95 text hello                   typed text (an ImGui text field)
@@ -31,7 +32,7 @@ struct ScriptedInput {
   std::uint64_t frame = 0;
   Kind kind = Kind::Quit;
   std::string name;  // key name (spaces restored), button (left, right, middle), text, screenshot file
-  int x = 0, y = 0;  // Look: dx dy; Move, buttons: window position; Wheel: clicks in x = 0, y
+  int x = 0, y = 0;  // Look: dx dy; Move, buttons: window position (-1: where it is); Wheel: y
   int line = 0;      // where it came from, for messages
 };
 

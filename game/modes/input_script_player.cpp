@@ -70,8 +70,10 @@ void InputScriptPlayer::push(std::uint64_t frame, ui::ImGuiLayer* imgui, std::ve
       case Kind::ButtonUp: {
         const int b = button_index(in.name);
         buttons_[b] = in.kind == Kind::ButtonDown;
-        x_ = in.x;
-        y_ = in.y;
+        if (in.x >= 0) {
+          x_ = in.x;
+          y_ = in.y;
+        }
         e.type = buttons_[b] ? SDL_MOUSEBUTTONDOWN : SDL_MOUSEBUTTONUP;
         e.button.windowID = window_id_;
         e.button.button = sdl_button(b);

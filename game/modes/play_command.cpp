@@ -166,17 +166,25 @@ int run_play(const PlayOptions& o) {
   const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
   if (!o.size.empty())
     if (auto size = parse_size(o.size); !size) return fail(size.error().message);
-  auto start = [&](Scene s) -> Result<std::unique_ptr<Game>> {
+  if (!window && (o.replay || !o.input_script.empty()))
+    std::printf("rubble play: %s is for a window; a headless run always plays the scene's script\n",
+                o.replay ? "--replay" : "--input-script");
+  auto create = [&](Scene s, std::unique_ptr<Renderer> renderer) -> Result<std::unique_ptr<Game>> {
     auto size = parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
     if (!size) return size.error();
     GameSettings gs;
     gs.render = !o.no_render;
     gs.window = window;
+    gs.resizable_window = window;
     gs.width = size.value().x;
     gs.height = size.value().y;
     gs.octree_threads = o.threads;
-    return Game::create(std::move(s), gs);
+    // A person playing shoots for themselves; the scene's script plays with --replay (and always
+    // headless, where it is the run).
+    gs.scripted_events = !window || o.replay;
+    return Game::create(std::move(s), gs, std::move(renderer));
   };
+  auto start = [&](Scene s) { return create(std::move(s), nullptr); };
   const std::string scene_hash = o.record.empty() ? std::string() : scene_content_hash(scene.value());
   auto game = start(std::move(scene).value());
   if (!game && window && !o.window) {
@@ -201,7 +209,8 @@ int run_play(const PlayOptions& o) {
     if (g.has_renderer()) std::printf(", %dx%d", g.renderer()->width(), g.renderer()->height());
     std::printf("\n");
   }
-  const int status = window ? run_window(*game.value(), o) : run_headless(*game.value(), o, frames);
+  GameStarter starter{[&](const std::string& name) { return make_scene(name, data); }, create};
+  const int status = window ? run_window(game.value(), o, starter) : run_headless(*game.value(), o, frames);
   if (status != 0 || o.record.empty()) return status;
   // The session as a replay: its events (the scripted ones and the player's), with the checks
   // a replay of them sees.
@@ -244,6 +253,10 @@ void register_play_command(CLI::App& app) {
   play->add_flag("--shapes", opt->shapes, "Draw every body's collision boxes over the objects");
   play->add_option("--record", opt->record,
                    "Write the session (your shots, blasts and camera, and the scene's script) as a replay with checks");
+  play->add_flag("--replay", opt->replay, "Window: play the scene's scripted shots and blasts too (off while you play)");
+  play->add_option("--input-script", opt->input_script,
+                   "Window: play this scripted input sequence (keys, mouse, screenshots; see docs/game.md)")
+      ->check(CLI::ExistingFile);
   play->add_option("--octree-level", opt->octree_level, "Draw the nodes of this octree level (the 2011 study's view)")
       ->check(integer_in(0, 12));
   play->callback([opt] { exit_code() = run_play(*opt); });

@@ -25,6 +25,8 @@ struct PlayOptions {
   bool shapes = false;        // draw the collision shapes
   int octree_level = -1;      // draw this octree level's nodes (-1: none)
   std::string record;         // write the session as a replay (with checks) here
+  bool replay = false;        // window: run the scene's scripted replay too (headless always does)
+  std::string input_script;   // window: play this scripted input sequence (input_script.hpp)
 };
 
 int run_play(const PlayOptions& options);

@@ -67,6 +67,7 @@ Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& sett
     gs.width = settings.width;
     gs.height = settings.height;
     gs.headless = !settings.window;
+    gs.resizable = settings.resizable_window;
     gs.title = "Rubble: " + g->scene_.name;
     RUBBLE_TRY(g->renderer_, Renderer::create(gs));
   }
@@ -129,6 +130,10 @@ void Game::blast(glm::dvec3 point, float radius, float impulse) {
   if (simulation_.has_world()) apply_blast({scene_time(), point, radius, impulse});
 }
 
+void Game::carve(glm::dvec3 point, float radius) {
+  if (simulation_.has_world()) apply_carve({scene_time(), point, radius});
+}
+void Game::set_shot_radius(float radius) { simulation_.set_projectile_damage_radius(radius); }
 void Game::fire(glm::dvec3 from, glm::vec3 velocity) {
   physics::ProjectileDesc p;
   p.radius = scene_.projectile_radius;
@@ -141,6 +146,7 @@ void Game::fire(glm::dvec3 from, glm::vec3 velocity) {
 }
 
 void Game::run_script() {
+  if (!settings_.scripted_events) return;
   const double t = scene_time();
   if (simulation_.has_world()) {
     while (next_shot_ < scene_.shots.size() && scene_.shots[next_shot_].time_s <= t) {
@@ -302,6 +308,8 @@ Result<void> Game::render_frame() {
       }
     }
   }
+  debris_.draw(lines);
+  for (const MarkerBox& m : debug_view.markers) lines.add_box(m.model, -m.half_extents, m.half_extents, m.colour);
   if (debug_view.collision_shapes && simulation_.has_world()) {
     physics::PhysicsWorld& w = simulation_.world();
     w.living_bodies(scratch_bodies_);
@@ -337,6 +345,11 @@ Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {
     const physics::SimulationFrame f = simulation_.frame(frame_seconds);
     counters_.damage_events += f.damage_events;
     counters_.new_bodies += f.new_bodies;
+    // Looks only, in scene time: paused, nothing moves; slow motion, slowly.
+    const double now = scene_time();
+    debris_.spawn(f.debris, now);
+    debris_.step(now - debris_time_s_, now);
+    debris_time_s_ = now;
   }
   sync_octrees();
   if (renderer_) {
@@ -490,7 +503,9 @@ nlohmann::json Game::report_json() const {
   j["game"] = {{"shots", counters_.shots}, {"blasts", counters_.blasts}, {"carves", counters_.carves},
                {"clips", counters_.clips}, {"damage_events", counters_.damage_events},
                {"new_bodies", counters_.new_bodies}, {"max_bodies", counters_.max_bodies},
-               {"max_voxel_objects", counters_.max_voxel_objects}};
+               {"max_voxel_objects", counters_.max_voxel_objects},
+               {"debris_particles", {{"spawned", debris_.stats().spawned}, {"capped", debris_.stats().capped},
+                                     {"max_live", debris_.stats().max_live}, {"cap", DebrisParticles::kCap}}}};
   if (simulation_.has_world()) {
     const physics::StabilityCounters& c = simulation_.existing_world()->counters();
     j["stability"] = {{"max_penetration_m", c.max_penetration_ever_m}, {"tunnelling_events", c.tunnelling_events},

@@ -21,6 +21,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "cost_report.hpp"
+#include "debris_particles.hpp"
 #include "object_octrees.hpp"
 #include "object_registry.hpp"
 #include "physics_volumes.hpp"
@@ -59,12 +60,24 @@ struct GameSettings {
   bool octrees_in_frame = false;
   // How each new version of an object already on screen is drawn, coarse to fine (off: as built).
   RefinementSchedule refinement;
+  // The scene's script (shots, blasts, carves, clips, camera moves) runs; a person playing in a
+  // window turns it off (rubble play --replay turns it back on).
+  bool scripted_events = true;
+  bool resizable_window = false;  // the player may resize the window (play); stimuli keep theirs
+};
+
+// A wire box the driver asks for this frame (a thrown grenade, the held prop, the brush).
+struct MarkerBox {
+  glm::mat4 model{1.0f};
+  glm::vec3 half_extents{0.05f};
+  glm::vec4 colour{1.0f};
 };
 
 // What the debug lines show over the objects.
 struct DebugView {
   bool collision_shapes = false;  // every voxel body's merged boxes as Bullet has them
   int octree_level = -1;          // the nodes of this level of every object's octree (-1: none)
+  std::vector<MarkerBox> markers;  // drawn every frame until the driver changes them
 };
 
 // Optional per-frame work of a window driver, timed as the ui and present phases.
@@ -148,6 +161,14 @@ class Game {
   void fire(glm::dvec3 from, glm::vec3 velocity);
   // An explosion at `point` now (the player's grenade), as a scripted blast would be.
   void blast(glm::dvec3 point, float radius = 0.5f, float impulse = 300.0f);
+  // A sphere carved from every voxel object it reaches (the player's brush), as a scripted
+  // carve would be.
+  void carve(glm::dvec3 point, float radius);
+  // The crater radius of shots from now on (metres, > 0; the player's wheel).
+  void set_shot_radius(float radius);
+  float shot_radius() const { return simulation_.projectile_damage_radius(); }
+  // The debris particles' counts (live, spawned, capped).
+  const DebrisStats& debris() const { return debris_.stats(); }
   // Waits for the octree jobs in flight and publishes them (end of a run, tests).
   void finish_octrees();
 
@@ -233,6 +254,8 @@ class Game {
   std::vector<render::RenderObject> blend_objects_;   // the level faded into (refinement blend)
   std::unordered_map<std::uint64_t, std::uint64_t> refined_since_;  // object key -> frame its version showed
   bool refining_ = false;
+  DebrisParticles debris_;
+  double debris_time_s_ = 0.0;  // the scene time the particles were last moved to
 };
 
 }  // namespace rubble::game

@@ -57,6 +57,11 @@ Result<void> Renderer::draw_blended(const render::Camera& camera, std::span<cons
   return success();
 }
 
-void Renderer::blit_to_window() { target_->blit_to_default(target_->width(), target_->height()); }
+void Renderer::blit_to_window() {
+  // Stretched to the window as it is now: a resized window shows the whole image.
+  int w = 0, h = 0;
+  context_->drawable_size(w, h);
+  target_->blit_to_default(w > 0 ? w : target_->width(), h > 0 ? h : target_->height());
+}
 
 }  // namespace rubble::game

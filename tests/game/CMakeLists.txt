@@ -23,3 +23,9 @@ rubble_add_slow_test(StabilityScenes.BoxPyramid rubble_stability_scene_slow_test
 rubble_add_test(rubble_perception_tests unit
   SOURCES perception_test.cpp
   DEPENDS rubble_perception rubble_runtime)
+
+# What `rubble play` puts in a person's hands: the input script a UI test plays, the
+# first-person camera, the debris particles and the tools (on the demo scene, no renderer).
+rubble_add_test(rubble_play_tests unit
+  SOURCES play_test.cpp
+  DEPENDS rubble_runtime rubble_options)

@@ -236,6 +236,14 @@ TEST(PhysicsFracture, TinyIslandsBecomeCountedDebris) {
   EXPECT_EQ(r.debris_voxels, 2u);
   EXPECT_TRUE(r.new_bodies.empty());
   EXPECT_EQ(world.counters().debris_voxels, 2u);
+  // The piece the game shows as particles: where voxels 0..1 were (world x 0..0.2 from the
+  // corner), their count and a colour from the volume's palette.
+  ASSERT_EQ(r.debris.size(), 1u);
+  const glm::dvec3 corner = world.volume_corner(prop.value());
+  EXPECT_NEAR(r.debris[0].position.x - corner.x, 0.1, 1e-4);
+  EXPECT_NEAR(r.debris[0].position.y - corner.y, 0.05, 1e-4);
+  EXPECT_EQ(r.debris[0].voxels, 2u);
+  EXPECT_NE(r.debris[0].colour, 0u);
 }
 
 std::uint64_t blast_hash(std::uint64_t seed) {

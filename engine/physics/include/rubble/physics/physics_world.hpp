@@ -94,12 +94,22 @@ struct DamageEvent {
   glm::vec3 impulse{0.0f};   // N s, applied at `point` to the target (if it is dynamic)
 };
 
+// An island too small to become a body (WorldSettings::min_island_voxels): it leaves the
+// object, and the game may show it as short-lived debris particles.
+struct DebrisPiece {
+  glm::dvec3 position{0.0};   // world, the island's box centre
+  glm::vec3 velocity{0.0f};   // the object's velocity there when it broke off
+  std::uint64_t voxels = 0;
+  std::uint32_t colour = 0;   // RGBA8 (r in the low byte) of one of its voxels
+};
+
 // What one damage event did.
 struct FractureReport {
   std::uint64_t voxels_removed = 0;
   std::vector<BodyHandle> new_bodies;
   std::uint64_t debris_islands = 0;
   std::uint64_t debris_voxels = 0;
+  std::vector<DebrisPiece> debris;  // one per debris island
   bool target_destroyed = false;
   double carve_ms = 0.0, connectivity_ms = 0.0, shape_rebuild_ms = 0.0;
 };

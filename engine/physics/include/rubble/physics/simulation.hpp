@@ -29,6 +29,7 @@ struct SimulationFrame {
   FrameSteps steps;
   std::size_t damage_events = 0;
   std::size_t new_bodies = 0;
+  std::vector<DebrisPiece> debris;  // the islands too small to be bodies, this frame
 };
 
 class Simulation {
@@ -40,6 +41,10 @@ class Simulation {
   bool has_world() const { return world_.has_value(); }
   // The world if one was made, else null (never creates one).
   const PhysicsWorld* existing_world() const { return world_ ? &*world_ : nullptr; }
+
+  // Shots from now on carve this radius (the player's gun; metres, > 0).
+  void set_projectile_damage_radius(float radius);
+  float projectile_damage_radius() const { return settings_.projectile_damage_radius; }
 
   // Damage applied at the next step (after that step's physics).
   void queue_damage(const DamageEvent& event) { pending_damage_.push_back(event); }

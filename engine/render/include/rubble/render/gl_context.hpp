@@ -16,6 +16,7 @@ struct GlContextSettings {
   int height = 240;
   bool headless = true;       // offscreen: no window is shown, images are read back
   bool debug_output = false;  // GL_KHR_debug messages to the log (always on in debug builds)
+  bool resizable = false;     // a window the user may resize (its drawable size then changes)
   std::string title = "Rubble";
 };
 
@@ -39,6 +40,9 @@ class GlContext {
   void swap();
   // What the window shows now (its back buffer, UI included), top row first; window mode only.
   Image read_window() const;
+  // The window's drawable size in pixels (it changes when the window is resized); the
+  // headless context has none and gives 0 x 0.
+  void drawable_size(int& width, int& height) const;
   // The SDL_Window* and SDL_GLContext behind it, for UI back-ends that need them (null
   // window when headless).
   void* sdl_window() const { return headless_ ? nullptr : window_; }

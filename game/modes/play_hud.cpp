@@ -1,0 +1,56 @@
+#include "play_hud.hpp"
+
+#include <imgui.h>
+
+namespace rubble::game {
+
+const std::vector<std::string>& play_controls() {
+  static const std::vector<std::string> lines{
+      "mouse: look (Tab frees the pointer, Esc too)", "WASD: walk, Space: jump, Ctrl: crouch",
+      "left click: use the tool, right: drop", "1 gun, 2 grenade, 3 carve brush, 4 grab",
+      "wheel: tool size (orbit camera: zoom)", "C: first person / orbit camera",
+      "R: restart, P: pause, T: slow motion", "B: blast where you aim, Esc: quit"};
+  return lines;
+}
+
+std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,
+                     const std::vector<std::string>& scenes) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  if (state.first_person) {  // the crosshair: what the tools aim at
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    const ImVec2 c(display.x * 0.5f, display.y * 0.5f);
+    const ImU32 colour = IM_COL32(255, 255, 255, 220);
+    draw->AddLine(ImVec2(c.x - 9, c.y), ImVec2(c.x - 3, c.y), colour, 2.0f);
+    draw->AddLine(ImVec2(c.x + 3, c.y), ImVec2(c.x + 9, c.y), colour, 2.0f);
+    draw->AddLine(ImVec2(c.x, c.y - 9), ImVec2(c.x, c.y - 3), colour, 2.0f);
+    draw->AddLine(ImVec2(c.x, c.y + 3), ImVec2(c.x, c.y + 9), colour, 2.0f);
+  }
+  ImGui::SetNextWindowPos(ImVec2(8.0f, display.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.65f);
+  ImGui::Begin("##hud", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav);
+  ImGui::TextUnformatted(tools.hud_line(game).c_str());
+  const DebrisStats& d = game.debris();
+  ImGui::Text("%s%s%s camera  |  debris %zu/%zu  grenades %zu  bodies %zu", state.paused ? "PAUSED  " : "",
+              state.slow_motion ? "SLOW x0.25  " : "", state.first_person ? "first-person" : "orbit", d.live,
+              DebrisParticles::kCap, tools.grenades_live(), game.counters().max_bodies);
+  if (!state.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "%s", state.message.c_str());
+  if (state.first_person && !state.mouse_captured) ImGui::TextUnformatted("pointer free: Tab to look around again");
+  std::string picked;
+  if (ImGui::CollapsingHeader("controls and scenes")) {
+    for (const std::string& line : play_controls()) ImGui::BulletText("%s", line.c_str());
+    ImGui::Separator();
+    const std::string current = game.scene().name;
+    ImGui::SetNextItemWidth(160.0f);
+    if (ImGui::BeginCombo("scene", current.c_str())) {
+      for (const std::string& s : scenes)
+        if (ImGui::Selectable(s.c_str(), s == current)) picked = s;
+      ImGui::EndCombo();
+    }
+  }
+  ImGui::End();
+  return picked;
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,29 @@
+#pragma once
+// The player's HUD in `rubble play`: the crosshair, the tool and its size, the state (paused,
+// slow motion, camera), the counts that matter while playing (debris particles against their
+// cap, grenades in the air) and a scene picker. Drawn with ImGui between begin and end frame.
+
+#include <string>
+#include <vector>
+
+#include "game.hpp"
+#include "player_tools.hpp"
+
+namespace rubble::game {
+
+struct HudState {
+  bool first_person = true;
+  bool mouse_captured = false;
+  bool paused = false;
+  bool slow_motion = false;
+  std::string message;  // the last thing worth saying (a scene that did not load, say)
+};
+
+// Draws the HUD; returns the name of a scene picked in its list this frame, or "".
+std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,
+                     const std::vector<std::string>& scenes);
+
+// The controls, one line each ("WASD: walk"), for the HUD's help and the console.
+const std::vector<std::string>& play_controls();
+
+}  // namespace rubble::game
