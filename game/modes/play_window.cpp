@@ -10,6 +10,7 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/trigonometric.hpp>
 #include <nlohmann/json.hpp>
 
@@ -117,7 +118,7 @@ class PlayWindow {
   int mouse_x_ = 0, mouse_y_ = 0;
   std::string pending_restart_;
   std::uint64_t frames_ = 0, restarts_ = 0, stalls_ = 0;
-  double last_frame_ms_ = 0.0, last_stall_ms_ = 0.0, dropped_ms_ = 0.0;
+  double last_frame_ms_ = 0.0, last_stall_ms_ = 0.0, dropped_ms_ = 0.0, walked_m_ = 0.0;
   std::uint64_t stall_frame_ = 0;
   std::string write_failure_;
   std::vector<ui::PhaseTime> phases_;
@@ -243,7 +244,12 @@ void PlayWindow::input() {
   while (SDL_PollEvent(&e)) handle(e);
   if (left_held_) tools_.primary(game(), aim_ray(), false);  // the brush digs while held
   if (hud_.first_person) {
-    fp_.step(std::min(last_frame_ms_, 100.0) * 1e-3, keys_);  // walking is real time, even paused
+    const glm::vec3 before = fp_.feet;
+    fp_.step(std::min(last_frame_ms_, 100.0) * 1e-3, keys_, [this](glm::vec3 from, glm::vec3 to) {  // real time, even paused
+      const physics::PhysicsWorld* w = game().world();
+      return w != nullptr && w->ray_cast(glm::dvec3(from), glm::dvec3(to)).has_value();
+    });
+    walked_m_ += glm::length(glm::vec2(fp_.feet.x - before.x, fp_.feet.z - before.z));
     game().camera = fp_.camera();
   } else {
     game().camera = orbit_.camera();
@@ -331,7 +337,8 @@ nlohmann::json PlayWindow::state_json() const {
           {"player", {{"feet", {fp_.feet.x, fp_.feet.y, fp_.feet.z}},
                       {"yaw_deg", fp_.yaw_degrees},
                       {"pitch_deg", fp_.pitch_degrees},
-                      {"crouched", fp_.crouched}}},
+                      {"crouched", fp_.crouched},
+                      {"walked_m", walked_m_}}},
           {"tools", tools_.to_json(*game_)},
           {"paused", view_.paused},
           {"slow_motion", hud_.slow_motion},

@@ -23,7 +23,7 @@ void FirstPersonCamera::look(float dx, float dy) {
   pitch_degrees = std::clamp(pitch_degrees - dy * kDegreesPerPixel, -89.0f, 89.0f);
 }
 
-void FirstPersonCamera::step(double seconds, const MoveKeys& keys) {
+void FirstPersonCamera::step(double seconds, const MoveKeys& keys, const Blocked& blocked) {
   const float t = static_cast<float>(seconds);
   const float yaw = glm::radians(yaw_degrees);
   const glm::vec3 ahead(std::sin(yaw), 0.0f, -std::cos(yaw)), side(std::cos(yaw), 0.0f, std::sin(yaw));
@@ -33,7 +33,13 @@ void FirstPersonCamera::step(double seconds, const MoveKeys& keys) {
   if (keys.right) move += side;
   if (keys.left) move -= side;
   crouched = keys.crouch;
-  if (glm::length(move) > 0.0f) feet += glm::normalize(move) * ((crouched ? kCrouchSpeed : kWalkSpeed) * t);
+  if (glm::length(move) > 0.0f) {
+    const glm::vec3 delta = glm::normalize(move) * ((crouched ? kCrouchSpeed : kWalkSpeed) * t);
+    const glm::vec3 reach = delta + glm::normalize(delta) * kBodyRadius;
+    // Knee and eye height: a low wall and an overhang both stop the step.
+    const glm::vec3 knee = feet + glm::vec3(0.0f, 0.3f, 0.0f), head = eye();
+    if (!blocked || (!blocked(knee, knee + reach) && !blocked(head, head + reach))) feet += delta;
+  }
   if (keys.jump && on_ground()) vertical_speed = kJumpSpeed;
   vertical_speed -= 9.81f * t;
   feet.y += vertical_speed * t;

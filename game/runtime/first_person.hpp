@@ -1,8 +1,10 @@
 #pragma once
 // The player's first-person camera in `rubble play`: mouse look, WASD on the ground plane,
-// jump and crouch. The player is a point at eye height with gravity against the ground (y = 0);
-// it walks through objects (no body of its own), which keeps the scenes' physics exactly what
-// their replays measure.
+// jump and crouch. The player is a point at eye height with gravity against the ground (y = 0)
+// and no body of its own, so the scenes' physics stay exactly what their replays measure; a
+// step that `blocked` says runs into something is not taken (walls and props stop the player).
+
+#include <functional>
 
 #include <glm/vec3.hpp>
 
@@ -29,7 +31,10 @@ struct FirstPersonCamera {
   // Standing where `view` looks from (on the ground), looking where it looks.
   static FirstPersonCamera from(const render::Camera& view);
   void look(float dx_pixels, float dy_pixels);
-  void step(double seconds, const MoveKeys& keys);
+  // `blocked(from, to)`: whether the straight path from -> to meets something (null: nothing does).
+  using Blocked = std::function<bool(glm::vec3 from, glm::vec3 to)>;
+  static constexpr float kBodyRadius = 0.3f;  // how close the player comes to what blocks it
+  void step(double seconds, const MoveKeys& keys, const Blocked& blocked = nullptr);
   bool on_ground() const { return feet.y <= 0.0f; }
   glm::vec3 eye() const;
   glm::vec3 forward() const;  // unit view direction

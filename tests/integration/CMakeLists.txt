@@ -20,3 +20,10 @@ add_test(NAME cli_default_action_plays_the_demo COMMAND rubble WORKING_DIRECTORY
 set_tests_properties(cli_default_action_plays_the_demo PROPERTIES LABELS "integration;slow"
   ENVIRONMENT "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0"
   PASS_REGULAR_EXPRESSION "wrote out/play/cost.json")
+
+# `rubble play --window` under Xvfb with a scripted input sequence (tests/integration/scripts).
+rubble_add_test(rubble_play_window_tests integration
+  SOURCES play_window_test.cpp
+  DEPENDS rubble::core rubble::render nlohmann_json::nlohmann_json)
+target_compile_definitions(rubble_play_window_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_play_window_tests rubble)

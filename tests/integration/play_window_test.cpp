@@ -1,0 +1,89 @@
+// `rubble play --window` under Xvfb, driven by a scripted input sequence (no human): every
+// tool, walking and jumping, slow motion, pause, the orbit camera and a restart; the state
+// each changed is checked in cost.json's "window" and the screenshots must show a scene.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rubble/render/image.hpp"
+#include "test_support.hpp"
+
+namespace rubble {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string run(const std::string& cmd, int& status) {
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return "popen failed";
+  std::string output;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
+  status = ::pclose(pipe);
+  return output;
+}
+
+// A picture of a scene, not a blank: in the middle of the image (clear of the HUD and the
+// panels), at least three colours that each cover 0.5 % of it.
+void expect_a_scene(const fs::path& png) {
+  auto im = render::read_png(png);
+  ASSERT_TRUE(im.ok()) << png << ": " << im.error().message;
+  const render::Image& i = im.value();
+  std::map<std::uint32_t, int> counts;
+  int pixels = 0;
+  for (int y = i.height * 3 / 10; y < i.height * 8 / 10; ++y)
+    for (int x = i.width / 10; x < i.width * 9 / 10; ++x, ++pixels) {
+      const std::uint8_t* p = &i.rgba[(static_cast<std::size_t>(y) * i.width + x) * 4];
+      ++counts[std::uint32_t(p[0] >> 4) | std::uint32_t(p[1] >> 4) << 4 | std::uint32_t(p[2] >> 4) << 8];
+    }
+  int common = 0;
+  for (const auto& [colour, n] : counts) common += n * 200 >= pixels;
+  EXPECT_GE(common, 3) << png << " looks blank (" << counts.size() << " colours in the middle)";
+}
+
+TEST(PlayWindow, EveryToolWalkingPauseAndRestartUnderXvfb) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("play-window");
+  const fs::path out = dir / "out";
+  const std::string cmd = "cd '" RUBBLE_SOURCE_DIR "' && env -u SDL_VIDEODRIVER ASAN_OPTIONS=detect_leaks=0 "
+                          "xvfb-run -a -s '-screen 0 1024x768x24' '" RUBBLE_BINARY "' play --window --scene demo "
+                          "--threads 1 --input-script '" RUBBLE_SOURCE_DIR
+                          "/tests/integration/scripts/play_every_tool.txt' --out '" + out.string() + "' 2>&1";
+  int status = 0;
+  const std::string output = run(cmd, status);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  std::ifstream in(out / "cost.json");
+  ASSERT_TRUE(in) << output;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& w = j["window"];
+  const nlohmann::json& tools = w["tools"];
+  EXPECT_EQ(tools["grabs"], 1) << w.dump(1);
+  EXPECT_EQ(tools["throws"], 1) << w.dump(1);
+  EXPECT_EQ(tools["shots"], 2) << w.dump(1);
+  EXPECT_EQ(tools["grenades_thrown"], 1) << w.dump(1);
+  EXPECT_EQ(tools["grenades_exploded"], 1) << w.dump(1);
+  EXPECT_GE(tools["brush_carves"].get<int>(), 1) << w.dump(1);
+  EXPECT_EQ(tools["tool"], "carve brush");
+  EXPECT_TRUE(w["paused"].get<bool>());
+  EXPECT_TRUE(w["slow_motion"].get<bool>());
+  EXPECT_EQ(w["camera"], "orbit");
+  EXPECT_EQ(w["restarts"], 1);
+  EXPECT_EQ(w["scene"], "demo");
+  EXPECT_FALSE(w["scripted_replay"].get<bool>());
+  EXPECT_GT(w["player"]["walked_m"].get<double>(), 1.0) << w.dump(1);
+  for (const char* png : {"play_grab.png", "play_gun.png", "play_after.png", "play_orbit.png"})
+    expect_a_scene(out / png);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rubble
