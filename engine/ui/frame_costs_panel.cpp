@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include <imgui.h>
+
+#include "rubble/core/stats.hpp"
 
 namespace rubble::ui {
 
@@ -36,9 +39,12 @@ void frame_costs_panel(std::span<const PhaseTime> phases, double budget_ms, std:
     ImGui::ProgressBar(fraction, ImVec2(width, ImGui::GetTextLineHeight() + 2.0f), label);
     ImGui::PopStyleColor();
   }
+  // The scale follows the data, at least twice the budget, from the 95th percentile of the
+  // history: one stall (drawn off the top) must not flatten every other frame to a line.
   float top = static_cast<float>(budget_ms * 2.0);
-  for (float v : frame_history_ms) top = std::max(top, v * 1.1f);
-  for (float v : cpu_history_ms) top = std::max(top, v * 1.1f);
+  if (!frame_history_ms.empty())
+    top = std::max(top, 1.25f * static_cast<float>(percentile(
+                                    std::vector<double>(frame_history_ms.begin(), frame_history_ms.end()), 95.0)));
   const float plot_h = small ? 32.0f : 50.0f;
   std::snprintf(label, sizeof label, "frame, 0..%.0f ms (budget %.1f)", top, budget_ms);
   if (!frame_history_ms.empty())

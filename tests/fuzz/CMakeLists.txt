@@ -30,3 +30,4 @@ rubble_add_fuzzer(fuzz_cli_values SOURCES fuzz_cli_values.cpp DEPENDS rubble_opt
 rubble_add_fuzzer(fuzz_json_text SOURCES fuzz_json_text.cpp DEPENDS nlohmann_json::nlohmann_json CORPUS json_text)
 target_include_directories(fuzz_json_text PRIVATE ${PROJECT_SOURCE_DIR}/game/runtime)
 rubble_add_fuzzer(fuzz_perception SOURCES fuzz_perception.cpp DEPENDS rubble_perception CORPUS perception)
+rubble_add_fuzzer(fuzz_input_script SOURCES fuzz_input_script.cpp DEPENDS rubble_options CORPUS input_script)
