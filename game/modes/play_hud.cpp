@@ -9,8 +9,33 @@ const std::vector<std::string>& play_controls() {
       "mouse: look (Tab frees the pointer, Esc too)", "WASD: walk, Space: jump, Ctrl: crouch",
       "left click: use the tool, right: drop", "1 gun, 2 grenade, 3 carve brush, 4 grab",
       "wheel: tool size (orbit camera: zoom)", "C: first person / orbit camera",
-      "R: restart, P: pause, T: slow motion", "B: blast where you aim, Esc: quit"};
+      "R: restart, P: pause, T: slow motion", "I: inspect the object you aim at", "B: blast where you aim, Esc: quit"};
   return lines;
+}
+
+void inspector_panel(const std::optional<ObjectInspection>& o) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 8.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.8f);
+  ImGui::Begin("Inspector (I)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  if (!o) {
+    ImGui::TextUnformatted("aim at an object");
+  } else {
+    ImGui::Text("%s (%s)", o->name.empty() ? "object" : o->name.c_str(), o->kind.empty() ? "static" : o->kind.c_str());
+    ImGui::Text("%d x %d x %d voxels of %.3f m, %llu filled", o->dims.x, o->dims.y, o->dims.z, o->voxel_size_m,
+                static_cast<unsigned long long>(o->voxels));
+    ImGui::Text("volume version %llu", static_cast<unsigned long long>(o->volume_version));
+    if (o->has_octree)
+      ImGui::Text("octree of version %llu: depth %d, nodes ready to level %d%s\n%zu nodes, %zu bricks, %.1f KiB",
+                  static_cast<unsigned long long>(o->octree_version), o->depth, o->ready_level,
+                  o->complete ? " (complete)" : " (refining)", o->nodes, o->bricks, static_cast<double>(o->bytes) / 1024.0);
+    else
+      ImGui::TextUnformatted("no octree level published yet");
+    ImGui::Text("last build %.2f ms (queued to complete), %llu builds, %zu in flight", o->last_build_ms,
+                static_cast<unsigned long long>(o->builds), o->builds_in_flight);
+    ImGui::Text("collision boxes %zu", o->collision_boxes);
+  }
+  ImGui::End();
 }
 
 std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,

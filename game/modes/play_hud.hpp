@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "game.hpp"
+#include "object_inspection.hpp"
 #include "player_tools.hpp"
 
 namespace rubble::game {
@@ -22,6 +23,9 @@ struct HudState {
 // Draws the HUD; returns the name of a scene picked in its list this frame, or "".
 std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,
                      const std::vector<std::string>& scenes);
+
+// The object inspector (I): what the crosshair (or pointer) rests on, or a line saying nothing.
+void inspector_panel(const std::optional<ObjectInspection>& object);
 
 // The controls, one line each ("WASD: walk"), for the HUD's help and the console.
 const std::vector<std::string>& play_controls();

@@ -17,6 +17,7 @@
 #include "first_person.hpp"
 #include "input_script_player.hpp"
 #include "json_file.hpp"
+#include "object_inspection.hpp"
 #include "play_hud.hpp"
 #include "player_tools.hpp"
 #include "renderer.hpp"
@@ -45,6 +46,14 @@ SceneCamera scene_camera_of(const FirstPersonCamera& fp, float radius) {
   constexpr float kAhead = 3.0f;
   return {fp.eye() + f * kAhead, radius, glm::degrees(std::atan2(-f.x, -f.z)), glm::degrees(std::asin(-f.y)),
           kAhead / radius};
+}
+
+nlohmann::json inspection_json(const std::optional<ObjectInspection>& o) {
+  if (!o) return nullptr;
+  return {{"name", o->name},         {"kind", o->kind},   {"dims", {o->dims.x, o->dims.y, o->dims.z}},
+          {"voxels", o->voxels},     {"nodes", o->nodes}, {"bytes", o->bytes},
+          {"depth", o->depth},       {"ready_level", o->ready_level},
+          {"collision_boxes", o->collision_boxes}, {"last_build_ms", o->last_build_ms}};
 }
 
 // The last frame's phases (depth 0 and 1) for the overlay.
@@ -114,6 +123,8 @@ class PlayWindow {
   HudState hud_;
   MoveKeys keys_;
   ui::ViewControls view_;
+  bool inspector_open_ = false;
+  std::optional<ObjectInspection> inspected_, last_inspected_;
   bool running_ = true, captured_ = false, dragging_ = false, left_held_ = false, minimised_ = false;
   int mouse_x_ = 0, mouse_y_ = 0;
   std::string pending_restart_;
@@ -148,6 +159,7 @@ void PlayWindow::key_down(SDL_Keycode key) {
     case SDLK_r: pending_restart_ = game().scene().name; break;
     case SDLK_p: view_.paused = !view_.paused; break;
     case SDLK_t: hud_.slow_motion = !hud_.slow_motion; break;
+    case SDLK_i: inspector_open_ = !inspector_open_; break;
     case SDLK_c:
       hud_.first_person = !hud_.first_person;
       if (hud_.first_person) fp_ = FirstPersonCamera::from(game().camera);
@@ -255,6 +267,11 @@ void PlayWindow::input() {
     game().camera = orbit_.camera();
   }
   tools_.update(game(), aim_ray());
+  if (inspector_open_) {
+    const render::Ray r = aim_ray();
+    inspected_ = inspect_at(game(), r.origin, r.direction, 100.0f);
+    if (inspected_) last_inspected_ = inspected_;
+  }
   // The player's view is part of a recorded session (play --record).
   const SceneCamera now = hud_.first_person ? scene_camera_of(fp_, orbit_.radius)
                                             : SceneCamera{orbit_.target, orbit_.radius, orbit_.azimuth, orbit_.elevation,
@@ -284,6 +301,7 @@ void PlayWindow::draw_ui() {
   ui::view_panel(view_);
   hud_.paused = view_.paused;
   hud_.mouse_captured = captured_;
+  if (inspector_open_) inspector_panel(inspected_);
   if (const std::string picked = play_hud(game(), tools_, hud_, scenes_); !picked.empty()) pending_restart_ = picked;
   game().debug_view.collision_shapes = view_.collision_shapes;
   game().debug_view.octree_level = view_.show_octree_level ? view_.octree_level : -1;
@@ -347,7 +365,9 @@ nlohmann::json PlayWindow::state_json() const {
           {"stalls", stalls_},
           {"dropped_ms", dropped_ms_},
           {"scripted_replay", options_.replay},
-          {"debris_particles_live", game_->debris().live}};
+          {"debris_particles_live", game_->debris().live},
+          {"inspector_open", inspector_open_},
+          {"last_inspected", inspection_json(last_inspected_)}};
 }
 
 int PlayWindow::run() {

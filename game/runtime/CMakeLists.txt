@@ -3,7 +3,8 @@
 # the modes nor the benchmarks.
 add_library(rubble_runtime STATIC work_unit_runner.cpp replay_checks.cpp object_registry.cpp static_objects.cpp physics_volumes.cpp object_octrees.cpp
                                   gpu_objects.cpp renderer.cpp game.cpp cost_report.cpp json_file.cpp
-                                  debris_particles.cpp player_tools.cpp first_person.cpp)
+                                  debris_particles.cpp player_tools.cpp first_person.cpp
+                                  object_inspection.cpp)
 target_include_directories(rubble_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rubble_runtime PUBLIC rubble_scenes rubble::physics rubble::render rubble::octree
                                             nlohmann_json::nlohmann_json)

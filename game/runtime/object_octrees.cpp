@@ -150,10 +150,18 @@ void ObjectOctrees::submit(Tracked& t, const voxel::MaterialVolume& volume, floa
   }
   std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled() && !f.build->done(); });
   InFlight f{std::move(build), snapshot, priority};
+  f.submitted_ns = now_ns();
   f.counts_first_level = !t.edits_unshown.empty();
   f.first_edit_frame = t.edits_unshown.empty() ? 0 : t.edits_unshown.front().frame;
   t.in_flight.push_back(std::move(f));
   ++stats_.builds_submitted;
+}
+
+std::optional<ObjectOctrees::ObjectInfo> ObjectOctrees::info(ObjectId object) const {
+  const auto it = objects_.find(object.key());
+  if (it == objects_.end()) return std::nullopt;
+  const Tracked& t = it->second;
+  return ObjectInfo{t.complete_version, t.ever_complete, t.last_build_ms, t.builds, t.in_flight.size()};
 }
 
 void ObjectOctrees::take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build,
@@ -174,6 +182,8 @@ void ObjectOctrees::take_finished(Tracked& t, const std::shared_ptr<octree::Prog
   t.complete_octree = build->latest();
   t.complete_version = v;
   t.ever_complete = true;
+  t.last_build_ms = ns_to_ms(now_ns() - done.submitted_ns);
+  ++t.builds;
   std::erase_if(t.edits_since_complete, [&](const Edit& e) { return e.version <= v; });
   publish(t, done, t.complete_octree, frame);
 }

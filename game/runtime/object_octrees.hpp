@@ -132,6 +132,16 @@ class ObjectOctrees {
   std::uint32_t units_per_tick() const { return settings_.units_per_tick; }
   const OctreeSyncStats& stats() const { return stats_; }
 
+  // One object's octree as the inspector shows it.
+  struct ObjectInfo {
+    std::uint64_t complete_version = 0;  // the volume version of its last complete build
+    bool ever_complete = false;
+    double last_build_ms = 0.0;          // queued to complete (wall time, pool wait included)
+    std::uint64_t builds = 0;            // complete builds delivered
+    std::size_t builds_in_flight = 0;
+  };
+  std::optional<ObjectInfo> info(ObjectId object) const;
+
  private:
   struct InFlight {
     std::shared_ptr<octree::ProgressiveBuild> build;
@@ -140,6 +150,7 @@ class ObjectOctrees {
     int published_level = -1;  // of this build's partial publications
     std::uint64_t first_edit_frame = 0;  // the oldest edit it carries (edit to first level)
     bool counts_first_level = false;     // an edit's rebuild whose first level is still to show
+    std::int64_t submitted_ns = 0;       // when it was queued (the inspector's last build time)
   };
   struct Edit {
     std::uint64_t version = 0;
@@ -166,6 +177,8 @@ class ObjectOctrees {
     bool ever_published = false;
     bool ever_complete = false;
     std::uint64_t created_frame = 0;
+    double last_build_ms = 0.0;  // queued to complete, of the last complete build
+    std::uint64_t builds = 0;    // complete builds delivered
   };
   void submit(Tracked& t, const voxel::MaterialVolume& volume, float priority);
   void take_finished(Tracked& t, const std::shared_ptr<octree::ProgressiveBuild>& build, std::uint64_t frame);

@@ -80,7 +80,16 @@ TEST(PlayWindow, EveryToolWalkingPauseAndRestartUnderXvfb) {
   EXPECT_EQ(w["scene"], "demo");
   EXPECT_FALSE(w["scripted_replay"].get<bool>());
   EXPECT_GT(w["player"]["walked_m"].get<double>(), 1.0) << w.dump(1);
-  for (const char* png : {"play_grab.png", "play_gun.png", "play_after.png", "play_orbit.png"})
+  // The inspector was opened on the brick wall (96 x 48 x 6 voxels) and closed again.
+  EXPECT_FALSE(w["inspector_open"].get<bool>());
+  const nlohmann::json& seen = w["last_inspected"];
+  ASSERT_TRUE(seen.is_object()) << w.dump(1);
+  EXPECT_EQ(seen["name"], "wall");
+  EXPECT_EQ(seen["dims"], nlohmann::json::array({96, 48, 6}));
+  EXPECT_EQ(seen["kind"], "wall");
+  EXPECT_GT(seen["nodes"].get<int>(), 0);
+  EXPECT_GT(seen["collision_boxes"].get<int>(), 0);
+  for (const char* png : {"play_grab.png", "play_inspect.png", "play_gun.png", "play_after.png", "play_orbit.png"})
     expect_a_scene(out / png);
   if (!HasFailure()) fs::remove_all(dir);
 }
