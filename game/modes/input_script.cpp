@@ -149,13 +149,19 @@ Result<InputScript> parse_input_script(std::string_view text, const std::string&
         return fail("'screenshot' takes a file name ending in .png, without a folder (it goes under --out), got '" +
                     in.name + "'");
       add(in);
+    } else if (event == "resize") {
+      if (auto p = ints(2, 2, 64, 8192, v); !p.empty()) return fail(p);
+      in.kind = ScriptedInput::Kind::Resize;
+      in.x = v[0];
+      in.y = v[1];
+      add(in);
     } else if (event == "quit") {
       if (w.size() != 2) return fail("'quit' takes no values");
       in.kind = ScriptedInput::Kind::Quit;
       add(in);
     } else {
       return fail("unknown event '" + event +
-                  "' (key, press, look, move, button, click, drag, wheel, text, screenshot, quit)");
+                  "' (key, press, look, move, button, click, drag, wheel, text, screenshot, resize, quit)");
     }
     if (script.events.size() > kMaxEvents)
       return make_error(source, ": more than ", kMaxEvents, " events; split the script");

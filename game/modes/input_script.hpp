@@ -14,6 +14,7 @@
 //   90 wheel 1                      the wheel, clicks (negative: towards the user)
 //   95 text hello                   typed text (an ImGui text field)
 //  100 screenshot walk.png          the window as it is presented that frame, under --out
+//  110 resize 640 400               the window resized (as a person dragging its corner)
 //  120 quit                         close the window
 // Frames count from 0, the first frame the window runs; events of one frame keep file order.
 // The parser knows no SDL (fuzzed without a display); key names are resolved when pushed.
@@ -28,11 +29,11 @@
 namespace rubble::game {
 
 struct ScriptedInput {
-  enum class Kind : std::uint8_t { KeyDown, KeyUp, Look, Move, ButtonDown, ButtonUp, Wheel, Text, Screenshot, Quit };
+  enum class Kind : std::uint8_t { KeyDown, KeyUp, Look, Move, ButtonDown, ButtonUp, Wheel, Text, Screenshot, Resize, Quit };
   std::uint64_t frame = 0;
   Kind kind = Kind::Quit;
   std::string name;  // key name (spaces restored), button (left, right, middle), text, screenshot file
-  int x = 0, y = 0;  // Look: dx dy; Move, buttons: window position (-1: where it is); Wheel: y
+  int x = 0, y = 0;  // Look: dx dy; Move, buttons: position (-1: where it is); Wheel: y; Resize: w h
   int line = 0;      // where it came from, for messages
 };
 

@@ -27,6 +27,7 @@ Result<InputScriptPlayer> InputScriptPlayer::create(InputScript script, void* sd
     p.keys_.push_back(key);
   }
   p.script_ = std::move(script);
+  p.window_ = sdl_window;
   p.window_id_ = sdl_window != nullptr ? SDL_GetWindowID(static_cast<SDL_Window*>(sdl_window)) : 0;
   return p;
 }
@@ -96,6 +97,9 @@ void InputScriptPlayer::push(std::uint64_t frame, ui::ImGuiLayer* imgui, std::ve
         break;
       case Kind::Screenshot:
         screenshots.push_back(in.name);
+        continue;
+      case Kind::Resize:  // a real resize: the window system sends the events a drag would
+        if (window_ != nullptr) SDL_SetWindowSize(static_cast<SDL_Window*>(window_), in.x, in.y);
         continue;
       case Kind::Quit:
         e.type = SDL_QUIT;

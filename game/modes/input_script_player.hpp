@@ -27,6 +27,7 @@ class InputScriptPlayer {
  private:
   InputScript script_;
   std::vector<int> keys_;  // SDL_Keycode of each key event (0 for others)
+  void* window_ = nullptr;
   std::uint32_t window_id_ = 0;
   std::size_t next_ = 0;
   int x_ = 0, y_ = 0;

@@ -30,6 +30,7 @@ TEST(InputScript, ParsesEveryEventIntoFrameOrder) {
       "50 wheel -2\n"
       "55 text hello\n"
       "60 screenshot a.png\n"
+      "65 resize 640 400\n"
       "70 quit\n",
       "t.txt");
   ASSERT_TRUE(s.ok()) << s.error().message;
@@ -57,6 +58,7 @@ TEST(InputScript, ParsesEveryEventIntoFrameOrder) {
   EXPECT_NE(find(Kind::ButtonUp, 45), nullptr);
   EXPECT_EQ(find(Kind::Wheel, 50)->y, -2);
   EXPECT_EQ(find(Kind::Screenshot, 60)->name, "a.png");
+  EXPECT_EQ(find(Kind::Resize, 65)->y, 400);
   EXPECT_EQ(s.value().last_frame(), 70u);
 }
 
@@ -76,6 +78,7 @@ TEST(InputScript, RefusesBadLinesNamingTheLine) {
                        Bad{"5 screenshot shot.jpg", "ending in .png"},
                        Bad{"99999999999 quit", "a whole number in [0, 10000000]"},
                        Bad{"5 quit now", "takes no values"},
+                       Bad{"5 resize 10 10", "[64, 8192]"},
                        Bad{"5", "names no event"}}) {
     auto s = parse_input_script(b.text, "t.txt");
     ASSERT_FALSE(s.ok()) << b.text;

@@ -89,6 +89,11 @@ TEST(PlayWindow, EveryToolWalkingPauseAndRestartUnderXvfb) {
   EXPECT_EQ(seen["kind"], "wall");
   EXPECT_GT(seen["nodes"].get<int>(), 0);
   EXPECT_GT(seen["collision_boxes"].get<int>(), 0);
+  // The window was resized before the orbit screenshot: the image fills the new size.
+  if (auto orbit = render::read_png(out / "play_orbit.png"); orbit.ok()) {
+    EXPECT_EQ(orbit.value().width, 640);
+    EXPECT_EQ(orbit.value().height, 400);
+  }
   for (const char* png : {"play_grab.png", "play_inspect.png", "play_gun.png", "play_after.png", "play_orbit.png"})
     expect_a_scene(out / png);
   if (!HasFailure()) fs::remove_all(dir);
