@@ -171,7 +171,9 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
       const unsigned lo = range & 0xffu, hi = range >> 8;
       subdivided = d < depth_ && lo != hi && exists_at(hi, 1, threshold_);
       if (subdivided && brick_level) {
-        detail = brick_detail(reader, cell, threshold_);
+        const BrickBits kept = brick_bits(cell);  // no voxel is read again
+        detail.voxel_bits = kept.voxels;
+        detail.uniform = kept.uniform;
         for (int i = 0; i < 8; ++i)
           if (detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)]) exists |= bit8(i);
       } else if (subdivided) {

@@ -39,7 +39,18 @@ OctreeBuilder::OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings)
   brick_counts_ = level_counts_.back();
   const std::size_t bricks = static_cast<std::size_t>(brick_counts_.x) * brick_counts_.y * brick_counts_.z;
   brick_sums_.assign(bricks, 0);
-  if (ranges) brick_ranges_.assign(bricks, 0);
+  if (ranges) {
+    brick_ranges_.assign(bricks, 0);
+    // Left uninitialised: only bricks with unequal alphas are written, and only those read.
+    brick_bits_.reset(new std::uint64_t[bricks]);
+    brick_uniform_.reset(new std::uint8_t[bricks]);
+    exists_from_ = 256;
+    for (unsigned a = 0; a < 256; ++a)
+      if (exists_at(a, 1, threshold_)) {
+        exists_from_ = a;
+        break;
+      }
+  }
 }
 
 void OctreeBuilder::compute_brick_rows(const AlphaReader& reader, int first, int end) {
@@ -53,14 +64,23 @@ void OctreeBuilder::compute_brick_rows(const AlphaReader& reader, int first, int
     return;
   }
   std::array<std::uint32_t, 256> sums;
+  const bool ranges = !brick_ranges_.empty();
   for (int row = first; row < end; ++row) {
     const int by = row % brick_counts_.y, bz = row / brick_counts_.y;
     for (int x = bx0; x < bx1; x += 256) {
       const int x_end = std::min(bx1, x + 256);
       const std::size_t first_brick = brick_index(x, by, bz);
-      reader.brick_sums(x, x_end, by, bz, sums.data(), brick_ranges_.empty() ? nullptr : brick_ranges_.data() + first_brick);
-      std::uint16_t* out = brick_sums_.data() + first_brick;
-      for (int i = 0; i < x_end - x; ++i) out[i] = static_cast<std::uint16_t>(sums[static_cast<std::size_t>(i)]);
+      BrickRowOutput out;
+      out.sums = sums.data();
+      if (ranges) {
+        out.ranges = brick_ranges_.data() + first_brick;
+        out.voxel_bits = brick_bits_.get() + first_brick;
+        out.uniform = brick_uniform_.get() + first_brick;
+        out.exists_from = exists_from_;
+      }
+      reader.brick_summaries(x, x_end, by, bz, out);
+      std::uint16_t* dst = brick_sums_.data() + first_brick;
+      for (int i = 0; i < x_end - x; ++i) dst[i] = static_cast<std::uint16_t>(sums[static_cast<std::size_t>(i)]);
     }
   }
 }
@@ -163,6 +183,11 @@ std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
   if (!in_level(k, cell)) return 0;
   if (k == b) return brick_sums_[brick_index(cell.x, cell.y, cell.z)];
   return level_sums_[static_cast<std::size_t>(k)][cell_index(k, cell)];
+}
+
+OctreeBuilder::BrickBits OctreeBuilder::brick_bits(glm::ivec3 brick) const {
+  const std::size_t i = brick_index(brick.x, brick.y, brick.z);
+  return {brick_bits_[i], brick_uniform_[i]};
 }
 
 std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {

@@ -2,6 +2,11 @@
 // AlphaReader: reads a volume's voxels as 8-bit alpha, one row of 4x4x4 bricks at a time, for
 // the octree builder. One virtual call per brick row keeps the builder independent of the
 // voxel type without a call per voxel.
+//
+// A row is read once: a vectorised min/max pass over its raw values gives each brick's value
+// range, and the transfer function's alpha range over it (AlphaLut::alpha_range) decides every
+// brick whose alphas are all equal (empty space, solid interiors) without a table lookup per
+// voxel. Only the other bricks go through the table, from cache, once.
 
 #include <cstdint>
 #include <memory>
@@ -11,15 +16,25 @@
 
 namespace rubble::octree {
 
+// Where a brick row's summaries go. `sums` is always written; the others when not null.
+struct BrickRowOutput {
+  std::uint32_t* sums = nullptr;    // alpha sum per brick
+  std::uint16_t* ranges = nullptr;  // alpha range, min | max << 8
+  // Written only for a brick whose alphas are not all equal (the only bricks whose two bottom
+  // levels the exact rule emits), so that emission never reads their voxels again:
+  std::uint64_t* voxel_bits = nullptr;  // bit x | y << 2 | z << 4: alpha >= `exists_from`
+  std::uint8_t* uniform = nullptr;      // bit i: the 8 alphas of 2^3 sub-cell i are equal
+  unsigned exists_from = 256;           // the smallest alpha above the threshold (256: none)
+};
+
 class AlphaReader {
  public:
   virtual ~AlphaReader() = default;
   virtual glm::ivec3 dims() const = 0;
   virtual std::uint64_t version() const = 0;
-  // Sum of the alphas of each brick bx in [bx0, bx1) of brick row (by, bz) into out[bx - bx0];
-  // if `ranges` is not null, also the brick's alpha range there, as min | max << 8 (voxels
-  // outside the volume count as alpha 0).
-  virtual void brick_sums(int bx0, int bx1, int by, int bz, std::uint32_t* out, std::uint16_t* ranges) const = 0;
+  // Summaries of each brick bx in [bx0, bx1) of brick row (by, bz), written at [bx - bx0] of
+  // each array `out` names (voxels outside the volume count as alpha 0); see BrickRowOutput.
+  virtual void brick_summaries(int bx0, int bx1, int by, int bz, const BrickRowOutput& out) const = 0;
   // The 64 alphas of one brick: out[x + 4y + 16z] for voxel 4 * brick + (x, y, z), 0 outside.
   virtual void read_brick(glm::ivec3 brick, std::uint8_t* out) const = 0;
 };
@@ -31,7 +46,7 @@ class VolumeAlphaReader final : public AlphaReader {
   VolumeAlphaReader(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha);
   glm::ivec3 dims() const override { return volume_.dims(); }
   std::uint64_t version() const override { return volume_.version(); }
-  void brick_sums(int bx0, int bx1, int by, int bz, std::uint32_t* out, std::uint16_t* ranges) const override;
+  void brick_summaries(int bx0, int bx1, int by, int bz, const BrickRowOutput& out) const override;
   void read_brick(glm::ivec3 brick, std::uint8_t* out) const override;
 
  private:
@@ -47,8 +62,8 @@ class SnapshotAlphaReader final : public AlphaReader {
       : volume_(std::move(volume)), alpha_(std::move(alpha)), reader_(*volume_, *alpha_) {}
   glm::ivec3 dims() const override { return reader_.dims(); }
   std::uint64_t version() const override { return reader_.version(); }
-  void brick_sums(int bx0, int bx1, int by, int bz, std::uint32_t* out, std::uint16_t* ranges) const override {
-    reader_.brick_sums(bx0, bx1, by, bz, out, ranges);
+  void brick_summaries(int bx0, int bx1, int by, int bz, const BrickRowOutput& out) const override {
+    reader_.brick_summaries(bx0, bx1, by, bz, out);
   }
   void read_brick(glm::ivec3 brick, std::uint8_t* out) const override { reader_.read_brick(brick, out); }
 

@@ -4,8 +4,10 @@
 // overlap the volume for levels 0..L-2 (2 bytes per 4^3 brick at level L-2, so even a
 // 1024^3 volume needs only ~38 MB), and under the exact rule each cell's alpha range (min and
 // max, 2 bytes more per cell), which decides uniformity and existence. Nodes are then emitted top-down in breadth-first order
-// from the pyramid; the two bottom levels of a brick are re-read from its 64 voxels when its
-// node is emitted, which touches only the bricks the tree reaches.
+// from the pyramid. Under the exact rule the voxel pass also keeps, for each brick whose alphas
+// are not all equal, its voxel bits and sub-cell uniformity (9 bytes), so emission never reads
+// a voxel; under the study's rule the two bottom levels of a brick are re-read from its 64
+// voxels when its node is emitted.
 //
 // Work is cut into bounded units (brick rows, pyramid levels, emitted levels) so a
 // progressive build can stop and resume between any two of them.
@@ -99,6 +101,14 @@ class OctreeBuilder {
   // Alpha range of the same cell as min | max << 8 (padding counts as 0; a cell outside the
   // volume is 0 | 0); exact rule only.
   std::uint16_t cell_range(int k, glm::ivec3 cell) const;
+  // Exact rule, a brick whose range has min != max: the voxels above the threshold (bit
+  // x | y << 2 | z << 4) and which of its 2^3 sub-cells have 8 equal alphas, kept by the voxel
+  // pass so that emission never reads the brick again.
+  struct BrickBits {
+    std::uint64_t voxels = 0;
+    std::uint8_t uniform = 0;
+  };
+  BrickBits brick_bits(glm::ivec3 brick) const;
 
  private:
   std::size_t brick_index(int bx, int by, int bz) const {
@@ -130,6 +140,10 @@ class OctreeBuilder {
   // Exact rule only: alpha min | max << 8 per cell, levels 0..L-3 and the bricks.
   std::vector<std::vector<std::uint16_t>> level_ranges_;
   std::vector<std::uint16_t> brick_ranges_;
+  // Exact rule only, per brick, written for those whose alphas are not all equal (BrickBits).
+  std::unique_ptr<std::uint64_t[]> brick_bits_;
+  std::unique_ptr<std::uint8_t[]> brick_uniform_;
+  unsigned exists_from_ = 256;  // the smallest alpha above the threshold
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
 
