@@ -3,7 +3,9 @@
 
 For each volume, as the 2011 study's Figures 5.2-5.6: build time against depth for the
 production octree and the seed baseline, error against run time per depth, and the rotation
-adaptation's gaps and overlaps against the angle. Usage:
+adaptation's gaps and overlaps against the angle; and each builder's full build time against
+the bandwidth line (one read pass over the volume, evicted from cache and warm, measured in
+the same run). Usage:
     tools/plot_octree.py results.json [--out DIR]     (writes DIR/octree-<volume>.png)
 """
 import argparse
@@ -18,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def plot_volume(v, out_dir):
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, axes = plt.subplots(1, 4, figsize=(20, 4.2))
     name = v["name"]
     dims = "x".join(str(d) for d in v["dims"])
     fig.suptitle(f"{name} {dims} ({100 * v['nonempty_fraction']:.1f} % non-empty)")
@@ -67,6 +69,23 @@ def plot_volume(v, out_dir):
     ax.set_title("rotating node centres instead of rebuilding")
     ax.grid(True, alpha=0.3)
 
+    ax = axes[3]
+    rows = [(b["name"], b["median_ms"]) for b in v["builders"]]
+    for b in v["builders"]:
+        if "cold_median_ms" in b:
+            rows.append((b["name"] + " (cold)", b["cold_median_ms"]))
+    ax.barh([n for n, _ in rows], [max(ms, 1e-4) for _, ms in rows], color="tab:blue")
+    if "read_pass_ms" in v:
+        ax.axvline(v["read_pass_ms"], color="r", linestyle="-",
+                   label=f"one read pass from memory: {v['read_pass_ms']:.3f} ms ({v['bandwidth_gbs']:.1f} GB/s)")
+        ax.axvline(v["read_pass_warm_ms"], color="r", linestyle=":",
+                   label=f"one read pass from cache: {v['read_pass_warm_ms']:.3f} ms")
+        ax.legend(loc="lower right", fontsize=8)
+    ax.set_xscale("log")
+    ax.set_xlabel("full build time (ms, log)")
+    ax.set_title("full builds against the bandwidth line")
+    ax.grid(True, which="both", axis="x", alpha=0.3)
+
     fig.tight_layout()
     path = os.path.join(out_dir, f"octree-{name}.png")
     fig.savefig(path, dpi=90)
@@ -82,11 +101,18 @@ def markdown(data):
         b = {x["name"]: x for x in v["builders"]}
         r = b["rubble"]
         lines.append(f"### {v['name']} {dims} ({100 * v['nonempty_fraction']:.1f} % non-empty)\n")
-        lines.append("| builder | threads | median ms | nodes | bytes | rubble is faster by |")
-        lines.append("| --- | ---: | ---: | ---: | ---: | ---: |")
+        if "read_pass_ms" in v:
+            lines.append(f"Read pass over {v['volume_bytes']} bytes: {v['read_pass_ms']:.3f} ms evicted from cache"
+                         f" ({v['bandwidth_gbs']:.2f} GB/s), {v['read_pass_warm_ms']:.3f} ms warm.\n")
+        lines.append("| builder | threads | median ms | nodes | bytes | rubble is faster by | bandwidth_fraction |")
+        lines.append("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
         for x in v["builders"]:
             ratio = x["median_ms"] / r["median_ms"] if r["median_ms"] > 0 else 0
-            lines.append(f"| {x['name']} | {x['threads']} | {x['median_ms']:.3f} | {x['nodes']} | {x['bytes']} | {ratio:.1f}x |")
+            lines.append(f"| {x['name']} | {x['threads']} | {x['median_ms']:.3f} | {x['nodes']} | {x['bytes']} | {ratio:.1f}x"
+                         f" | {x.get('bandwidth_fraction', 0):.3f} |")
+            if "cold_median_ms" in x:
+                lines.append(f"| {x['name']} (volume evicted first) | {x['threads']} | {x['cold_median_ms']:.3f} | | | |"
+                             f" {x['cold_bandwidth_fraction']:.3f} |")
         bpv = r["bytes"] / (v["dims"][0] * v["dims"][1] * v["dims"][2])
         lines.append(f"\nOctree overhead: {bpv:.4f} bytes per voxel.")
         for x in v.get("rules", []):
@@ -98,7 +124,9 @@ def markdown(data):
         for c in v["crater"]:
             lines.append(f"Crater r={c['radius']:.0f}: update {c['update_ms']:.4f} ms (pyramid {c['pyramid_update_ms']:.4f} ms"
                          f" + re-emission {c['emit_ms']:.4f} ms) vs full rebuild {c['full_rebuild_ms']:.3f} ms,"
-                         f" identical: {'yes' if c['identical'] else 'NO'}.")
+                         f" identical: {'yes' if c['identical'] else 'NO'}"
+                         + (f", {c['nodes_written']} nodes written, {c['upload_bytes']} upload bytes."
+                            if "upload_bytes" in c else "."))
         for p in v["progressive"]:
             if p["mode"] == "main-thread":
                 lines.append(f"Main thread, {p['budget_ms']:.0f} ms budget: first level {p['first_level_ms']:.2f} ms,"

@@ -6,6 +6,10 @@
 
 #include <glm/common.hpp>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rubble::octree {
 
 template <class T>
@@ -19,7 +23,7 @@ namespace {
 // Element-wise min and max of one x row into the running ones: the vectorised part of a row's
 // read (no table lookups, no branches).
 template <class T>
-void min_max_into(T* __restrict mn, T* __restrict mx, const T* __restrict row, int n) {
+__attribute__((noinline)) void min_max_into(T* __restrict mn, T* __restrict mx, const T* __restrict row, int n) {
   for (int i = 0; i < n; ++i) {
     const T v = row[i];
     mn[i] = v < mn[i] ? v : mn[i];
@@ -27,7 +31,100 @@ void min_max_into(T* __restrict mn, T* __restrict mx, const T* __restrict row, i
   }
 }
 
+// Per brick b < nb: the min and max of entries 4b .. min(4b + 4, w) - 1.
+template <class T>
+void brick_min_max(const T* mn, const T* mx, int w, int nb, T* blo, T* bhi) {
+  int b = 0;
+#if defined(__SSE2__)
+  if constexpr (sizeof(T) == 1) {
+    // 16 bytes = 4 bricks: reduce each dword's 4 bytes into its low byte.
+    for (; 4 * b + 16 <= w; b += 4) {
+      __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mn + 4 * b));
+      __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mx + 4 * b));
+      lo = _mm_min_epu8(lo, _mm_srli_epi32(lo, 8));
+      hi = _mm_max_epu8(hi, _mm_srli_epi32(hi, 8));
+      lo = _mm_min_epu8(lo, _mm_srli_epi32(lo, 16));
+      hi = _mm_max_epu8(hi, _mm_srli_epi32(hi, 16));
+      alignas(16) std::uint32_t l[4], h[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(l), lo);
+      _mm_store_si128(reinterpret_cast<__m128i*>(h), hi);
+      for (int i = 0; i < 4; ++i) {
+        blo[b + i] = static_cast<T>(l[i] & 0xffu);
+        bhi[b + i] = static_cast<T>(h[i] & 0xffu);
+      }
+    }
+  }
+#endif
+  for (; b < nb; ++b) {
+    const int xs = 4 * b, xe = std::min(xs + 4, w);
+    T lo = mn[xs], hi = mx[xs];
+    for (int x = xs + 1; x < xe; ++x) {
+      lo = std::min(lo, mn[x]);
+      hi = std::max(hi, mx[x]);
+    }
+    blo[b] = lo;
+    bhi[b] = hi;
+  }
+}
+
 // Everything the builder keeps of one brick, from its 64 alphas (padding 0).
+#if defined(__SSE2__)
+// SSE2 (every x86-64): the brick is four 16-byte z slices of 4x4 voxels. Sum by psadbw,
+// min/max by pminub/pmaxub, voxel bits by one compare and movemask a slice, and sub-cell
+// uniformity from equal neighbours along x (bytes i, i ^ 1), y (dwords, i ^ 4) and z (slices).
+void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
+  __m128i v[4];
+  for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k));
+  const __m128i zero = _mm_setzero_si128();
+  __m128i sad = _mm_add_epi64(_mm_add_epi64(_mm_sad_epu8(v[0], zero), _mm_sad_epu8(v[1], zero)),
+                              _mm_add_epi64(_mm_sad_epu8(v[2], zero), _mm_sad_epu8(v[3], zero)));
+  sad = _mm_add_epi64(sad, _mm_srli_si128(sad, 8));
+  out.sums[b] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(sad));
+  if (out.ranges) {
+    __m128i mn = _mm_min_epu8(_mm_min_epu8(v[0], v[1]), _mm_min_epu8(v[2], v[3]));
+    __m128i mx = _mm_max_epu8(_mm_max_epu8(v[0], v[1]), _mm_max_epu8(v[2], v[3]));
+    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 8));
+    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 8));
+    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 4));
+    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 4));
+    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 2));
+    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 2));
+    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 1));
+    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 1));
+    const unsigned lo = static_cast<unsigned>(_mm_cvtsi128_si32(mn)) & 0xffu;
+    const unsigned hi = static_cast<unsigned>(_mm_cvtsi128_si32(mx)) & 0xffu;
+    out.ranges[b] = static_cast<std::uint16_t>(lo | (hi << 8));
+  }
+  if (!out.voxel_bits) return;
+  std::uint64_t bits = 0;
+  if (out.exists_from <= 255) {
+    const __m128i e = _mm_set1_epi8(static_cast<char>(out.exists_from));
+    for (int k = 0; k < 4; ++k) {
+      const __m128i ge = _mm_cmpeq_epi8(_mm_max_epu8(v[k], e), v[k]);  // v >= e, unsigned
+      bits |= static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(ge)) & 0xffffu) << (16 * k);
+    }
+  }
+  __m128i same[4];
+  for (int k = 0; k < 4; ++k) {
+    const __m128i xs = _mm_or_si128(_mm_slli_epi16(v[k], 8), _mm_srli_epi16(v[k], 8));
+    const __m128i ys = _mm_shuffle_epi32(v[k], _MM_SHUFFLE(2, 3, 0, 1));
+    same[k] = _mm_and_si128(_mm_cmpeq_epi8(v[k], xs), _mm_cmpeq_epi8(v[k], ys));
+  }
+  std::uint8_t uniform = 0;
+  for (int sz = 0; sz < 2; ++sz) {
+    const __m128i all = _mm_and_si128(_mm_and_si128(same[2 * sz], same[2 * sz + 1]),
+                                      _mm_cmpeq_epi8(v[2 * sz], v[2 * sz + 1]));
+    const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(all));
+    for (int sy = 0; sy < 2; ++sy)
+      for (int sx = 0; sx < 2; ++sx) {
+        const unsigned cell = 0x33u << (2 * sx + 8 * sy);
+        if ((m & cell) == cell) uniform = static_cast<std::uint8_t>(uniform | (1u << (sx | (sy << 1) | (sz << 2))));
+      }
+  }
+  out.voxel_bits[b] = bits;
+  out.uniform[b] = uniform;
+}
+#else
 void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
   std::uint32_t sum = 0;
   unsigned lo = 255, hi = 0;
@@ -51,6 +148,7 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
   out.voxel_bits[b] = bits;
   out.uniform[b] = uniform;
 }
+#endif
 
 // One brick row, read once. Pass 1 takes the element-wise value min and max over the row's
 // (up to) 16 x rows, so each brick's value range is the min/max of 4 entries; the transfer
@@ -76,15 +174,22 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   std::copy(rows[0], rows[0] + w, mn.data());
   std::copy(rows[0], rows[0] + w, mx.data());
   for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)], w);
+  // Each brick's value range: the min/max of its 4 entries (padding past x1 is left out).
+  const int nb = bx1 - bx0;
+  std::array<T, kMaxBricks> blo, bhi;
+  brick_min_max(mn.data(), mx.data(), w, nb, blo.data(), bhi.data());
   std::array<std::uint8_t, 64> a;
-  for (int b = 0; b < bx1 - bx0; ++b) {
+  // Runs of bricks with the same value range (empty space) share one alpha_range lookup.
+  T last_lo = blo[0], last_hi = bhi[0];
+  std::uint16_t range = alpha.alpha_range(last_lo, last_hi);
+  for (int b = 0; b < nb; ++b) {
     const int xs = b * 4, xe = std::min(xs + 4, w);
-    T vlo = mn[static_cast<std::size_t>(xs)], vhi = mx[static_cast<std::size_t>(xs)];
-    for (int x = xs + 1; x < xe; ++x) {
-      vlo = std::min(vlo, mn[static_cast<std::size_t>(x)]);
-      vhi = std::max(vhi, mx[static_cast<std::size_t>(x)]);
+    const T vlo = blo[static_cast<std::size_t>(b)], vhi = bhi[static_cast<std::size_t>(b)];
+    if (vlo != last_lo || vhi != last_hi) {
+      last_lo = vlo;
+      last_hi = vhi;
+      range = alpha.alpha_range(vlo, vhi);
     }
-    const std::uint16_t range = alpha.alpha_range(vlo, vhi);
     const unsigned alo = range & 0xffu, ahi = range >> 8;
     const bool partial = partial_rows || xe - xs < 4;
     if (alo == ahi && (alo == 0 || !partial)) {

@@ -107,4 +107,18 @@ std::vector<NodeRecord> node_records(const SeedOctree& tree, int blank_from_leve
   return out;
 }
 
+UploadRange upload_range(const Octree& before, const Octree& after) {
+  const auto first_difference = [](const auto& a, const auto& b) {
+    const std::size_t n = std::min(a.size(), b.size());
+    std::size_t i = 0;
+    while (i < n && a[i] == b[i]) ++i;
+    return i;
+  };
+  UploadRange r;
+  r.first_node = first_difference(before.nodes, after.nodes);
+  r.first_brick = first_difference(before.bricks, after.bricks);
+  r.bytes = (after.nodes.size() - r.first_node) * sizeof(Node) + (after.bricks.size() - r.first_brick) * sizeof(std::uint64_t);
+  return r;
+}
+
 }  // namespace rubble::octree

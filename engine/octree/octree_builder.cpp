@@ -42,8 +42,8 @@ OctreeBuilder::OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings)
   if (ranges) {
     brick_ranges_.assign(bricks, 0);
     // Left uninitialised: only bricks with unequal alphas are written, and only those read.
-    brick_bits_.reset(new std::uint64_t[bricks]);
-    brick_uniform_.reset(new std::uint8_t[bricks]);
+    brick_bits_.resize(bricks);
+    brick_uniform_.resize(bricks);
     exists_from_ = 256;
     for (unsigned a = 0; a < 256; ++a)
       if (exists_at(a, 1, threshold_)) {
@@ -74,8 +74,8 @@ void OctreeBuilder::compute_brick_rows(const AlphaReader& reader, int first, int
       out.sums = sums.data();
       if (ranges) {
         out.ranges = brick_ranges_.data() + first_brick;
-        out.voxel_bits = brick_bits_.get() + first_brick;
-        out.uniform = brick_uniform_.get() + first_brick;
+        out.voxel_bits = brick_bits_.data() + first_brick;
+        out.uniform = brick_uniform_.data() + first_brick;
         out.exists_from = exists_from_;
       }
       reader.brick_summaries(x, x_end, by, bz, out);
@@ -174,33 +174,6 @@ OctreeBuilder::SmallCell OctreeBuilder::small_cell(int k, glm::ivec3 cell) const
         c.hi = std::max(c.hi, a);
       }
   return c;
-}
-
-std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
-  if (!bricked()) return small_cell(k, cell).sum;
-  const int b = max_level_ - 2;
-  RUBBLE_ASSERT(k <= b, "cell_sum: levels below the bricks are read from the voxels");
-  if (!in_level(k, cell)) return 0;
-  if (k == b) return brick_sums_[brick_index(cell.x, cell.y, cell.z)];
-  return level_sums_[static_cast<std::size_t>(k)][cell_index(k, cell)];
-}
-
-OctreeBuilder::BrickBits OctreeBuilder::brick_bits(glm::ivec3 brick) const {
-  const std::size_t i = brick_index(brick.x, brick.y, brick.z);
-  return {brick_bits_[i], brick_uniform_[i]};
-}
-
-std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {
-  RUBBLE_ASSERT(rule_ == SubdivisionRule::Exact, "cell_range: ranges are kept under the exact rule only");
-  if (!bricked()) {
-    const SmallCell c = small_cell(k, cell);
-    return static_cast<std::uint16_t>(c.lo | (c.hi << 8));
-  }
-  const int b = max_level_ - 2;
-  RUBBLE_ASSERT(k <= b, "cell_range: levels below the bricks are read from the voxels");
-  if (!in_level(k, cell)) return 0;
-  if (k == b) return brick_ranges_[brick_index(cell.x, cell.y, cell.z)];
-  return level_ranges_[static_cast<std::size_t>(k)][cell_index(k, cell)];
 }
 
 }  // namespace rubble::octree

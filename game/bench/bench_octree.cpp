@@ -3,6 +3,11 @@
 // table and writes JSON (docs/octree.md lists the fields).
 
 #include <tbb/global_control.h>
+#include <unistd.h>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 #include <cstdio>
 #include <memory>
@@ -19,6 +24,7 @@
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/error_metrics.hpp"
+#include "rubble/octree/inspect.hpp"
 #include "rubble/octree/octree_builder.hpp"
 #include "rubble/octree/progressive_build.hpp"
 #include "rubble/octree/rotation.hpp"
@@ -62,6 +68,63 @@ std::vector<std::uint8_t> alpha_of(const voxel::DenseVolume<T>& v, const AlphaLu
   return a;
 }
 
+// Evicts [p, p + bytes) from every cache level: clflush of each line on x86; elsewhere, a
+// write pass over a scratch buffer twice the last-level cache (64 MiB if it is not known).
+void evict_from_cache(const void* p, std::size_t bytes) {
+#if defined(__x86_64__) || defined(__i386__)
+  const char* c = static_cast<const char*>(p);
+  for (std::size_t i = 0; i < bytes; i += 64) _mm_clflush(c + i);
+  _mm_mfence();
+#else
+  (void)p;
+  (void)bytes;
+  const long llc = sysconf(_SC_LEVEL3_CACHE_SIZE);
+  static std::vector<std::uint8_t> scratch(llc > 0 ? 2 * static_cast<std::size_t>(llc) : std::size_t{64} << 20);
+  for (std::size_t i = 0; i < scratch.size(); i += 64) scratch[i] = static_cast<std::uint8_t>(scratch[i] + 1);
+#endif
+}
+
+// One pass over n words, 8 bytes at a time (four independent sums).
+std::uint64_t read_pass(const std::uint64_t* w, std::size_t n) {
+  std::uint64_t s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += w[i];
+    s1 += w[i + 1];
+    s2 += w[i + 2];
+    s3 += w[i + 3];
+  }
+  for (; i < n; ++i) s0 += w[i];
+  return s0 + s1 + s2 + s3;
+}
+
+struct ReadPass {
+  double cold_ms = 0.0, warm_ms = 0.0, gbs = 0.0;
+};
+
+// This machine's read bandwidth for a volume of `bytes`: the median of `repeats` timed passes
+// over a buffer of that size evicted from cache first, and of passes right after (warm).
+ReadPass measure_read_pass(std::size_t bytes, int repeats) {
+  std::vector<std::uint64_t> buffer((bytes + 7) / 8);
+  for (std::size_t i = 0; i < buffer.size(); ++i) buffer[i] = i * 0x9e3779b97f4a7c15ull;
+  std::vector<double> cold, warm;
+  std::uint64_t sink = 0;
+  for (int r = 0; r < std::max(3, repeats); ++r) {
+    evict_from_cache(buffer.data(), buffer.size() * 8);
+    std::int64_t t0 = now_ns();
+    sink += read_pass(buffer.data(), buffer.size());
+    cold.push_back(ns_to_ms(now_ns() - t0));
+    t0 = now_ns();
+    sink += read_pass(buffer.data(), buffer.size());
+    warm.push_back(ns_to_ms(now_ns() - t0));
+  }
+  volatile std::uint64_t keep = sink;  // the sums are used, so the passes are not optimised away
+  (void)keep;
+  ReadPass out{median(cold), median(warm), 0.0};
+  out.gbs = out.cold_ms > 0 ? static_cast<double>(bytes) / (out.cold_ms * 1e6) : 0.0;
+  return out;
+}
+
 // A non-empty voxel near the middle of the volume's content, for craters.
 template <class T>
 glm::ivec3 surface_point(const voxel::DenseVolume<T>& v, const AlphaLut& lut, Rng& rng) {
@@ -89,6 +152,13 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   for (auto a : alpha) nonempty += a > 0 ? 1 : 0;
   out.nonempty_fraction = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
   std::fprintf(stderr, "bench octree: %s %s ...\n", name.c_str(), voxel::dims_string(dims).c_str());
+  out.volume_bytes = volume.voxel_count() * sizeof(T);
+  {
+    const ReadPass pass = measure_read_pass(out.volume_bytes, repeats);
+    out.read_pass_ms = pass.cold_ms;
+    out.read_pass_warm_ms = pass.warm_ms;
+    out.bandwidth_gbs = pass.gbs;
+  }
 
   // --- builders ------------------------------------------------------------------------------
   std::vector<OctreeBuilderRow>& builders = out.builders;
@@ -98,16 +168,26 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   for (SeedBuilder b : {SeedBuilder::BfsRecursive, SeedBuilder::BfsQueue, SeedBuilder::Dfs, SeedBuilder::Octants}) {
     SeedOctree seed;
     const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, seed_full, b); });
-    builders.push_back({seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes(), {}, {}});
+    builders.push_back({seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes(), {}, {}, 0.0, {}, {}});
   }
   Octree tree;
   const double rubble_ms = median_ms(repeats, [&] { tree = build_octree(volume, lut, full); });
   builders.push_back({"rubble", ctx.threads, tree.depth, rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes(),
-                      static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count()), tree.bricks.size()});
+                      static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count()), tree.bricks.size(), 0.0, {}, {}});
+  {
+    // The same build from memory: the volume evicted from cache before each repeat.
+    std::vector<double> cold;
+    for (int i = 0; i < repeats; ++i) {
+      evict_from_cache(volume.data().data(), out.volume_bytes);
+      cold.push_back(median_ms(1, [&] { tree = build_octree(volume, lut, full); }));
+    }
+    builders.back().cold_median_ms = median(cold);
+    builders.back().cold_bandwidth_fraction = out.read_pass_ms / median(cold);
+  }
   Octree octants_tree;
   const double octants_ms = median_ms(repeats, [&] { octants_tree = build_octree_octants(volume, lut, full); });
   builders.push_back({"rubble-octants", 8, octants_tree.depth, octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(),
-                      octants_tree.bytes(), {}, {}});
+                      octants_tree.bytes(), {}, {}, 0.0, {}, {}});
   {
     std::vector<double> nano_ms, vdb_ms;
     PeerBuild nano, vdb;
@@ -117,9 +197,11 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
       vdb = openvdb_copy_from_dense(alpha, dims);
       vdb_ms.push_back(vdb.ms);
     }
-    builders.push_back({"nanovdb-gridbuilder", 1, 0, median(nano_ms), nano.nodes, nano.bytes, {}, {}});
-    builders.push_back({"openvdb-copyfromdense", ctx.threads, 0, median(vdb_ms), vdb.nodes, vdb.bytes, {}, {}});
+    builders.push_back({"nanovdb-gridbuilder", 1, 0, median(nano_ms), nano.nodes, nano.bytes, {}, {}, 0.0, {}, {}});
+    builders.push_back({"openvdb-copyfromdense", ctx.threads, 0, median(vdb_ms), vdb.nodes, vdb.bytes, {}, {}, 0.0, {}, {}});
   }
+
+  for (OctreeBuilderRow& b : builders) b.bandwidth_fraction = b.median_ms > 0 ? out.read_pass_ms / b.median_ms : 0.0;
 
   // --- the exact rule against the study's: build time and what each decodes to ---------------
   const auto errors = error_per_depth(volume, lut, tree);
@@ -149,7 +231,7 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   // --- craters: incremental update against a full rebuild --------------------------------------
   Rng rng(77);
   for (float radius : {4.0f, 8.0f}) {
-    std::vector<double> pyramid_ms, emit_ms, rebuild_ms;
+    std::vector<double> pyramid_ms, emit_ms, rebuild_ms, written, uploaded;
     bool identical = true;
     for (int rep = 0; rep < std::max(3, repeats); ++rep) {
       voxel::DenseVolume<T> v = volume;
@@ -169,9 +251,14 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
       Octree rebuilt;
       rebuild_ms.push_back(median_ms(1, [&] { rebuilt = build_octree(v, lut, full); }));
       identical = identical && updated.nodes == rebuilt.nodes && updated.bricks == rebuilt.bricks;
+      // This layout's emission writes a whole new node array; the GPU gets everything from
+      // the first node (and brick) that differs.
+      written.push_back(static_cast<double>(updated.nodes.size() + updated.bricks.size()));
+      uploaded.push_back(static_cast<double>(upload_range(*before, updated).bytes));
     }
     out.crater.push_back({radius, median(pyramid_ms) + median(emit_ms), median(pyramid_ms), median(emit_ms),
-                          median(rebuild_ms), identical});
+                          median(rebuild_ms), identical, static_cast<std::size_t>(median(written)),
+                          static_cast<std::size_t>(median(uploaded))});
   }
 
   // --- progressive builds ------------------------------------------------------------------------
@@ -236,10 +323,17 @@ void print_volume(const OctreeVolumeResult& v) {
   const auto ms_of = [&](const char* n) { return v.builder(n) ? v.builder(n)->median_ms : 0.0; };
   const double seed_ms = ms_of("seed-bfs-recursive"), nano_ms = ms_of("nanovdb-gridbuilder");
   const double vdb_ms = ms_of("openvdb-copyfromdense"), rubble_ms = ms_of("rubble");
-  std::printf("%-22s %7s %5s %11s %10s %12s %11s\n", "builder", "threads", "depth", "median ms", "nodes", "bytes", "vs seed");
-  for (const auto& b : v.builders)
-    std::printf("%-22s %7d %5d %11.3f %10zu %12zu %10.1fx\n", b.name.c_str(), b.threads, b.depth, b.median_ms, b.nodes,
-                b.bytes, b.median_ms > 0 ? seed_ms / b.median_ms : 0.0);
+  std::printf("read pass over %zu bytes: %.3f ms evicted from cache (%.2f GB/s), %.3f ms warm\n", v.volume_bytes,
+              v.read_pass_ms, v.bandwidth_gbs, v.read_pass_warm_ms);
+  std::printf("%-22s %7s %5s %11s %10s %12s %11s %8s\n", "builder", "threads", "depth", "median ms", "nodes", "bytes", "vs seed",
+              "bw frac");
+  for (const auto& b : v.builders) {
+    std::printf("%-22s %7d %5d %11.3f %10zu %12zu %10.1fx %8.3f\n", b.name.c_str(), b.threads, b.depth, b.median_ms, b.nodes,
+                b.bytes, b.median_ms > 0 ? seed_ms / b.median_ms : 0.0, b.bandwidth_fraction);
+    if (b.cold_median_ms)
+      std::printf("%-22s %7s %5s %11.3f %10s %12s %11s %8.3f\n", (b.name + " (cold)").c_str(), "", "", *b.cold_median_ms, "",
+                  "", "", b.cold_bandwidth_fraction.value_or(0.0));
+  }
   std::printf("rubble: %.0fx faster than seed-bfs-recursive, %.1fx than NanoVDB GridBuilder, %.1fx than OpenVDB copyFromDense\n",
               seed_ms / rubble_ms, nano_ms / rubble_ms, vdb_ms / rubble_ms);
   for (const auto& r : v.rules)
@@ -252,8 +346,10 @@ void print_volume(const OctreeVolumeResult& v) {
     std::printf("%5d %10.3f %10.3f %9zu %12.5f %14.5f\n", d.depth, d.ms, d.seed_dfs_ms, d.nodes, d.alpha_mae,
                 d.misclassified_fraction);
   for (const auto& c : v.crater)
-    std::printf("crater r=%-2.0f update %.4f ms (pyramid %.4f + emit %.4f), full rebuild %.3f ms, identical: %s\n", c.radius,
-                c.update_ms, c.pyramid_update_ms, c.emit_ms, c.full_rebuild_ms, c.identical ? "yes" : "NO");
+    std::printf("crater r=%-2.0f update %.4f ms (pyramid %.4f + emit %.4f), full rebuild %.3f ms, identical: %s, "
+                "%zu nodes written, %zu upload bytes\n",
+                c.radius, c.update_ms, c.pyramid_update_ms, c.emit_ms, c.full_rebuild_ms, c.identical ? "yes" : "NO",
+                c.nodes_written, c.upload_bytes);
   for (const auto& p : v.progressive) {
     std::printf("progressive %-16s", p.mode.c_str());
     if (p.budget_ms) std::printf(" budget %.1f ms", *p.budget_ms);

@@ -23,6 +23,12 @@ struct OctreeBuilderRow {
   std::size_t bytes = 0;
   std::optional<double> bytes_per_voxel;  // rubble only
   std::optional<std::size_t> bricks;      // rubble only
+  // The volume's read pass (evicted from cache first) over this build's time: 1.0 = the build
+  // costs one read of the volume from memory.
+  double bandwidth_fraction = 0.0;
+  // rubble only: the same build with the volume evicted from cache before each repeat (the
+  // other rows repeat back to back, so a volume that fits the cache is read from it).
+  std::optional<double> cold_median_ms, cold_bandwidth_fraction;
 };
 
 struct OctreeRuleRow {
@@ -46,6 +52,9 @@ struct OctreeCraterRow {
   double radius = 0.0;
   double update_ms = 0.0, pyramid_update_ms = 0.0, emit_ms = 0.0, full_rebuild_ms = 0.0;
   bool identical = false;
+  // Nodes and bricks the re-emission writes, and the bytes the game's GPU update sends: every
+  // node and brick from the first that differs from the octree before the crater.
+  std::size_t nodes_written = 0, upload_bytes = 0;
 };
 
 struct OctreeProgressiveRow {
@@ -67,6 +76,10 @@ struct OctreeVolumeResult {
   std::string name;
   glm::ivec3 dims{0};
   double nonempty_fraction = 0.0;
+  // This machine's read bandwidth, measured in the same run: one pass, 8 bytes at a time, over
+  // a buffer of the volume's size, evicted from cache first (and again with it warm).
+  std::size_t volume_bytes = 0;
+  double read_pass_ms = 0.0, read_pass_warm_ms = 0.0, bandwidth_gbs = 0.0;
   std::vector<OctreeBuilderRow> builders;
   std::vector<OctreeRuleRow> rules;
   double exact_over_study_ms = 0.0;
@@ -90,10 +103,16 @@ inline nlohmann::json to_json(const OctreeVolumeResult& v) {
   out["name"] = v.name;
   out["dims"] = {v.dims.x, v.dims.y, v.dims.z};
   out["nonempty_fraction"] = v.nonempty_fraction;
+  out["volume_bytes"] = v.volume_bytes;
+  out["read_pass_ms"] = v.read_pass_ms;
+  out["read_pass_warm_ms"] = v.read_pass_warm_ms;
+  out["bandwidth_gbs"] = v.bandwidth_gbs;
   out["builders"] = json::array();
   for (const auto& b : v.builders) {
     json row{{"name", b.name}, {"threads", b.threads}, {"depth", b.depth}, {"median_ms", b.median_ms},
-             {"nodes", b.nodes}, {"bytes", b.bytes}};
+             {"nodes", b.nodes}, {"bytes", b.bytes}, {"bandwidth_fraction", b.bandwidth_fraction}};
+    if (b.cold_median_ms) row["cold_median_ms"] = *b.cold_median_ms;
+    if (b.cold_bandwidth_fraction) row["cold_bandwidth_fraction"] = *b.cold_bandwidth_fraction;
     if (b.bytes_per_voxel) row["bytes_per_voxel"] = *b.bytes_per_voxel;
     if (b.bricks) row["bricks"] = *b.bricks;
     out["builders"].push_back(row);
@@ -112,7 +131,8 @@ inline nlohmann::json to_json(const OctreeVolumeResult& v) {
   out["crater"] = json::array();
   for (const auto& c : v.crater)
     out["crater"].push_back({{"radius", c.radius}, {"update_ms", c.update_ms}, {"pyramid_update_ms", c.pyramid_update_ms},
-                             {"emit_ms", c.emit_ms}, {"full_rebuild_ms", c.full_rebuild_ms}, {"identical", c.identical}});
+                             {"emit_ms", c.emit_ms}, {"full_rebuild_ms", c.full_rebuild_ms}, {"identical", c.identical},
+                             {"nodes_written", c.nodes_written}, {"upload_bytes", c.upload_bytes}});
   out["progressive"] = json::array();
   for (const auto& p : v.progressive) {
     json row{{"mode", p.mode}, {"budget_ms", optional_json(p.budget_ms)}, {"first_level_ms", p.first_level_ms},

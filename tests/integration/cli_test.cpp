@@ -159,13 +159,25 @@ TEST(Cli, BenchOctreeWritesTheDocumentedJson) {
   std::set<std::string> names;
   for (const auto& b : v["builders"]) {
     names.insert(b["name"].get<std::string>());
-    for (const char* key : {"threads", "depth", "median_ms", "nodes", "bytes"}) EXPECT_TRUE(b.contains(key)) << key;
+    for (const char* key : {"threads", "depth", "median_ms", "nodes", "bytes", "bandwidth_fraction"})
+      EXPECT_TRUE(b.contains(key)) << key;
+    if (b["name"] == "rubble") {
+      EXPECT_TRUE(b.contains("cold_median_ms"));
+    }
   }
+  // The read pass over a buffer of the volume's size, measured in the same run.
+  EXPECT_EQ(v["volume_bytes"].get<std::size_t>(), 41u * 41u * 41u);
+  EXPECT_GT(v["bandwidth_gbs"].get<double>(), 0.0);
+  EXPECT_GT(v["read_pass_ms"].get<double>(), 0.0);
   for (const char* n : {"seed-bfs-recursive", "seed-bfs-queue", "seed-dfs", "seed-octants", "rubble",
                         "nanovdb-gridbuilder", "openvdb-copyfromdense"})
     EXPECT_TRUE(names.count(n)) << n;
   EXPECT_EQ(v["per_depth"].size(), 7u);  // depths 0..6 for a 64^3 cube
-  for (const auto& c : v["crater"]) EXPECT_TRUE(c["identical"].get<bool>());
+  for (const auto& c : v["crater"]) {
+    EXPECT_TRUE(c["identical"].get<bool>());
+    EXPECT_GT(c["nodes_written"].get<std::size_t>(), 0u);
+    EXPECT_TRUE(c.contains("upload_bytes"));
+  }
   EXPECT_NEAR(v["per_depth"].back()["alpha_mae"].get<double>(), 0.0, 1e-9);
   EXPECT_EQ(v["per_depth"].back()["misclassified_fraction"].get<double>(), 0.0);
   EXPECT_EQ(j["rule"], "exact");

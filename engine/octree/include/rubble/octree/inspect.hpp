@@ -51,6 +51,15 @@ std::vector<std::int32_t> decode_leaves(const Octree& tree);
 // draws every node of its ready level as one block, as the ray caster does.
 std::vector<std::uint8_t> drawn_voxels(const Octree& tree);
 
+// What a GPU range update sends after an edit in this layout: every node and every brick of
+// `after` from the first that differs from `before` (the layout is breadth-first, so a change
+// moves everything after it). The game's GpuObjects sends the same ranges.
+struct UploadRange {
+  std::size_t first_node = 0, first_brick = 0;
+  std::size_t bytes = 0;
+};
+UploadRange upload_range(const Octree& before, const Octree& after);
+
 // Sorted records of every node.
 std::vector<NodeRecord> node_records(const Octree& tree);
 // Sorted records of the seed octree; averages of levels >= blank_from_level become -1 (pass

@@ -14,8 +14,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "rubble/core/assert.hpp"
 #include "rubble/octree/alpha_reader.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/octree.hpp"
@@ -140,11 +142,55 @@ class OctreeBuilder {
   // Exact rule only: alpha min | max << 8 per cell, levels 0..L-3 and the bricks.
   std::vector<std::vector<std::uint16_t>> level_ranges_;
   std::vector<std::uint16_t> brick_ranges_;
-  // Exact rule only, per brick, written for those whose alphas are not all equal (BrickBits).
-  std::unique_ptr<std::uint64_t[]> brick_bits_;
-  std::unique_ptr<std::uint8_t[]> brick_uniform_;
+  // Exact rule only, per brick, written for those whose alphas are not all equal (BrickBits);
+  // not zeroed (DefaultInit), so a sparse volume never touches most of their pages.
+  template <class T>
+  struct DefaultInit : std::allocator<T> {
+    template <class U>
+    struct rebind {
+      using other = DefaultInit<U>;
+    };
+    template <class U>
+    void construct(U* p) noexcept {
+      ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+  };
+  std::vector<std::uint64_t, DefaultInit<std::uint64_t>> brick_bits_;
+  std::vector<std::uint8_t, DefaultInit<std::uint8_t>> brick_uniform_;
   unsigned exists_from_ = 256;  // the smallest alpha above the threshold
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
+
+// Inline: emission asks these for each of a node's 8 children.
+inline std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
+  if (!bricked()) return small_cell(k, cell).sum;
+  const int b = max_level_ - 2;
+  RUBBLE_ASSERT(k <= b, "cell_sum: levels below the bricks are read from the voxels");
+  if (!in_level(k, cell)) return 0;
+  if (k == b) return brick_sums_[brick_index(cell.x, cell.y, cell.z)];
+  return level_sums_[static_cast<std::size_t>(k)][cell_index(k, cell)];
+}
+
+inline OctreeBuilder::BrickBits OctreeBuilder::brick_bits(glm::ivec3 brick) const {
+  const std::size_t i = brick_index(brick.x, brick.y, brick.z);
+  return {brick_bits_[i], brick_uniform_[i]};
+}
+
+inline std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {
+  RUBBLE_ASSERT(rule_ == SubdivisionRule::Exact, "cell_range: ranges are kept under the exact rule only");
+  if (!bricked()) {
+    const SmallCell c = small_cell(k, cell);
+    return static_cast<std::uint16_t>(c.lo | (c.hi << 8));
+  }
+  const int b = max_level_ - 2;
+  RUBBLE_ASSERT(k <= b, "cell_range: levels below the bricks are read from the voxels");
+  if (!in_level(k, cell)) return 0;
+  if (k == b) return brick_ranges_[brick_index(cell.x, cell.y, cell.z)];
+  return level_ranges_[static_cast<std::size_t>(k)][cell_index(k, cell)];
+}
 
 }  // namespace rubble::octree
