@@ -198,11 +198,23 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
       if (out.ranges) out.ranges[b] = static_cast<std::uint16_t>(alo | (alo << 8));
       continue;
     }
-    if (partial) a.fill(0);
-    for (int r = 0; r < nrows; ++r) {
-      const T* row = rows[static_cast<std::size_t>(r)];
-      std::uint8_t* dst = a.data() + 4 * (r % ny) + 16 * (r / ny);
-      for (int x = xs; x < xe; ++x) dst[x - xs] = lut[row[x]];
+    if (!partial) {
+      // 16 rows of 4: row r = y + 4z is a[4r .. 4r + 3].
+      for (int r = 0; r < 16; ++r) {
+        const T* row = rows[static_cast<std::size_t>(r)] + xs;
+        std::uint8_t* dst = a.data() + 4 * r;
+        dst[0] = lut[row[0]];
+        dst[1] = lut[row[1]];
+        dst[2] = lut[row[2]];
+        dst[3] = lut[row[3]];
+      }
+    } else {
+      a.fill(0);
+      for (int r = 0; r < nrows; ++r) {
+        const T* row = rows[static_cast<std::size_t>(r)];
+        std::uint8_t* dst = a.data() + 4 * (r % ny) + 16 * (r / ny);
+        for (int x = xs; x < xe; ++x) dst[x - xs] = lut[row[x]];
+      }
     }
     summarise_brick(a.data(), static_cast<std::size_t>(b), out);
   }
