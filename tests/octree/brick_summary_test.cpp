@@ -256,5 +256,31 @@ TEST(BrickSummary, TheBrain197x233x189) {
   expect_both_kinds(seen);
 }
 
+// build_octree keeps its builder between calls of the same shape: a build after another
+// volume of the same dims (denser, then emptier) must give the tree a fresh builder gives.
+TEST(BrickSummary, KeptBuilderGivesTheTreeOfAFreshOne) {
+  const AlphaLut lut = step_lut8();
+  const glm::ivec3 dims(45, 30, 33);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    for (float threshold : {0.0f, 0.3f}) {
+      const auto dense = straddling<std::uint8_t>(dims, 100, 3, seed);
+      const auto sparse = test::random_blobs(dims, seed, 2);
+      for (const voxel::Volume8* v : {&dense, &sparse, &dense}) {
+        const BuildSettings s{-1, threshold, SubdivisionRule::Exact};
+        const Octree kept = build_octree(*v, lut, s);
+        OctreeBuilder fresh(dims, s);
+        const VolumeAlphaReader<std::uint8_t> reader(*v, lut);
+        fresh.compute_all(reader);
+        const Octree want = fresh.emit(reader);
+        EXPECT_TRUE(kept.nodes == want.nodes);
+        EXPECT_TRUE(kept.bricks == want.bricks);
+        EXPECT_EQ(kept.root_subdivided, want.root_subdivided);
+      }
+      // A build of another shape in between replaces the kept builder.
+      (void)build_octree(test::random_blobs({9, 9, 9}, seed), lut, {});
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rubble::octree
