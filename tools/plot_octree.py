@@ -13,13 +13,14 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 
 def plot_volume(v, out_dir):
+    import matplotlib  # only for the plots: --markdown runs without it
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(1, 4, figsize=(20, 4.2))
     name = v["name"]
     dims = "x".join(str(d) for d in v["dims"])
