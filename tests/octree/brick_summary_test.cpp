@@ -8,6 +8,7 @@
 
 #include <limits>
 
+#include "decode_check.hpp"
 #include "octree_test_volumes.hpp"
 #include "rubble/octree/alpha_reader.hpp"
 #include "rubble/octree/build.hpp"
@@ -175,20 +176,8 @@ void expect_both_kinds(const Seen& seen) {
 template <class T>
 void expect_reproduces(const voxel::DenseVolume<T>& v, const AlphaLut& lut, float threshold) {
   const Octree tree = build_octree(v, lut, {-1, threshold, SubdivisionRule::Exact});
-  const std::vector<std::int32_t> decoded = decode_leaves(tree);
+  EXPECT_EQ(test::count_misdecoded(v, lut, tree), 0u);
   const glm::ivec3 d = v.dims();
-  std::size_t wrong = 0;
-  for (int z = 0; z < d.z; ++z)
-    for (int y = 0; y < d.y; ++y)
-      for (int x = 0; x < d.x; ++x) {
-        const std::uint8_t a = lut(v.get(x, y, z));
-        const std::int32_t got = decoded[(static_cast<std::size_t>(z) * d.y + y) * d.x + x];
-        const bool above = exists_at(a, 1, threshold);
-        const bool ok = got == kEmptyVoxel ? !above : got == kBrickVoxel ? above : got == a * 257;
-        if (!ok && ++wrong <= 3)
-          ADD_FAILURE() << "voxel (" << x << "," << y << "," << z << ") alpha " << int(a) << " decodes as " << got;
-      }
-  EXPECT_EQ(wrong, 0u);
   // An incremental update over the whole volume gives the same tree as the full build.
   OctreeBuilder builder(d, {-1, threshold, SubdivisionRule::Exact});
   const VolumeAlphaReader<T> reader(v, lut);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "decode_check.hpp"
 #include "octree_test_volumes.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/error_metrics.hpp"
@@ -19,19 +20,8 @@ namespace {
 // Decodes the tree and compares it with the volume; returns the voxels that differ (and reports
 // the first few).
 std::size_t expect_reproduces(const voxel::Volume8& v, const AlphaLut& lut, const Octree& tree) {
-  const std::vector<std::int32_t> decoded = decode_leaves(tree);
   const glm::ivec3 d = v.dims();
-  std::size_t wrong = 0;
-  for (int z = 0; z < d.z; ++z)
-    for (int y = 0; y < d.y; ++y)
-      for (int x = 0; x < d.x; ++x) {
-        const std::uint8_t a = lut(v.get(x, y, z));
-        const std::int32_t got = decoded[(static_cast<std::size_t>(z) * d.y + y) * d.x + x];
-        const bool above = exists_at(a, 1, tree.threshold);
-        const bool ok = got == kEmptyVoxel ? !above : got == kBrickVoxel ? above : got == a * 257;
-        if (!ok && ++wrong <= 3)
-          ADD_FAILURE() << "voxel (" << x << "," << y << "," << z << ") alpha " << int(a) << " decodes as " << got;
-      }
+  std::size_t wrong = test::count_misdecoded(v, lut, tree);
   // Every filled leaf is uniform, the brick levels too (their averages are not stored); and
   // no node is subdivided without need: a subdivided node is not uniform and holds a voxel
   // above the threshold (so the tree is the smallest exact one, not just an exact one).
