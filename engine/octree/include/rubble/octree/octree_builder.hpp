@@ -4,16 +4,20 @@
 // overlap the volume for levels 0..L-2 (2 bytes per 4^3 brick at level L-2, so even a
 // 1024^3 volume needs only ~38 MB), and under the exact rule each cell's alpha range (min and
 // max, 2 bytes more per cell), which decides uniformity and existence. Nodes are then emitted top-down in breadth-first order
-// from the pyramid; the two bottom levels of a brick are re-read from its 64 voxels when its
-// node is emitted, which touches only the bricks the tree reaches.
+// from the pyramid. Under the exact rule the voxel pass also keeps, for each brick whose alphas
+// are not all equal, its voxel bits and sub-cell uniformity (9 bytes), so emission never reads
+// a voxel; under the study's rule the two bottom levels of a brick are re-read from its 64
+// voxels when its node is emitted.
 //
 // Work is cut into bounded units (brick rows, pyramid levels, emitted levels) so a
 // progressive build can stop and resume between any two of them.
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
+#include "rubble/core/assert.hpp"
 #include "rubble/octree/alpha_reader.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/octree.hpp"
@@ -99,6 +103,14 @@ class OctreeBuilder {
   // Alpha range of the same cell as min | max << 8 (padding counts as 0; a cell outside the
   // volume is 0 | 0); exact rule only.
   std::uint16_t cell_range(int k, glm::ivec3 cell) const;
+  // Exact rule, a brick whose range has min != max: the voxels above the threshold (bit
+  // x | y << 2 | z << 4) and which of its 2^3 sub-cells have 8 equal alphas, kept by the voxel
+  // pass so that emission never reads the brick again.
+  struct BrickBits {
+    std::uint64_t voxels = 0;
+    std::uint8_t uniform = 0;
+  };
+  BrickBits brick_bits(glm::ivec3 brick) const;
 
  private:
   std::size_t brick_index(int bx, int by, int bz) const {
@@ -130,7 +142,55 @@ class OctreeBuilder {
   // Exact rule only: alpha min | max << 8 per cell, levels 0..L-3 and the bricks.
   std::vector<std::vector<std::uint16_t>> level_ranges_;
   std::vector<std::uint16_t> brick_ranges_;
+  // Exact rule only, per brick, written for those whose alphas are not all equal (BrickBits);
+  // not zeroed (DefaultInit), so a sparse volume never touches most of their pages.
+  template <class T>
+  struct DefaultInit : std::allocator<T> {
+    template <class U>
+    struct rebind {
+      using other = DefaultInit<U>;
+    };
+    template <class U>
+    void construct(U* p) noexcept {
+      ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+  };
+  std::vector<std::uint64_t, DefaultInit<std::uint64_t>> brick_bits_;
+  std::vector<std::uint8_t, DefaultInit<std::uint8_t>> brick_uniform_;
+  unsigned exists_from_ = 256;  // the smallest alpha above the threshold
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
+
+// Inline: emission asks these for each of a node's 8 children.
+inline std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
+  if (!bricked()) return small_cell(k, cell).sum;
+  const int b = max_level_ - 2;
+  RUBBLE_ASSERT(k <= b, "cell_sum: levels below the bricks are read from the voxels");
+  if (!in_level(k, cell)) return 0;
+  if (k == b) return brick_sums_[brick_index(cell.x, cell.y, cell.z)];
+  return level_sums_[static_cast<std::size_t>(k)][cell_index(k, cell)];
+}
+
+inline OctreeBuilder::BrickBits OctreeBuilder::brick_bits(glm::ivec3 brick) const {
+  const std::size_t i = brick_index(brick.x, brick.y, brick.z);
+  return {brick_bits_[i], brick_uniform_[i]};
+}
+
+inline std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {
+  RUBBLE_ASSERT(rule_ == SubdivisionRule::Exact, "cell_range: ranges are kept under the exact rule only");
+  if (!bricked()) {
+    const SmallCell c = small_cell(k, cell);
+    return static_cast<std::uint16_t>(c.lo | (c.hi << 8));
+  }
+  const int b = max_level_ - 2;
+  RUBBLE_ASSERT(k <= b, "cell_range: levels below the bricks are read from the voxels");
+  if (!in_level(k, cell)) return 0;
+  if (k == b) return brick_ranges_[brick_index(cell.x, cell.y, cell.z)];
+  return level_ranges_[static_cast<std::size_t>(k)][cell_index(k, cell)];
+}
 
 }  // namespace rubble::octree
