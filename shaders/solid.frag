@@ -3,6 +3,9 @@
 // palette colour, the normal of the face the ray entered through, diffuse + ambient.
 // USE_OCTREE: walk the octree's cells (empty space skipped a node at a time) instead of every
 // voxel; a node at the deepest published level is drawn as a block.
+// SURFACE_BOXES (with USE_OCTREE): the fragment is where the ray enters the hull of the
+// object's surface boxes (coarse cells that hold voxels, surface_boxes.vert): the walk starts
+// there, not at the object's box; a cell that is a whole leaf is a hit where it is entered.
 
 #include "include/ray_common.glsl"
 #include "include/cell_walk.glsl"
@@ -14,21 +17,40 @@ layout(binding = 0) uniform usampler3D u_volume;  // palette indices, 0 = empty
 layout(binding = 1) uniform sampler1D u_palette;
 uniform vec3 u_block_colour;  // a coarse block over empty voxels has no palette colour
 
+#ifdef SURFACE_BOXES
+flat in ivec3 v_cell_min;
+flat in ivec3 v_cell_max;
+flat in ivec3 v_cell_node;  // node, level, filled
+#endif
+
 void main() {
+#ifdef SURFACE_BOXES
+  const ivec3 lo = v_cell_min, hi = v_cell_max;  // the ray enters the hull through this cell
+#else
+  const ivec3 lo = ivec3(0), hi = u_dims;
+#endif
   Ray r = object_ray();
   float t_enter, t_exit;
   int axis;
-  if (!intersect_box(r, vec3(0.0), vec3(u_dims), t_enter, t_exit, axis)) discard;
+  if (!intersect_box(r, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
   bool started_inside = t_enter < 0.0;
   float t = max(t_enter, 0.0);
-  ivec3 v = clamp(ivec3(floor(r.o + r.d * t)), ivec3(0), u_dims - 1);
+  ivec3 v = clamp(ivec3(floor(r.o + r.d * t)), lo, hi - 1);
   RayWalk w = ray_walk(r);
 #ifdef USE_OCTREE
   OctWalk ow = oct_walk();
 #endif
   int steps = 0;
   bool hit = false;
+#ifdef SURFACE_BOXES
+  if (v_cell_node.z != 0) {  // a whole leaf: filled where the ray enters it
+    steps = 1;
+    hit = true;
+  }
+  while (!hit && steps < u_max_steps && inside_dims(v)) {
+#else
   while (steps < u_max_steps && inside_dims(v)) {
+#endif
 #ifdef USE_OCTREE
     // The voxels of the brick in registers are bit tests, walked in a loop of their own so that
     // the lookup below (node reads, run for all lanes of a SIMD group) is paid once per brick.

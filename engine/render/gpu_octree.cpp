@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include <glm/vector_relational.hpp>
+
 #include "gl.hpp"
 #include "rubble/core/assert.hpp"
 
@@ -51,6 +53,8 @@ GpuOctree& GpuOctree::operator=(GpuOctree&& other) noexcept {
     uses_bricks_ = other.uses_bricks_;
     root_filled_ = other.root_filled_;
     uploaded_bytes_ = other.uploaded_bytes_;
+    surface_boxes_ = std::move(other.surface_boxes_);
+    surface_level_ = other.surface_level_;
   }
   return *this;
 }
@@ -62,6 +66,77 @@ void GpuOctree::take_header(const octree::Octree& tree) {
   root_subdivided_ = tree.root_subdivided;
   uses_bricks_ = tree.uses_bricks();
   root_filled_ = tree.root_filled;
+  take_surface_boxes(tree);
+}
+
+void GpuOctree::take_surface_boxes(const octree::Octree& tree) {
+  surface_boxes_.clear();
+  // The deepest level whose nodes are all there with their children's masks: a progressive
+  // build has levels 0..ready_level; nodes at the tree's depth are leaves.
+  int present = std::min(tree.depth, tree.node_levels - 1);
+  if (!tree.complete) present = std::min(present, tree.ready_level);
+  surface_level_ = std::min(tree.max_level - kSurfaceBoxLog2, present);
+  if (!tree.root_subdivided || surface_level_ < 1 || tree.nodes.empty()) {
+    surface_level_ = 0;
+    return;
+  }
+  struct Item {
+    std::uint32_t node;
+    glm::ivec3 min;
+    int level;
+  };
+  std::vector<Item> todo{{0u, glm::ivec3(0), 0}};
+  while (!todo.empty()) {
+    const Item it = todo.back();
+    todo.pop_back();
+    const octree::Node& n = tree.nodes[it.node];
+    const int child_log2 = tree.max_level - it.level - 1;
+    int rank = 0;
+    for (int c = 0; c < 8; ++c) {
+      if ((n.child_mask & (1u << c)) == 0) continue;
+      const std::uint32_t child = n.first_child + static_cast<std::uint32_t>(rank++);
+      const glm::ivec3 cmin = it.min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * (1 << child_log2);
+      if (glm::any(glm::greaterThanEqual(cmin, tree.dims))) continue;  // holds no voxel
+      const bool leaf = (n.leaf_mask & (1u << c)) != 0 || it.level + 1 >= tree.depth;
+      if (leaf || it.level + 1 == surface_level_)
+        surface_boxes_.push_back({cmin, child_log2, child, it.level + 1, leaf});
+      else
+        todo.push_back({child, cmin, it.level + 1});
+    }
+  }
+  // The hull faces: a face is kept unless every cell of the box level across it is occupied.
+  const int n = 1 << surface_level_;
+  const int cell_log2 = tree.max_level - surface_level_;
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(n) * n * n, 0);
+  auto at = [&](glm::ivec3 c) { return (static_cast<std::size_t>(c.z) * n + c.y) * n + c.x; };
+  for (const SurfaceBox& b : surface_boxes_) {
+    const glm::ivec3 lo = b.min >> cell_log2;
+    const int k = 1 << (b.size_log2 - cell_log2);
+    for (int z = 0; z < k; ++z)
+      for (int y = 0; y < k; ++y)
+        for (int x = 0; x < k; ++x) occupied[at(lo + glm::ivec3(x, y, z))] = 1;
+  }
+  for (SurfaceBox& b : surface_boxes_) {
+    const glm::ivec3 lo = b.min >> cell_log2;
+    const int k = 1 << (b.size_log2 - cell_log2);
+    b.faces = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        const int across = side == 0 ? lo[axis] - 1 : lo[axis] + k;
+        bool covered = across >= 0 && across < n;
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        for (int i = 0; covered && i < k; ++i)
+          for (int j = 0; covered && j < k; ++j) {
+            glm::ivec3 c = lo;
+            c[axis] = across;
+            c[u] += i;
+            c[w] += j;
+            covered = occupied[at(c)] != 0;
+          }
+        if (!covered) b.faces = static_cast<std::uint8_t>(b.faces | (1u << (2 * axis + side)));
+      }
+  }
+  std::erase_if(surface_boxes_, [](const SurfaceBox& b) { return b.faces == 0; });
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {

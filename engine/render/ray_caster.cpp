@@ -3,9 +3,12 @@
 #include <algorithm>
 
 #include <utility>
+#include <vector>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "gl.hpp"
 #include "rubble/render/gpu_octree.hpp"
@@ -40,33 +43,43 @@ Result<RayCaster> RayCaster::create() {
   RayCaster rc;
   // The proxy box is generated from gl_VertexID; core profile still needs a bound VAO.
   glCreateVertexArrays(1, &rc.vao_);
+  glCreateBuffers(1, &rc.box_buffer_);
   return rc;
 }
 
 RayCaster::~RayCaster() {
   if (vao_ != 0) glDeleteVertexArrays(1, &vao_);
+  if (box_buffer_ != 0) glDeleteBuffers(1, &box_buffer_);
 }
 
 RayCaster::RayCaster(RayCaster&& other) noexcept
-    : vao_(std::exchange(other.vao_, 0u)), programs_(std::move(other.programs_)) {}
+    : vao_(std::exchange(other.vao_, 0u)),
+      box_buffer_(std::exchange(other.box_buffer_, 0u)),
+      box_buffer_bytes_(std::exchange(other.box_buffer_bytes_, 0u)),
+      programs_(std::move(other.programs_)) {}
 
 RayCaster& RayCaster::operator=(RayCaster&& other) noexcept {
   if (this != &other) {
     if (vao_ != 0) glDeleteVertexArrays(1, &vao_);
+    if (box_buffer_ != 0) glDeleteBuffers(1, &box_buffer_);
     vao_ = std::exchange(other.vao_, 0u);
+    box_buffer_ = std::exchange(other.box_buffer_, 0u);
+    box_buffer_bytes_ = std::exchange(other.box_buffer_bytes_, 0u);
     programs_ = std::move(other.programs_);
   }
   return *this;
 }
 
-Result<ShaderProgram*> RayCaster::program(RenderMode mode, Traversal traversal) {
-  const auto key = std::make_pair(static_cast<int>(mode), static_cast<int>(traversal));
+Result<ShaderProgram*> RayCaster::program(RenderMode mode, Traversal traversal, bool surface_boxes) {
+  const auto key = std::make_pair(static_cast<int>(mode), static_cast<int>(traversal) * 2 + (surface_boxes ? 1 : 0));
   auto it = programs_.find(key);
   if (it != programs_.end()) return &it->second;
   const char* fragment = mode == RenderMode::Solid ? "solid.frag" : mode == RenderMode::Volume ? "volume.frag" : "iso.frag";
   std::vector<std::string> defines;
   if (traversal == Traversal::Octree) defines.emplace_back("USE_OCTREE 1");
-  RUBBLE_TRY(ShaderProgram built, ShaderProgram::build("proxy_box.vert", fragment, defines));
+  if (surface_boxes) defines.emplace_back("SURFACE_BOXES 1");
+  RUBBLE_TRY(ShaderProgram built,
+             ShaderProgram::build(surface_boxes ? "surface_boxes.vert" : "proxy_box.vert", fragment, defines));
   return &programs_.emplace(key, std::move(built)).first->second;
 }
 
@@ -74,15 +87,38 @@ std::vector<std::string> RayCaster::program_names() const {
   std::vector<std::string> names;
   for (const auto& [key, program] : programs_)
     names.push_back(std::string(render_mode_name(static_cast<RenderMode>(key.first))) + "/" +
-                    (static_cast<Traversal>(key.second) == Traversal::Octree ? "octree" : "bruteforce"));
+                    traversal_name(static_cast<Traversal>(key.second / 2)) + ((key.second & 1) != 0 ? "+boxes" : ""));
   return names;
 }
 
 Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
   auto p = program(mode, traversal);
   if (!p) return p.error();
+  if (mode == RenderMode::Solid && traversal == Traversal::Octree) {
+    auto boxes = program(mode, traversal, true);
+    if (!boxes) return boxes.error();
+  }
   return success();
 }
+
+namespace {
+
+// Whether `object` is drawn as its surface boxes this frame: it has them, it is published
+// below the box level, and the camera is well outside its box (no box face is behind the eye
+// or cut by the near plane, where the proxy box's back faces are still right).
+bool use_surface_boxes(const RenderObject& o, const Camera& camera, const RenderSettings& settings,
+                       glm::vec3 eye_voxel) {
+  const GpuOctree& t = *o.octree;
+  if (t.surface_boxes().empty() || std::min(settings.draw_level, o.draw_level) <= t.surface_level()) return false;
+  const float voxel = std::min({glm::length(glm::vec3(o.model[0])), glm::length(glm::vec3(o.model[1])),
+                                glm::length(glm::vec3(o.model[2]))});
+  if (!(voxel > 0.0f)) return false;
+  const float margin = 4.0f * camera.near_plane / voxel + 1.0f;
+  const glm::vec3 lo(-margin), hi = glm::vec3(t.dims()) + margin;
+  return glm::any(glm::lessThan(eye_voxel, lo)) || glm::any(glm::greaterThan(eye_voxel, hi));
+}
+
+}  // namespace
 
 Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
                                const RenderSettings& settings) {
@@ -98,48 +134,115 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   }
   RUBBLE_TRY(ShaderProgram* prog, program(settings.mode, settings.traversal));
 
+  // Surface boxes: which objects get them, nearest object first and each object's boxes
+  // nearest first (by centre), all in one buffer: (min, size_log2), (node, level, filled, 0).
+  struct BoxDraw {
+    std::size_t object;
+    int first, count;      // its boxes in the buffer
+    float distance2;           // of its centre from the eye
+    glm::vec3 eye_voxel;
+  };
+  std::vector<BoxDraw> box_draws;
+  std::vector<bool> boxed(objects.size(), false);
+  ShaderProgram* box_prog = nullptr;
+  if (settings.surface_boxes && settings.mode == RenderMode::Solid && settings.traversal == Traversal::Octree) {
+    std::vector<glm::ivec4> staging;
+    std::vector<std::pair<float, std::uint32_t>> order;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const RenderObject& o = objects[i];
+      const glm::vec3 eye = glm::vec3(glm::inverse(o.model) * glm::vec4(camera.eye, 1.0f));
+      if (!use_surface_boxes(o, camera, settings, eye)) continue;
+      const std::vector<SurfaceBox>& boxes = o.octree->surface_boxes();
+      order.clear();
+      for (std::uint32_t b = 0; b < boxes.size(); ++b) {
+        const glm::vec3 d = glm::vec3(boxes[b].min) + 0.5f * float(1 << boxes[b].size_log2) - eye;
+        order.emplace_back(glm::dot(d, d), b);
+      }
+      std::sort(order.begin(), order.end());
+      const int first = static_cast<int>(staging.size() / 2);
+      for (const auto& [d2, b] : order) {
+        const SurfaceBox& sb = boxes[b];
+        staging.emplace_back(sb.min, sb.size_log2);
+        staging.emplace_back(static_cast<int>(sb.node), sb.level, sb.filled ? 1 : 0, static_cast<int>(sb.faces));
+      }
+      const glm::vec3 centre = glm::vec3(o.model * glm::vec4(0.5f * glm::vec3(o.octree->dims()), 1.0f)) - camera.eye;
+      box_draws.push_back({i, first, static_cast<int>(boxes.size()), glm::dot(centre, centre), eye});
+      boxed[i] = true;
+    }
+    if (!box_draws.empty()) {
+      RUBBLE_TRY(box_prog, program(settings.mode, settings.traversal, true));
+      std::sort(box_draws.begin(), box_draws.end(),
+                [](const BoxDraw& a, const BoxDraw& b) { return a.distance2 < b.distance2; });
+      const std::size_t bytes = staging.size() * sizeof(glm::ivec4);
+      if (bytes > box_buffer_bytes_) {
+        box_buffer_bytes_ = std::max(bytes, 2 * box_buffer_bytes_);
+        glNamedBufferData(box_buffer_, static_cast<GLsizeiptr>(box_buffer_bytes_), nullptr, GL_STREAM_DRAW);
+      }
+      glNamedBufferSubData(box_buffer_, 0, static_cast<GLsizeiptr>(bytes), staging.data());
+    }
+  }
+
   target.bind_and_clear(settings.background);
   const float aspect = float(target.width()) / float(target.height());
   const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
-  glCullFace(GL_FRONT);  // back faces only: correct with the camera inside the box
   glDisable(GL_BLEND);
   glBindVertexArray(vao_);
-  prog->use();
-  prog->set("u_view_proj", view_proj);
-  prog->set("u_camera_world", camera.eye);
-  prog->set("u_max_steps", settings.max_steps);
-  prog->set("u_light_dir", glm::normalize(settings.light_dir));
-  prog->set("u_ambient", settings.ambient);
-  prog->set("u_background", settings.background);
-  prog->set("u_step", settings.step);
-  prog->set("u_iso", settings.iso_value);
-  prog->set("u_iso_colour", settings.iso_colour);
-  prog->set("u_block_colour", settings.block_colour);
   glBindImageTexture(0, target.step_texture(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  for (const RenderObject& o : objects) {
-    prog->set("u_model", o.model);
-    prog->set("u_inv_model", glm::inverse(o.model));
-    prog->set("u_normal_matrix", glm::inverseTranspose(glm::mat3(o.model)));
-    prog->set("u_dims", o.volume->dims());
-    prog->set("u_window_lo", o.volume->window_lo());
-    prog->set("u_window_hi", o.volume->window_hi());
+  auto use = [&](ShaderProgram* p) {
+    p->use();
+    p->set("u_view_proj", view_proj);
+    p->set("u_camera_world", camera.eye);
+    p->set("u_max_steps", settings.max_steps);
+    p->set("u_light_dir", glm::normalize(settings.light_dir));
+    p->set("u_ambient", settings.ambient);
+    p->set("u_background", settings.background);
+    p->set("u_step", settings.step);
+    p->set("u_iso", settings.iso_value);
+    p->set("u_iso_colour", settings.iso_colour);
+    p->set("u_block_colour", settings.block_colour);
+  };
+  auto set_object = [&](ShaderProgram* p, const RenderObject& o) {
+    p->set("u_model", o.model);
+    p->set("u_inv_model", glm::inverse(o.model));
+    p->set("u_normal_matrix", glm::inverseTranspose(glm::mat3(o.model)));
+    p->set("u_dims", o.volume->dims());
+    p->set("u_window_lo", o.volume->window_lo());
+    p->set("u_window_hi", o.volume->window_hi());
     glBindTextureUnit(0, o.volume->volume_texture());
     glBindTextureUnit(1, o.volume->lookup_texture());
     if (settings.traversal == Traversal::Octree) {
       const GpuOctree& t = *o.octree;
       RUBBLE_ASSERT(t.dims() == o.volume->dims(), "octree and volume of an object differ in dims");
-      prog->set("u_oct_max_level", t.max_level());
-      prog->set("u_oct_depth", t.depth());
-      prog->set("u_oct_draw_level", std::min(settings.draw_level, o.draw_level));
-      prog->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
-      prog->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
-      prog->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
+      p->set("u_oct_max_level", t.max_level());
+      p->set("u_oct_depth", t.depth());
+      p->set("u_oct_draw_level", std::min(settings.draw_level, o.draw_level));
+      p->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
+      p->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
+      p->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());
     }
+  };
+  if (box_prog != nullptr) {
+    // surface_boxes.vert emits only the hull faces towards the eye: no culling.
+    glDisable(GL_CULL_FACE);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, box_buffer_);
+    use(box_prog);
+    for (const BoxDraw& d : box_draws) {
+      set_object(box_prog, objects[d.object]);
+      box_prog->set("u_eye_voxel", d.eye_voxel);
+      glDrawArrays(GL_TRIANGLES, 18 * d.first, 18 * d.count);
+    }
+    glEnable(GL_CULL_FACE);
+  }
+  glCullFace(GL_FRONT);  // back faces only: correct with the camera inside the box
+  use(prog);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (boxed[i]) continue;
+    set_object(prog, objects[i]);
     glDrawArrays(GL_TRIANGLES, 0, 36);
   }
   // The step image is read back with glGetTextureImage after the draws.

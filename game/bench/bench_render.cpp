@@ -1,9 +1,11 @@
 // `rubble bench render --json OUT`: the ray casters on fixed camera paths around a 64^3 and a
-// 256^3 solid object, the real brain volume in volume and isosurface modes, and a scene of 100
-// props. Per case: octree, brute-force and CPU ray caster time per frame, their speed-up, the
-// octree image's RMSE against the brute-force image, and steps per ray. GPU times are
-// glFinish-fenced CPU times on software renderers and timer queries on hardware; the JSON says
-// which (`timing_method`).
+// 256^3 solid object, the real brain volume in volume and isosurface modes, a scene of 100
+// props and the courtyard scene. Per case: octree, brute-force and CPU ray caster time per
+// frame, their speed-up, the octree image's RMSE against the brute-force image, and steps per
+// ray; solid cases also the octree caster with rays that start at the surface (surface boxes
+// instead of the proxy box), its time, its speed against the proxy-box caster and its RMSE.
+// GPU times are glFinish-fenced CPU times on software renderers and timer queries on hardware;
+// the JSON says which (`timing_method`).
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +21,8 @@
 #include "json_file.hpp"
 #include "options.hpp"
 #include "render_results.hpp"
+#include "scene.hpp"
+#include "static_objects.hpp"
 #include "volume_files.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/rng.hpp"
@@ -46,6 +50,7 @@ struct BenchOptions {
   bool one_size = false;  // --width or --height given
   int frames = 4;
   bool skip_cpu = false;
+  std::vector<std::string> only;  // --cases: just these (all when empty)
   std::string data_dir;  // empty: default_data_dir()
 };
 
@@ -136,6 +141,12 @@ struct BenchCase {
   std::vector<std::size_t> object_volume;  // object i draws volume object_volume[i]
   std::vector<glm::mat4> models;
   float scene_radius = 1.0f;
+  // The camera path: an orbit about `target` at `camera_distance` (0: twice the radius),
+  // starting at `azimuth` and rising and falling by 10 degrees about `elevation`.
+  glm::vec3 target{0.0f};
+  float camera_distance = 0.0f;
+  float azimuth = 20.0f, elevation = 20.0f;
+  bool cpu = true;  // also draw it with the CPU ray caster (unless --no-cpu)
 };
 
 double mean(const std::vector<double>& v) {
@@ -174,33 +185,45 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
   s.step = bc.mode == render::RenderMode::Solid ? 0.5f : 1.0f;
   render::RenderTarget target(size.x, size.y);
   render::GpuTimer timer(method);
-  std::vector<double> t_oct, t_brute, t_cpu, rmse, st_oct, st_brute, st_cpu, ns_oct, ns_brute;
-  for (render::Traversal tr : {render::Traversal::BruteForce, render::Traversal::Octree}) {
-    s.traversal = tr;
-    // Compile and first-touch outside the timing.
-    if (auto ok = caster.render(target, render::Camera{}, objects, s); !ok) return ok.error();
+  std::vector<double> t_oct, t_brute, t_surface, t_cpu, rmse, surface_rmse, st_oct, st_brute, st_surface, st_cpu, ns_oct,
+      ns_brute;
+  // Solid cases also draw the octree caster with rays that start at the surface (surface
+  // boxes); the octree caster proper is the default, every object's proxy box.
+  const bool solid = bc.mode == render::RenderMode::Solid;
+  const float distance = bc.camera_distance > 0.0f ? bc.camera_distance : 2.0f * bc.scene_radius;
+  auto camera_at = [&](int f) {
+    const float az = 360.0f * float(f) / float(o.frames) + bc.azimuth;
+    return render::Camera::orbit(bc.target, bc.scene_radius, az, bc.elevation + 10.0f * std::sin(float(f)), distance);
+  };
+  // Compile and first-touch outside the timing, from the first camera (so that every variant a
+  // frame draws is built and llvmpipe has compiled it for this state).
+  for (int k = 0; k < (solid ? 3 : 2); ++k) {
+    s.traversal = k == 1 ? render::Traversal::BruteForce : render::Traversal::Octree;
+    s.surface_boxes = k == 2;
+    if (auto ok = caster.render(target, camera_at(0), objects, s); !ok) return ok.error();
   }
   for (int f = 0; f < o.frames; ++f) {
-    const float az = 360.0f * float(f) / float(o.frames) + 20.0f;
-    const render::Camera camera =
-        render::Camera::orbit(glm::vec3(0.0f), bc.scene_radius, az, 20.0f + 10.0f * std::sin(float(f)), 2.0f * bc.scene_radius);
-    render::Image images[2];
-    for (int k = 0; k < 2; ++k) {
-      s.traversal = k == 0 ? render::Traversal::Octree : render::Traversal::BruteForce;
+    const render::Camera camera = camera_at(f);
+    render::Image images[3];
+    for (int k = 0; k < (solid ? 3 : 2); ++k) {
+      s.traversal = k == 1 ? render::Traversal::BruteForce : render::Traversal::Octree;
+      s.surface_boxes = k == 2;
       timer.begin();
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const double ms = timer.end_ms();
-      (k == 0 ? t_oct : t_brute).push_back(ms);
+      (k == 0 ? t_oct : k == 1 ? t_brute : t_surface).push_back(ms);
       images[k] = target.read_color();
       const render::StepStats st = target.step_stats(static_cast<std::uint32_t>(s.max_steps));
-      (k == 0 ? st_oct : st_brute).push_back(st.mean);
-      // The whole draw over all its steps: fixed costs (clear, fence, shading) included.
+      (k == 0 ? st_oct : k == 1 ? st_brute : st_surface).push_back(st.mean);
+      // The whole draw over all its steps: fixed costs (clear, fence, shading the hit) included.
       const double all_steps = st.mean * double(st.rays);
-      (k == 0 ? ns_oct : ns_brute).push_back(all_steps > 0 ? ms * 1e6 / all_steps : 0.0);
+      if (k < 2) (k == 0 ? ns_oct : ns_brute).push_back(all_steps > 0 ? ms * 1e6 / all_steps : 0.0);
     }
+    s.surface_boxes = false;
     rmse.push_back(render::compare_images(images[0], images[1]).rmse);
+    if (solid) surface_rmse.push_back(render::compare_images(images[2], images[1]).rmse);
     render::Image cpu_image;
-    if (!bc.scalar && !o.skip_cpu) {
+    if (!bc.scalar && bc.cpu && !o.skip_cpu) {
       render::StepStats cpu_steps;
       const std::int64_t start = now_ns();
       cpu_image = render::cpu_render_solid(camera, size.x, size.y, cpu_objects, s, 0, &cpu_steps);
@@ -213,6 +236,7 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
       // A picture that cannot be written fails the run (exit 1 with the file and the reason).
       RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_octree.png"), images[0]));
       RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_bruteforce.png"), images[1]));
+      if (solid) RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_surface.png"), images[2]));
       if (!cpu_image.rgba.empty()) RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_cpu.png"), cpu_image));
     }
   }
@@ -231,6 +255,12 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
   r.steps_per_ray.bruteforce = mean(st_brute);
   r.ns_per_step.octree = mean(ns_oct);
   r.ns_per_step.bruteforce = mean(ns_brute);
+  if (!t_surface.empty()) {
+    r.surface_ms = mean(t_surface);
+    r.surface_vs_proxy = *r.surface_ms > 0 ? r.octree_ms / *r.surface_ms : 0.0;
+    r.surface_rmse = mean(surface_rmse);
+    r.steps_per_ray.surface = mean(st_surface);
+  }
   if (!t_cpu.empty()) {
     r.cpu_ms = mean(t_cpu);
     r.steps_per_ray.cpu = mean(st_cpu);
@@ -305,6 +335,24 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
   }
   props.scene_radius = 5.0f * pitch * 1.3f;
   cases.push_back(std::move(props));
+
+  // The courtyard scene as the game places it (many objects, boxes that overlap), orbited from
+  // its own camera; no CPU caster (the GPU casters are what it compares).
+  RUBBLE_TRY(Scene courtyard, make_scene("courtyard", data));
+  BenchCase yard;
+  yard.name = "courtyard";
+  yard.cpu = false;
+  for (SceneObject& obj : courtyard.objects) {
+    yard.object_volume.push_back(yard.materials.size());
+    yard.models.push_back(placed_model(obj));
+    yard.materials.push_back(std::move(obj.volume));
+  }
+  yard.target = courtyard.camera.target;
+  yard.scene_radius = courtyard.camera.radius;
+  yard.camera_distance = courtyard.camera.distance * courtyard.camera.radius;
+  yard.azimuth = courtyard.camera.azimuth_degrees;
+  yard.elevation = courtyard.camera.elevation_degrees;
+  cases.push_back(std::move(yard));
   return cases;
 }
 
@@ -313,16 +361,18 @@ std::string cell(const std::optional<double>& v) { return v ? str(*v).substr(0, 
 
 void print_header(const RenderBenchResult& r) {
   std::printf("renderer: %s; GPU times: %s; %d frames per case\n", r.renderer.c_str(), r.timing_method.c_str(), r.frames);
-  std::printf("%-15s %-7s %-8s %10s %14s %9s %8s %8s %13s %13s %9s %8s %8s\n", "case", "mode", "size", "octree_ms",
-              "bruteforce_ms", "cpu_ms", "speedup", "rmse", "steps_octree", "steps_brute", "steps_cpu", "ns_oct", "ns_brute");
+  std::printf("%-15s %-7s %-8s %10s %14s %9s %8s %8s %9s %8s %13s %13s %9s %8s %8s\n", "case", "mode", "size",
+              "octree_ms", "bruteforce_ms", "cpu_ms", "speedup", "rmse", "surf_ms", "x_proxy", "steps_octree",
+              "steps_brute", "steps_cpu", "ns_oct", "ns_brute");
 }
 
 void print_case(const RenderCaseRow& c) {
   const std::string size = std::to_string(c.width) + "x" + std::to_string(c.height);
-  std::printf("%-15s %-7s %-8s %10.2f %14.2f %9s %8.2f %8.3f %13.2f %13.2f %9s %8.2f %8.2f\n", c.name.c_str(),
+  std::printf("%-15s %-7s %-8s %10.2f %14.2f %9s %8.2f %8.4f %9s %8s %13.2f %13.2f %9s %8.2f %8.2f\n", c.name.c_str(),
               c.mode.c_str(), size.c_str(), c.octree_ms, c.bruteforce_ms, cell(c.cpu_ms).c_str(), c.speedup,
-              c.image_rmse, c.steps_per_ray.octree, c.steps_per_ray.bruteforce, cell(c.steps_per_ray.cpu).c_str(),
-              c.ns_per_step.octree, c.ns_per_step.bruteforce);
+              c.image_rmse, cell(c.surface_ms).c_str(), cell(c.surface_vs_proxy).c_str(), c.steps_per_ray.octree,
+              c.steps_per_ray.bruteforce, cell(c.steps_per_ray.cpu).c_str(), c.ns_per_step.octree,
+              c.ns_per_step.bruteforce);
   std::fflush(stdout);
 }
 
@@ -363,7 +413,13 @@ int run_bench(const BenchOptions& o) {
   result.sizes = sizes;
   result.frames = o.frames;
   print_header(result);
-  for (const BenchCase& bc : cases.value())
+  for (const std::string& name : o.only)
+    if (std::none_of(cases->begin(), cases->end(), [&](const BenchCase& bc) { return bc.name == name; })) {
+      std::fprintf(stderr, "rubble bench render: --cases: no case named '%s'\n", name.c_str());
+      return 1;
+    }
+  for (const BenchCase& bc : cases.value()) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), bc.name) == o.only.end()) continue;
     for (glm::ivec2 size : sizes) {
       auto r = run_case(bc, o, size, caster.value(), method);
       if (!r) {
@@ -373,6 +429,7 @@ int run_bench(const BenchOptions& o) {
       result.cases.push_back(std::move(r.value()));
       print_case(result.cases.back());
     }
+  }
   if (!o.json_path.empty()) {
     if (auto ok = write_json_file(o.json_path, to_json(result)); !ok) {
       std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
@@ -399,6 +456,7 @@ void register_bench_render_command(CLI::App& bench) {
       ->excludes(height);
   cmd->add_option("--frames", opt->frames, "camera positions per case")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--no-cpu", opt->skip_cpu, "skip the CPU ray caster");
+  cmd->add_option("--cases", opt->only, "only these cases (names as in the table), comma-separated")->delimiter(',');
   add_data_option(cmd, opt->data_dir);
   cmd->callback([opt, width, height] {
     opt->one_size = width->count() > 0 || height->count() > 0;

@@ -17,7 +17,8 @@ namespace rubble::game {
 // Mean ray-marching steps per ray that entered a box, per renderer.
 struct RenderStepsPerRay {
   double octree = 0.0, bruteforce = 0.0;
-  std::optional<double> cpu;  // as cpu_ms
+  std::optional<double> cpu;    // as cpu_ms
+  std::optional<double> surface;  // as surface_ms (summed over a pixel's hull fragments)
 };
 
 // Draw time per step (ns): the draw's time over all its rays' steps, so it includes the fixed
@@ -36,6 +37,10 @@ struct RenderCaseRow {
   std::optional<double> cpu_ms;  // solid cases without --no-cpu
   double speedup = 0.0;          // bruteforce_ms / octree_ms
   double image_rmse = 0.0;       // octree against brute-force frames
+  // Solid cases: the octree caster with rays that start at the surface (RenderSettings::
+  // surface_boxes on; octree_ms is the proxy-box caster, the default), its speed against the
+  // proxy-box caster (octree_ms / surface_ms) and its RMSE against brute force.
+  std::optional<double> surface_ms, surface_vs_proxy, surface_rmse;
   RenderStepsPerRay steps_per_ray;
   RenderNsPerStep ns_per_step;
 };
@@ -68,9 +73,13 @@ inline nlohmann::json to_json(const RenderBenchResult& r) {
                             {"octree_ms", c.octree_ms}, {"bruteforce_ms", c.bruteforce_ms},
                             {"cpu_ms", optional_json(c.cpu_ms)}, {"speedup", c.speedup},
                             {"image_rmse", c.image_rmse},
+                            {"surface_ms", optional_json(c.surface_ms)},
+                            {"surface_vs_proxy", optional_json(c.surface_vs_proxy)},
+                            {"surface_rmse", optional_json(c.surface_rmse)},
                             {"steps_per_ray", {{"octree", c.steps_per_ray.octree},
                                                {"bruteforce", c.steps_per_ray.bruteforce},
-                                               {"cpu", optional_json(c.steps_per_ray.cpu)}}},
+                                               {"cpu", optional_json(c.steps_per_ray.cpu)},
+                                               {"surface", optional_json(c.steps_per_ray.surface)}}},
                             {"ns_per_step", {{"octree", c.ns_per_step.octree},
                                              {"bruteforce", c.ns_per_step.bruteforce}}}});
   return out;

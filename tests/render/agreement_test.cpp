@@ -1,6 +1,8 @@
 // The octree ray caster, the brute-force marcher and the CPU ray caster draw the same picture
 // (within the golden tolerance), and the octree takes fewer steps where there is empty space.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
@@ -61,6 +63,42 @@ TEST(Agreement, SolidTestdataModels) {
     ASSERT_TRUE(file.ok()) << file.error().message;
     expect_solid_agreement(file->material(0, name), name);
   }
+}
+
+// Rays that start at the surface (RenderSettings::surface_boxes): the same picture as the
+// proxy-box caster and as brute force, for rotated objects whose boxes overlap and for a
+// camera close enough that an object falls back to its proxy box; the box variant is built.
+TEST(Agreement, SurfaceBoxesMatchProxyBoxesAndBruteForce) {
+  gl();
+  auto file = voxel::load_vox(testdata_dir() / "vox" / "chr_knight.vox");
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  const voxel::MaterialVolume m = file->material(0, "chr_knight.vox");
+  const auto vol = render::GpuVolume::from_material(m);
+  const render::GpuOctree gpu_tree(solid_octree(m));
+  ASSERT_FALSE(gpu_tree.surface_boxes().empty());
+  const glm::ivec3 dims = m.indices.dims();
+  const std::vector<glm::mat4> models = {
+      render::object_model(dims, glm::vec3(1), glm::vec3(0.0f)),
+      render::object_model(dims, glm::vec3(1), glm::vec3(30.0f, 60.0f, 0.0f), glm::vec3(6.0f, 2.0f, -4.0f)),
+      render::object_model(dims, glm::vec3(1), glm::vec3(0.0f, 135.0f, 20.0f), glm::vec3(-7.0f, -3.0f, 5.0f))};
+  for (float distance : {2.5f, 0.6f}) {
+    const auto camera = orbit_camera(dims, 35.0f, 20.0f, distance);
+    RenderSettings s = settings(RenderMode::Solid, Traversal::Octree);
+    s.surface_boxes = true;
+    const auto boxes = render_gpu(vol, &gpu_tree, models, camera, s);
+    s.surface_boxes = false;
+    const auto proxy = render_gpu(vol, &gpu_tree, models, camera, s);
+    const auto brute = render_gpu(vol, nullptr, models, camera, settings(RenderMode::Solid, Traversal::BruteForce));
+    const double vs_proxy = render::compare_images(boxes.image, proxy.image).rmse;
+    const double vs_brute = render::compare_images(boxes.image, brute.image).rmse;
+    EXPECT_LE(vs_proxy, 0.5) << "distance " << distance;
+    EXPECT_LE(vs_brute, 0.5) << "distance " << distance;
+    EXPECT_GT(covered_pixels(boxes.image, s), 1000u);
+    std::printf("distance %.1f radii: surface boxes vs proxy RMSE %.4f, vs brute %.4f; steps/ray boxes %.2f proxy %.2f\n",
+                distance, vs_proxy, vs_brute, boxes.steps.mean, proxy.steps.mean);
+  }
+  const auto names = caster().program_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "solid/octree+boxes"), names.end());
 }
 
 // While only coarse levels are published, each node is drawn as a block: every pixel the full

@@ -10,6 +10,19 @@
 
 namespace rubble::render {
 
+// A cell of the surface-box caster (ray_caster.hpp): a node of the box level that exists, or
+// a whole (leaf) node above it. Only its faces on the hull of these cells are rasterised (a
+// face is left out where the cells across it are all occupied): a ray starts where it enters
+// the hull.
+struct SurfaceBox {
+  glm::ivec3 min{0};
+  int size_log2 = 0;       // the cell's side as log2 voxels (it may stick out of the volume)
+  std::uint32_t node = 0;  // its node in the node buffer (lookups restart there)
+  int level = 0;           // the node's level
+  bool filled = false;     // a leaf: filled wherever a ray enters it
+  std::uint8_t faces = 0;  // bit 2 * axis + (max side ? 1 : 0): the face is on the hull
+};
+
 class GpuOctree {
  public:
   GpuOctree() = default;
@@ -42,10 +55,17 @@ class GpuOctree {
   bool root_filled() const { return root_filled_; }
   glm::ivec3 dims() const { return dims_; }
   std::uint64_t uploaded_bytes() const { return uploaded_bytes_; }
+  // The cells of the surface-box level (the level whose cells have kSurfaceBoxLog2 voxels a
+  // side, or the deepest present level if shallower), taken from the tree at each upload or
+  // update; empty when the root is not subdivided or no level below it is present.
+  static constexpr int kSurfaceBoxLog2 = 3;
+  const std::vector<SurfaceBox>& surface_boxes() const { return surface_boxes_; }
+  int surface_level() const { return surface_level_; }
 
  private:
   void release();
   void take_header(const octree::Octree& tree);
+  void take_surface_boxes(const octree::Octree& tree);
   std::uint32_t node_buffer_ = 0;
   std::uint32_t brick_buffer_ = 0;
   std::size_t node_capacity_ = 0;   // bytes
@@ -57,6 +77,8 @@ class GpuOctree {
   bool uses_bricks_ = false;
   bool root_filled_ = false;
   std::uint64_t uploaded_bytes_ = 0;
+  std::vector<SurfaceBox> surface_boxes_;
+  int surface_level_ = 0;
 };
 
 }  // namespace rubble::render

@@ -40,6 +40,14 @@ struct RenderSettings {
   glm::vec4 background{0.08f, 0.09f, 0.11f, 1.0f};
   glm::vec3 iso_colour{0.85f, 0.8f, 0.7f};
   glm::vec3 block_colour{0.6f, 0.6f, 0.6f};
+  // Solid octree: rays start at the surface. Each object is drawn as the hull of its surface
+  // boxes (GpuOctree::surface_boxes: coarse cells that hold voxels; their faces towards the
+  // eye that no occupied cell covers, nearest first) instead of its proxy box, and its rays
+  // start where they enter that hull. Objects the camera is inside or next to, and objects
+  // published only down to the box level, still get the proxy box. Off by default: on
+  // llvmpipe it measured slower than the proxy box (docs/render.md, "Rays that start at the
+  // surface"); bench render draws both.
+  bool surface_boxes = false;
 };
 
 // One object: its volume, its octree (needed for Traversal::Octree) and its placement.
@@ -79,9 +87,11 @@ class RayCaster {
 
  private:
   RayCaster() = default;
-  Result<ShaderProgram*> program(RenderMode mode, Traversal traversal);
+  Result<ShaderProgram*> program(RenderMode mode, Traversal traversal, bool surface_boxes = false);
   std::uint32_t vao_ = 0;
-  std::map<std::pair<int, int>, ShaderProgram> programs_;
+  std::uint32_t box_buffer_ = 0;         // this frame's surface boxes, object after object
+  std::size_t box_buffer_bytes_ = 0;
+  std::map<std::pair<int, int>, ShaderProgram> programs_;  // (mode, traversal * 2 + boxes)
 };
 
 }  // namespace rubble::render
