@@ -94,10 +94,6 @@ std::vector<std::string> RayCaster::program_names() const {
 Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
   auto p = program(mode, traversal);
   if (!p) return p.error();
-  if (mode == RenderMode::Solid && traversal == Traversal::Octree) {
-    auto boxes = program(mode, traversal, true);
-    if (!boxes) return boxes.error();
-  }
   return success();
 }
 

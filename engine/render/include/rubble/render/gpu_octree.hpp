@@ -55,10 +55,10 @@ class GpuOctree {
   bool root_filled() const { return root_filled_; }
   glm::ivec3 dims() const { return dims_; }
   std::uint64_t uploaded_bytes() const { return uploaded_bytes_; }
-  // The cells of the surface-box level (the level whose cells have kSurfaceBoxLog2 voxels a
+  // The cells of the surface-box level (the level whose cells have 2^kSurfaceBoxLog2 voxels a
   // side, or the deepest present level if shallower), taken from the tree at each upload or
   // update; empty when the root is not subdivided or no level below it is present.
-  static constexpr int kSurfaceBoxLog2 = 3;
+  static constexpr int kSurfaceBoxLog2 = 4;
   const std::vector<SurfaceBox>& surface_boxes() const { return surface_boxes_; }
   int surface_level() const { return surface_level_; }
 
