@@ -65,6 +65,37 @@ TEST(Agreement, SolidTestdataModels) {
   }
 }
 
+// Surface boxes of a ball in a power-of-two and in an odd-sized volume: each kept box has a hull
+// face, and from six directions the surface caster draws the brute-force picture. (A box whose
+// cells across every face are occupied is dropped: a ray from outside reaches it only through
+// those cells, entering through a hull face, and walks on from there.)
+TEST(Agreement, SurfaceBoxesOfABallDrawItFromEverySide) {
+  gl();
+  for (glm::ivec3 dims : {glm::ivec3(64), glm::ivec3(50, 37, 61)}) {
+    const voxel::MaterialVolume m = make_material(dims, [&](int x, int y, int z) {
+      const glm::vec3 q = (glm::vec3(x, y, z) + 0.5f - 0.5f * glm::vec3(dims)) / (0.45f * glm::vec3(dims));
+      return glm::dot(q, q) < 1.0f;
+    });
+    const auto vol = render::GpuVolume::from_material(m);
+    const render::GpuOctree gpu_tree(solid_octree(m));
+    const auto& boxes = gpu_tree.surface_boxes();
+    ASSERT_FALSE(boxes.empty());
+    for (const render::SurfaceBox& b : boxes) EXPECT_NE(b.faces, 0u);
+    const glm::mat4 model = render::object_model(dims, glm::vec3(1));
+    for (glm::vec2 view : {glm::vec2(0, 0), glm::vec2(90, 0), glm::vec2(180, 0), glm::vec2(270, 0), glm::vec2(30, 80),
+                           glm::vec2(200, -80)}) {
+      const auto camera = orbit_camera(dims, view.x, view.y, 2.2f);
+      RenderSettings s = settings(RenderMode::Solid, Traversal::Octree);
+      s.surface_boxes = true;
+      const auto surface = render_gpu(vol, &gpu_tree, {model}, camera, s);
+      const auto brute = render_gpu(vol, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
+      EXPECT_LE(render::compare_images(surface.image, brute.image).rmse, 0.5)
+          << dims.x << "x" << dims.y << "x" << dims.z << " from " << view.x << ", " << view.y;
+      EXPECT_GT(covered_pixels(surface.image, s), 1000u);
+    }
+  }
+}
+
 // Rays that start at the surface (RenderSettings::surface_boxes): the same picture as the
 // proxy-box caster and as brute force, for rotated objects whose boxes overlap and for a
 // camera close enough that an object falls back to its proxy box; the box variant is built.
