@@ -16,6 +16,7 @@
 
 #include "rubble/core/stats.hpp"
 #include "benchmarks.hpp"
+#include "interrupt.hpp"
 #include "json_file.hpp"
 #include "octree_results.hpp"
 #include "options.hpp"
@@ -367,8 +368,12 @@ int run_bench_octree(const BenchOptions& opt) {
   const int threads = opt.threads > 0 ? opt.threads : std::max(1, hw);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   Context ctx{opt, threads, opt.rule};
+  // Ctrl-C / SIGTERM: the volume being measured finishes, the rest are skipped, and the JSON
+  // keeps the volumes so far with "interrupted": true.
+  install_interrupt_handlers();
   auto wanted = [&](const std::string& n) {
-    return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), n) != opt.only.end();
+    return !interrupted() &&
+           (opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), n) != opt.only.end());
   };
   json root;
   root["benchmark"] = "octree";
@@ -418,6 +423,7 @@ int run_bench_octree(const BenchOptions& opt) {
     }
   }
   for (const std::string& input : opt.inputs) {
+    if (interrupted()) break;
     const RawOverrides raw = opt.raw.overrides();
     const std::string name = std::filesystem::path(input).filename().string();
     if (is_vox_path(input)) {
@@ -449,6 +455,11 @@ int run_bench_octree(const BenchOptions& opt) {
   }
   root["volumes"] = json::array();
   for (const OctreeVolumeResult& v : volumes) root["volumes"].push_back(to_json(v));
+  root["interrupted"] = interrupted();
+  if (interrupted())
+    std::printf("\nbench octree: interrupted by signal %d; keeping the %zu volumes measured\n", interrupt_signal(),
+                volumes.size());
+  const int status = interrupted() ? interrupted_exit_code() : 0;
   if (!opt.json_path.empty()) {
     if (auto ok = write_json_file(opt.json_path, root); !ok) {
       std::fprintf(stderr, "rubble bench octree: %s\n", ok.error().message.c_str());
@@ -456,7 +467,7 @@ int run_bench_octree(const BenchOptions& opt) {
     }
     std::printf("\nbench octree: wrote %s (plot: tools/plot_octree.py %s)\n", opt.json_path.c_str(), opt.json_path.c_str());
   }
-  return 0;
+  return status;
 }
 
 }  // namespace

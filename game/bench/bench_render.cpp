@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "benchmarks.hpp"
+#include "interrupt.hpp"
 #include "json_file.hpp"
 #include "options.hpp"
 #include "render_results.hpp"
@@ -397,6 +398,8 @@ int run_bench(const BenchOptions& o) {
   }
   auto caster = render::RayCaster::create();
   if (!caster) return 1;
+  // After the GL context (SDL's own handlers come with it): Ctrl-C stops at the next case.
+  install_interrupt_handlers();
   const render::TimingMethod method = render::timing_method_for(*context.value());
   auto cases = make_cases(o);
   if (!cases) {
@@ -421,6 +424,7 @@ int run_bench(const BenchOptions& o) {
   for (const BenchCase& bc : cases.value()) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), bc.name) == o.only.end()) continue;
     for (glm::ivec2 size : sizes) {
+      if (interrupted()) break;
       auto r = run_case(bc, o, size, caster.value(), method);
       if (!r) {
         std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
@@ -430,6 +434,10 @@ int run_bench(const BenchOptions& o) {
       print_case(result.cases.back());
     }
   }
+  result.interrupted = interrupted();
+  if (result.interrupted)
+    std::printf("rubble bench render: interrupted by signal %d; keeping the %zu cases drawn\n", interrupt_signal(),
+                result.cases.size());
   if (!o.json_path.empty()) {
     if (auto ok = write_json_file(o.json_path, to_json(result)); !ok) {
       std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
@@ -437,7 +445,7 @@ int run_bench(const BenchOptions& o) {
     }
     std::printf("wrote %s\n", o.json_path.c_str());
   }
-  return 0;
+  return result.interrupted ? interrupted_exit_code() : 0;
 }
 
 }  // namespace

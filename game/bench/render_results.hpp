@@ -51,6 +51,7 @@ struct RenderBenchResult {
   int width = 0, height = 0, frames = 0;  // the first size
   std::vector<glm::ivec2> sizes;           // every case is drawn at each
   std::vector<RenderCaseRow> cases;
+  bool interrupted = false;  // Ctrl-C / SIGTERM: the cases drawn before it, no more
 };
 
 inline nlohmann::json to_json(const RenderBenchResult& r) {
@@ -59,6 +60,7 @@ inline nlohmann::json to_json(const RenderBenchResult& r) {
   json out;
   out["renderer"] = r.renderer;
   out["gl_version"] = r.gl_version;
+  out["interrupted"] = r.interrupted;
   out["timing_method"] = r.timing_method;
   out["cpu_timing_method"] = r.cpu_timing_method;
   out["width"] = r.width;

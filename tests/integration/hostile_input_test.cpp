@@ -401,6 +401,39 @@ TEST(HostileInput, SigintEndsBenchPhysicsWithTheRowsSoFar) {
   std::filesystem::remove_all(dir);
 }
 
+// bench octree stops after the volume it is measuring, bench render after the case it draws;
+// each keeps what it measured in its JSON, marked interrupted.
+TEST(HostileInput, SigintEndsBenchOctreeAndBenchRenderWithWhatTheyMeasured) {
+  const auto dir = test::scratch_dir("hostile-bench-octree-render-sigint");
+  struct Bench {
+    std::vector<std::string> args;
+    const char* list;  // the JSON array of what was measured
+    std::size_t all;   // its length when the run is not interrupted
+  };
+  for (const Bench& b : {Bench{{"bench", "octree", "--repeats", "3"}, "volumes", 7},
+                         Bench{{"bench", "render", "--frames", "4"}, "cases", 16}}) {
+    const auto json = dir / (b.args[1] + ".json");
+    std::vector<std::string> args = b.args;
+    args.insert(args.end(), {"--json", json.string()});
+    const pid_t pid = spawn_rubble(args, dir / "log.txt");
+    ASSERT_GT(pid, 0);
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const std::string log = slurp(dir / "log.txt");
+    ASSERT_TRUE(WIFEXITED(status)) << b.args[1] << ": killed by signal " << WTERMSIG(status) << "\n" << log;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
+    EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+    auto text = read_file_text(json, 1 << 26);
+    ASSERT_TRUE(text.ok()) << text.error().message << "\n" << log;
+    const auto j = nlohmann::json::parse(text.value());
+    EXPECT_TRUE(j["interrupted"].get<bool>()) << b.args[1];
+    EXPECT_LT(j[b.list].size(), b.all) << b.args[1];
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(HostileInput, SigintEndsBenchSuiteWithAReportThatSaysSo) {
   const auto dir = test::scratch_dir("hostile-suite-sigint");
   const pid_t pid = spawn_rubble({"bench", "suite", "--quick", "--report", (dir / "report").string()}, dir / "log.txt");
