@@ -186,8 +186,11 @@ int run_suite(const SuiteOptions& o) {
   }
   std::printf("wrote %s\n", (dir / "report.md").string().c_str());
   if (stopped) {
-    std::fprintf(stderr, "rubble bench suite: interrupted after %zu of %zu steps\n", step, total);
-    return interrupted() ? interrupted_exit_code() : 128 + SIGINT;
+    // A Ctrl-C at the terminal may have reached only the benchmark running then (std::system
+    // ignores SIGINT here meanwhile): its exit status told us, and it is taken as SIGINT.
+    const int signal = interrupted() ? interrupt_signal() : SIGINT;
+    std::fprintf(stderr, "rubble bench suite: interrupted by signal %d after %zu of %zu steps\n", signal, step, total);
+    return 128 + signal;
   }
   if (!failed.empty()) {
     std::fprintf(stderr, "rubble bench suite: %zu benchmark(s) failed\n", failed.size());

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <thread>
 #include <nlohmann/json.hpp>
@@ -213,9 +214,10 @@ TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
 // are cancelled, an older one is left to finish, so the object still reaches the screen
 // complete.
 TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
-  voxel::MaterialVolume object = physics::solid_volume({128, 128, 64});
+  // 4M random voxels: nothing is uniform, so the tree is as big as it gets, and a build takes
+  // milliseconds even with the brick summaries (a frame must be well above the sleep's grain).
+  voxel::MaterialVolume object = physics::solid_volume({256, 128, 128});
   {
-    // Random voxels: nothing is uniform, so the tree is as big as it gets.
     Rng rng(5);
     for (auto& v : object.indices.mutable_data()) v = (rng.next_u64() & 1) ? 1 : 0;
   }
@@ -224,14 +226,20 @@ TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
   ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
   std::vector<ObjectEvent> events{
       {ObjectEvent::Kind::Created, h, {glm::ivec3(0), object.indices.dims()}, object.indices.version()}};
-  // A frame lasts a quarter of a full build of this volume, so without the rule no build
-  // would ever finish: each is cancelled by the next frame's edit.
-  // Timed warm: the first build also pays for page faults and cold caches, and a frame sized
-  // on it could outlast a whole worker build (then nothing is ever superseded).
+  // A frame lasts a fraction of a full build of this volume, so without the rule no build
+  // would ever finish: each is cancelled by the next frame's edit. Timed warm on this thread
+  // (the first build also pays for cold pages), the fastest of three (one timing can include a
+  // preemption). A worker's progressive build is several times quicker than this thread's
+  // build_octree since the brick summaries (measured: a quarter of it let the first build
+  // finish inside one frame, so nothing was ever superseded), hence a 32nd.
   (void)full_build(object.indices);
-  const std::int64_t t0 = now_ns();
-  (void)full_build(object.indices);
-  const auto frame_time = std::chrono::nanoseconds((now_ns() - t0) / 4);
+  std::int64_t fastest = std::numeric_limits<std::int64_t>::max();
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t t0 = now_ns();
+    (void)full_build(object.indices);
+    fastest = std::min(fastest, now_ns() - t0);
+  }
+  const auto frame_time = std::chrono::nanoseconds(fastest / 32);
   std::uint64_t frame = 0;
   for (; frame < 400 && octrees.stats().complete_publications == 0; ++frame) {
     octrees.schedule(events, lookup, frame);

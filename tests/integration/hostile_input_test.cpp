@@ -314,6 +314,19 @@ bool wait_for(const std::filesystem::path& log, const std::string& text, double 
   return false;
 }
 
+// Sends SIGINT to `pid` and waits for it: it must exit on its own (not die of the signal) with
+// 128 + SIGINT, saying so in its log; returns the log.
+std::string sigint_and_wait(pid_t pid, const std::filesystem::path& log_file) {
+  EXPECT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  EXPECT_EQ(::waitpid(pid, &status, 0), pid);
+  const std::string log = slurp(log_file);
+  EXPECT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << log;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
+  EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+  return log;
+}
+
 TEST(HostileInput, SigintEndsAHeadlessRunWithAnInterruptedReport) {
   const auto dir = test::scratch_dir("hostile-sigint");
   const auto out = dir / "out";
@@ -321,13 +334,7 @@ TEST(HostileInput, SigintEndsAHeadlessRunWithAnInterruptedReport) {
                                  dir / "log.txt");
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for(dir / "log.txt", "CPU frame", 60.0)) << slurp(dir / "log.txt");
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const std::string log = slurp(dir / "log.txt");
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << log;
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
-  EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+  const std::string log = sigint_and_wait(pid, dir / "log.txt");
   auto text = read_file_text(out / "cost.json", 1 << 26);
   ASSERT_TRUE(text.ok()) << text.error().message;
   const auto j = nlohmann::json::parse(text.value());
@@ -344,6 +351,7 @@ TEST(HostileInput, SigintEndsAHeadlessRunWithAnInterruptedReport) {
   ASSERT_GT(term, 0);
   ASSERT_TRUE(wait_for(dir / "log2.txt", "CPU frame", 60.0)) << slurp(dir / "log2.txt");
   ASSERT_EQ(::kill(term, SIGTERM), 0);
+  int status = 0;
   ASSERT_EQ(::waitpid(term, &status, 0), term);
   ASSERT_TRUE(WIFEXITED(status)) << slurp(dir / "log2.txt");
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
@@ -361,13 +369,7 @@ TEST(HostileInput, SigintEndsAReplayWithAnInterruptedReport) {
                                  dir / "log.txt");
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for(dir / "log.txt", "tick 60/", 60.0)) << slurp(dir / "log.txt");
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const std::string log = slurp(dir / "log.txt");
-  ASSERT_TRUE(WIFEXITED(status)) << log;
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
-  EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+  const std::string log = sigint_and_wait(pid, dir / "log.txt");
   auto text = read_file_text(dir / "report" / "summary.json", 1 << 26);
   ASSERT_TRUE(text.ok()) << text.error().message << "\n" << log;
   const auto j = nlohmann::json::parse(text.value());
@@ -385,13 +387,7 @@ TEST(HostileInput, SigintEndsBenchPhysicsWithTheRowsSoFar) {
                                  dir / "log.txt");
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for(dir / "log.txt", "energy_gain", 120.0)) << slurp(dir / "log.txt");
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const std::string log = slurp(dir / "log.txt");
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << log;
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
-  EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+  const std::string log = sigint_and_wait(pid, dir / "log.txt");
   auto text = read_file_text(json, 1 << 26);
   ASSERT_TRUE(text.ok()) << text.error().message << "\n" << log;
   const auto j = nlohmann::json::parse(text.value());
@@ -418,13 +414,7 @@ TEST(HostileInput, SigintEndsBenchOctreeAndBenchRenderWithWhatTheyMeasured) {
     const pid_t pid = spawn_rubble(args, dir / "log.txt");
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::seconds(3));
-    ASSERT_EQ(::kill(pid, SIGINT), 0);
-    int status = 0;
-    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-    const std::string log = slurp(dir / "log.txt");
-    ASSERT_TRUE(WIFEXITED(status)) << b.args[1] << ": killed by signal " << WTERMSIG(status) << "\n" << log;
-    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
-    EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+    const std::string log = sigint_and_wait(pid, dir / "log.txt");
     auto text = read_file_text(json, 1 << 26);
     ASSERT_TRUE(text.ok()) << text.error().message << "\n" << log;
     const auto j = nlohmann::json::parse(text.value());
@@ -439,12 +429,7 @@ TEST(HostileInput, SigintEndsBenchSuiteWithAReportThatSaysSo) {
   const pid_t pid = spawn_rubble({"bench", "suite", "--quick", "--report", (dir / "report").string()}, dir / "log.txt");
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for(dir / "log.txt", "[2/", 120.0)) << slurp(dir / "log.txt");
-  ASSERT_EQ(::kill(pid, SIGINT), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const std::string log = slurp(dir / "log.txt");
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << "\n" << log;
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << log;
+  const std::string log = sigint_and_wait(pid, dir / "log.txt");
   EXPECT_EQ(log.find("bench octree"), std::string::npos) << "the benchmarks after the interrupt must not run\n" << log;
   auto report = read_file_text(dir / "report" / "report.md", 1 << 26);
   ASSERT_TRUE(report.ok()) << report.error().message << "\n" << log;
