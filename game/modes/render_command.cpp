@@ -30,7 +30,7 @@ namespace {
 struct RenderOptions {
   std::string file;
   RawOptions raw;
-  std::string mode = "solid";
+  std::string mode;  // empty: solid for .vox, volume for .raw
   std::string renderer = "octree";
   octree::SubdivisionRule rule = octree::SubdivisionRule::Exact;
   std::string camera = "35,20,2.2";
@@ -65,9 +65,11 @@ int run_render(const RenderOptions& o) {
   auto size = parse_size(o.size);
   if (!size) return fail(size.error().message);
 
+  // No --mode: what the file type can show (a .raw has no palette for solid mode).
+  const std::string mode = !o.mode.empty() ? o.mode : is_vox_path(o.file) ? "solid" : "volume";
   render::RenderSettings settings;
-  settings.mode = o.mode == "solid" ? render::RenderMode::Solid
-                  : o.mode == "volume" ? render::RenderMode::Volume
+  settings.mode = mode == "solid" ? render::RenderMode::Solid
+                  : mode == "volume" ? render::RenderMode::Volume
                                        : render::RenderMode::Isosurface;
   settings.traversal = o.renderer == "bruteforce" ? render::Traversal::BruteForce : render::Traversal::Octree;
   settings.max_steps = o.max_steps;
@@ -80,12 +82,17 @@ int run_render(const RenderOptions& o) {
   if (settings.mode == render::RenderMode::Solid && !volume.material)
     return fail("solid mode draws palette-indexed models (.vox); use --mode volume or iso for " + o.file);
   if (settings.mode != render::RenderMode::Solid && !volume.scalar)
-    return fail(std::string("--mode ") + o.mode + " draws scalar volumes (.raw); use --mode solid for " + o.file);
+    return fail(std::string("--mode ") + mode + " draws scalar volumes (.raw); use --mode solid for " + o.file);
   if (o.renderer == "cpu" && settings.mode != render::RenderMode::Solid)
     return fail("the CPU ray caster draws solid mode only");
 
   const int bits = volume.scalar ? voxel::bit_depth(*volume.scalar) : 8;
-  voxel::TransferFunction tf = default_scan_transfer_function(bits);
+  // Without --tf and --iso the window and the iso value come from the values the data holds.
+  // (A plain struct and a flag: GCC 12 -O3 takes the fields of an optional for uninitialised.)
+  const bool scan = volume.scalar.has_value();
+  ScanDefaults defaults;
+  if (scan) defaults = scan_defaults(*volume.scalar);
+  voxel::TransferFunction tf = scan ? defaults.tf : default_scan_transfer_function(bits);
   if (!o.tf_file.empty()) {
     auto loaded_tf = voxel::load_transfer_function(o.tf_file);
     if (!loaded_tf) return fail(loaded_tf.error().message);
@@ -93,7 +100,7 @@ int run_render(const RenderOptions& o) {
   }
   const double range = bits == 16 ? 65535.0 : 255.0;
   if (o.iso > range) return fail(str("--iso ", o.iso, " is above the largest ", bits, "-bit value ", range));
-  settings.iso_value = static_cast<float>((o.iso >= 0.0 ? o.iso : 0.5 * range) / range);
+  settings.iso_value = static_cast<float>((o.iso >= 0.0 ? o.iso : scan ? defaults.iso : 0.5 * range) / range);
   if (settings.mode == render::RenderMode::Isosurface && o.iso >= 0.0) {
     // An iso value outside the data's values draws nothing (or the whole box): say so instead
     // of writing a blank image that looks like a renderer bug.
@@ -150,7 +157,10 @@ int run_render(const RenderOptions& o) {
   }
   if (auto ok = write_png_file(o.out, image); !ok) return fail(ok.error().message);
   std::printf("rendered %s (%s) in %s mode with the %s ray caster, %dx%d -> %s\n", o.file.c_str(),
-              voxel::dims_string(dims).c_str(), o.mode.c_str(), o.renderer.c_str(), size->x, size->y, o.out.c_str());
+              voxel::dims_string(dims).c_str(), mode.c_str(), o.renderer.c_str(), size->x, size->y, o.out.c_str());
+  if (scan)
+    std::printf("values %u..%u: iso %g%s\n", defaults.min, defaults.max, o.iso >= 0.0 ? o.iso : defaults.iso,
+                o.tf_file.empty() ? ", transfer function over that range" : "");
   std::printf("octree: %d levels, %zu nodes, %zu bricks, %s rule, built in %.2f ms\n", tree.max_level + 1,
               tree.nodes.size(), tree.bricks.size(), octree::subdivision_rule_name(tree.rule), build_ms);
   std::printf("time: %s\n", timing.c_str());
@@ -166,9 +176,8 @@ void register_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render one volume file headless to a PNG");
   cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
   add_raw_options(cmd, opt->raw);
-  cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw)")
-      ->check(CLI::IsMember({"solid", "volume", "iso"}))
-      ->capture_default_str();
+  cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw); default: by the file's type")
+      ->check(CLI::IsMember({"solid", "volume", "iso"}));
   cmd->add_option("--renderer", opt->renderer, "octree (GPU), bruteforce (GPU marcher), cpu (CPU octree caster)")
       ->check(CLI::IsMember({"octree", "bruteforce", "cpu"}))
       ->capture_default_str();
@@ -178,7 +187,7 @@ void register_render_command(CLI::App& app) {
   cmd->add_option("--size", opt->size, "image WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--out", opt->out, "PNG to write")->capture_default_str();
   cmd->add_option("--tf", opt->tf_file, "transfer function JSON (volume mode)");
-  cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: half the range)")
+  cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: the middle of the values it holds)")
       ->check(finite_in(0.0, 65535.0));
   cmd->add_option("--model", opt->model, ".vox: model index")->check(integer_in(0, 1 << 20))->capture_default_str();
   add_rule_option(cmd, opt->rule);

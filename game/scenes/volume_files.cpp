@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "rubble/voxel/volume_stats.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
 namespace rubble::game {
@@ -61,6 +62,36 @@ voxel::TransferFunction default_scan_transfer_function(int bits) {
                                                {255.0f, {1.0f, 0.95f, 0.9f, 0.6f}}},
                                               window)
       .value();
+}
+
+ScanDefaults scan_defaults(const voxel::ScalarVolume& volume) {
+  const int bits = voxel::bit_depth(volume);
+  const voxel::VolumeStats stats = voxel::compute_stats(volume);
+  ScanDefaults d;
+  d.min = stats.min;
+  d.max = stats.max;
+  d.iso = 0.5 * (static_cast<double>(stats.min) + static_cast<double>(stats.max));
+  // A constant volume has no range to spread the table over: keep the full-range defaults.
+  if (stats.max <= stats.min) {
+    d.tf = default_scan_transfer_function(bits);
+    return d;
+  }
+  const auto lo = static_cast<float>(stats.min), hi = static_cast<float>(stats.max);
+  if (bits == 16) {
+    // The window maps [min, max] onto the whole table.
+    d.tf = voxel::TransferFunction::from_points(default_scan_transfer_function(16).points(), {lo, hi}).value();
+    return d;
+  }
+  // 8-bit data indexes the table directly: move the control points into [min, max] instead,
+  // keeping their shape; fewer than 8 distinct steps keep the full-range table.
+  if (hi - lo < 8.0f) {
+    d.tf = default_scan_transfer_function(8);
+    return d;
+  }
+  std::vector<voxel::ControlPoint> points = default_scan_transfer_function(8).points();
+  for (voxel::ControlPoint& p : points) p.x = lo + (hi - lo) * p.x / 255.0f;
+  d.tf = voxel::TransferFunction::from_points(std::move(points)).value();
+  return d;
 }
 
 }  // namespace rubble::game

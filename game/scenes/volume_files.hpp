@@ -46,4 +46,15 @@ Result<LoadedVolume> load_volume_file(const std::filesystem::path& path, const R
 // the range, then warm and increasingly opaque.
 voxel::TransferFunction default_scan_transfer_function(int bits);
 
+// The defaults a scan is shown with when the user gives no --tf or --iso, taken from the values
+// the data actually holds (a 16-bit scan spanning 0..4000 would be black with a 0..65535 window
+// and an iso at 32767): the transfer function's window (16-bit) or its control points (8-bit)
+// cover [min, max], and the iso value is their midpoint, in the data's units.
+struct ScanDefaults {
+  voxel::TransferFunction tf;
+  double iso = 0.0;
+  std::uint32_t min = 0, max = 0;
+};
+ScanDefaults scan_defaults(const voxel::ScalarVolume& volume);
+
 }  // namespace rubble::game

@@ -20,3 +20,10 @@ add_test(NAME cli_default_action_plays_the_demo COMMAND rubble WORKING_DIRECTORY
 set_tests_properties(cli_default_action_plays_the_demo PROPERTIES LABELS "integration;slow"
   ENVIRONMENT "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0"
   PASS_REGULAR_EXPRESSION "wrote out/play/cost.json")
+
+# `rubble render`'s defaults: images are read back to check that they show something.
+rubble_add_test(rubble_view_tests integration
+  SOURCES render_defaults_test.cpp
+  DEPENDS rubble::render nlohmann_json::nlohmann_json)
+target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_view_tests rubble)
