@@ -41,9 +41,9 @@ octree::Octree build_solid_octree(const voxel::Volume8& indices, octree::Subdivi
   return octree::build_octree(indices, octree::AlphaLut::solid8(), {.rule = rule});
 }
 
-octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode mode,
-                                   const voxel::TransferFunction& tf, float iso_value, octree::SubdivisionRule rule) {
-  RUBBLE_ASSERT(mode != RenderMode::Solid, "build_scalar_octree: solid mode draws material volumes");
+voxel::Volume8 scalar_render_mask(const voxel::ScalarVolume& volume, RenderMode mode,
+                                  const voxel::TransferFunction& tf, float iso_value) {
+  RUBBLE_ASSERT(mode != RenderMode::Solid, "scalar_render_mask: solid mode draws material volumes");
   return std::visit(
       [&](const auto& vol) {
         using T = typename std::decay_t<decltype(vol)>::value_type;
@@ -62,9 +62,15 @@ octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode
             visible[i] = tf.alpha16(data[i]) > 0.0f ? 1 : 0;
           }
         }
-        return octree::build_octree(dilated_mask(vol.dims(), visible), octree::AlphaLut::solid8(), {.rule = rule});
+        return dilated_mask(vol.dims(), visible);
       },
       volume);
+}
+
+octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode mode,
+                                   const voxel::TransferFunction& tf, float iso_value, octree::SubdivisionRule rule) {
+  RUBBLE_ASSERT(mode != RenderMode::Solid, "build_scalar_octree: solid mode draws material volumes");
+  return octree::build_octree(scalar_render_mask(volume, mode, tf, iso_value), octree::AlphaLut::solid8(), {.rule = rule});
 }
 
 }  // namespace rubble::render

@@ -21,9 +21,10 @@ set_tests_properties(cli_default_action_plays_the_demo PROPERTIES LABELS "integr
   ENVIRONMENT "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0"
   PASS_REGULAR_EXPRESSION "wrote out/play/cost.json")
 
-# `rubble render`'s defaults: images are read back to check that they show something.
+# `rubble render`'s defaults and `rubble view` (a scripted session under Xvfb): screenshots are
+# read back to check that they show something.
 rubble_add_test(rubble_view_tests integration
-  SOURCES render_defaults_test.cpp
+  SOURCES render_defaults_test.cpp view_test.cpp
   DEPENDS rubble::render nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_view_tests rubble)

@@ -17,6 +17,10 @@ namespace rubble::render {
 // symmetric objects as blocks).
 octree::Octree build_solid_octree(const voxel::Volume8& indices,
                                   octree::SubdivisionRule rule = octree::SubdivisionRule::Exact);
+// The mask build_scalar_octree builds from: 1 where a voxel or one of its 26 neighbours is
+// visible in `mode`, else 0 (for callers that build it their own way, e.g. progressively).
+voxel::Volume8 scalar_render_mask(const voxel::ScalarVolume& volume, RenderMode mode,
+                                  const voxel::TransferFunction& tf, float iso_value);
 // Volume or iso mode over scalar data; `iso_value` is normalised (raw / 255 or raw / 65535).
 octree::Octree build_scalar_octree(const voxel::ScalarVolume& volume, RenderMode mode,
                                    const voxel::TransferFunction& tf, float iso_value,

@@ -1,0 +1,20 @@
+#pragma once
+// Where a panel's widgets were laid out in the last frame, by name, in window pixels: a
+// scripted UI test reads them from the mode's state file to click where the widgets really
+// are, and fails clearly when the layout moves instead of clicking empty space.
+
+#include <map>
+#include <string>
+
+namespace rubble::ui {
+
+struct WidgetRect {
+  float x = 0, y = 0, w = 0, h = 0;
+};
+using WidgetRects = std::map<std::string, WidgetRect>;
+
+// Records the last ImGui item under `name` (no-op when `rects` is null). `frame_width` > 0
+// keeps only that much of the item from its left edge: a slider's frame without its label.
+void note_item(WidgetRects* rects, const std::string& name, float frame_width = 0.0f);
+
+}  // namespace rubble::ui

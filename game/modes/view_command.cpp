@@ -1,0 +1,109 @@
+// `rubble view FILE [.raw options]`: the 2011 study's application, a window showing one volume
+// with its octree and rendering controls (view_window.hpp). The defaults follow the data: the
+// mode by the file's type, the iso value and transfer-function window by the values it holds.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "input_script.hpp"
+#include "options.hpp"
+#include "view_window.hpp"
+#include "volume_files.hpp"
+
+namespace rubble::game {
+namespace {
+
+struct ViewOptions {
+  std::string file;
+  RawOptions raw;
+  std::string mode;
+  std::string tf_file;
+  std::string builder = "rubble";
+  std::string size = "800x500";
+  std::string input_script;
+  std::string out = "out/view";
+  double iso = -1.0;
+  int model = 0;
+  int depth = -1;
+  int frames = -1;
+};
+
+int run_view(const ViewOptions& o) {
+  auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "rubble view: %s\n", message.c_str());
+    return 1;
+  };
+  auto size = parse_size(o.size);
+  if (!size) return fail(size.error().message);
+  auto loaded = load_volume_file(o.file, o.raw.overrides(), o.model);
+  if (!loaded) return fail(loaded.error().message);
+  ViewSetup setup;
+  setup.file = o.file;
+  setup.volume = std::move(loaded.value());
+  const bool scalar = setup.volume.scalar.has_value();
+  setup.mode = !o.mode.empty() ? o.mode : scalar ? "volume" : "solid";
+  if (setup.mode == "solid" && scalar)
+    return fail("solid mode draws palette-indexed models (.vox); use --mode volume or iso for " + o.file);
+  if (setup.mode != "solid" && !scalar)
+    return fail("--mode " + setup.mode + " draws scalar volumes (.raw); use --mode solid for " + o.file);
+  if (scalar) {
+    const ScanDefaults d = scan_defaults(*setup.volume.scalar);
+    setup.tf = d.tf;
+    setup.iso = d.iso;
+    setup.value_min = d.min;
+    setup.value_max = d.max;
+    if (o.iso > static_cast<double>(d.max) || (o.iso >= 0.0 && o.iso < static_cast<double>(d.min)))
+      return fail(str("--iso ", o.iso, " is outside the values in ", o.file, " (", d.min, "..", d.max, ")"));
+    if (o.iso >= 0.0) setup.iso = o.iso;
+    std::printf("values %u..%u: iso %g%s\n", d.min, d.max, setup.iso,
+                o.tf_file.empty() ? ", transfer function over that range" : "");
+  } else {
+    setup.tf = default_scan_transfer_function(8);
+  }
+  if (!o.tf_file.empty()) {
+    auto tf = voxel::load_transfer_function(o.tf_file);
+    if (!tf) return fail(tf.error().message);
+    setup.tf = tf.value();
+  }
+  if (!o.input_script.empty()) {
+    auto script = load_input_script(o.input_script);
+    if (!script) return fail(script.error().message);
+    setup.script = std::move(script.value());
+  }
+  setup.depth = o.depth;
+  setup.builder = o.builder;
+  setup.width = size->x;
+  setup.height = size->y;
+  setup.frames = o.frames;
+  setup.out = o.out;
+  return run_view_window(std::move(setup));
+}
+
+}  // namespace
+
+void register_view_command(CLI::App& app) {
+  auto opt = std::make_shared<ViewOptions>();
+  CLI::App* cmd = app.add_subcommand("view", "The 2011 study's volume viewer: a window with octree and rendering controls");
+  cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
+  add_raw_options(cmd, opt->raw);
+  cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw); default: by the file's type")
+      ->check(CLI::IsMember({"solid", "volume", "iso"}));
+  cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: the middle of the values it holds)")
+      ->check(finite_in(0.0, 65535.0));
+  cmd->add_option("--tf", opt->tf_file, "transfer function JSON (default: over the values the data holds)");
+  cmd->add_option("--model", opt->model, ".vox: model index")->check(integer_in(0, 1 << 20))->capture_default_str();
+  cmd->add_option("--depth", opt->depth, "the octree panel's maximum depth (default: the volume's full depth)")
+      ->check(integer_in(0, 16));
+  cmd->add_option("--builder", opt->builder, "the octree panel's builder")
+      ->check(CLI::IsMember({"seed-bfs-recursive", "seed-bfs-queue", "seed-dfs", "seed-octants", "rubble", "rubble-octants"}))
+      ->capture_default_str();
+  cmd->add_option("--size", opt->size, "window WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--input-script", opt->input_script, "play this input script (format: game/modes/input_script.hpp)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--frames", opt->frames, "stop after this many frames (default: when the window closes)")
+      ->check(integer_in(1, 1 << 30));
+  cmd->add_option("--out", opt->out, "folder for the script's screenshots and view_state.json")->capture_default_str();
+  cmd->callback([opt] { exit_code() = run_view(*opt); });
+}
+
+}  // namespace rubble::game

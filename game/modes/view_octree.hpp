@@ -1,0 +1,61 @@
+#pragma once
+// The viewer's octrees. The panel's octree is built with the builder, depth and threshold the
+// user picked (the 2011 study's seed builders or Rubble's), for its readout and wire-frames;
+// the render octree, which the ray caster traverses, is Rubble's exact tree of what the mode
+// shows, rebuilt progressively so that coarse levels are drawn while the next is built.
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+
+#include "rubble/octree/alpha_lut.hpp"
+#include "rubble/octree/octree.hpp"
+#include "rubble/octree/progressive_build.hpp"
+#include "rubble/octree/seed_octree.hpp"
+#include "rubble/render/debug_lines.hpp"
+#include "rubble/render/ray_caster.hpp"
+#include "volume_files.hpp"
+
+namespace rubble::game {
+
+// The builders the panel offers, by the names `rubble bench octree` prints.
+std::span<const char* const> view_builder_names();
+
+struct PanelOctree {
+  std::string builder;
+  double build_ms = 0.0;
+  std::size_t nodes = 0;   // nodes (and bricks, for Rubble's trees)
+  std::size_t bytes = 0;
+  int depth = 0;
+  std::optional<octree::Octree> tree;      // Rubble's builders
+  std::optional<octree::SeedOctree> seed;  // the study's
+};
+
+// The alpha each voxel has for the octree: the transfer function's for scalars, solid where a
+// palette index is set for .vox models.
+octree::AlphaLut view_alpha_lut(const LoadedVolume& volume, const voxel::TransferFunction& tf);
+
+// Builds with builder `index` of view_builder_names() (the seed builders under the study's
+// rule, Rubble's under the exact rule, as bench octree does), timed.
+PanelOctree build_panel_octree(const LoadedVolume& volume, const octree::AlphaLut& lut, int index, int depth,
+                               float threshold);
+
+// Wire-frames of the nodes of `level`, placed by `model`; returns the boxes added.
+std::size_t add_panel_level(render::DebugLines& lines, const PanelOctree& built, int level, const glm::mat4& model);
+
+// The mask the render octree is built from in `mode`: palette occupancy (solid) or the voxels
+// the transfer function makes visible / that reach the iso value, dilated by one voxel.
+std::shared_ptr<const voxel::Volume8> render_mask(const LoadedVolume& volume, render::RenderMode mode,
+                                                  const voxel::TransferFunction& tf, float iso_normalised);
+
+// A progressive build of the render octree over `mask` (kept alive by the build).
+std::unique_ptr<octree::ProgressiveBuild> start_render_build(std::shared_ptr<const voxel::Volume8> mask);
+
+// The volume with the voxels whose x is below `percent` of its width cleared (the study's clip
+// deformation along x); 0 gives a copy.
+LoadedVolume clipped_along_x(const LoadedVolume& volume, float percent);
+
+}  // namespace rubble::game

@@ -1,0 +1,41 @@
+#include "view_state.hpp"
+
+namespace rubble::game {
+
+nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelState& o, const ui::RenderPanelState& v,
+                               const ui::WidgetRects& widgets) {
+  nlohmann::json j;
+  j["file"] = r.file;
+  j["dims"] = {r.dims[0], r.dims[1], r.dims[2]};
+  j["bits"] = r.bits;
+  j["values"] = {r.value_min, r.value_max};
+  j["frames"] = r.frames;
+  j["screenshots"] = r.screenshots;
+  j["octree"] = {{"depth", o.depth},
+                 {"max_depth", o.max_depth},
+                 {"threshold", o.threshold},
+                 {"builder", r.builder},
+                 {"rebuild_on_change", o.rebuild_on_change},
+                 {"builds", r.panel_builds},
+                 {"built_with", o.built_with},
+                 {"built_depth", o.built_depth},
+                 {"build_ms", o.build_ms},
+                 {"nodes", o.nodes},
+                 {"bytes", o.bytes},
+                 {"show_level", o.show_level},
+                 {"level", o.level},
+                 {"wire_boxes", o.wire_boxes}};
+  j["render"] = {{"mode", r.mode},
+                 {"iso", v.iso},
+                 {"clip_percent", v.clip_percent},
+                 {"rotation", {v.rotation_x, v.rotation_y}},
+                 {"builds", r.render_builds},
+                 {"ready_level", v.ready_level},
+                 {"levels", v.levels}};
+  nlohmann::json w = nlohmann::json::object();
+  for (const auto& [name, rect] : widgets) w[name] = {rect.x, rect.y, rect.w, rect.h};
+  j["widgets"] = w;
+  return j;
+}
+
+}  // namespace rubble::game

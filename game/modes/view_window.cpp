@@ -1,0 +1,290 @@
+#include "view_window.hpp"
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "input_script_player.hpp"
+#include "json_file.hpp"
+#include "rubble/core/clock.hpp"
+#include "rubble/render/camera.hpp"
+#include "rubble/render/debug_lines.hpp"
+#include "rubble/render/gl_context.hpp"
+#include "rubble/render/gpu_octree.hpp"
+#include "rubble/render/gpu_volume.hpp"
+#include "rubble/render/ray_caster.hpp"
+#include "rubble/render/render_target.hpp"
+#include "rubble/ui/background_drag.hpp"
+#include "rubble/ui/imgui_layer.hpp"
+#include "view_octree.hpp"
+#include "view_state.hpp"
+
+namespace rubble::game {
+namespace {
+
+constexpr const char* kModeNames[3] = {"solid", "volume", "iso"};
+constexpr render::RenderMode kModes[3] = {render::RenderMode::Solid, render::RenderMode::Volume,
+                                          render::RenderMode::Isosurface};
+// The progressive render-octree build gets what is left of a 60 Hz frame after drawing, at
+// most this much, so that a clip move keeps the window responsive (the study's main-thread mode).
+constexpr double kBuildSliceMs = 8.0;
+
+// The viewer's GL side and the state its panels edit.
+class Viewer {
+ public:
+  Viewer(ViewSetup setup, std::unique_ptr<render::GlContext> context, std::unique_ptr<ui::ImGuiLayer> imgui,
+         render::RayCaster caster, render::DebugLines lines)
+      : s_(std::move(setup)),
+        context_(std::move(context)),
+        imgui_(std::move(imgui)),
+        caster_(std::move(caster)),
+        lines_(std::move(lines)),
+        target_(s_.width, s_.height) {}
+
+  Result<void> start();
+  Result<void> frame(std::vector<std::string>& screenshots);
+  bool running() const { return running_; }
+  ui::ImGuiLayer& imgui() { return *imgui_; }
+  nlohmann::json state(std::uint64_t frames, const std::vector<std::string>& shots) const;
+
+ private:
+  void poll_events();
+  void draw_panels();
+  void rebuild_panel_octree();
+  void restart_render_build();
+  void reupload_volume();
+  void refresh_wires();
+  void advance_render_build(std::int64_t deadline);
+  glm::mat4 model() const {
+    return render::object_model(shown_.dims(), shown_.spacing(), {panel_.rotation_x, panel_.rotation_y, 0.0f});
+  }
+  render::Camera camera() const {
+    const float radius = 0.5f * glm::length(glm::vec3(shown_.dims()) * shown_.spacing());
+    return render::Camera::orbit(glm::vec3(0.0f), radius, 35.0f, 20.0f, 2.2f * radius);
+  }
+  float iso_normalised() const {
+    const bool wide = shown_.scalar && voxel::bit_depth(*shown_.scalar) == 16;
+    return panel_.iso / (wide ? 65535.0f : 255.0f);
+  }
+
+  ViewSetup s_;
+  std::unique_ptr<render::GlContext> context_;
+  std::unique_ptr<ui::ImGuiLayer> imgui_;
+  render::RayCaster caster_;
+  render::DebugLines lines_;
+  render::RenderTarget target_;
+  LoadedVolume shown_;  // the volume after the clip
+  octree::AlphaLut lut_ = octree::AlphaLut::solid8();
+  render::GpuVolume gpu_volume_;
+  render::GpuOctree gpu_tree_;
+  std::unique_ptr<octree::ProgressiveBuild> render_build_;
+  std::shared_ptr<const octree::Octree> render_tree_;  // the newest level published and uploaded
+  PanelOctree panel_tree_;
+  ui::OctreePanelState octree_;
+  ui::RenderPanelState panel_;
+  ui::WidgetRects widgets_;
+  std::uint64_t panel_builds_ = 0, render_builds_ = 0;
+  ui::BackgroundDrag drag_;
+  bool running_ = true;
+  double last_frame_ms_ = 0.0;
+};
+
+Result<void> Viewer::start() {
+  const int mode = static_cast<int>(std::find(std::begin(kModeNames), std::end(kModeNames), s_.mode) - kModeNames);
+  panel_.mode = std::clamp(mode, 0, 2);
+  panel_.mode_available[0] = s_.volume.material.has_value();
+  panel_.mode_available[1] = panel_.mode_available[2] = s_.volume.scalar.has_value();
+  panel_.iso = static_cast<float>(s_.iso);
+  panel_.iso_lo = static_cast<float>(s_.value_min);
+  panel_.iso_hi = static_cast<float>(std::max(s_.value_max, s_.value_min + 1));
+  octree_.max_depth = octree::max_level_for(s_.volume.dims());
+  octree_.depth = s_.depth < 0 ? octree_.max_depth : std::min(s_.depth, octree_.max_depth);
+  const auto names = view_builder_names();
+  const auto named = std::find(names.begin(), names.end(), s_.builder);
+  octree_.builder = named == names.end() ? 4 : static_cast<int>(named - names.begin());
+  lut_ = view_alpha_lut(s_.volume, s_.tf);
+  shown_ = s_.volume;
+  reupload_volume();
+  if (auto ok = caster_.prepare(kModes[panel_.mode], render::Traversal::Octree); !ok) return ok.error();
+  restart_render_build();
+  rebuild_panel_octree();
+  return success();
+}
+
+void Viewer::reupload_volume() {
+  gpu_volume_ = shown_.material ? render::GpuVolume::from_material(*shown_.material)
+                                : render::GpuVolume::from_scalar(*shown_.scalar, s_.tf);
+}
+
+void Viewer::rebuild_panel_octree() {
+  panel_tree_ = build_panel_octree(shown_, lut_, octree_.builder, octree_.depth, octree_.threshold);
+  ++panel_builds_;
+  octree_.built_with = panel_tree_.builder;
+  octree_.build_ms = panel_tree_.build_ms;
+  octree_.nodes = panel_tree_.nodes;
+  octree_.bytes = panel_tree_.bytes;
+  octree_.built_depth = panel_tree_.depth;
+  std::printf("octree: %s, depth %d, threshold %.3f: %.2f ms, %zu nodes, %zu bytes\n", panel_tree_.builder.c_str(),
+              panel_tree_.depth, static_cast<double>(octree_.threshold), panel_tree_.build_ms, panel_tree_.nodes,
+              panel_tree_.bytes);
+}
+
+// A deformation or a mode change interrupts the running build and starts again (the study's
+// rule); the last published tree stays on screen until the new one has its first level.
+void Viewer::restart_render_build() {
+  if (render_build_) render_build_->cancel();
+  render_build_ = start_render_build(render_mask(shown_, kModes[panel_.mode], s_.tf, iso_normalised()));
+  ++render_builds_;
+  panel_.levels = octree::max_level_for(shown_.dims()) + 1;
+}
+
+void Viewer::advance_render_build(std::int64_t deadline) {
+  if (!render_build_) return;
+  const bool done = render_build_->run_until(deadline);
+  auto latest = render_build_->latest();
+  if (latest && latest != render_tree_) {
+    render_tree_ = std::move(latest);
+    gpu_tree_.upload(*render_tree_);
+    panel_.ready_level = render_tree_->complete ? panel_.levels - 1 : render_tree_->ready_level;
+  }
+  if (done) render_build_.reset();
+}
+
+void Viewer::refresh_wires() {
+  lines_.clear();
+  octree_.wire_boxes = octree_.show_level ? add_panel_level(lines_, panel_tree_, octree_.level, model()) : 0;
+}
+
+void Viewer::poll_events() {
+  SDL_Event e;
+  while (SDL_PollEvent(&e)) {
+    imgui_->process_event(&e);
+    if (e.type == SDL_QUIT) running_ = false;
+    if (e.type == SDL_KEYDOWN && !imgui_->wants_keyboard() && e.key.keysym.sym == SDLK_ESCAPE) running_ = false;
+  }
+}
+
+void Viewer::draw_panels() {
+  imgui_->begin_frame();
+  float dx = 0.0f, dy = 0.0f;
+  drag_.update(dx, dy);
+  // Half a degree a pixel: a drag across the window turns the volume about once.
+  panel_.rotation_y = std::clamp(panel_.rotation_y + 0.5f * dx, -180.0f, 180.0f);
+  panel_.rotation_x = std::clamp(panel_.rotation_x + 0.5f * dy, -180.0f, 180.0f);
+  const ui::OctreePanelRequest asked = ui::octree_panel(octree_, view_builder_names(), &widgets_);
+  panel_.frame_ms = last_frame_ms_;
+  const ui::RenderPanelChanges changed = ui::render_panel(panel_, &widgets_);
+  if (changed.clip) {
+    shown_ = clipped_along_x(s_.volume, panel_.clip_percent);
+    reupload_volume();
+  }
+  if (changed.mode) (void)caster_.prepare(kModes[panel_.mode], render::Traversal::Octree);
+  if (changed.clip || changed.mode || changed.iso) restart_render_build();
+  // A clip changes what the panel's octree holds too, when it rebuilds on change.
+  if (asked.build || (changed.clip && octree_.rebuild_on_change)) rebuild_panel_octree();
+}
+
+Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
+  const std::int64_t start = now_ns();
+  poll_events();
+  draw_panels();
+  refresh_wires();
+  render::RenderSettings rs;
+  rs.mode = kModes[panel_.mode];
+  rs.traversal = render::Traversal::Octree;
+  rs.iso_value = iso_normalised();
+  // The panel's maximum depth is what the study's renderer drew to: coarser, blockier.
+  rs.draw_level = octree_.depth;
+  if (render_tree_) {
+    const render::RenderObject object{&gpu_volume_, &gpu_tree_, model(),
+                                      render_tree_->complete ? 1 << 20 : render_tree_->ready_level};
+    RUBBLE_TRY_VOID(caster_.render(target_, camera(), {&object, 1}, rs));
+    if (lines_.line_count() > 0) lines_.draw(target_, camera());
+  } else {
+    target_.bind_and_clear(rs.background);
+  }
+  target_.blit_to_default(s_.width, s_.height);
+  imgui_->end_frame();
+  for (const std::string& name : screenshots) {
+    const std::filesystem::path png = std::filesystem::path(s_.out) / name;
+    RUBBLE_TRY_VOID(write_png_file(png, context_->read_window()));
+    std::printf("wrote %s\n", png.string().c_str());
+  }
+  context_->swap();
+  // What is left of the 16.67 ms frame goes to the progressive build, at most kBuildSliceMs and
+  // at least 1 ms (so that it ends on a renderer slower than the budget).
+  const double left_ms = std::clamp(16.67 - ns_to_ms(now_ns() - start), 1.0, kBuildSliceMs);
+  advance_render_build(now_ns() + static_cast<std::int64_t>(left_ms * 1e6));
+  last_frame_ms_ = ns_to_ms(now_ns() - start);
+  return success();
+}
+
+
+nlohmann::json Viewer::state(std::uint64_t frames, const std::vector<std::string>& shots) const {
+  ViewStateReport r;
+  r.file = s_.file;
+  const glm::ivec3 d = s_.volume.dims();
+  r.dims[0] = d.x;
+  r.dims[1] = d.y;
+  r.dims[2] = d.z;
+  r.bits = s_.volume.scalar ? voxel::bit_depth(*s_.volume.scalar) : 8;
+  r.value_min = s_.value_min;
+  r.value_max = s_.value_max;
+  r.builder = view_builder_names()[static_cast<std::size_t>(octree_.builder)];
+  r.mode = kModeNames[panel_.mode];
+  r.frames = frames;
+  r.panel_builds = panel_builds_;
+  r.render_builds = render_builds_;
+  r.screenshots = shots;
+  return view_state_json(r, octree_, panel_, widgets_);
+}
+
+}  // namespace
+
+int run_view_window(ViewSetup setup) {
+  auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "rubble view: %s\n", message.c_str());
+    return 1;
+  };
+  auto context = render::GlContext::create(
+      {.width = setup.width, .height = setup.height, .headless = false, .title = "Rubble view: " + setup.file});
+  if (!context) return fail(context.error().message);
+  auto imgui = ui::ImGuiLayer::create(*context.value());
+  if (!imgui) return fail(imgui.error().message);
+  auto caster = render::RayCaster::create();
+  if (!caster) return fail(caster.error().message);
+  auto lines = render::DebugLines::create();
+  if (!lines) return fail(lines.error().message);
+  std::optional<InputScriptPlayer> player;
+  if (setup.script) {
+    auto p = InputScriptPlayer::create(std::move(*setup.script), context.value()->sdl_window());
+    if (!p) return fail(p.error().message);
+    player.emplace(std::move(p.value()));
+  }
+  const std::string out = setup.out;
+  const int frame_limit = setup.frames;
+  Viewer viewer(std::move(setup), std::move(context.value()), std::move(imgui.value()), std::move(caster.value()),
+                std::move(lines.value()));
+  if (auto ok = viewer.start(); !ok) return fail(ok.error().message);
+  std::printf("controls: the Octree panel (left) builds, the Rendering panel (right) draws; left drag rotates, Esc quits\n");
+  std::vector<std::string> shots, all_shots;
+  std::uint64_t frames = 0;
+  while (viewer.running() && (frame_limit < 0 || frames < static_cast<std::uint64_t>(frame_limit))) {
+    shots.clear();
+    if (player) player->push(frames, &viewer.imgui(), shots);
+    if (auto ok = viewer.frame(shots); !ok) return fail(ok.error().message);
+    all_shots.insert(all_shots.end(), shots.begin(), shots.end());
+    ++frames;
+  }
+  // A scripted or limited run leaves the viewer's state for whoever drove it.
+  if (player || frame_limit >= 0) {
+    const std::filesystem::path json = std::filesystem::path(out) / "view_state.json";
+    if (auto ok = write_json_file(json, viewer.state(frames, all_shots)); !ok) return fail(ok.error().message);
+    std::printf("wrote %s\n", json.string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace rubble::game

@@ -1,0 +1,33 @@
+#pragma once
+// `rubble view`'s window: one volume ray cast from its octree, the octree panel (generate,
+// depth, threshold, builder, wire-frames of a level, the build readout) and the rendering panel
+// (solid / volume / iso, iso value, clip percentage along x, rotation). A left drag on the
+// volume rotates it; Esc quits. With an input script it plays the script, writes its
+// screenshots under `out` and, at the end, the viewer's state as view_state.json.
+
+#include <optional>
+#include <string>
+
+#include "input_script.hpp"
+#include "volume_files.hpp"
+
+namespace rubble::game {
+
+struct ViewSetup {
+  std::string file;
+  LoadedVolume volume;
+  voxel::TransferFunction tf;
+  double iso = 0.0;                      // data units
+  std::uint32_t value_min = 0, value_max = 255;
+  std::string mode;                      // solid, volume, iso
+  int depth = -1;                        // -1: the volume's full depth
+  std::string builder = "rubble";
+  int width = 800, height = 500;
+  std::optional<InputScript> script;
+  int frames = -1;                       // -1: until the window closes
+  std::string out = "out/view";
+};
+
+int run_view_window(ViewSetup setup);
+
+}  // namespace rubble::game

@@ -1,0 +1,144 @@
+// `rubble view` in a window under Xvfb, driven by an input script as a person would drive it:
+// a first short run reports where the panels' widgets are (view_state.json), then a script
+// clicks and drags them there: depth +1, the seed depth-first builder, iso mode, the clip
+// slider to about half, a drag on the volume to rotate it. The final state must say so and
+// the screenshots must show the volume.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "ball_volume.hpp"
+#include "image_checks.hpp"
+#include "rubble/core/file.hpp"
+#include "test_support.hpp"
+
+namespace rubble {
+namespace {
+
+namespace fs = std::filesystem;
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
+
+struct ViewRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+// `rubble view ARGS` under xvfb-run with an 800x500 window.
+ViewRun run_view(const std::string& args) {
+  const std::string cmd = "cd '" RUBBLE_SOURCE_DIR "' && env -u SDL_VIDEODRIVER ASAN_OPTIONS=detect_leaks=0 "
+                          "xvfb-run -a -s '-screen 0 1024x768x24' '" RUBBLE_BINARY "' view " + args + " 2>&1";
+  ViewRun r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.output.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+
+// The centre of a widget the viewer reported, as "X Y".
+std::string centre(const nlohmann::json& widgets, const std::string& name) {
+  const auto& r = widgets.at(name);
+  return std::to_string(static_cast<int>(r[0].get<double>() + r[2].get<double>() / 2)) + " " +
+         std::to_string(static_cast<int>(r[1].get<double>() + r[3].get<double>() / 2));
+}
+// A point at `fraction` of a slider's frame, on its middle line.
+std::string along(const nlohmann::json& widgets, const std::string& name, double fraction) {
+  const auto& r = widgets.at(name);
+  return std::to_string(static_cast<int>(r[0].get<double>() + fraction * r[2].get<double>())) + " " +
+         std::to_string(static_cast<int>(r[1].get<double>() + r[3].get<double>() / 2));
+}
+
+// The share of drawn pixels in the window's middle, between the two panels (the volume).
+double middle_drawn(const fs::path& png) {
+  auto image = render::read_png(png);
+  if (!image) return -1.0;
+  const render::Image& full = image.value();
+  render::Image mid;
+  mid.width = 200;
+  mid.height = 300;
+  for (int y = 150; y < 450; ++y)
+    for (int x = 300; x < 500; ++x) mid.rgba.insert(mid.rgba.end(), full.pixel(x, y), full.pixel(x, y) + 4);
+  // The corner of the window is the background; compare against it, not the crop's corner.
+  std::copy(full.pixel(400, 495), full.pixel(400, 495) + 4, mid.rgba.begin());
+  return test::drawn_fraction(mid);
+}
+
+TEST(View, AScriptedSessionDrivesEveryControlUnderXvfb) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --depth 3 --size 800x500";
+
+  // Where the widgets are.
+  const ViewRun probe = run_view(file + " --frames 4 --out " + q(dir / "probe"));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const nlohmann::json before = read_json(dir / "probe" / "view_state.json");
+  EXPECT_EQ(before["render"]["mode"], "volume");
+  EXPECT_EQ(before["octree"]["builder"], "rubble");
+  EXPECT_EQ(before["octree"]["depth"], 3);
+  EXPECT_EQ(before["values"], nlohmann::json({0, 4000}));
+  EXPECT_EQ(before["render"]["iso"].get<double>(), 2000.0);
+  const nlohmann::json& w = before["widgets"];
+
+  std::ostringstream script;
+  script << "5 screenshot start.png\n"
+         << "10 click left " << centre(w, "depth.plus") << "\n"
+         << "16 click left " << centre(w, "builder.seed-dfs") << "\n"
+         << "22 click left " << centre(w, "mode.iso") << "\n"
+         << "30 drag left " << along(w, "clip", 0.03) << " " << along(w, "clip", 0.5) << "\n"
+         << "40 drag left 400 460 480 460\n"
+         << "50 screenshot end.png\n"
+         << "52 quit\n";
+  ASSERT_TRUE(write_file_text(dir / "script.txt", script.str()));
+  const ViewRun run = run_view(file + " --input-script " + q(dir / "script.txt") + " --out " + q(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.output << "\n" << script.str();
+  const nlohmann::json after = read_json(dir / "out" / "view_state.json");
+  EXPECT_EQ(after["octree"]["depth"], 4) << script.str();
+  EXPECT_EQ(after["octree"]["builder"], "seed-dfs");
+  EXPECT_EQ(after["octree"]["built_with"], "seed-dfs");
+  EXPECT_GT(after["octree"]["builds"].get<int>(), before["octree"]["builds"].get<int>());
+  EXPECT_GT(after["octree"]["nodes"].get<int>(), 0);
+  EXPECT_EQ(after["render"]["mode"], "iso");
+  const double clip = after["render"]["clip_percent"].get<double>();
+  EXPECT_GT(clip, 40.0);
+  EXPECT_LT(clip, 60.0);
+  // 80 pixels to the right at half a degree a pixel.
+  EXPECT_NEAR(after["render"]["rotation"][1].get<double>(), 40.0, 5.0);
+  EXPECT_GT(after["render"]["builds"].get<int>(), 2);  // the mode and each clip step rebuild
+  EXPECT_EQ(after["render"]["ready_level"], after["render"]["levels"].get<int>() - 1);
+  EXPECT_EQ(after["screenshots"], nlohmann::json({"start.png", "end.png"}));
+  EXPECT_GT(middle_drawn(dir / "out" / "start.png"), 0.05) << run.output;
+  EXPECT_GT(middle_drawn(dir / "out" / "end.png"), 0.02) << run.output;
+  fs::remove_all(dir);
+}
+
+TEST(View, BadInputIsRefusedWithAMessage) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-bad");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16";
+  const ViewRun solid = run_view(file + " --mode solid --frames 1");
+  EXPECT_EQ(solid.exit_code, 1) << solid.output;
+  EXPECT_NE(solid.output.find("use --mode volume or iso"), std::string::npos) << solid.output;
+  const ViewRun iso = run_view(file + " --iso 5000 --frames 1");
+  EXPECT_EQ(iso.exit_code, 1) << iso.output;
+  EXPECT_NE(iso.output.find("outside the values in"), std::string::npos) << iso.output;
+  ASSERT_TRUE(write_file_text(dir / "bad.txt", "3 key NoSuchKey down\n"));
+  const ViewRun script = run_view(file + " --frames 5 --input-script " + q(dir / "bad.txt"));
+  EXPECT_EQ(script.exit_code, 1) << script.output;
+  EXPECT_NE(script.output.find("SDL knows no key 'NoSuchKey'"), std::string::npos) << script.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rubble
