@@ -61,6 +61,10 @@ OctreePanelRequest octree_panel(OctreePanelState& s, std::span<const char* const
     ImGui::Text("%.2f ms, %zu nodes, %.1f KiB", s.build_ms, s.nodes, static_cast<double>(s.bytes) / 1024.0);
     if (s.show_level) ImGui::Text("level %d: %zu boxes", s.level, s.wire_boxes);
   }
+  // Last in the panel, so that adding it moved no widget a script clicks.
+  if (ImGui::Button("Save .rbo")) out.save = true;
+  note_item(rects, "save");
+  if (!s.note.empty()) ImGui::TextWrapped("%s", s.note.c_str());
   ImGui::End();
   return out;
 }

@@ -11,5 +11,6 @@ void register_info_command(CLI::App& app);
 void register_render_command(CLI::App& app);
 void register_perceive_command(CLI::App& app);
 void register_view_command(CLI::App& app);
+void register_octree_command(CLI::App& app);
 
 }  // namespace rubble::game

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   rubble::game::register_replay_commands(app);
   rubble::game::register_perceive_command(app);
   rubble::game::register_view_command(app);
+  rubble::game::register_octree_command(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print tables and write JSON");
   bench->require_subcommand(1);
   rubble::game::register_bench_physics_command(*bench);

@@ -21,6 +21,7 @@ struct ViewOptions {
   std::string builder = "rubble";
   std::string size = "800x500";
   std::string input_script;
+  std::string octree_file;
   std::string out = "out/view";
   double iso = -1.0;
   int model = 0;
@@ -72,6 +73,7 @@ int run_view(const ViewOptions& o) {
   }
   setup.depth = o.depth;
   setup.builder = o.builder;
+  setup.octree_file = o.octree_file;
   setup.width = size->x;
   setup.height = size->y;
   setup.frames = o.frames;
@@ -97,6 +99,10 @@ void register_view_command(CLI::App& app) {
   cmd->add_option("--builder", opt->builder, "the octree panel's builder")
       ->check(CLI::IsMember({"seed-bfs-recursive", "seed-bfs-queue", "seed-dfs", "seed-octants", "rubble", "rubble-octants"}))
       ->capture_default_str();
+  cmd->add_option("--octree", opt->octree_file,
+                  "start with this saved octree (rubble octree build FILE --out F.rbo, or the panel's Save) as the panel's; "
+                  "it must have been made from FILE with the same transfer function")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--size", opt->size, "window WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--input-script", opt->input_script, "play this input script (format: game/modes/input_script.hpp)")
       ->check(CLI::ExistingFile);

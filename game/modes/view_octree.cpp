@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "rubble/core/clock.hpp"
 #include "rubble/octree/alpha_reader.hpp"
@@ -78,6 +79,24 @@ PanelOctree build_panel_octree(const LoadedVolume& volume, const octree::AlphaLu
     out.bytes = out.tree->bytes();
     out.depth = out.tree->depth;
   }
+  return out;
+}
+
+octree::OctreeSource octree_source(const LoadedVolume& volume, const octree::AlphaLut& lut) {
+  return {with_volume(volume, [](const auto& vol) { return octree::volume_hash(vol); }), lut.hash()};
+}
+
+Result<PanelOctree> load_panel_octree(const std::string& path, const LoadedVolume& volume,
+                                      const octree::AlphaLut& lut) {
+  const std::int64_t start = now_ns();
+  RUBBLE_TRY(octree::Octree tree, octree::load_octree(path, octree_source(volume, lut)));
+  PanelOctree out;
+  out.builder = std::filesystem::path(path).filename().string();
+  out.build_ms = ns_to_ms(now_ns() - start);
+  out.nodes = tree.nodes.size() + tree.bricks.size();
+  out.bytes = tree.bytes();
+  out.depth = tree.depth;
+  out.tree = std::move(tree);
   return out;
 }
 

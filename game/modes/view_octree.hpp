@@ -13,6 +13,7 @@
 
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/octree.hpp"
+#include "rubble/octree/octree_file.hpp"
 #include "rubble/octree/progressive_build.hpp"
 #include "rubble/octree/seed_octree.hpp"
 #include "rubble/render/debug_lines.hpp"
@@ -42,6 +43,14 @@ octree::AlphaLut view_alpha_lut(const LoadedVolume& volume, const voxel::Transfe
 // rule, Rubble's under the exact rule, as bench octree does), timed.
 PanelOctree build_panel_octree(const LoadedVolume& volume, const octree::AlphaLut& lut, int index, int depth,
                                float threshold);
+
+// What identifies the data a saved octree (.rbo) was built from: the volume as shown and the
+// alpha table, so that loading a file made for other data is refused.
+octree::OctreeSource octree_source(const LoadedVolume& volume, const octree::AlphaLut& lut);
+
+// A saved octree as the panel's, checked against `volume` and `lut`; its load time as build_ms.
+Result<PanelOctree> load_panel_octree(const std::string& path, const LoadedVolume& volume,
+                                      const octree::AlphaLut& lut);
 
 // Wire-frames of the nodes of `level`, placed by `model`; returns the boxes added.
 std::size_t add_panel_level(render::DebugLines& lines, const PanelOctree& built, int level, const glm::mat4& model);

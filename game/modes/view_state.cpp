@@ -24,7 +24,8 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
                  {"bytes", o.bytes},
                  {"show_level", o.show_level},
                  {"level", o.level},
-                 {"wire_boxes", o.wire_boxes}};
+                 {"wire_boxes", o.wire_boxes},
+                 {"note", o.note}};
   j["render"] = {{"mode", r.mode},
                  {"iso", v.iso},
                  {"clip_percent", v.clip_percent},

@@ -53,6 +53,8 @@ class Viewer {
   void poll_events();
   void draw_panels();
   void rebuild_panel_octree();
+  void show_panel_octree();
+  void save_panel_octree();
   void restart_render_build();
   void reupload_volume();
   void refresh_wires();
@@ -109,8 +111,37 @@ Result<void> Viewer::start() {
   reupload_volume();
   if (auto ok = caster_.prepare(kModes[panel_.mode], render::Traversal::Octree); !ok) return ok.error();
   restart_render_build();
-  rebuild_panel_octree();
+  if (s_.octree_file.empty()) {
+    rebuild_panel_octree();
+    return success();
+  }
+  RUBBLE_TRY(panel_tree_, load_panel_octree(s_.octree_file, shown_, lut_));
+  show_panel_octree();
+  std::printf("octree: loaded %s in %.2f ms: depth %d, %zu nodes, %zu bytes\n", s_.octree_file.c_str(),
+              panel_tree_.build_ms, panel_tree_.depth, panel_tree_.nodes, panel_tree_.bytes);
   return success();
+}
+
+void Viewer::show_panel_octree() {
+  octree_.built_with = panel_tree_.builder;
+  octree_.build_ms = panel_tree_.build_ms;
+  octree_.nodes = panel_tree_.nodes;
+  octree_.bytes = panel_tree_.bytes;
+  octree_.built_depth = panel_tree_.depth;
+}
+
+// Only Rubble's trees have a file format; the study's pointer trees are for timing.
+void Viewer::save_panel_octree() {
+  if (!panel_tree_.tree) {
+    octree_.note = "the study's trees have no file format: pick rubble or rubble-octants";
+    return;
+  }
+  const std::filesystem::path path = std::filesystem::path(s_.out) / "octree.rbo";
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  const auto ok = octree::save_octree(path, *panel_tree_.tree, octree_source(shown_, lut_));
+  octree_.note = ok.ok() ? "saved " + path.string() : ok.error().message;
+  std::printf("octree: %s\n", octree_.note.c_str());
 }
 
 void Viewer::reupload_volume() {
@@ -121,11 +152,7 @@ void Viewer::reupload_volume() {
 void Viewer::rebuild_panel_octree() {
   panel_tree_ = build_panel_octree(shown_, lut_, octree_.builder, octree_.depth, octree_.threshold);
   ++panel_builds_;
-  octree_.built_with = panel_tree_.builder;
-  octree_.build_ms = panel_tree_.build_ms;
-  octree_.nodes = panel_tree_.nodes;
-  octree_.bytes = panel_tree_.bytes;
-  octree_.built_depth = panel_tree_.depth;
+  show_panel_octree();
   std::printf("octree: %s, depth %d, threshold %.3f: %.2f ms, %zu nodes, %zu bytes\n", panel_tree_.builder.c_str(),
               panel_tree_.depth, static_cast<double>(octree_.threshold), panel_tree_.build_ms, panel_tree_.nodes,
               panel_tree_.bytes);
@@ -184,6 +211,7 @@ void Viewer::draw_panels() {
   if (changed.clip || changed.mode || changed.iso) restart_render_build();
   // A clip changes what the panel's octree holds too, when it rebuilds on change.
   if (asked.build || (changed.clip && octree_.rebuild_on_change)) rebuild_panel_octree();
+  if (asked.save) save_panel_octree();
 }
 
 Result<void> Viewer::frame(std::vector<std::string>& screenshots) {

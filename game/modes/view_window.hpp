@@ -2,7 +2,7 @@
 // `rubble view`'s window: one volume ray cast from its octree, the octree panel (generate,
 // depth, threshold, builder, wire-frames of a level, the build readout) and the rendering panel
 // (solid / volume / iso, iso value, clip percentage along x, rotation). A left drag on the
-// volume rotates it; Esc quits. With an input script it plays the script, writes its
+// volume rotates it; Esc quits. "Save .rbo" writes the panel's octree to out/octree.rbo. With an input script it plays the script, writes its
 // screenshots under `out` and, at the end, the viewer's state as view_state.json.
 
 #include <optional>
@@ -22,6 +22,7 @@ struct ViewSetup {
   std::string mode;                      // solid, volume, iso
   int depth = -1;                        // -1: the volume's full depth
   std::string builder = "rubble";
+  std::string octree_file;               // start with this saved octree as the panel's (.rbo)
   int width = 800, height = 500;
   std::optional<InputScript> script;
   int frames = -1;                       // -1: until the window closes

@@ -118,8 +118,44 @@ TEST(View, AScriptedSessionDrivesEveryControlUnderXvfb) {
   EXPECT_GT(after["render"]["builds"].get<int>(), 2);  // the mode and each clip step rebuild
   EXPECT_EQ(after["render"]["ready_level"], after["render"]["levels"].get<int>() - 1);
   EXPECT_EQ(after["screenshots"], nlohmann::json({"start.png", "end.png"}));
+  EXPECT_EQ(after["octree"]["note"], "");
   EXPECT_GT(middle_drawn(dir / "out" / "start.png"), 0.05) << run.output;
   EXPECT_GT(middle_drawn(dir / "out" / "end.png"), 0.02) << run.output;
+  fs::remove_all(dir);
+}
+
+// `rubble octree build` writes what `rubble view --octree` opens; the panel's Save writes the
+// same tree back byte for byte; a file made from other data is refused.
+TEST(View, OctreeFilesFromTheCommandLineOpenAndSaveInTheViewer) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-octree");
+  const std::string ball = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16";
+  const std::string build_cmd = "cd '" RUBBLE_SOURCE_DIR "' && '" RUBBLE_BINARY "' octree build " + ball + " --out " +
+                                q(dir / "ball.rbo") + " 2>&1";
+  ASSERT_EQ(std::system(build_cmd.c_str()), 0) << build_cmd;
+  ASSERT_TRUE(fs::is_regular_file(dir / "ball.rbo"));
+  const std::string file = ball + " --octree " + q(dir / "ball.rbo") + " --size 800x500";
+  const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const nlohmann::json state = read_json(dir / "probe" / "view_state.json");
+  EXPECT_EQ(state["octree"]["built_with"], "ball.rbo");
+  EXPECT_GT(state["octree"]["nodes"].get<int>(), 0);
+  EXPECT_EQ(state["octree"]["builds"], 0);  // loaded, not built
+  ASSERT_TRUE(write_file_text(dir / "save.txt", "5 click left " + centre(state["widgets"], "save") + "\n10 quit\n"));
+  const ViewRun save = run_view(file + " --input-script " + q(dir / "save.txt") + " --out " + q(dir / "out"));
+  ASSERT_EQ(save.exit_code, 0) << save.output;
+  auto read_bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(read_bytes(dir / "out" / "octree.rbo"), read_bytes(dir / "ball.rbo")) << save.output;
+  // An octree of another volume is refused, not drawn over this one.
+  const std::string teapot_cmd = "cd '" RUBBLE_SOURCE_DIR "' && '" RUBBLE_BINARY "' octree build " +
+                                 q(test::testdata_dir() / "vox" / "teapot.vox") + " --out " + q(dir / "teapot.rbo") + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(teapot_cmd.c_str()), 0);
+  const ViewRun other = run_view(ball + " --octree " + q(dir / "teapot.rbo") + " --frames 1 --out " + q(dir / "x"));
+  EXPECT_EQ(other.exit_code, 1) << other.output;
+  EXPECT_NE(other.output.find("rubble view: "), std::string::npos) << other.output;
   fs::remove_all(dir);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The 2011 study's octree controls as one ImGui panel: generate now, maximum depth, threshold,
-// builder, rebuild on change, the wire-frame level, and a readout of the last build. The panel
+// builder, rebuild on change, the wire-frame level, a readout of the last build, and saving
+// the octree to a file. The panel
 // edits the values in place and says what the user asked for; the caller builds.
 
 #include <span>
@@ -25,11 +26,13 @@ struct OctreePanelState {
   std::size_t bytes = 0;
   int built_depth = 0;
   std::size_t wire_boxes = 0;     // boxes of the shown level
+  std::string note;               // the last save's outcome
 };
 
 struct OctreePanelRequest {
   bool build = false;      // Generate pressed, or a build setting changed with rebuild on
   bool view_changed = false;  // the wire-frame level or its toggle changed
+  bool save = false;          // "Save .rbo" pressed
 };
 
 // `builders`: the names shown as radio buttons; `rects` (optional) records widget positions.
