@@ -22,6 +22,7 @@ struct ViewOptions {
   std::string size = "800x500";
   std::string input_script;
   std::string octree_file;
+  std::string tf_dir = "assets/tf";
   std::string out = "out/view";
   double iso = -1.0;
   int model = 0;
@@ -74,6 +75,7 @@ int run_view(const ViewOptions& o) {
   setup.depth = o.depth;
   setup.builder = o.builder;
   setup.octree_file = o.octree_file;
+  setup.tf_dir = o.tf_dir;
   setup.width = size->x;
   setup.height = size->y;
   setup.frames = o.frames;
@@ -103,6 +105,8 @@ void register_view_command(CLI::App& app) {
                   "start with this saved octree (rubble octree build FILE --out F.rbo, or the panel's Save) as the panel's; "
                   "it must have been made from FILE with the same transfer function")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--tf-dir", opt->tf_dir, "where the transfer-function editor saves and loads NAME.json")
+      ->capture_default_str();
   cmd->add_option("--size", opt->size, "window WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--input-script", opt->input_script, "play this input script (format: game/modes/input_script.hpp)")
       ->check(CLI::ExistingFile);

@@ -3,7 +3,7 @@
 namespace rubble::game {
 
 nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelState& o, const ui::RenderPanelState& v,
-                               const ui::WidgetRects& widgets) {
+                               const ui::TransferFunctionPanelState& tf, const ui::WidgetRects& widgets) {
   nlohmann::json j;
   j["file"] = r.file;
   j["dims"] = {r.dims[0], r.dims[1], r.dims[2]};
@@ -33,6 +33,9 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
                  {"builds", r.render_builds},
                  {"ready_level", v.ready_level},
                  {"levels", v.levels}};
+  nlohmann::json points = nlohmann::json::array();
+  for (const voxel::ControlPoint& p : tf.points) points.push_back({{"x", p.x}, {"rgba", {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}}});
+  j["transfer_function"] = {{"points", points}, {"selected", tf.selected}, {"name", tf.name}, {"note", tf.note}};
   nlohmann::json w = nlohmann::json::object();
   for (const auto& [name, rect] : widgets) w[name] = {rect.x, rect.y, rect.w, rect.h};
   j["widgets"] = w;

@@ -9,6 +9,7 @@
 
 #include "rubble/ui/octree_panel.hpp"
 #include "rubble/ui/render_panel.hpp"
+#include "rubble/ui/transfer_function_panel.hpp"
 #include "rubble/ui/widget_rects.hpp"
 
 namespace rubble::game {
@@ -27,6 +28,7 @@ struct ViewStateReport {
 };
 
 nlohmann::json view_state_json(const ViewStateReport& report, const ui::OctreePanelState& octree,
-                               const ui::RenderPanelState& render, const ui::WidgetRects& widgets);
+                               const ui::RenderPanelState& render, const ui::TransferFunctionPanelState& tf,
+                               const ui::WidgetRects& widgets);
 
 }  // namespace rubble::game

@@ -3,6 +3,9 @@
 #include <SDL.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -18,6 +21,7 @@
 #include "rubble/render/render_target.hpp"
 #include "rubble/ui/background_drag.hpp"
 #include "rubble/ui/imgui_layer.hpp"
+#include "rubble/ui/transfer_function_panel.hpp"
 #include "view_octree.hpp"
 #include "view_state.hpp"
 
@@ -55,6 +59,9 @@ class Viewer {
   void rebuild_panel_octree();
   void show_panel_octree();
   void save_panel_octree();
+  void init_transfer_function_panel();
+  void apply_transfer_function(const voxel::TransferFunction& tf);
+  void save_or_load_transfer_function(bool save);
   void restart_render_build();
   void reupload_volume();
   void refresh_wires();
@@ -86,6 +93,7 @@ class Viewer {
   PanelOctree panel_tree_;
   ui::OctreePanelState octree_;
   ui::RenderPanelState panel_;
+  ui::TransferFunctionPanelState tf_panel_;
   ui::WidgetRects widgets_;
   std::uint64_t panel_builds_ = 0, render_builds_ = 0;
   ui::BackgroundDrag drag_;
@@ -108,6 +116,7 @@ Result<void> Viewer::start() {
   octree_.builder = named == names.end() ? 4 : static_cast<int>(named - names.begin());
   lut_ = view_alpha_lut(s_.volume, s_.tf);
   shown_ = s_.volume;
+  init_transfer_function_panel();
   reupload_volume();
   if (auto ok = caster_.prepare(kModes[panel_.mode], render::Traversal::Octree); !ok) return ok.error();
   restart_render_build();
@@ -120,6 +129,66 @@ Result<void> Viewer::start() {
   std::printf("octree: loaded %s in %.2f ms: depth %d, %zu nodes, %zu bytes\n", s_.octree_file.c_str(),
               panel_tree_.build_ms, panel_tree_.depth, panel_tree_.nodes, panel_tree_.bytes);
   return success();
+}
+
+void Viewer::init_transfer_function_panel() {
+  tf_panel_.points = s_.tf.points();
+  for (std::size_t i = 0; i < 256; ++i) tf_panel_.table_alpha[i] = s_.tf.table()[i].a;
+  // The histogram over the table's range (the window for 16-bit data), log counts so that the
+  // few bright voxels show beside the many dark ones.
+  std::array<double, 64> counts{};
+  const auto bin_of = [&](std::uint32_t v) {
+    const std::size_t entry = shown_.scalar && voxel::bit_depth(*shown_.scalar) == 16
+                                  ? s_.tf.index_of(static_cast<std::uint16_t>(v))
+                                  : std::min<std::uint32_t>(v, 255);
+    return entry / 4;
+  };
+  if (s_.volume.material) {
+    for (std::uint8_t v : s_.volume.material->indices.data()) counts[bin_of(v)] += 1.0;
+  } else {
+    std::visit([&](const auto& vol) { for (auto v : vol.data()) counts[bin_of(v)] += 1.0; }, *s_.volume.scalar);
+  }
+  for (std::size_t i = 0; i < counts.size(); ++i) tf_panel_.histogram[i] = static_cast<float>(std::log1p(counts[i]));
+}
+
+// A new table: the GPU's lookup texture, the octrees' alpha, and both octrees again (what the
+// volume mode shows, and what the panel's tree holds, depend on it).
+void Viewer::apply_transfer_function(const voxel::TransferFunction& tf) {
+  s_.tf = tf;
+  for (std::size_t i = 0; i < 256; ++i) tf_panel_.table_alpha[i] = tf.table()[i].a;
+  if (!shown_.material) gpu_volume_.set_transfer_function(tf);
+  lut_ = view_alpha_lut(shown_, tf);
+  restart_render_build();
+  if (octree_.rebuild_on_change) rebuild_panel_octree();
+}
+
+void Viewer::save_or_load_transfer_function(bool save) {
+  const std::string name = tf_panel_.name;
+  // A bare name, so that a typed path never writes outside the folder.
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  });
+  if (!plain) {
+    tf_panel_.note = "a name of letters, digits, - and _";
+    return;
+  }
+  const std::filesystem::path path = std::filesystem::path(s_.tf_dir) / (name + ".json");
+  if (save) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    const auto ok = voxel::save_transfer_function(path, s_.tf);
+    tf_panel_.note = ok.ok() ? "saved " + path.string() : ok.error().message;
+  } else {
+    auto tf = voxel::load_transfer_function(path);
+    if (!tf) {
+      tf_panel_.note = tf.error().message;
+    } else {
+      tf_panel_.points = tf->points();
+      apply_transfer_function(tf.value());
+      tf_panel_.note = "loaded " + path.string();
+    }
+  }
+  std::printf("transfer function: %s\n", tf_panel_.note.c_str());
 }
 
 void Viewer::show_panel_octree() {
@@ -212,6 +281,15 @@ void Viewer::draw_panels() {
   // A clip changes what the panel's octree holds too, when it rebuilds on change.
   if (asked.build || (changed.clip && octree_.rebuild_on_change)) rebuild_panel_octree();
   if (asked.save) save_panel_octree();
+  const ui::TransferFunctionPanelRequest tf = ui::transfer_function_panel(tf_panel_, &widgets_);
+  if (tf.changed) {
+    // The panel keeps points strictly increasing; from_points checks them all the same.
+    if (auto made = voxel::TransferFunction::from_points(tf_panel_.points, s_.tf.window()))
+      apply_transfer_function(made.value());
+    else
+      tf_panel_.note = made.error().message;
+  }
+  if (tf.save || tf.load) save_or_load_transfer_function(tf.save);
 }
 
 Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
@@ -266,7 +344,7 @@ nlohmann::json Viewer::state(std::uint64_t frames, const std::vector<std::string
   r.panel_builds = panel_builds_;
   r.render_builds = render_builds_;
   r.screenshots = shots;
-  return view_state_json(r, octree_, panel_, widgets_);
+  return view_state_json(r, octree_, panel_, tf_panel_, widgets_);
 }
 
 }  // namespace

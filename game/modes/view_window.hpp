@@ -27,6 +27,7 @@ struct ViewSetup {
   std::optional<InputScript> script;
   int frames = -1;                       // -1: until the window closes
   std::string out = "out/view";
+  std::string tf_dir = "assets/tf";      // where the editor saves and loads NAME.json
 };
 
 int run_view_window(ViewSetup setup);

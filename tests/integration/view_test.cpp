@@ -159,6 +159,43 @@ TEST(View, OctreeFilesFromTheCommandLineOpenAndSaveInTheViewer) {
   fs::remove_all(dir);
 }
 
+// The transfer-function editor: pick a control point, raise its alpha, save it by name; the
+// saved file holds the edit and loads back.
+TEST(View, TheTransferFunctionEditorEditsAPointAndSavesIt) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-tf");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500 --tf-dir " + q(dir / "tf");
+  const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const nlohmann::json before = read_json(dir / "probe" / "view_state.json");
+  const nlohmann::json& w = before["widgets"];
+  ASSERT_EQ(before["transfer_function"]["points"].size(), 4u);
+  const double alpha_before = before["transfer_function"]["points"][2]["rgba"][3].get<double>();
+  std::ostringstream script;
+  script << "5 click left " << along(w, "tf.point", 0.67) << "\n"
+         << "10 click left " << along(w, "tf.alpha", 0.9) << "\n"
+         << "15 click left " << centre(w, "tf.save") << "\n"
+         << "20 click left " << centre(w, "tf.load") << "\n"
+         << "24 screenshot tf.png\n"
+         << "26 quit\n";
+  ASSERT_TRUE(write_file_text(dir / "script.txt", script.str()));
+  const ViewRun run = run_view(file + " --input-script " + q(dir / "script.txt") + " --out " + q(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json after = read_json(dir / "out" / "view_state.json");
+  const auto& tf = after["transfer_function"];
+  EXPECT_EQ(tf["selected"], 2) << script.str();
+  const double alpha = tf["points"][2]["rgba"][3].get<double>();
+  EXPECT_GT(alpha, 0.8) << script.str();
+  EXPECT_NE(alpha, alpha_before);
+  EXPECT_NE(tf["note"].get<std::string>().find("loaded"), std::string::npos) << tf["note"];
+  const nlohmann::json saved = read_json(dir / "tf" / "edited.json");
+  EXPECT_NEAR(saved["points"][2]["rgba"][3].get<double>(), alpha, 1e-4);
+  EXPECT_EQ(saved["window"], nlohmann::json({0.0, 4000.0}));  // the data's range, kept
+  EXPECT_GT(after["octree"]["builds"].get<int>(), 1);  // the new alpha rebuilt the octree
+  EXPECT_GT(middle_drawn(dir / "out" / "tf.png"), 0.05) << run.output;
+  fs::remove_all(dir);
+}
+
 TEST(View, BadInputIsRefusedWithAMessage) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-bad");
