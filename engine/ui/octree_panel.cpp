@@ -53,12 +53,24 @@ OctreePanelRequest octree_panel(OctreePanelState& s, std::span<const char* const
   if (ImGui::SliderInt("level", &s.level, 0, std::max(0, s.depth))) out.view_changed = true;
   note_item(rects, "level", 120);
   ImGui::PopItemWidth();
+  // Where the build runs; the builders' own threads (pool, per octant) are the builder's choice.
+  static const char* const kModes[3] = {"now", "thread", "in frames"};
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) ImGui::SameLine();
+    if (ImGui::RadioButton(kModes[i], s.build_mode == i) && s.build_mode != i) {
+      s.build_mode = i;
+      if (s.rebuild_on_change) out.build = true;
+    }
+    note_item(rects, std::string("build_mode.") + std::to_string(i));
+  }
   ImGui::Separator();
+  if (s.building) ImGui::TextUnformatted("building ...");
   if (s.built_with.empty()) {
     ImGui::TextUnformatted("not built yet");
   } else {
     ImGui::Text("%s, depth %d", s.built_with.c_str(), s.built_depth);
     ImGui::Text("%.2f ms, %zu nodes, %.1f KiB", s.build_ms, s.nodes, static_cast<double>(s.bytes) / 1024.0);
+    if (s.build_frames > 0) ImGui::Text("of work over %d frames", s.build_frames);
     if (s.show_level) ImGui::Text("level %d: %zu boxes", s.level, s.wire_boxes);
   }
   // Last in the panel, so that adding it moved no widget a script clicks.

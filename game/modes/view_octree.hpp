@@ -28,6 +28,8 @@ std::span<const char* const> view_builder_names();
 struct PanelOctree {
   std::string builder;
   double build_ms = 0.0;
+  int frames = 0;          // frame-time builds: the frames it took, and the wall time across them
+  double wall_ms = 0.0;
   std::size_t nodes = 0;   // nodes (and bricks, for Rubble's trees)
   std::size_t bytes = 0;
   int depth = 0;

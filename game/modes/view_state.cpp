@@ -25,7 +25,10 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
                  {"show_level", o.show_level},
                  {"level", o.level},
                  {"wire_boxes", o.wire_boxes},
-                 {"note", o.note}};
+                 {"note", o.note},
+                 {"build_mode", o.build_mode == 0 ? "at-once" : o.build_mode == 1 ? "one-thread" : "frame-time"},
+                 {"building", o.building},
+                 {"build_frames", o.build_frames}};
   j["render"] = {{"mode", r.mode},
                  {"iso", v.iso},
                  {"clip_percent", v.clip_percent},

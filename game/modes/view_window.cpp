@@ -23,6 +23,7 @@
 #include "rubble/ui/imgui_layer.hpp"
 #include "rubble/ui/transfer_function_panel.hpp"
 #include "view_octree.hpp"
+#include "view_panel_build.hpp"
 #include "view_state.hpp"
 
 namespace rubble::game {
@@ -58,6 +59,7 @@ class Viewer {
   void draw_panels();
   void rebuild_panel_octree();
   void show_panel_octree();
+  void finish_panel_octree(PanelOctree built);
   void save_panel_octree();
   void init_transfer_function_panel();
   void apply_transfer_function(const voxel::TransferFunction& tf);
@@ -91,6 +93,7 @@ class Viewer {
   std::unique_ptr<octree::ProgressiveBuild> render_build_;
   std::shared_ptr<const octree::Octree> render_tree_;  // the newest level published and uploaded
   PanelOctree panel_tree_;
+  PanelOctreeBuilder panel_builder_;
   ui::OctreePanelState octree_;
   ui::RenderPanelState panel_;
   ui::TransferFunctionPanelState tf_panel_;
@@ -121,7 +124,10 @@ Result<void> Viewer::start() {
   if (auto ok = caster_.prepare(kModes[panel_.mode], render::Traversal::Octree); !ok) return ok.error();
   restart_render_build();
   if (s_.octree_file.empty()) {
-    rebuild_panel_octree();
+    // The first tree at once, whatever the mode: the window opens with a readout.
+    panel_builder_.start(PanelBuildMode::AtOnce, std::make_shared<const LoadedVolume>(shown_),
+                         std::make_shared<const octree::AlphaLut>(lut_), octree_.builder, octree_.depth, octree_.threshold);
+    if (auto built = panel_builder_.poll(0)) finish_panel_octree(std::move(*built));
     return success();
   }
   RUBBLE_TRY(panel_tree_, load_panel_octree(s_.octree_file, shown_, lut_));
@@ -197,6 +203,7 @@ void Viewer::show_panel_octree() {
   octree_.nodes = panel_tree_.nodes;
   octree_.bytes = panel_tree_.bytes;
   octree_.built_depth = panel_tree_.depth;
+  octree_.build_frames = panel_tree_.frames;
 }
 
 // Only Rubble's trees have a file format; the study's pointer trees are for timing.
@@ -219,12 +226,19 @@ void Viewer::reupload_volume() {
 }
 
 void Viewer::rebuild_panel_octree() {
-  panel_tree_ = build_panel_octree(shown_, lut_, octree_.builder, octree_.depth, octree_.threshold);
+  panel_builder_.start(static_cast<PanelBuildMode>(octree_.build_mode), std::make_shared<const LoadedVolume>(shown_),
+                       std::make_shared<const octree::AlphaLut>(lut_), octree_.builder, octree_.depth, octree_.threshold);
+  octree_.building = panel_builder_.busy();
+}
+
+void Viewer::finish_panel_octree(PanelOctree built) {
+  panel_tree_ = std::move(built);
   ++panel_builds_;
   show_panel_octree();
-  std::printf("octree: %s, depth %d, threshold %.3f: %.2f ms, %zu nodes, %zu bytes\n", panel_tree_.builder.c_str(),
-              panel_tree_.depth, static_cast<double>(octree_.threshold), panel_tree_.build_ms, panel_tree_.nodes,
-              panel_tree_.bytes);
+  octree_.building = panel_builder_.busy();
+  std::printf("octree: %s (%s), depth %d, threshold %.3f: %.2f ms, %zu nodes, %zu bytes\n", panel_tree_.builder.c_str(),
+              panel_build_mode_name(static_cast<PanelBuildMode>(octree_.build_mode)), panel_tree_.depth,
+              static_cast<double>(octree_.threshold), panel_tree_.build_ms, panel_tree_.nodes, panel_tree_.bytes);
 }
 
 // A deformation or a mode change interrupts the running build and starts again (the study's
@@ -322,7 +336,10 @@ Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
   // What is left of the 16.67 ms frame goes to the progressive build, at most kBuildSliceMs and
   // at least 1 ms (so that it ends on a renderer slower than the budget).
   const double left_ms = std::clamp(16.67 - ns_to_ms(now_ns() - start), 1.0, kBuildSliceMs);
-  advance_render_build(now_ns() + static_cast<std::int64_t>(left_ms * 1e6));
+  const std::int64_t deadline = now_ns() + static_cast<std::int64_t>(left_ms * 1e6);
+  advance_render_build(deadline);
+  // The panel's frame-time build gets what the render build left (at least one unit).
+  if (auto built = panel_builder_.poll(std::max(deadline, now_ns()))) finish_panel_octree(std::move(*built));
   last_frame_ms_ = ns_to_ms(now_ns() - start);
   return success();
 }

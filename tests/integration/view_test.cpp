@@ -196,6 +196,32 @@ TEST(View, TheTransferFunctionEditorEditsAPointAndSavesIt) {
   fs::remove_all(dir);
 }
 
+// The study's build modes for the panel's octree: on one thread (the window goes on), then in
+// the time left in each frame (a progressive build over several frames).
+TEST(View, ThePanelsOctreeBuildsOnAThreadAndInFrameTime) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-modes");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500";
+  const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const nlohmann::json probed = read_json(dir / "probe" / "view_state.json");
+  const nlohmann::json& w = probed["widgets"];
+  const std::string script = "5 click left " + centre(w, "build_mode.1") + "\n30 click left " + centre(w, "build_mode.2") +
+                             "\n70 quit\n";
+  ASSERT_TRUE(write_file_text(dir / "script.txt", script));
+  const ViewRun run = run_view(file + " --input-script " + q(dir / "script.txt") + " --out " + q(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("octree: rubble (one-thread)"), std::string::npos) << run.output;
+  const nlohmann::json after = read_json(dir / "out" / "view_state.json");
+  EXPECT_EQ(after["octree"]["build_mode"], "frame-time") << script;
+  EXPECT_EQ(after["octree"]["built_with"], "rubble (progressive)");
+  EXPECT_GE(after["octree"]["build_frames"].get<int>(), 1);
+  EXPECT_FALSE(after["octree"]["building"].get<bool>());
+  EXPECT_EQ(after["octree"]["builds"], 3);  // the first at once, the thread's, the frames'
+  EXPECT_GT(after["octree"]["nodes"].get<int>(), 0);
+  fs::remove_all(dir);
+}
+
 TEST(View, BadInputIsRefusedWithAMessage) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-bad");

@@ -19,6 +19,7 @@ struct OctreePanelState {
   bool rebuild_on_change = true;  // each edit rebuilds (off: only Generate does)
   bool show_level = false;        // wire-frames of one level
   int level = 2;
+  int build_mode = 0;             // 0 at once, 1 one thread, 2 in frame time (the study's modes)
   // Readout of the last build, filled by the caller.
   std::string built_with;         // builder name, "" before the first build
   double build_ms = 0.0;
@@ -26,6 +27,8 @@ struct OctreePanelState {
   std::size_t bytes = 0;
   int built_depth = 0;
   std::size_t wire_boxes = 0;     // boxes of the shown level
+  bool building = false;          // a build is under way (thread or frame-time modes)
+  int build_frames = 0;           // frame-time builds: frames taken
   std::string note;               // the last save's outcome
 };
 
