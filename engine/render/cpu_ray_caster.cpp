@@ -123,6 +123,146 @@ std::uint8_t to_unorm8(float x) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f));
 }
 
+// Runs pixel(x, y) -> steps over every pixel, rows handed out to `threads` workers (the
+// calling thread one of them), and sums the steps into `steps` (optional).
+template <class PixelFn>
+void run_rows(int width, int height, int threads, const RenderSettings& settings, StepStats* steps, PixelFn pixel) {
+  std::vector<std::uint32_t> ray_steps(static_cast<std::size_t>(width) * height, 0);
+  std::atomic<int> next_row{0};
+  auto work = [&] {
+    for (int y = next_row++; y < height; y = next_row++)
+      for (int x = 0; x < width; ++x) ray_steps[static_cast<std::size_t>(y) * width + x] = pixel(x, y);
+  };
+  const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < n; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (steps == nullptr) return;
+  *steps = {};
+  double sum = 0.0;
+  for (std::uint32_t s : ray_steps) {
+    if (s == 0) continue;
+    ++steps->rays;
+    sum += s;
+    steps->max = std::max(steps->max, s);
+    if (s >= static_cast<std::uint32_t>(settings.max_steps)) ++steps->capped;
+  }
+  steps->mean = steps->rays ? sum / double(steps->rays) : 0.0;
+}
+
+
+// Trilinear value (normalised 0..1) at p in voxel coordinates, voxel centres at i + 0.5, clamped
+// to the edge as the GPU's texture sampler is.
+template <class T>
+float sample_value(const voxel::DenseVolume<T>& v, glm::vec3 p) {
+  const glm::ivec3 d = v.dims();
+  const glm::vec3 q = p - 0.5f;
+  const glm::ivec3 i0 = glm::ivec3(glm::floor(q));
+  const glm::vec3 f = q - glm::vec3(i0);
+  const float scale = sizeof(T) == 1 ? 1.0f / 255.0f : 1.0f / 65535.0f;
+  auto at = [&](int x, int y, int z) {
+    return static_cast<float>(v.get(std::clamp(x, 0, d.x - 1), std::clamp(y, 0, d.y - 1), std::clamp(z, 0, d.z - 1)));
+  };
+  const float c00 = std::lerp(at(i0.x, i0.y, i0.z), at(i0.x + 1, i0.y, i0.z), f.x);
+  const float c10 = std::lerp(at(i0.x, i0.y + 1, i0.z), at(i0.x + 1, i0.y + 1, i0.z), f.x);
+  const float c01 = std::lerp(at(i0.x, i0.y, i0.z + 1), at(i0.x + 1, i0.y, i0.z + 1), f.x);
+  const float c11 = std::lerp(at(i0.x, i0.y + 1, i0.z + 1), at(i0.x + 1, i0.y + 1, i0.z + 1), f.x);
+  return std::lerp(std::lerp(c00, c10, f.y), std::lerp(c01, c11, f.y), f.z) * scale;
+}
+
+template <class T>
+glm::vec3 gradient(const voxel::DenseVolume<T>& v, glm::vec3 p) {
+  return {sample_value(v, p + glm::vec3(1, 0, 0)) - sample_value(v, p - glm::vec3(1, 0, 0)),
+          sample_value(v, p + glm::vec3(0, 1, 0)) - sample_value(v, p - glm::vec3(0, 1, 0)),
+          sample_value(v, p + glm::vec3(0, 0, 1)) - sample_value(v, p - glm::vec3(0, 0, 1))};
+}
+
+// The table entry of a normalised value: 8-bit values index it, 16-bit ones go through the window.
+glm::vec4 classify(const voxel::TransferFunction& tf, float value, bool wide) {
+  if (!wide) return tf.table()[static_cast<std::size_t>(std::clamp(std::lround(value * 255.0f), 0L, 255L))];
+  return tf.table()[tf.index_of(static_cast<std::uint16_t>(std::clamp(std::lround(value * 65535.0f), 0L, 65535L)))];
+}
+
+glm::vec3 shade_two_sided(glm::vec3 albedo, glm::vec3 n_obj, const glm::mat3& normal_matrix, const RenderSettings& s) {
+  const glm::vec3 n = glm::normalize(normal_matrix * n_obj);
+  const float diffuse = std::abs(glm::dot(n, glm::normalize(s.light_dir)));
+  return albedo * (s.ambient + (1.0f - s.ambient) * diffuse);
+}
+
+struct ScalarHit {
+  glm::vec4 colour{0.0f};  // premultiplied rgb, alpha (volume); rgb, 1 (iso)
+  float distance = kBig;    // world distance of the first contribution
+  int steps = 0;
+};
+
+template <class T>
+ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& obj, const glm::mat4& inv_model,
+                      const glm::mat3& normal_matrix, const Ray& world_ray, const RenderSettings& s) {
+  ScalarHit h;
+  const glm::ivec3 dims = vol.dims();
+  ObjectRay r;
+  r.o = glm::vec3(inv_model * glm::vec4(world_ray.origin, 1.0f));
+  r.d = glm::normalize(glm::vec3(inv_model * glm::vec4(world_ray.direction, 0.0f)));
+  float t_enter, t_exit;
+  int axis;
+  if (!intersect_box(r, glm::vec3(dims), t_enter, t_exit, axis)) return h;
+  const RayWalk w(r);
+  const bool wide = sizeof(T) == 2;
+  const bool iso = s.mode == RenderMode::Isosurface;
+  float t = std::max(t_enter, 0.0f);
+  float prev_value = 0.0f, prev_t = t;
+  bool have_prev = false;
+  glm::vec4 acc(0.0f);
+  auto world_distance = [&](float tt) {
+    return glm::length(glm::vec3(obj.model * glm::vec4(r.o + r.d * tt, 1.0f)) - world_ray.origin);
+  };
+  while (t < t_exit && h.steps < s.max_steps) {
+    ++h.steps;
+    const glm::vec3 p = r.o + r.d * t;
+    const glm::ivec3 v = glm::clamp(glm::ivec3(glm::floor(p)), glm::ivec3(0), dims - 1);
+    const OctreeCell cell = lookup_octree_cell(*obj.tree, v, s.draw_level);
+    if (!cell.filled) {
+      // An empty cell: nothing here can be visible or cross the iso value; jump past it.
+      const glm::ivec3 cmin = (v >> cell.size_log2) << cell.size_log2;
+      glm::ivec3 next;
+      const float te = leave_cell(r, w, cmin, cmin + (1 << cell.size_log2), next, axis);
+      t = std::max(te, t) + 1e-4f;
+      have_prev = false;
+      continue;
+    }
+    const float value = sample_value(vol, p);
+    if (iso) {
+      if (value >= s.iso_value) {
+        const float th = have_prev ? std::lerp(prev_t, t, (s.iso_value - prev_value) / std::max(value - prev_value, 1e-9f)) : t;
+        const glm::vec3 ph = r.o + r.d * th;
+        const glm::vec3 g = gradient(vol, ph);
+        const glm::vec3 n = glm::dot(g, g) > 1e-12f ? -g : -r.d;
+        h.colour = glm::vec4(shade_two_sided(s.iso_colour, n, normal_matrix, s), 1.0f);
+        h.distance = world_distance(th);
+        return h;
+      }
+      prev_value = value;
+      prev_t = t;
+      have_prev = true;
+    } else {
+      const glm::vec4 c = classify(*obj.tf, value, wide);
+      if (c.a > 0.0f) {
+        // The table's alpha is per voxel of distance: a step of s.step voxels lets (1 - a)^step through.
+        const float a = 1.0f - std::pow(1.0f - std::min(c.a, 0.9999f), s.step);
+        const glm::vec3 g = gradient(vol, p);
+        const glm::vec3 n = glm::dot(g, g) > 1e-12f ? -g : -r.d;
+        if (acc.a == 0.0f) h.distance = world_distance(t);
+        acc += (1.0f - acc.a) * a * glm::vec4(shade_two_sided(glm::vec3(c), n, normal_matrix, s), 1.0f);
+        if (acc.a >= 0.95f) break;
+      }
+    }
+    t += s.step;
+  }
+  h.colour = acc;
+  return h;
+}
+
 }  // namespace
 
 Image cpu_render_solid(const Camera& camera, int width, int height, std::span<const CpuRenderObject> objects,
@@ -139,45 +279,62 @@ Image cpu_render_solid(const Camera& camera, int width, int height, std::span<co
     inverse.push_back(glm::inverse(o.model));
     normal.push_back(glm::inverseTranspose(glm::mat3(o.model)));
   }
-  std::vector<std::uint32_t> ray_steps(static_cast<std::size_t>(width) * height, 0);
-  std::atomic<int> next_row{0};
-  auto work = [&] {
-    for (int y = next_row++; y < height; y = next_row++) {
-      for (int x = 0; x < width; ++x) {
-        const Ray ray = pixel_ray(camera, width, height, x, y);
-        Hit best;
-        std::uint32_t total = 0;
-        for (std::size_t i = 0; i < objects.size(); ++i) {
-          const Hit h = cast(objects[i], inverse[i], normal[i], ray, settings);
-          total += static_cast<std::uint32_t>(h.steps);
-          if (h.hit && h.distance < best.distance) best = h;
-        }
-        ray_steps[static_cast<std::size_t>(y) * width + x] = total;
-        if (!best.hit) continue;
-        std::uint8_t* p = image.pixel(x, y);
-        p[0] = to_unorm8(best.colour.r);
-        p[1] = to_unorm8(best.colour.g);
-        p[2] = to_unorm8(best.colour.b);
-      }
+  run_rows(width, height, threads, settings, steps, [&](int x, int y) {
+    const Ray ray = pixel_ray(camera, width, height, x, y);
+    Hit best;
+    std::uint32_t total = 0;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const Hit h = cast(objects[i], inverse[i], normal[i], ray, settings);
+      total += static_cast<std::uint32_t>(h.steps);
+      if (h.hit && h.distance < best.distance) best = h;
     }
-  };
-  const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (steps != nullptr) {
-    *steps = {};
-    double sum = 0.0;
-    for (std::uint32_t s : ray_steps) {
-      if (s == 0) continue;
-      ++steps->rays;
-      sum += s;
-      steps->max = std::max(steps->max, s);
-      if (s >= static_cast<std::uint32_t>(settings.max_steps)) ++steps->capped;
+    if (best.hit) {
+      std::uint8_t* p = image.pixel(x, y);
+      p[0] = to_unorm8(best.colour.r);
+      p[1] = to_unorm8(best.colour.g);
+      p[2] = to_unorm8(best.colour.b);
     }
-    steps->mean = steps->rays ? sum / double(steps->rays) : 0.0;
+    return total;
+  });
+  return image;
+}
+
+Image cpu_render_scalar(const Camera& camera, int width, int height, std::span<const CpuScalarObject> objects,
+                        const RenderSettings& settings, int threads, StepStats* steps) {
+  RUBBLE_ASSERT(settings.mode != RenderMode::Solid, "cpu_render_scalar draws volume and iso modes");
+  for (const CpuScalarObject& o : objects)
+    RUBBLE_ASSERT(o.volume != nullptr && o.tf != nullptr && o.tree != nullptr && o.tree->dims == voxel::dims_of(*o.volume),
+                  "CpuScalarObject needs its volume, transfer function and a matching octree");
+  const glm::vec3 bg(settings.background);
+  Image image = Image::filled(width, height, to_unorm8(bg.r), to_unorm8(bg.g), to_unorm8(bg.b), 255);
+  std::vector<glm::mat4> inverse;
+  std::vector<glm::mat3> normal;
+  for (const CpuScalarObject& o : objects) {
+    inverse.push_back(glm::inverse(o.model));
+    normal.push_back(glm::inverseTranspose(glm::mat3(o.model)));
   }
+  run_rows(width, height, threads, settings, steps, [&](int x, int y) {
+    const Ray ray = pixel_ray(camera, width, height, x, y);
+    std::vector<ScalarHit> hits;
+    std::uint32_t total = 0;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      ScalarHit h = std::visit([&](const auto& vol) { return cast_scalar(vol, objects[i], inverse[i], normal[i], ray, settings); },
+                               *objects[i].volume);
+      total += static_cast<std::uint32_t>(h.steps);
+      if (h.colour.a > 0.0f) hits.push_back(h);
+    }
+    if (hits.empty()) return total;
+    // Objects front to back (each composited whole: they do not overlap in the viewer's scenes).
+    std::sort(hits.begin(), hits.end(), [](const ScalarHit& a, const ScalarHit& b) { return a.distance < b.distance; });
+    glm::vec4 acc(0.0f);
+    for (const ScalarHit& h : hits) acc += (1.0f - acc.a) * h.colour;
+    const glm::vec3 c = glm::vec3(acc) + (1.0f - acc.a) * bg;
+    std::uint8_t* p = image.pixel(x, y);
+    p[0] = to_unorm8(c.r);
+    p[1] = to_unorm8(c.g);
+    p[2] = to_unorm8(c.b);
+    return total;
+  });
   return image;
 }
 

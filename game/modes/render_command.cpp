@@ -83,8 +83,6 @@ int run_render(const RenderOptions& o) {
     return fail("solid mode draws palette-indexed models (.vox); use --mode volume or iso for " + o.file);
   if (settings.mode != render::RenderMode::Solid && !volume.scalar)
     return fail(std::string("--mode ") + mode + " draws scalar volumes (.raw); use --mode solid for " + o.file);
-  if (o.renderer == "cpu" && settings.mode != render::RenderMode::Solid)
-    return fail("the CPU ray caster draws solid mode only");
 
   const int bits = volume.scalar ? voxel::bit_depth(*volume.scalar) : 8;
   // Without --tf and --iso the window and the iso value come from the values the data holds.
@@ -130,9 +128,14 @@ int run_render(const RenderOptions& o) {
   std::string timing;
   render::StepStats steps;
   if (o.renderer == "cpu") {
-    const render::CpuRenderObject object{&*volume.material, &tree, model};
     const std::int64_t start = now_ns();
-    image = render::cpu_render_solid(camera, size->x, size->y, {&object, 1}, settings, 0, &steps);
+    if (volume.material) {
+      const render::CpuRenderObject object{&*volume.material, &tree, model};
+      image = render::cpu_render_solid(camera, size->x, size->y, {&object, 1}, settings, 0, &steps);
+    } else {
+      const render::CpuScalarObject object{&*volume.scalar, &tf, &tree, model};
+      image = render::cpu_render_scalar(camera, size->x, size->y, {&object, 1}, settings, 0, &steps);
+    }
     timing = str(ns_to_ms(now_ns() - start), " ms CPU wall time");
   } else {
     auto context = render::GlContext::create({.width = size->x, .height = size->y, .headless = true});

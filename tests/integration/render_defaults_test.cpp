@@ -55,5 +55,28 @@ TEST(RenderDefaults, TheModeFollowsTheFileType) {
   std::filesystem::remove_all(dir);
 }
 
+// The CPU ray caster draws volume and iso modes too, matching the GPU's image (same sampling
+// and shading), so the study's CPU/GPU comparison holds in every mode.
+TEST(RenderDefaults, TheCpuRayCasterDrawsVolumeAndIsoLikeTheGpu) {
+  const auto dir = test::scratch_dir("render-cpu-scalar");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 96x72";
+  for (const char* mode : {"volume", "iso"}) {
+    const std::string m(mode);
+    const CommandRun gpu = run_headless("render " + file + " --mode " + m + " --out " + q(dir / (m + "-gpu.png")));
+    ASSERT_EQ(gpu.exit_code, 0) << gpu.output;
+    const CommandRun cpu = run_headless("render " + file + " --mode " + m + " --renderer cpu --out " + q(dir / (m + "-cpu.png")));
+    ASSERT_EQ(cpu.exit_code, 0) << cpu.output;
+    EXPECT_TRUE(has(cpu, "CPU wall time")) << cpu.output;
+    auto a = render::read_png(dir / (m + "-gpu.png"));
+    auto b = render::read_png(dir / (m + "-cpu.png"));
+    ASSERT_TRUE(a && b);
+    EXPECT_GT(test::drawn_fraction(b.value()), 0.02) << m;
+    const render::ImageDifference d = render::compare_images(a.value(), b.value());
+    EXPECT_LT(d.rmse, 6.0) << m;
+    EXPECT_LT(d.differing_fraction, 0.02) << m;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace rubble
