@@ -123,6 +123,23 @@ std::uint8_t to_unorm8(float x) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f));
 }
 
+Image background_image(int width, int height, const RenderSettings& s) {
+  return Image::filled(width, height, to_unorm8(s.background.r), to_unorm8(s.background.g), to_unorm8(s.background.b), 255);
+}
+
+// Each object's world -> voxel matrix and normal matrix, taken once per image.
+struct Placements {
+  std::vector<glm::mat4> inverse;
+  std::vector<glm::mat3> normal;
+  template <class Object>
+  explicit Placements(std::span<const Object> objects) {
+    for (const Object& o : objects) {
+      inverse.push_back(glm::inverse(o.model));
+      normal.push_back(glm::inverseTranspose(glm::mat3(o.model)));
+    }
+  }
+};
+
 // Runs pixel(x, y) -> steps over every pixel, rows handed out to `threads` workers (the
 // calling thread one of them), and sums the steps into `steps` (optional).
 template <class PixelFn>
@@ -271,14 +288,10 @@ Image cpu_render_solid(const Camera& camera, int width, int height, std::span<co
   for (const CpuRenderObject& o : objects)
     RUBBLE_ASSERT(o.material != nullptr && o.tree != nullptr && o.tree->dims == o.material->indices.dims(),
                   "CpuRenderObject needs its volume and a matching octree");
-  Image image = Image::filled(width, height, to_unorm8(settings.background.r), to_unorm8(settings.background.g),
-                              to_unorm8(settings.background.b), 255);
-  std::vector<glm::mat4> inverse;
-  std::vector<glm::mat3> normal;
-  for (const CpuRenderObject& o : objects) {
-    inverse.push_back(glm::inverse(o.model));
-    normal.push_back(glm::inverseTranspose(glm::mat3(o.model)));
-  }
+  Image image = background_image(width, height, settings);
+  const Placements place(objects);
+  const auto& inverse = place.inverse;
+  const auto& normal = place.normal;
   run_rows(width, height, threads, settings, steps, [&](int x, int y) {
     const Ray ray = pixel_ray(camera, width, height, x, y);
     Hit best;
@@ -306,13 +319,10 @@ Image cpu_render_scalar(const Camera& camera, int width, int height, std::span<c
     RUBBLE_ASSERT(o.volume != nullptr && o.tf != nullptr && o.tree != nullptr && o.tree->dims == voxel::dims_of(*o.volume),
                   "CpuScalarObject needs its volume, transfer function and a matching octree");
   const glm::vec3 bg(settings.background);
-  Image image = Image::filled(width, height, to_unorm8(bg.r), to_unorm8(bg.g), to_unorm8(bg.b), 255);
-  std::vector<glm::mat4> inverse;
-  std::vector<glm::mat3> normal;
-  for (const CpuScalarObject& o : objects) {
-    inverse.push_back(glm::inverse(o.model));
-    normal.push_back(glm::inverseTranspose(glm::mat3(o.model)));
-  }
+  Image image = background_image(width, height, settings);
+  const Placements place(objects);
+  const auto& inverse = place.inverse;
+  const auto& normal = place.normal;
   run_rows(width, height, threads, settings, steps, [&](int x, int y) {
     const Ray ray = pixel_ray(camera, width, height, x, y);
     std::vector<ScalarHit> hits;

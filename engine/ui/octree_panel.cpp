@@ -9,10 +9,7 @@ namespace rubble::ui {
 OctreePanelRequest octree_panel(OctreePanelState& s, std::span<const char* const> builders, WidgetRects* rects) {
   OctreePanelRequest out;
   // A fixed place and width, so that the layout (and a scripted test's clicks) never move.
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(270, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.8f);
-  ImGui::Begin("Octree", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  begin_fixed_panel("Octree", 270.0f, 8.0f, false);
   bool changed = false;
   if (ImGui::Button("Generate now")) out.build = true;
   note_item(rects, "generate");

@@ -7,11 +7,7 @@ namespace rubble::ui {
 RenderPanelChanges render_panel(RenderPanelState& s, WidgetRects* rects) {
   RenderPanelChanges out;
   // Docked at the window's right edge, fixed, like the octree panel at the left.
-  const float width = 260.0f;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - width - 8.0f, 8.0f), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.8f);
-  ImGui::Begin("Rendering", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  begin_fixed_panel("Rendering", 260.0f, 8.0f, true);
   static const char* const kModes[3] = {"solid", "volume", "iso"};
   for (int i = 0; i < 3; ++i) {
     if (i > 0) ImGui::SameLine();

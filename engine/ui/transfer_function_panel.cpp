@@ -12,10 +12,7 @@ TransferFunctionPanelRequest transfer_function_panel(TransferFunctionPanelState&
   TransferFunctionPanelRequest out;
   // Under the Rendering panel at the right edge, fixed like the others.
   const float width = 260.0f;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - width - 8.0f, 215.0f), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(width, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.8f);
-  ImGui::Begin("Transfer function", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  begin_fixed_panel("Transfer function", width, 215.0f, true);
   const float plot_w = width - 16.0f;
   ImGui::PlotHistogram("##histogram", s.histogram.data(), static_cast<int>(s.histogram.size()), 0, "values", 0.0f,
                        FLT_MAX, ImVec2(plot_w, 20));

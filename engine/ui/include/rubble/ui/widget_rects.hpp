@@ -17,4 +17,9 @@ using WidgetRects = std::map<std::string, WidgetRect>;
 // keeps only that much of the item from its left edge: a slider's frame without its label.
 void note_item(WidgetRects* rects, const std::string& name, float frame_width = 0.0f);
 
+// Begins a fixed panel (no move, resize or collapse, height fitted to its contents) of `width`
+// at `y`, docked to the window's right edge (right = true) or at x = 8: a layout that never
+// moves, for people and for scripts alike. End it with ImGui::End().
+void begin_fixed_panel(const char* title, float width, float y, bool right);
+
 }  // namespace rubble::ui
