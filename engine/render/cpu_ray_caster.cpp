@@ -22,6 +22,12 @@ struct ObjectRay {
   glm::vec3 d;
 };
 
+// The world ray in the object's voxel coordinates.
+ObjectRay to_object(const glm::mat4& inv_model, const Ray& world_ray) {
+  return {glm::vec3(inv_model * glm::vec4(world_ray.origin, 1.0f)),
+          glm::normalize(glm::vec3(inv_model * glm::vec4(world_ray.direction, 0.0f)))};
+}
+
 bool intersect_box(const ObjectRay& r, glm::vec3 bmax, float& t_enter, float& t_exit, int& axis) {
   t_enter = -kBig;
   t_exit = kBig;
@@ -78,9 +84,7 @@ Hit cast(const CpuRenderObject& obj, const glm::mat4& inv_model, const glm::mat3
          const Ray& world_ray, const RenderSettings& s) {
   Hit h;
   const glm::ivec3 dims = obj.material->indices.dims();
-  ObjectRay r;
-  r.o = glm::vec3(inv_model * glm::vec4(world_ray.origin, 1.0f));
-  r.d = glm::normalize(glm::vec3(inv_model * glm::vec4(world_ray.direction, 0.0f)));
+  const ObjectRay r = to_object(inv_model, world_ray);
   float t_enter, t_exit;
   int axis;
   if (!intersect_box(r, glm::vec3(dims), t_enter, t_exit, axis)) return h;
@@ -218,9 +222,7 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
                       const glm::mat3& normal_matrix, const Ray& world_ray, const RenderSettings& s) {
   ScalarHit h;
   const glm::ivec3 dims = vol.dims();
-  ObjectRay r;
-  r.o = glm::vec3(inv_model * glm::vec4(world_ray.origin, 1.0f));
-  r.d = glm::normalize(glm::vec3(inv_model * glm::vec4(world_ray.direction, 0.0f)));
+  const ObjectRay r = to_object(inv_model, world_ray);
   float t_enter, t_exit;
   int axis;
   if (!intersect_box(r, glm::vec3(dims), t_enter, t_exit, axis)) return h;
