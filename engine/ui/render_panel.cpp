@@ -34,11 +34,16 @@ RenderPanelChanges render_panel(RenderPanelState& s, WidgetRects* rects) {
   ImGui::PopItemWidth();
   ImGui::Separator();
   if (s.ready_level + 1 < s.levels)
-    ImGui::Text("building: levels 0..%d of %d drawn", s.ready_level, s.levels - 1);
+    ImGui::Text("levels 0..%d of %d drawn, %.0f ms", s.ready_level, s.levels - 1, s.frame_ms);
   else
-    ImGui::Text("all %d levels drawn", s.levels);
-  ImGui::Text("frame %.1f ms", s.frame_ms);
-  ImGui::TextDisabled("left drag on the volume rotates it");
+    ImGui::Text("all %d levels drawn, %.0f ms", s.levels, s.frame_ms);
+  out.measure_rotation = ImGui::Button("adapt rotation?");
+  note_item(rects, "measure_rotation");
+  ImGui::SameLine();
+  ImGui::TextDisabled("(drag the volume)");
+  if (s.rotation_measured)
+    ImGui::Text("%.0f deg: gap %.1f%%, overlap %.1f%%", static_cast<double>(s.measured_angle), 100.0 * s.gap_fraction,
+                100.0 * s.overlap_fraction);
   ImGui::End();
   return out;
 }

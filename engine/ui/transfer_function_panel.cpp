@@ -12,7 +12,7 @@ TransferFunctionPanelRequest transfer_function_panel(TransferFunctionPanelState&
   TransferFunctionPanelRequest out;
   // Under the Rendering panel at the right edge, fixed like the others.
   const float width = 260.0f;
-  begin_fixed_panel("Transfer function", width, 215.0f, true);
+  begin_fixed_panel("Transfer function", width, 222.0f, true);
   const float plot_w = width - 16.0f;
   ImGui::PlotHistogram("##histogram", s.histogram.data(), static_cast<int>(s.histogram.size()), 0, "values", 0.0f,
                        FLT_MAX, ImVec2(plot_w, 20));

@@ -35,7 +35,14 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
                  {"rotation", {v.rotation_x, v.rotation_y}},
                  {"builds", r.render_builds},
                  {"ready_level", v.ready_level},
-                 {"levels", v.levels}};
+                 {"levels", v.levels},
+                 {"rotation_adaptation",
+                  {{"measured", v.rotation_measured},
+                   {"angle", v.measured_angle},
+                   {"gap_fraction", v.gap_fraction},
+                   {"overlap_fraction", v.overlap_fraction},
+                   {"rotate_ms", v.rotate_ms},
+                   {"rebuild_ms", v.rebuild_ms}}}};
   nlohmann::json points = nlohmann::json::array();
   for (const voxel::ControlPoint& p : tf.points) points.push_back({{"x", p.x}, {"rgba", {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}}});
   j["transfer_function"] = {{"points", points}, {"selected", tf.selected}, {"name", tf.name}, {"note", tf.note}};

@@ -22,6 +22,7 @@
 #include "rubble/ui/background_drag.hpp"
 #include "rubble/ui/imgui_layer.hpp"
 #include "rubble/ui/transfer_function_panel.hpp"
+#include "rubble/octree/rotation.hpp"
 #include "view_octree.hpp"
 #include "view_panel_build.hpp"
 #include "view_state.hpp"
@@ -61,6 +62,7 @@ class Viewer {
   void show_panel_octree();
   void finish_panel_octree(PanelOctree built);
   void save_panel_octree();
+  void measure_rotation_adaptation();
   void init_transfer_function_panel();
   void apply_transfer_function(const voxel::TransferFunction& tf);
   void save_or_load_transfer_function(bool save);
@@ -197,6 +199,26 @@ void Viewer::save_or_load_transfer_function(bool save) {
   std::printf("transfer function: %s\n", tf_panel_.note.c_str());
 }
 
+// The study's alternative to a rebuild on rotation: how far rotated leaf centres are from the
+// octree of the rotated volume, at the panel's depth and threshold.
+void Viewer::measure_rotation_adaptation() {
+  const octree::BuildSettings settings{octree_.depth, octree_.threshold, octree::SubdivisionRule::Exact};
+  const auto measure = [&](const auto& vol) {
+    return octree::measure_rotation(vol, lut_, settings, panel_.rotation_y, {0.0f, 1.0f, 0.0f});
+  };
+  const octree::RotationError e =
+      shown_.material ? measure(shown_.material->indices) : std::visit(measure, *shown_.scalar);
+  panel_.rotation_measured = true;
+  panel_.measured_angle = panel_.rotation_y;
+  panel_.gap_fraction = e.gap_fraction;
+  panel_.overlap_fraction = e.overlap_fraction;
+  panel_.rotate_ms = e.rotate_ms;
+  panel_.rebuild_ms = e.rebuild_ms;
+  std::printf("rotation adaptation at %.0f deg: gap %.2f%%, overlap %.2f%% (%zu leaves rotated in %.2f ms; rebuild %.2f ms)\n",
+              static_cast<double>(panel_.rotation_y), 100.0 * e.gap_fraction, 100.0 * e.overlap_fraction, e.leaves,
+              e.rotate_ms, e.rebuild_ms);
+}
+
 void Viewer::show_panel_octree() {
   octree_.built_with = panel_tree_.builder;
   octree_.build_ms = panel_tree_.build_ms;
@@ -304,6 +326,7 @@ void Viewer::draw_panels() {
       tf_panel_.note = made.error().message;
   }
   if (tf.save || tf.load) save_or_load_transfer_function(tf.save);
+  if (changed.measure_rotation) measure_rotation_adaptation();
 }
 
 Result<void> Viewer::frame(std::vector<std::string>& screenshots) {

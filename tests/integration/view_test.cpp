@@ -98,6 +98,7 @@ TEST(View, AScriptedSessionDrivesEveryControlUnderXvfb) {
          << "22 click left " << centre(w, "mode.iso") << "\n"
          << "30 drag left " << along(w, "clip", 0.03) << " " << along(w, "clip", 0.5) << "\n"
          << "40 drag left 400 460 480 460\n"
+         << "47 click left " << centre(w, "measure_rotation") << "\n"
          << "50 screenshot end.png\n"
          << "52 quit\n";
   ASSERT_TRUE(write_file_text(dir / "script.txt", script.str()));
@@ -115,6 +116,11 @@ TEST(View, AScriptedSessionDrivesEveryControlUnderXvfb) {
   EXPECT_LT(clip, 60.0);
   // 80 pixels to the right at half a degree a pixel.
   EXPECT_NEAR(after["render"]["rotation"][1].get<double>(), 40.0, 5.0);
+  // The study's rotation adaptation measured there: rotated leaves leave gaps and overlaps.
+  const auto& adapt = after["render"]["rotation_adaptation"];
+  EXPECT_TRUE(adapt["measured"].get<bool>());
+  EXPECT_EQ(adapt["angle"], after["render"]["rotation"][1]);
+  EXPECT_GT(adapt["gap_fraction"].get<double>() + adapt["overlap_fraction"].get<double>(), 0.0);
   EXPECT_GT(after["render"]["builds"].get<int>(), 2);  // the mode and each clip step rebuild
   EXPECT_EQ(after["render"]["ready_level"], after["render"]["levels"].get<int>() - 1);
   EXPECT_EQ(after["screenshots"], nlohmann::json({"start.png", "end.png"}));

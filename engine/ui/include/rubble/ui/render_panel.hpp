@@ -18,10 +18,16 @@ struct RenderPanelState {
   int ready_level = -1;                // the deepest level drawn so far (a progressive rebuild)
   int levels = 0;
   double frame_ms = 0.0;
+  // The study's rotation adaptation measured at the current rotation about y (the caller fills
+  // it when asked): leaf centres rotated instead of a rebuild, and the error that leaves.
+  bool rotation_measured = false;
+  float measured_angle = 0.0f;
+  double gap_fraction = 0.0, overlap_fraction = 0.0, rotate_ms = 0.0, rebuild_ms = 0.0;
 };
 
 struct RenderPanelChanges {
   bool mode = false, iso = false, clip = false, rotation = false;
+  bool measure_rotation = false;  // "adapt rotation" pressed
 };
 
 RenderPanelChanges render_panel(RenderPanelState& state, WidgetRects* rects = nullptr);
