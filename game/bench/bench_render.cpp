@@ -162,10 +162,14 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
   for (const auto& t : trees) gpu_trees.emplace_back(t);
   std::vector<render::RenderObject> objects;
   std::vector<render::CpuRenderObject> cpu_objects;
+  std::vector<render::CpuScalarObject> cpu_scalar_objects;
   for (std::size_t i = 0; i < bc.models.size(); ++i) {
     const std::size_t v = bc.object_volume[i];
     objects.push_back({&volumes[v], &gpu_trees[v], bc.models[i]});
-    if (!bc.scalar) cpu_objects.push_back({&bc.materials[v], &trees[v], bc.models[i]});
+    if (bc.scalar)
+      cpu_scalar_objects.push_back({bc.scalar.get(), &bc.tf, &trees[v], bc.models[i]});
+    else
+      cpu_objects.push_back({&bc.materials[v], &trees[v], bc.models[i]});
   }
 
   render::RenderSettings s;
@@ -200,10 +204,12 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
     }
     rmse.push_back(render::compare_images(images[0], images[1]).rmse);
     render::Image cpu_image;
-    if (!bc.scalar && !o.skip_cpu) {
+    // The CPU ray caster in every mode, so the study's CPU/GPU comparison holds in each.
+    if (!o.skip_cpu) {
       render::StepStats cpu_steps;
       const std::int64_t start = now_ns();
-      cpu_image = render::cpu_render_solid(camera, size.x, size.y, cpu_objects, s, 0, &cpu_steps);
+      cpu_image = bc.scalar ? render::cpu_render_scalar(camera, size.x, size.y, cpu_scalar_objects, s, 0, &cpu_steps)
+                            : render::cpu_render_solid(camera, size.x, size.y, cpu_objects, s, 0, &cpu_steps);
       t_cpu.push_back(ns_to_ms(now_ns() - start));
       st_cpu.push_back(cpu_steps.mean);
     }
