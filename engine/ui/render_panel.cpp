@@ -40,7 +40,8 @@ RenderPanelChanges render_panel(RenderPanelState& s, WidgetRects* rects) {
   out.measure_rotation = ImGui::Button("adapt rotation?");
   note_item(rects, "measure_rotation");
   ImGui::SameLine();
-  ImGui::TextDisabled("(drag the volume)");
+  ImGui::Checkbox("CPU caster", &s.cpu);
+  note_item(rects, "cpu");
   if (s.rotation_measured)
     ImGui::Text("%.0f deg: gap %.1f%%, overlap %.1f%%", static_cast<double>(s.measured_angle), 100.0 * s.gap_fraction,
                 100.0 * s.overlap_fraction);

@@ -32,6 +32,7 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
   j["render"] = {{"mode", r.mode},
                  {"iso", v.iso},
                  {"clip_percent", v.clip_percent},
+                 {"cpu", v.cpu},
                  {"rotation", {v.rotation_x, v.rotation_y}},
                  {"builds", r.render_builds},
                  {"ready_level", v.ready_level},

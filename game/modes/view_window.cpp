@@ -13,6 +13,7 @@
 #include "json_file.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/render/camera.hpp"
+#include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/debug_lines.hpp"
 #include "rubble/render/gl_context.hpp"
 #include "rubble/render/gpu_octree.hpp"
@@ -63,6 +64,7 @@ class Viewer {
   void finish_panel_octree(PanelOctree built);
   void save_panel_octree();
   void measure_rotation_adaptation();
+  void draw_on_cpu(render::RenderSettings rs, int ready_level);
   void init_transfer_function_panel();
   void apply_transfer_function(const voxel::TransferFunction& tf);
   void save_or_load_transfer_function(bool save);
@@ -219,6 +221,22 @@ void Viewer::measure_rotation_adaptation() {
               e.rotate_ms, e.rebuild_ms);
 }
 
+// The study's CPU ray caster over the same render octree (its image then written into the
+// target, so the wire-frames and the UI go over it as over the GPU's).
+void Viewer::draw_on_cpu(render::RenderSettings rs, int ready_level) {
+  rs.draw_level = std::min(rs.draw_level, ready_level);
+  render::Image image;
+  if (shown_.material) {
+    const render::CpuRenderObject object{&*shown_.material, render_tree_.get(), model()};
+    image = render::cpu_render_solid(camera(), s_.width, s_.height, {&object, 1}, rs);
+  } else {
+    const render::CpuScalarObject object{&*shown_.scalar, &s_.tf, render_tree_.get(), model()};
+    image = render::cpu_render_scalar(camera(), s_.width, s_.height, {&object, 1}, rs);
+  }
+  target_.bind_and_clear(rs.background);
+  target_.write_color(image);
+}
+
 void Viewer::show_panel_octree() {
   octree_.built_with = panel_tree_.builder;
   octree_.build_ms = panel_tree_.build_ms;
@@ -343,7 +361,10 @@ Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
   if (render_tree_) {
     const render::RenderObject object{&gpu_volume_, &gpu_tree_, model(),
                                       render_tree_->complete ? 1 << 20 : render_tree_->ready_level};
-    RUBBLE_TRY_VOID(caster_.render(target_, camera(), {&object, 1}, rs));
+    if (panel_.cpu)
+      draw_on_cpu(rs, object.draw_level);
+    else
+      RUBBLE_TRY_VOID(caster_.render(target_, camera(), {&object, 1}, rs));
     if (lines_.line_count() > 0) lines_.draw(target_, camera());
   } else {
     target_.bind_and_clear(rs.background);

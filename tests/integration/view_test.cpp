@@ -60,18 +60,23 @@ std::string along(const nlohmann::json& widgets, const std::string& name, double
          std::to_string(static_cast<int>(r[1].get<double>() + r[3].get<double>() / 2));
 }
 
-// The share of drawn pixels in the window's middle, between the two panels (the volume).
-double middle_drawn(const fs::path& png) {
-  auto image = render::read_png(png);
-  if (!image) return -1.0;
-  const render::Image& full = image.value();
+// The window's middle, between the two panels (where the volume is).
+render::Image middle_of(const render::Image& full) {
   render::Image mid;
   mid.width = 200;
   mid.height = 300;
   for (int y = 150; y < 450; ++y)
     for (int x = 300; x < 500; ++x) mid.rgba.insert(mid.rgba.end(), full.pixel(x, y), full.pixel(x, y) + 4);
-  // The corner of the window is the background; compare against it, not the crop's corner.
-  std::copy(full.pixel(400, 495), full.pixel(400, 495) + 4, mid.rgba.begin());
+  return mid;
+}
+
+// The share of drawn pixels in the window's middle.
+double middle_drawn(const fs::path& png) {
+  auto image = render::read_png(png);
+  if (!image) return -1.0;
+  render::Image mid = middle_of(image.value());
+  // The window's bottom edge is the background; compare against it, not the crop's corner.
+  std::copy(image->pixel(400, 495), image->pixel(400, 495) + 4, mid.rgba.begin());
   return test::drawn_fraction(mid);
 }
 
@@ -225,6 +230,31 @@ TEST(View, ThePanelsOctreeBuildsOnAThreadAndInFrameTime) {
   EXPECT_FALSE(after["octree"]["building"].get<bool>());
   EXPECT_EQ(after["octree"]["builds"], 3);  // the first at once, the thread's, the frames'
   EXPECT_GT(after["octree"]["nodes"].get<int>(), 0);
+  fs::remove_all(dir);
+}
+
+// The study's CPU ray caster as the viewer's renderer: the same volume in the same place.
+TEST(View, TheCpuCasterDrawsTheVolumeInTheWindow) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-cpu");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500";
+  const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const nlohmann::json probed = read_json(dir / "probe" / "view_state.json");
+  const std::string script = "4 screenshot gpu.png\n6 click left " + centre(probed["widgets"], "cpu") +
+                             "\n10 screenshot cpu.png\n12 quit\n";
+  ASSERT_TRUE(write_file_text(dir / "script.txt", script));
+  const ViewRun run = run_view(file + " --input-script " + q(dir / "script.txt") + " --out " + q(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(read_json(dir / "out" / "view_state.json")["render"]["cpu"].get<bool>()) << script;
+  EXPECT_GT(middle_drawn(dir / "out" / "cpu.png"), 0.05) << run.output;
+  auto gpu = render::read_png(dir / "out" / "gpu.png");
+  auto cpu = render::read_png(dir / "out" / "cpu.png");
+  ASSERT_TRUE(gpu && cpu);
+  // The volume between the panels, drawn by each caster, must be nearly the same.
+  const render::ImageDifference d = render::compare_images(middle_of(gpu.value()), middle_of(cpu.value()));
+  EXPECT_LT(d.rmse, 6.0);
+  EXPECT_LT(d.differing_fraction, 0.02);
   fs::remove_all(dir);
 }
 

@@ -14,6 +14,7 @@ struct RenderPanelState {
   float iso_lo = 0.0f, iso_hi = 255.0f;  // the iso slider's range (the data's values)
   float clip_percent = 0.0f;           // 0..100: voxels with x below this share of the width are cut
   float rotation_x = 0.0f, rotation_y = 0.0f;  // degrees
+  bool cpu = false;                    // the study's CPU ray caster instead of the GPU's
   // Readout, filled by the caller.
   int ready_level = -1;                // the deepest level drawn so far (a progressive rebuild)
   int levels = 0;
