@@ -27,3 +27,11 @@ rubble_add_test(rubble_play_window_tests integration
   DEPENDS rubble::core rubble::render nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_play_window_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_play_window_tests rubble)
+
+# `rubble render`'s defaults and `rubble view` (a scripted session under Xvfb): screenshots are
+# read back to check that they show something.
+rubble_add_test(rubble_view_tests integration
+  SOURCES render_defaults_test.cpp view_test.cpp
+  DEPENDS rubble::render nlohmann_json::nlohmann_json)
+target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_view_tests rubble)
