@@ -212,34 +212,41 @@ TEST(ObjectOctrees, ANewerEditSupersedesTheBuildInFlight) {
 
 // Edits every frame, each far faster than a build: builds younger than kMaxCancelAgeFrames
 // are cancelled, an older one is left to finish, so the object still reaches the screen
-// complete.
+// complete. Timed in work units per tick (the replays' budget), not wall time: a build takes
+// about 16 ticks on every machine and under any load (sized by a first build counted unit by
+// unit), so without the rule none would ever finish. Wall-time frames were flaky: a loaded
+// machine that preempted this thread let the first build finish inside one frame.
 TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
-  // 4M random voxels: nothing is uniform, so the tree is as big as it gets, and a build takes
-  // milliseconds even with the brick summaries (a frame must be well above the sleep's grain).
-  voxel::MaterialVolume object = physics::solid_volume({256, 128, 128});
+  voxel::MaterialVolume object = physics::solid_volume({128, 128, 64});
   {
+    // Random voxels: nothing is uniform, so the tree is as big as it gets.
     Rng rng(5);
     for (auto& v : object.indices.mutable_data()) v = (rng.next_u64() & 1) ? 1 : 0;
   }
   const ObjectId h{0, 1};
   const ObjectOctrees::VolumeLookup lookup = [&](ObjectId) { return &object; };
-  ObjectOctrees octrees(octree::BuildScheduler::Backend::DedicatedThread);
-  std::vector<ObjectEvent> events{
+  const std::vector<ObjectEvent> created{
       {ObjectEvent::Kind::Created, h, {glm::ivec3(0), object.indices.dims()}, object.indices.version()}};
-  // A frame lasts a fraction of a full build of this volume, so without the rule no build
-  // would ever finish: each is cancelled by the next frame's edit. Timed warm on this thread
-  // (the first build also pays for cold pages), the fastest of three (one timing can include a
-  // preemption). A worker's progressive build is several times quicker than this thread's
-  // build_octree since the brick summaries (measured: a quarter of it let the first build
-  // finish inside one frame, so nothing was ever superseded), hence a 32nd.
-  (void)full_build(object.indices);
-  std::int64_t fastest = std::numeric_limits<std::int64_t>::max();
-  for (int i = 0; i < 3; ++i) {
-    const std::int64_t t0 = now_ns();
-    (void)full_build(object.indices);
-    fastest = std::min(fastest, now_ns() - t0);
+  auto settings_with = [](std::uint32_t units) {
+    ObjectOctreesSettings s;
+    s.threads = 1;
+    s.units_per_tick = units;
+    return s;
+  };
+  // The build's size in units: ticks of one unit each until it is complete.
+  std::uint32_t units = 0;
+  {
+    ObjectOctrees probe(settings_with(1));
+    probe.schedule(created, lookup, 0);
+    for (std::uint64_t tick = 0; probe.stats().complete_publications == 0 && tick < 1000000; ++tick) {
+      (void)probe.collect(tick);
+      probe.schedule({}, lookup, tick + 1);
+      ++units;
+    }
   }
-  const auto frame_time = std::chrono::nanoseconds(fastest / 32);
+  ASSERT_GT(units, 16u);
+  ObjectOctrees octrees(settings_with(std::max<std::uint32_t>(1, units / 16)));
+  std::vector<ObjectEvent> events = created;
   std::uint64_t frame = 0;
   for (; frame < 400 && octrees.stats().complete_publications == 0; ++frame) {
     octrees.schedule(events, lookup, frame);
@@ -247,10 +254,10 @@ TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
     const glm::vec3 centre(4.0f + static_cast<float>(frame % 120), 64.0f, 32.0f);
     const voxel::DirtyBox dirty = voxel::set_sphere(object.indices, centre, 2.0f, std::uint8_t{1});
     events = {{ObjectEvent::Kind::Edited, h, dirty, object.indices.version()}};
-    std::this_thread::sleep_for(frame_time);
   }
   EXPECT_GT(octrees.stats().builds_superseded, 0u);
   EXPECT_GT(octrees.stats().complete_publications, 0u) << "every build was cancelled by the next edit";
+  EXPECT_GT(frame, ObjectOctrees::kMaxCancelAgeFrames) << "a build finished before the rule could matter";
   octrees.schedule(events, lookup, frame);
   octrees.finish(lookup, frame);  // the edits that waited go out too
   (void)octrees.collect(frame);
