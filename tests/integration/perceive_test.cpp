@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_rubble.hpp"
+#include "xvfb_run.hpp"
 
 namespace rubble {
 namespace {
@@ -197,22 +198,17 @@ TEST(Perceive, RefusesNamesAsParticipantIdsAndHeadlessWithoutAnObserver) {
 }
 
 TEST(Perceive, ScriptedSessionInAWindowUnderXvfb) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = scratch("window");
   const fs::path experiment = one_condition_experiment(dir);
   // Space leaves the instructions; then two trials answered 1 and 2.
-  const std::string cmd = "cd '" RUBBLE_SOURCE_DIR "' && env -u SDL_VIDEODRIVER ASAN_OPTIONS=detect_leaks=0 "
-                          "xvfb-run -a -s '-screen 0 640x480x24' '" RUBBLE_BINARY "' perceive --experiment '" +
-                          experiment.string() + "' --participant W01 --out '" + (dir / "out").string() +
-                          "' --size 320x240 --keys space,1,2 --max-trials 2 --screenshots '" + (dir / "shots").string() +
-                          "' --viewing-distance-cm 60 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-  const int status = ::pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const test::XvfbRun window = test::run_under_xvfb(
+      "'" RUBBLE_BINARY "' perceive --experiment '" + experiment.string() + "' --participant W01 --out '" +
+          (dir / "out").string() + "' --size 320x240 --keys space,1,2 --max-trials 2 --screenshots '" +
+          (dir / "shots").string() + "' --viewing-distance-cm 60",
+      "640x480x24");
+  const std::string& output = window.output;
+  ASSERT_EQ(window.exit_code, 0) << output;
   const auto rows = lines_of(dir / "out" / "trials.csv");
   ASSERT_EQ(rows.size(), 3u) << output;
   EXPECT_NE(rows[1].find(",person,"), std::string::npos) << rows[1];

@@ -16,21 +16,12 @@
 
 #include "rubble/render/image.hpp"
 #include "test_support.hpp"
+#include "xvfb_run.hpp"
 
 namespace rubble {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string run(const std::string& cmd, int& status) {
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return "popen failed";
-  std::string output;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-  status = ::pclose(pipe);
-  return output;
-}
 
 // A picture of a scene, not a blank: in the middle of the image (clear of the HUD and the
 // panels), at least three colours that each cover 0.5 % of it.
@@ -51,16 +42,14 @@ void expect_a_scene(const fs::path& png) {
 }
 
 TEST(PlayWindow, EveryToolWalkingPauseAndRestartUnderXvfb) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("play-window");
   const fs::path out = dir / "out";
-  const std::string cmd = "cd '" RUBBLE_SOURCE_DIR "' && env -u SDL_VIDEODRIVER ASAN_OPTIONS=detect_leaks=0 "
-                          "xvfb-run -a -s '-screen 0 1024x768x24' '" RUBBLE_BINARY "' play --window --scene demo "
-                          "--threads 1 --input-script '" RUBBLE_SOURCE_DIR
-                          "/tests/integration/scripts/play_every_tool.txt' --out '" + out.string() + "' 2>&1";
-  int status = 0;
-  const std::string output = run(cmd, status);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  const test::XvfbRun run = test::run_under_xvfb("'" RUBBLE_BINARY "' play --window --scene demo --threads 1 "
+                                                 "--input-script tests/integration/scripts/play_every_tool.txt --out '" +
+                                                 out.string() + "'");
+  const std::string& output = run.output;
+  ASSERT_EQ(run.exit_code, 0) << output;
   std::ifstream in(out / "cost.json");
   ASSERT_TRUE(in) << output;
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -15,6 +15,7 @@
 #include "image_checks.hpp"
 #include "rubble/core/file.hpp"
 #include "test_support.hpp"
+#include "xvfb_run.hpp"
 
 namespace rubble {
 namespace {
@@ -29,15 +30,10 @@ struct ViewRun {
 
 // `rubble view ARGS` under xvfb-run with an 800x500 window.
 ViewRun run_view(const std::string& args) {
-  const std::string cmd = "cd '" RUBBLE_SOURCE_DIR "' && env -u SDL_VIDEODRIVER ASAN_OPTIONS=detect_leaks=0 "
-                          "xvfb-run -a -s '-screen 0 1024x768x24' '" RUBBLE_BINARY "' view " + args + " 2>&1";
+  const test::XvfbRun run = test::run_under_xvfb("'" RUBBLE_BINARY "' view " + args);
   ViewRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.output.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.output = run.output;
+  r.exit_code = run.exit_code;
   return r;
 }
 
@@ -81,7 +77,7 @@ double middle_drawn(const fs::path& png) {
 }
 
 TEST(View, AScriptedSessionDrivesEveryControlUnderXvfb) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view");
   const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --depth 3 --size 800x500";
 
@@ -138,7 +134,7 @@ TEST(View, AScriptedSessionDrivesEveryControlUnderXvfb) {
 // `rubble octree build` writes what `rubble view --octree` opens; the panel's Save writes the
 // same tree back byte for byte; a file made from other data is refused.
 TEST(View, OctreeFilesFromTheCommandLineOpenAndSaveInTheViewer) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-octree");
   const std::string ball = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16";
   const std::string build_cmd = "cd '" RUBBLE_SOURCE_DIR "' && '" RUBBLE_BINARY "' octree build " + ball + " --out " +
@@ -173,7 +169,7 @@ TEST(View, OctreeFilesFromTheCommandLineOpenAndSaveInTheViewer) {
 // The transfer-function editor: pick a control point, raise its alpha, save it by name; the
 // saved file holds the edit and loads back.
 TEST(View, TheTransferFunctionEditorEditsAPointAndSavesIt) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-tf");
   const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500 --tf-dir " + q(dir / "tf");
   const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
@@ -210,7 +206,7 @@ TEST(View, TheTransferFunctionEditorEditsAPointAndSavesIt) {
 // The study's build modes for the panel's octree: on one thread (the window goes on), then in
 // the time left in each frame (a progressive build over several frames).
 TEST(View, ThePanelsOctreeBuildsOnAThreadAndInFrameTime) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-modes");
   const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500";
   const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
@@ -235,7 +231,7 @@ TEST(View, ThePanelsOctreeBuildsOnAThreadAndInFrameTime) {
 
 // The study's CPU ray caster as the viewer's renderer: the same volume in the same place.
 TEST(View, TheCpuCasterDrawsTheVolumeInTheWindow) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-cpu");
   const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500";
   const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
@@ -259,7 +255,7 @@ TEST(View, TheCpuCasterDrawsTheVolumeInTheWindow) {
 }
 
 TEST(View, BadInputIsRefusedWithAMessage) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-bad");
   const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16";
   const ViewRun solid = run_view(file + " --mode solid --frames 1");
