@@ -131,6 +131,7 @@ class PlayWindow {
   std::uint64_t frames_ = 0, restarts_ = 0, stalls_ = 0;
   double last_frame_ms_ = 0.0, last_stall_ms_ = 0.0, dropped_ms_ = 0.0, walked_m_ = 0.0;
   std::uint64_t stall_frame_ = 0;
+  std::size_t counted_frames_ = 0, over_budget_ = 0;  // of this game's cost report (a restart starts a new one)
   std::string write_failure_;
   std::vector<ui::PhaseTime> phases_;
   std::vector<float> frame_history_, cpu_history_;
@@ -293,7 +294,8 @@ void PlayWindow::draw_ui() {
   cpu_history_.assign(cpu.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(cpu.size(), 240)), cpu.end());
   ui::FrameTotals totals;
   totals.frames = f.size();
-  totals.over_budget = static_cast<std::size_t>(std::count_if(f.begin(), f.end(), [](double ms) { return ms > kFrameBudgetMs; }));
+  for (; counted_frames_ < f.size(); ++counted_frames_) over_budget_ += f[counted_frames_] > kFrameBudgetMs;  // new frames only
+  totals.over_budget = over_budget_;
   totals.dropped_ms = dropped_ms_;
   totals.last_stall_ms = frames_ - stall_frame_ < 180 ? last_stall_ms_ : 0.0;  // shown for 3 s
   imgui_.begin_frame();
@@ -341,6 +343,7 @@ void PlayWindow::restart(const std::string& scene) {
     return;
   }
   game_ = std::move(next).value();
+  counted_frames_ = over_budget_ = 0;
   tools_.reset();
   reset_cameras();
   hud_.message.clear();

@@ -202,7 +202,7 @@ TEST(Perceive, ScriptedSessionInAWindowUnderXvfb) {
   const fs::path dir = scratch("window");
   const fs::path experiment = one_condition_experiment(dir);
   // Space leaves the instructions; then two trials answered 1 and 2.
-  const test::XvfbRun window = test::run_under_xvfb(
+  const CommandRun window = test::run_under_xvfb(
       "'" RUBBLE_BINARY "' perceive --experiment '" + experiment.string() + "' --participant W01 --out '" +
           (dir / "out").string() + "' --size 320x240 --keys space,1,2 --max-trials 2 --screenshots '" +
           (dir / "shots").string() + "' --viewing-distance-cm 60",

@@ -45,7 +45,7 @@ TEST(PlayWindow, EveryToolWalkingPauseAndRestartUnderXvfb) {
   if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("play-window");
   const fs::path out = dir / "out";
-  const test::XvfbRun run = test::run_under_xvfb("'" RUBBLE_BINARY "' play --window --scene demo --threads 1 "
+  const CommandRun run = test::run_under_xvfb("'" RUBBLE_BINARY "' play --window --scene demo --threads 1 "
                                                  "--input-script tests/integration/scripts/play_every_tool.txt --out '" +
                                                  out.string() + "'");
   const std::string& output = run.output;

@@ -14,8 +14,8 @@ struct CommandRun {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandRun run_rubble(const std::string& args, const std::string& cwd = "") {
-  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "'" RUBBLE_BINARY "' " + args + " 2>&1";
+// Runs a shell command line, its output collected and its exit status kept.
+inline CommandRun run_shell(const std::string& cmd) {
   CommandRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -25,6 +25,10 @@ inline CommandRun run_rubble(const std::string& args, const std::string& cwd = "
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline CommandRun run_rubble(const std::string& args, const std::string& cwd = "") {
+  return run_shell((cwd.empty() ? "" : "cd '" + cwd + "' && ") + "'" RUBBLE_BINARY "' " + args + " 2>&1");
 }
 
 // A command that draws headless: GL through SDL's offscreen driver; Mesa keeps a few blocks

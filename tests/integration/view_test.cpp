@@ -23,19 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
-struct ViewRun {
-  int exit_code = -1;
-  std::string output;
-};
+using ViewRun = CommandRun;
 
 // `rubble view ARGS` under xvfb-run with an 800x500 window.
-ViewRun run_view(const std::string& args) {
-  const test::XvfbRun run = test::run_under_xvfb("'" RUBBLE_BINARY "' view " + args);
-  ViewRun r;
-  r.output = run.output;
-  r.exit_code = run.exit_code;
-  return r;
-}
+ViewRun run_view(const std::string& args) { return test::run_under_xvfb("'" RUBBLE_BINARY "' view " + args); }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
