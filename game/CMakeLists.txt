@@ -24,7 +24,7 @@ add_executable(rubble modes/main.cpp modes/info_command.cpp modes/render_command
                       modes/play_window.cpp modes/perceive_command.cpp modes/perceive_stimulus.cpp
                       modes/perceive_screens.cpp modes/input_script_player.cpp modes/play_hud.cpp
                       modes/view_command.cpp modes/view_window.cpp modes/view_state.cpp modes/view_octree.cpp
-                      modes/octree_command.cpp modes/view_panel_build.cpp)
+                      modes/octree_command.cpp modes/view_panel_build.cpp modes/view_animation.cpp)
 target_link_libraries(rubble PRIVATE rubble_runtime rubble_bench rubble_options rubble_perception rubble::ui SDL2::SDL2
                                      nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(rubble PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)

@@ -73,6 +73,13 @@ OctreePanelRequest octree_panel(OctreePanelState& s, std::span<const char* const
   // Last in the panel, so that adding it moved no widget a script clicks.
   if (ImGui::Button("Save .rbo")) out.save = true;
   note_item(rects, "save");
+  ImGui::SameLine();
+  if (ImGui::Button("Load .rbo")) out.load = true;
+  note_item(rects, "load");
+  ImGui::PushItemWidth(-1);
+  ImGui::InputText("##file", s.file, sizeof s.file);
+  note_item(rects, "file");
+  ImGui::PopItemWidth();
   if (!s.note.empty()) ImGui::TextWrapped("%s", s.note.c_str());
   ImGui::End();
   return out;

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "input_script.hpp"
 #include "options.hpp"
+#include "view_animation.hpp"
 #include "view_window.hpp"
 #include "volume_files.hpp"
 
@@ -24,6 +25,9 @@ struct ViewOptions {
   std::string octree_file;
   std::string tf_dir = "assets/tf";
   std::string out = "out/view";
+  std::string frame_octrees;
+  bool animate = false;
+  float fps = 8.0f;
   double iso = -1.0;
   int model = 0;
   int depth = -1;
@@ -37,11 +41,25 @@ int run_view(const ViewOptions& o) {
   };
   auto size = parse_size(o.size);
   if (!size) return fail(size.error().message);
-  auto loaded = load_volume_file(o.file, o.raw.overrides(), o.model);
-  if (!loaded) return fail(loaded.error().message);
   ViewSetup setup;
   setup.file = o.file;
-  setup.volume = std::move(loaded.value());
+  if (o.animate) {
+    auto frames = load_volume_frames(o.file, o.raw.overrides());
+    if (!frames) return fail(frames.error().message);
+    if (frames->size() < 2)
+      return fail(o.file + " has one frame: --animate plays a numbered .raw sequence (frame_000.raw, frame_001.raw, ...) "
+                           "or a .vox with several models");
+    setup.volume = frames->front();
+    setup.animation = std::move(frames.value());
+    setup.fps = o.fps;
+    setup.frame_octrees = o.frame_octrees;
+    std::printf("animation: %zu frames at %g a second\n", setup.animation.size(), static_cast<double>(o.fps));
+  } else {
+    if (!o.frame_octrees.empty()) return fail("--frame-octrees needs --animate");
+    auto loaded = load_volume_file(o.file, o.raw.overrides(), o.model);
+    if (!loaded) return fail(loaded.error().message);
+    setup.volume = std::move(loaded.value());
+  }
   const bool scalar = setup.volume.scalar.has_value();
   setup.mode = !o.mode.empty() ? o.mode : scalar ? "volume" : "solid";
   if (setup.mode == "solid" && scalar)
@@ -105,6 +123,14 @@ void register_view_command(CLI::App& app) {
                   "start with this saved octree (rubble octree build FILE --out F.rbo, or the panel's Save) as the panel's; "
                   "it must have been made from FILE with the same transfer function")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--animate", opt->animate,
+               "play FILE as an animation: every model of a .vox, or the numbered .raw files from FILE on "
+               "(frame_000.raw, frame_001.raw, ...)");
+  cmd->add_option("--fps", opt->fps, "--animate: frames a second")->check(finite_in(1.0, 30.0))->capture_default_str();
+  cmd->add_option("--frame-octrees", opt->frame_octrees,
+                  "--animate: start with the frames' octrees saved in this folder (the Animation panel's "
+                  "\"save octrees\" writes OUT/animation)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--tf-dir", opt->tf_dir, "where the transfer-function editor saves and loads NAME.json")
       ->capture_default_str();
   cmd->add_option("--size", opt->size, "window WIDTHxHEIGHT")->capture_default_str();

@@ -44,6 +44,14 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
                    {"overlap_fraction", v.overlap_fraction},
                    {"rotate_ms", v.rotate_ms},
                    {"rebuild_ms", v.rebuild_ms}}}};
+  if (r.animation) {
+    const ui::AnimationPanelState& a = *r.animation;
+    j["animation"] = {{"frames", a.frames},         {"current", a.current},
+                      {"playing", a.playing},       {"fps", a.fps},
+                      {"frames_shown", r.frames_shown}, {"octrees_ready", a.octrees_ready},
+                      {"octrees_built", r.octrees_built}, {"octrees_from", a.octrees_from},
+                      {"note", a.note}};
+  }
   nlohmann::json points = nlohmann::json::array();
   for (const voxel::ControlPoint& p : tf.points) points.push_back({{"x", p.x}, {"rgba", {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}}});
   j["transfer_function"] = {{"points", points}, {"selected", tf.selected}, {"name", tf.name}, {"note", tf.note}};

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rubble/ui/animation_panel.hpp"
 #include "rubble/ui/octree_panel.hpp"
 #include "rubble/ui/render_panel.hpp"
 #include "rubble/ui/transfer_function_panel.hpp"
@@ -25,6 +26,9 @@ struct ViewStateReport {
   std::uint64_t panel_builds = 0;   // octree panel builds run
   std::uint64_t render_builds = 0;  // progressive render-octree builds started
   std::vector<std::string> screenshots;
+  const ui::AnimationPanelState* animation = nullptr;  // null: one frame, no animation
+  std::uint64_t frames_shown = 0;   // animation frame changes
+  std::uint64_t octrees_built = 0;  // frame octrees built on the pool
 };
 
 nlohmann::json view_state_json(const ViewStateReport& report, const ui::OctreePanelState& octree,

@@ -20,10 +20,12 @@
 #include "rubble/render/gpu_volume.hpp"
 #include "rubble/render/ray_caster.hpp"
 #include "rubble/render/render_target.hpp"
+#include "rubble/ui/animation_panel.hpp"
 #include "rubble/ui/background_drag.hpp"
 #include "rubble/ui/imgui_layer.hpp"
 #include "rubble/ui/transfer_function_panel.hpp"
 #include "rubble/octree/rotation.hpp"
+#include "view_animation.hpp"
 #include "view_octree.hpp"
 #include "view_panel_build.hpp"
 #include "view_state.hpp"
@@ -62,7 +64,13 @@ class Viewer {
   void rebuild_panel_octree();
   void show_panel_octree();
   void finish_panel_octree(PanelOctree built);
-  void save_panel_octree();
+  void save_or_load_panel_octree(bool save);
+  void start_animation();
+  void rebuild_animation_octrees();
+  void show_animation_frame(int frame);
+  void play_animation(const ui::AnimationPanelRequest& asked, double elapsed_ms);
+  void adopt_animation_tree();
+  void use_render_tree(std::shared_ptr<const octree::Octree> tree);
   void measure_rotation_adaptation();
   void draw_on_cpu(render::RenderSettings rs, int ready_level);
   void init_transfer_function_panel();
@@ -78,6 +86,10 @@ class Viewer {
   render::Camera camera() const {
     const float radius = 0.5f * glm::length(glm::vec3(shown_.dims()) * shown_.spacing());
     return render::Camera::orbit(glm::vec3(0.0f), radius, 35.0f, 20.0f, 2.2f * radius);
+  }
+  // What a frame's render octree is built from, as the render octree of the frame shown.
+  std::shared_ptr<const voxel::Volume8> frame_mask(const LoadedVolume& frame) const {
+    return render_mask(clipped_along_x(frame, panel_.clip_percent), kModes[panel_.mode], s_.tf, iso_normalised());
   }
   float iso_normalised() const {
     const bool wide = shown_.scalar && voxel::bit_depth(*shown_.scalar) == 16;
@@ -106,6 +118,12 @@ class Viewer {
   ui::BackgroundDrag drag_;
   bool running_ = true;
   double last_frame_ms_ = 0.0;
+  // The animation, when there are several frames.
+  std::optional<ViewAnimation> anim_;
+  ui::AnimationPanelState anim_panel_;
+  double anim_carry_ms_ = 0.0;
+  std::int64_t last_frame_start_ = 0;
+  std::uint64_t frames_shown_ = 0;  // frame changes, played or stepped
 };
 
 Result<void> Viewer::start() {
@@ -127,6 +145,8 @@ Result<void> Viewer::start() {
   reupload_volume();
   if (auto ok = caster_.prepare(kModes[panel_.mode], render::Traversal::Octree); !ok) return ok.error();
   restart_render_build();
+  std::snprintf(octree_.file, sizeof octree_.file, "%s", (std::filesystem::path(s_.out) / "octree.rbo").string().c_str());
+  if (s_.animation.size() > 1) start_animation();
   if (s_.octree_file.empty()) {
     // The first tree at once, whatever the mode: the window opens with a readout.
     panel_builder_.start(PanelBuildMode::AtOnce, std::make_shared<const LoadedVolume>(shown_),
@@ -169,6 +189,7 @@ void Viewer::apply_transfer_function(const voxel::TransferFunction& tf) {
   if (!shown_.material) gpu_volume_.set_transfer_function(tf);
   lut_ = view_alpha_lut(shown_, tf);
   restart_render_build();
+  rebuild_animation_octrees();
   if (octree_.rebuild_on_change) rebuild_panel_octree();
 }
 
@@ -246,18 +267,109 @@ void Viewer::show_panel_octree() {
   octree_.build_frames = panel_tree_.frames;
 }
 
-// Only Rubble's trees have a file format; the study's pointer trees are for timing.
-void Viewer::save_panel_octree() {
-  if (!panel_tree_.tree) {
-    octree_.note = "the study's trees have no file format: pick rubble or rubble-octants";
-    return;
+// Only Rubble's trees have a file format; the study's pointer trees are for timing. A file
+// made from other data (another volume, clip or transfer function) is refused on load.
+void Viewer::save_or_load_panel_octree(bool save) {
+  const std::filesystem::path path(octree_.file);
+  if (save) {
+    if (!panel_tree_.tree) {
+      octree_.note = "the study's trees have no file format: pick rubble or rubble-octants";
+      return;
+    }
+    std::error_code ec;
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+    const auto ok = octree::save_octree(path, *panel_tree_.tree, octree_source(shown_, lut_));
+    octree_.note = ok.ok() ? "saved " + path.string() : ok.error().message;
+  } else {
+    auto loaded = load_panel_octree(path.string(), shown_, lut_);
+    if (loaded) {
+      panel_tree_ = std::move(loaded.value());
+      show_panel_octree();
+      char ms[32];
+      std::snprintf(ms, sizeof ms, "%.2f ms", panel_tree_.build_ms);
+      octree_.note = "loaded " + path.string() + " in " + ms;
+    } else {
+      octree_.note = loaded.error().message;
+    }
   }
-  const std::filesystem::path path = std::filesystem::path(s_.out) / "octree.rbo";
-  std::error_code ec;
-  std::filesystem::create_directories(path.parent_path(), ec);
-  const auto ok = octree::save_octree(path, *panel_tree_.tree, octree_source(shown_, lut_));
-  octree_.note = ok.ok() ? "saved " + path.string() : ok.error().message;
   std::printf("octree: %s\n", octree_.note.c_str());
+}
+
+void Viewer::start_animation() {
+  anim_.emplace(std::move(s_.animation));
+  anim_panel_.frames = static_cast<int>(anim_->size());
+  anim_panel_.fps = s_.fps;
+  if (!s_.frame_octrees.empty()) {
+    anim_->set_masks([this](const LoadedVolume& f) { return frame_mask(f); });
+    if (auto n = anim_->load(s_.frame_octrees); n) {
+      anim_panel_.octrees_from = "loaded from " + s_.frame_octrees;
+      std::printf("animation: %d octrees loaded from %s\n", n.value(), s_.frame_octrees.c_str());
+      return;
+    } else {
+      anim_panel_.note = n.error().message;
+      std::printf("animation: %s; building them instead\n", n.error().message.c_str());
+    }
+  }
+  rebuild_animation_octrees();
+}
+
+// After a change of what the frames' trees hold (mode, transfer function, iso value, clip).
+void Viewer::rebuild_animation_octrees() {
+  if (!anim_) return;
+  anim_->set_masks([this](const LoadedVolume& f) { return frame_mask(f); });
+  anim_->build_ahead(static_cast<std::size_t>(anim_panel_.current));
+  anim_panel_.octrees_from = "built on the pool";
+}
+
+void Viewer::show_animation_frame(int frame) {
+  anim_panel_.current = frame;
+  ++frames_shown_;
+  s_.volume = anim_->frame(static_cast<std::size_t>(frame));
+  shown_ = clipped_along_x(s_.volume, panel_.clip_percent);
+  reupload_volume();
+  if (anim_->tree(static_cast<std::size_t>(frame)))
+    adopt_animation_tree();
+  else
+    restart_render_build();  // not built yet: progressively, as after an edit
+  // Stepping rebuilds the panel's tree for the new frame; while playing it would cost a build a frame.
+  if (!anim_panel_.playing && octree_.rebuild_on_change) rebuild_panel_octree();
+}
+
+void Viewer::play_animation(const ui::AnimationPanelRequest& asked, double elapsed_ms) {
+  if (!anim_) return;
+  anim_->poll();
+  int next = anim_panel_.current;
+  if (anim_panel_.playing)
+    next = next_animation_frame(anim_panel_.current, anim_panel_.frames, anim_panel_.fps, elapsed_ms, anim_carry_ms_);
+  else
+    anim_carry_ms_ = 0.0;
+  if (asked.frame_changed || next != anim_panel_.current) show_animation_frame(next);
+  adopt_animation_tree();
+  if (asked.save || asked.load) {
+    const std::filesystem::path dir = std::filesystem::path(s_.out) / "animation";
+    auto n = asked.save ? anim_->save(dir) : anim_->load(dir);
+    if (n && asked.load) anim_panel_.octrees_from = "loaded from " + dir.string();
+    anim_panel_.note = n ? str(asked.save ? "saved " : "loaded ", n.value(), " in ", dir.string()) : n.error().message;
+    std::printf("animation: %s\n", anim_panel_.note.c_str());
+    if (n && asked.load) adopt_animation_tree();
+  }
+  anim_panel_.octrees_ready = anim_->ready();
+}
+
+// The current frame's own tree, once built or loaded, replaces a progressive build of it.
+void Viewer::adopt_animation_tree() {
+  auto tree = anim_->tree(static_cast<std::size_t>(anim_panel_.current));
+  if (!tree || tree == render_tree_) return;
+  if (render_build_) render_build_->cancel();
+  render_build_.reset();
+  use_render_tree(std::move(tree));
+}
+
+void Viewer::use_render_tree(std::shared_ptr<const octree::Octree> tree) {
+  render_tree_ = std::move(tree);
+  gpu_tree_.upload(*render_tree_);
+  panel_.levels = octree::max_level_for(shown_.dims()) + 1;
+  panel_.ready_level = render_tree_->complete ? panel_.levels - 1 : render_tree_->ready_level;
 }
 
 void Viewer::reupload_volume() {
@@ -294,11 +406,7 @@ void Viewer::advance_render_build(std::int64_t deadline) {
   if (!render_build_) return;
   const bool done = render_build_->run_until(deadline);
   auto latest = render_build_->latest();
-  if (latest && latest != render_tree_) {
-    render_tree_ = std::move(latest);
-    gpu_tree_.upload(*render_tree_);
-    panel_.ready_level = render_tree_->complete ? panel_.levels - 1 : render_tree_->ready_level;
-  }
+  if (latest && latest != render_tree_) use_render_tree(std::move(latest));
   if (done) render_build_.reset();
 }
 
@@ -331,10 +439,13 @@ void Viewer::draw_panels() {
     reupload_volume();
   }
   if (changed.mode) (void)caster_.prepare(kModes[panel_.mode], render::Traversal::Octree);
-  if (changed.clip || changed.mode || changed.iso) restart_render_build();
+  if (changed.clip || changed.mode || changed.iso) {
+    restart_render_build();
+    rebuild_animation_octrees();
+  }
   // A clip changes what the panel's octree holds too, when it rebuilds on change.
   if (asked.build || (changed.clip && octree_.rebuild_on_change)) rebuild_panel_octree();
-  if (asked.save) save_panel_octree();
+  if (asked.save || asked.load) save_or_load_panel_octree(asked.save);
   const ui::TransferFunctionPanelRequest tf = ui::transfer_function_panel(tf_panel_, &widgets_);
   if (tf.changed) {
     // The panel keeps points strictly increasing; from_points checks them all the same.
@@ -345,6 +456,12 @@ void Viewer::draw_panels() {
   }
   if (tf.save || tf.load) save_or_load_transfer_function(tf.save);
   if (changed.measure_rotation) measure_rotation_adaptation();
+  if (anim_) {
+    const ui::AnimationPanelRequest played = ui::animation_panel(anim_panel_, &widgets_);
+    const std::int64_t now = now_ns();
+    play_animation(played, last_frame_start_ == 0 ? 0.0 : ns_to_ms(now - last_frame_start_));
+    last_frame_start_ = now;
+  }
 }
 
 Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
@@ -405,6 +522,11 @@ nlohmann::json Viewer::state(std::uint64_t frames, const std::vector<std::string
   r.panel_builds = panel_builds_;
   r.render_builds = render_builds_;
   r.screenshots = shots;
+  if (anim_) {
+    r.animation = &anim_panel_;
+    r.frames_shown = frames_shown_;
+    r.octrees_built = anim_->built();
+  }
   return view_state_json(r, octree_, panel_, tf_panel_, widgets_);
 }
 

@@ -245,6 +245,83 @@ TEST(View, TheCpuCasterDrawsTheVolumeInTheWindow) {
   fs::remove_all(dir);
 }
 
+// The study's animation playback on an animated .vox (deer.vox, 4 models): play for a while,
+// pause, step, save the frames' octrees; a second run starts with them loaded instead of built.
+TEST(View, TheAnimationPlaysStepsAndReloadsItsSavedOctrees) {
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-anim");
+  const std::string file = q(test::testdata_dir() / "vox" / "deer.vox") + " --animate --fps 20 --size 800x500";
+  const ViewRun probe = run_view(file + " --frames 3 --out " + q(dir / "probe"));
+  ASSERT_EQ(probe.exit_code, 0) << probe.output;
+  const nlohmann::json probed = read_json(dir / "probe" / "view_state.json");
+  ASSERT_EQ(probed["animation"]["frames"], 4);
+  EXPECT_EQ(probed["animation"]["current"], 0);
+  const nlohmann::json& w = probed["widgets"];
+  std::ostringstream script;
+  script << "4 screenshot first.png\n"
+         << "5 click left " << centre(w, "anim.play") << "\n"
+         << "45 screenshot playing.png\n"
+         << "46 click left " << centre(w, "anim.play") << "\n"
+         << "50 click left " << centre(w, "anim.step") << "\n"
+         << "54 click left " << centre(w, "anim.save") << "\n"
+         << "58 quit\n";
+  ASSERT_TRUE(write_file_text(dir / "script.txt", script.str()));
+  const fs::path out = dir / "out";
+  const ViewRun run = run_view(file + " --input-script " + q(dir / "script.txt") + " --out " + q(out));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json after = read_json(out / "view_state.json");
+  const auto& anim = after["animation"];
+  EXPECT_FALSE(anim["playing"].get<bool>()) << script.str();
+  // 40 frames of play at 20 a second (at least 2 s under Xvfb at 60 Hz at most), and the step.
+  EXPECT_GE(anim["frames_shown"].get<int>(), 3) << run.output;
+  EXPECT_EQ(anim["octrees_ready"], 4);
+  EXPECT_EQ(anim["octrees_built"], 4);
+  EXPECT_NE(anim["note"].get<std::string>().find("saved 4"), std::string::npos) << anim["note"];
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(fs::is_regular_file(out / "animation" / ("frame_00" + std::to_string(i) + ".rbo")));
+  EXPECT_GT(middle_drawn(out / "first.png"), 0.05) << run.output;
+  EXPECT_GT(middle_drawn(out / "playing.png"), 0.05) << run.output;
+
+  // Started from the saved octrees: none built.
+  const ViewRun loaded = run_view(file + " --frame-octrees " + q(out / "animation") + " --frames 3 --out " + q(dir / "loaded"));
+  ASSERT_EQ(loaded.exit_code, 0) << loaded.output;
+  const nlohmann::json reloaded = read_json(dir / "loaded" / "view_state.json");
+  EXPECT_EQ(reloaded["animation"]["octrees_ready"], 4) << loaded.output;
+  EXPECT_EQ(reloaded["animation"]["octrees_built"], 0);
+  EXPECT_NE(reloaded["animation"]["octrees_from"].get<std::string>().find("loaded from"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A numbered .raw sequence (a ball growing over 3 frames) plays the same way; octrees saved
+// for other frames are refused and built instead; one frame is not an animation.
+TEST(View, ARawSequenceAnimatesAndRefusesOctreesOfOtherFrames) {
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-seq");
+  for (int i = 0; i < 3; ++i) test::write_ball16(dir, 8.0 + 3.0 * i, "frame_00" + std::to_string(i) + ".raw");
+  const std::string raw = " --dims 32 32 32 --bits 16 --size 800x500";
+  // Octrees of the deer's frames, then the sequence started with them: each is refused.
+  const ViewRun deer = run_view(q(test::testdata_dir() / "vox" / "deer.vox") + " --animate --frames 3 --out " + q(dir / "deer"));
+  ASSERT_EQ(deer.exit_code, 0) << deer.output;
+  ASSERT_TRUE(write_file_text(dir / "save.txt", "3 click left " +
+                                                    centre(read_json(dir / "deer" / "view_state.json")["widgets"], "anim.save") +
+                                                    "\n30 quit\n"));
+  const ViewRun saved = run_view(q(test::testdata_dir() / "vox" / "deer.vox") + " --animate --input-script " +
+                                 q(dir / "save.txt") + " --out " + q(dir / "deer"));
+  ASSERT_EQ(saved.exit_code, 0) << saved.output;
+  const std::string seq = q(dir / "frame_000.raw") + raw + " --animate";
+  const ViewRun run = run_view(seq + " --frame-octrees " + q(dir / "deer" / "animation") + " --frames 20 --out " + q(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json state = read_json(dir / "out" / "view_state.json");
+  EXPECT_EQ(state["animation"]["frames"], 3);
+  EXPECT_EQ(state["animation"]["octrees_from"], "built on the pool") << run.output;
+  EXPECT_NE(state["animation"]["note"].get<std::string>(), "");
+  EXPECT_NE(run.output.find("building them instead"), std::string::npos) << run.output;
+  EXPECT_EQ(state["render"]["mode"], "volume");
+  const ViewRun one = run_view(q(test::write_ball16(dir, 14.0, "single_007.raw")) + raw + " --animate --frames 1");
+  EXPECT_EQ(one.exit_code, 1) << one.output;
+  EXPECT_NE(one.output.find("has one frame"), std::string::npos) << one.output;
+  fs::remove_all(dir);
+}
+
 TEST(View, BadInputIsRefusedWithAMessage) {
   if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::scratch_dir("view-bad");

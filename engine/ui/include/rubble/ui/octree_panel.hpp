@@ -1,7 +1,7 @@
 #pragma once
 // The 2011 study's octree controls as one ImGui panel: generate now, maximum depth, threshold,
 // builder, rebuild on change, the wire-frame level, a readout of the last build, and saving
-// the octree to a file. The panel
+// the octree to a file and loading it back. The panel
 // edits the values in place and says what the user asked for; the caller builds.
 
 #include <span>
@@ -29,13 +29,15 @@ struct OctreePanelState {
   std::size_t wire_boxes = 0;     // boxes of the shown level
   bool building = false;          // a build is under way (thread or frame-time modes)
   int build_frames = 0;           // frame-time builds: frames taken
-  std::string note;               // the last save's outcome
+  char file[256] = "out/octree.rbo";  // what Save writes and Load reads
+  std::string note;               // the last save's or load's outcome
 };
 
 struct OctreePanelRequest {
   bool build = false;      // Generate pressed, or a build setting changed with rebuild on
   bool view_changed = false;  // the wire-frame level or its toggle changed
   bool save = false;          // "Save .rbo" pressed
+  bool load = false;          // "Load .rbo" pressed
 };
 
 // `builders`: the names shown as radio buttons; `rects` (optional) records widget positions.
