@@ -13,17 +13,30 @@ const std::vector<std::string>& play_controls() {
   return lines;
 }
 
-void inspector_panel(const std::optional<ObjectInspection>& o) {
+nlohmann::json inspection_json(const std::optional<ObjectInspection>& o) {
+  if (!o) return nullptr;
+  return {{"name", o->name},         {"kind", o->kind},   {"dims", {o->dims.x, o->dims.y, o->dims.z}},
+          {"voxels", o->voxels},     {"nodes", o->nodes}, {"bytes", o->bytes},
+          {"depth", o->depth},       {"ready_level", o->ready_level},
+          {"collision_boxes", o->collision_boxes}, {"last_build_ms", o->last_build_ms},
+          {"volume_version", o->volume_version},   {"octree_version", o->octree_version},
+          {"complete", o->complete},               {"builds", o->builds}};
+}
+
+void inspector_panel(const std::optional<ObjectInspection>& o, bool centred) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 8.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+  if (centred)
+    ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, 8.0f), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.0f));
+  else
+    ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 8.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.8f);
   ImGui::Begin("Inspector (I)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   if (!o) {
     ImGui::TextUnformatted("aim at an object");
   } else {
     ImGui::Text("%s (%s)", o->name.empty() ? "object" : o->name.c_str(), o->kind.empty() ? "static" : o->kind.c_str());
-    ImGui::Text("%d x %d x %d voxels of %.3f m, %llu filled", o->dims.x, o->dims.y, o->dims.z, o->voxel_size_m,
-                static_cast<unsigned long long>(o->voxels));
+    ImGui::Text("%d x %d x %d voxels of %.3f %s, %llu filled", o->dims.x, o->dims.y, o->dims.z, o->voxel_size_m,
+                o->spacing_unit, static_cast<unsigned long long>(o->voxels));
     ImGui::Text("volume version %llu", static_cast<unsigned long long>(o->volume_version));
     if (o->has_octree)
       ImGui::Text("octree of version %llu: depth %d, nodes ready to level %d%s\n%zu nodes, %zu bricks, %.1f KiB",
@@ -33,7 +46,10 @@ void inspector_panel(const std::optional<ObjectInspection>& o) {
       ImGui::TextUnformatted("no octree level published yet");
     ImGui::Text("last build %.2f ms (queued to complete), %llu builds, %zu in flight", o->last_build_ms,
                 static_cast<unsigned long long>(o->builds), o->builds_in_flight);
-    ImGui::Text("collision boxes %zu", o->collision_boxes);
+    if (o->kind == "volume")
+      ImGui::TextUnformatted("no collision boxes (the viewer has no physics)");
+    else
+      ImGui::Text("collision boxes %zu", o->collision_boxes);
   }
   ImGui::End();
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "game.hpp"
 #include "object_inspection.hpp"
 #include "player_tools.hpp"
@@ -24,8 +26,12 @@ struct HudState {
 std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,
                      const std::vector<std::string>& scenes);
 
-// The object inspector (I): what the crosshair (or pointer) rests on, or a line saying nothing.
-void inspector_panel(const std::optional<ObjectInspection>& object);
+// The object inspector (I): what the crosshair (or pointer) rests on, or a line saying nothing;
+// at the top right, or (centred) at the top middle, between the viewer's panels.
+void inspector_panel(const std::optional<ObjectInspection>& object, bool centred = false);
+
+// The inspected object as the window modes' state files report it (null: none).
+nlohmann::json inspection_json(const std::optional<ObjectInspection>& object);
 
 // The controls, one line each ("WASD: walk"), for the HUD's help and the console.
 const std::vector<std::string>& play_controls();

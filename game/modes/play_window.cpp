@@ -48,14 +48,6 @@ SceneCamera scene_camera_of(const FirstPersonCamera& fp, float radius) {
           kAhead / radius};
 }
 
-nlohmann::json inspection_json(const std::optional<ObjectInspection>& o) {
-  if (!o) return nullptr;
-  return {{"name", o->name},         {"kind", o->kind},   {"dims", {o->dims.x, o->dims.y, o->dims.z}},
-          {"voxels", o->voxels},     {"nodes", o->nodes}, {"bytes", o->bytes},
-          {"depth", o->depth},       {"ready_level", o->ready_level},
-          {"collision_boxes", o->collision_boxes}, {"last_build_ms", o->last_build_ms}};
-}
-
 // The last frame's phases (depth 0 and 1) for the overlay.
 void last_phases(const FrameProfiler& profiler, std::vector<ui::PhaseTime>& out) {
   out.clear();

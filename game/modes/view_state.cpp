@@ -54,7 +54,7 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
   }
   nlohmann::json points = nlohmann::json::array();
   for (const voxel::ControlPoint& p : tf.points) points.push_back({{"x", p.x}, {"rgba", {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}}});
-  j["transfer_function"] = {{"points", points}, {"selected", tf.selected}, {"name", tf.name}, {"note", tf.note}};
+  j["transfer_function"] = {{"points", points}, {"selected", tf.selected}, {"channel", tf.channel}, {"name", tf.name}, {"note", tf.note}};
   nlohmann::json w = nlohmann::json::object();
   for (const auto& [name, rect] : widgets) w[name] = {rect.x, rect.y, rect.w, rect.h};
   j["widgets"] = w;

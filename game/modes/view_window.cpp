@@ -1,6 +1,7 @@
 #include "view_window.hpp"
 
 #include <SDL.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <array>
@@ -25,6 +26,7 @@
 #include "rubble/ui/imgui_layer.hpp"
 #include "rubble/ui/transfer_function_panel.hpp"
 #include "rubble/octree/rotation.hpp"
+#include "play_hud.hpp"
 #include "view_animation.hpp"
 #include "view_octree.hpp"
 #include "view_panel_build.hpp"
@@ -71,6 +73,9 @@ class Viewer {
   void play_animation(const ui::AnimationPanelRequest& asked, double elapsed_ms);
   void adopt_animation_tree();
   void use_render_tree(std::shared_ptr<const octree::Octree> tree);
+  void volume_changed() { ++volume_version_; }
+  bool hits_volume(float px, float py) const;
+  ObjectInspection inspection() const;
   void measure_rotation_adaptation();
   void draw_on_cpu(render::RenderSettings rs, int ready_level);
   void init_transfer_function_panel();
@@ -124,6 +129,13 @@ class Viewer {
   double anim_carry_ms_ = 0.0;
   std::int64_t last_frame_start_ = 0;
   std::uint64_t frames_shown_ = 0;  // frame changes, played or stepped
+  // The inspector (I, or a click on the volume) and what it reports.
+  bool inspector_open_ = false;
+  std::uint64_t volume_version_ = 0;  // changes of the volume shown: clips, animation frames
+  std::uint64_t build_version_ = 0, tree_version_ = 0;  // what the render build and tree are of
+  std::int64_t build_started_ns_ = 0;
+  double last_build_ms_ = 0.0;        // the last render build, from its start to its last level
+  mutable std::uint64_t counted_version_ = ~0ull, counted_builds_ = 0, filled_ = 0;  // the inspector's count
 };
 
 Result<void> Viewer::start() {
@@ -163,7 +175,7 @@ Result<void> Viewer::start() {
 
 void Viewer::init_transfer_function_panel() {
   tf_panel_.points = s_.tf.points();
-  for (std::size_t i = 0; i < 256; ++i) tf_panel_.table_alpha[i] = s_.tf.table()[i].a;
+  tf_panel_.table = s_.tf.table();
   // The histogram over the table's range (the window for 16-bit data), log counts so that the
   // few bright voxels show beside the many dark ones.
   std::array<double, 64> counts{};
@@ -185,7 +197,7 @@ void Viewer::init_transfer_function_panel() {
 // volume mode shows, and what the panel's tree holds, depend on it).
 void Viewer::apply_transfer_function(const voxel::TransferFunction& tf) {
   s_.tf = tf;
-  for (std::size_t i = 0; i < 256; ++i) tf_panel_.table_alpha[i] = tf.table()[i].a;
+  tf_panel_.table = tf.table();
   if (!shown_.material) gpu_volume_.set_transfer_function(tf);
   lut_ = view_alpha_lut(shown_, tf);
   restart_render_build();
@@ -324,6 +336,7 @@ void Viewer::rebuild_animation_octrees() {
 void Viewer::show_animation_frame(int frame) {
   anim_panel_.current = frame;
   ++frames_shown_;
+  volume_changed();
   s_.volume = anim_->frame(static_cast<std::size_t>(frame));
   shown_ = clipped_along_x(s_.volume, panel_.clip_percent);
   reupload_volume();
@@ -363,6 +376,7 @@ void Viewer::adopt_animation_tree() {
   if (render_build_) render_build_->cancel();
   render_build_.reset();
   use_render_tree(std::move(tree));
+  tree_version_ = volume_version_;
 }
 
 void Viewer::use_render_tree(std::shared_ptr<const octree::Octree> tree) {
@@ -399,6 +413,8 @@ void Viewer::restart_render_build() {
   if (render_build_) render_build_->cancel();
   render_build_ = start_render_build(render_mask(shown_, kModes[panel_.mode], s_.tf, iso_normalised()));
   ++render_builds_;
+  build_version_ = volume_version_;
+  build_started_ns_ = now_ns();
   panel_.levels = octree::max_level_for(shown_.dims()) + 1;
 }
 
@@ -406,8 +422,14 @@ void Viewer::advance_render_build(std::int64_t deadline) {
   if (!render_build_) return;
   const bool done = render_build_->run_until(deadline);
   auto latest = render_build_->latest();
-  if (latest && latest != render_tree_) use_render_tree(std::move(latest));
-  if (done) render_build_.reset();
+  if (latest && latest != render_tree_) {
+    use_render_tree(std::move(latest));
+    tree_version_ = build_version_;
+  }
+  if (done) {
+    last_build_ms_ = ns_to_ms(now_ns() - build_started_ns_);
+    render_build_.reset();
+  }
 }
 
 void Viewer::refresh_wires() {
@@ -421,6 +443,7 @@ void Viewer::poll_events() {
     imgui_->process_event(&e);
     if (e.type == SDL_QUIT) running_ = false;
     if (e.type == SDL_KEYDOWN && !imgui_->wants_keyboard() && e.key.keysym.sym == SDLK_ESCAPE) running_ = false;
+    if (e.type == SDL_KEYDOWN && !imgui_->wants_keyboard() && e.key.keysym.sym == SDLK_i) inspector_open_ = !inspector_open_;
   }
 }
 
@@ -431,10 +454,17 @@ void Viewer::draw_panels() {
   // Half a degree a pixel: a drag across the window turns the volume about once.
   panel_.rotation_y = std::clamp(panel_.rotation_y + 0.5f * dx, -180.0f, 180.0f);
   panel_.rotation_x = std::clamp(panel_.rotation_x + 0.5f * dy, -180.0f, 180.0f);
+  // A click on the volume opens the inspector, one beside it closes it.
+  if (drag_.clicked) {
+    const ImVec2 at = ImGui::GetIO().MousePos;
+    inspector_open_ = hits_volume(at.x, at.y);
+  }
+  if (inspector_open_) inspector_panel(inspection(), true);
   const ui::OctreePanelRequest asked = ui::octree_panel(octree_, view_builder_names(), &widgets_);
   panel_.frame_ms = last_frame_ms_;
   const ui::RenderPanelChanges changed = ui::render_panel(panel_, &widgets_);
   if (changed.clip) {
+    volume_changed();
     shown_ = clipped_along_x(s_.volume, panel_.clip_percent);
     reupload_volume();
   }
@@ -506,6 +536,66 @@ Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
 }
 
 
+// Whether the ray through window pixel (px, py) meets the volume's box.
+bool Viewer::hits_volume(float px, float py) const {
+  const render::Ray ray = render::pixel_ray(camera(), s_.width, s_.height, static_cast<int>(px), static_cast<int>(py));
+  const glm::mat4 to_voxels = glm::inverse(model());
+  const glm::vec3 o(to_voxels * glm::vec4(ray.origin, 1.0f));
+  const glm::vec3 d(to_voxels * glm::vec4(ray.direction, 0.0f));
+  const glm::vec3 hi(shown_.dims());
+  float t0 = 0.0f, t1 = 1e30f;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12f) {
+      if (o[a] < 0.0f || o[a] > hi[a]) return false;
+      continue;
+    }
+    float ta = (0.0f - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
+ObjectInspection Viewer::inspection() const {
+  ObjectInspection o;
+  o.name = std::filesystem::path(s_.file).filename().string();
+  if (anim_) o.name += str(" frame ", anim_panel_.current);
+  o.kind = "volume";
+  o.dims = shown_.dims();
+  o.voxel_size_m = shown_.spacing().x;
+  o.spacing_unit = "units";
+  // The voxels that hold something for the octree (alpha > 0), counted again only after a change.
+  if (counted_version_ != volume_version_ || counted_builds_ != render_builds_) {
+    counted_version_ = volume_version_;
+    counted_builds_ = render_builds_;
+    filled_ = 0;
+    const auto count = [&](const auto& vol) {
+      for (auto v : vol.data()) filled_ += lut_(v) > 0 ? 1 : 0;
+    };
+    if (shown_.material)
+      count(shown_.material->indices);
+    else
+      std::visit(count, *shown_.scalar);
+  }
+  o.voxels = filled_;
+  o.volume_version = volume_version_;
+  if (render_tree_) {
+    o.has_octree = true;
+    o.depth = render_tree_->depth;
+    o.ready_level = render_tree_->complete ? render_tree_->depth : render_tree_->ready_level;
+    o.complete = render_tree_->complete;
+    o.octree_version = tree_version_;
+    o.nodes = render_tree_->nodes.size();
+    o.bricks = render_tree_->bricks.size();
+    o.bytes = render_tree_->bytes();
+  }
+  o.last_build_ms = last_build_ms_;
+  o.builds = render_builds_;
+  o.builds_in_flight = (render_build_ ? 1u : 0u) + (anim_ ? anim_->size() - static_cast<std::size_t>(anim_->ready()) : 0u);
+  return o;
+}
+
 nlohmann::json Viewer::state(std::uint64_t frames, const std::vector<std::string>& shots) const {
   ViewStateReport r;
   r.file = s_.file;
@@ -527,7 +617,10 @@ nlohmann::json Viewer::state(std::uint64_t frames, const std::vector<std::string
     r.frames_shown = frames_shown_;
     r.octrees_built = anim_->built();
   }
-  return view_state_json(r, octree_, panel_, tf_panel_, widgets_);
+  nlohmann::json j = view_state_json(r, octree_, panel_, tf_panel_, widgets_);
+  j["inspector"] = {{"open", inspector_open_},
+                    {"object", inspector_open_ ? inspection_json(inspection()) : nullptr}};
+  return j;
 }
 
 }  // namespace

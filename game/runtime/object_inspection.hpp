@@ -20,6 +20,7 @@ struct ObjectInspection {
   std::uint64_t voxels = 0;         // non-empty
   std::uint64_t volume_version = 0;
   float voxel_size_m = 0.0f;
+  const char* spacing_unit = "m";   // the viewer's volumes are in their data's units
   // The octree drawn now (none before its first level is published).
   bool has_octree = false;
   int depth = 0, ready_level = -1;
@@ -30,7 +31,7 @@ struct ObjectInspection {
   std::uint64_t builds = 0;
   std::size_t builds_in_flight = 0;
   std::size_t collision_boxes = 0;  // 0 for objects without a body
-  std::string kind;                 // "prop", "wall"
+  std::string kind;                 // "prop", "wall"; "volume" in the viewer
 };
 
 // The object a physics ray from `from` along `direction` meets first, within `reach` metres.

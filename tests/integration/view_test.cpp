@@ -157,7 +157,7 @@ TEST(View, OctreeFilesFromTheCommandLineOpenAndSaveInTheViewer) {
   fs::remove_all(dir);
 }
 
-// The transfer-function editor: pick a control point, raise its alpha, save it by name; the
+// The transfer-function editor: drag a control point up the alpha plot, save it by name; the
 // saved file holds the edit and loads back.
 TEST(View, TheTransferFunctionEditorEditsAPointAndSavesIt) {
   if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
@@ -169,9 +169,15 @@ TEST(View, TheTransferFunctionEditorEditsAPointAndSavesIt) {
   const nlohmann::json& w = before["widgets"];
   ASSERT_EQ(before["transfer_function"]["points"].size(), 4u);
   const double alpha_before = before["transfer_function"]["points"][2]["rgba"][3].get<double>();
+  // Where point 2 is drawn on the plot (x over 0..255, alpha up the plot's height).
+  const auto& plot = w.at("tf.plot");
+  const auto& p2 = before["transfer_function"]["points"][2];
+  const int px = static_cast<int>(plot[0].get<double>() + plot[2].get<double>() * p2["x"].get<double>() / 255.0);
+  const int py = static_cast<int>(plot[1].get<double>() + plot[3].get<double>() * (1.0 - alpha_before));
+  const int top = static_cast<int>(plot[1].get<double>() + 0.05 * plot[3].get<double>());
+  ASSERT_EQ(before["transfer_function"]["channel"], 3);  // alpha
   std::ostringstream script;
-  script << "5 click left " << along(w, "tf.point", 0.67) << "\n"
-         << "10 click left " << along(w, "tf.alpha", 0.9) << "\n"
+  script << "5 drag left " << px << " " << py << " " << px << " " << top << "\n"
          << "15 click left " << centre(w, "tf.save") << "\n"
          << "20 click left " << centre(w, "tf.load") << "\n"
          << "24 screenshot tf.png\n"
@@ -319,6 +325,38 @@ TEST(View, ARawSequenceAnimatesAndRefusesOctreesOfOtherFrames) {
   const ViewRun one = run_view(q(test::write_ball16(dir, 14.0, "single_007.raw")) + raw + " --animate --frames 1");
   EXPECT_EQ(one.exit_code, 1) << one.output;
   EXPECT_NE(one.output.find("has one frame"), std::string::npos) << one.output;
+  fs::remove_all(dir);
+}
+
+// The object inspector: a click on the volume opens it with the volume's figures, I closes it
+// and opens it again, a click beside the volume closes it.
+TEST(View, AClickOnTheVolumeOpensTheInspector) {
+  if (!test::xvfb_available()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::scratch_dir("view-inspect");
+  const std::string file = q(test::write_ball16(dir)) + " --dims 32 32 32 --bits 16 --size 800x500";
+  const auto state_after = [&](const std::string& name, const std::string& script) {
+    EXPECT_TRUE(write_file_text(dir / (name + ".txt"), script));
+    const ViewRun run = run_view(file + " --input-script " + q(dir / (name + ".txt")) + " --out " + q(dir / name));
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return read_json(dir / name / "view_state.json");
+  };
+  const nlohmann::json opened = state_after("open", "5 click left 400 250\n12 screenshot inspect.png\n14 quit\n");
+  ASSERT_TRUE(opened["inspector"]["open"].get<bool>()) << opened["inspector"];
+  const auto& o = opened["inspector"]["object"];
+  EXPECT_EQ(o["dims"], nlohmann::json({32, 32, 32}));
+  EXPECT_EQ(o["kind"], "volume");
+  EXPECT_GT(o["voxels"].get<int>(), 0);
+  EXPECT_LT(o["voxels"].get<int>(), 32 * 32 * 32);  // the ball, not its box
+  EXPECT_GT(o["nodes"].get<int>(), 0);
+  EXPECT_GT(o["bytes"].get<int>(), 0);
+  EXPECT_TRUE(o["complete"].get<bool>());
+  EXPECT_GT(middle_drawn(dir / "open" / "inspect.png"), 0.05);
+  // I toggles it; a click on the background off the volume's box (the bottom left corner between
+  // the panels: the box fills most of the window), closes it.
+  const nlohmann::json keyed = state_after("key", "5 press I\n10 press I\n14 press I\n18 quit\n");
+  EXPECT_TRUE(keyed["inspector"]["open"].get<bool>());
+  const nlohmann::json closed = state_after("close", "5 click left 400 250\n10 click left 300 490\n14 quit\n");
+  EXPECT_FALSE(closed["inspector"]["open"].get<bool>()) << closed["inspector"];
   fs::remove_all(dir);
 }
 

@@ -8,8 +8,10 @@ namespace rubble::ui {
 
 struct BackgroundDrag {
   bool active = false;
+  bool clicked = false;  // this frame: a press and release on the background that barely moved
+  float travel = 0.0f;   // pixels moved since the press
   // Call between begin_frame() and end_frame(); returns the pointer's motion (pixels) this
-  // frame while a drag that began on the background goes on, else 0.
+  // frame while a drag that began on the background goes on, else 0, and sets `clicked`.
   void update(float& dx, float& dy);
 };
 

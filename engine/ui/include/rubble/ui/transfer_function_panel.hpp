@@ -1,8 +1,10 @@
 #pragma once
-// The transfer-function editor as one ImGui panel: the 256-entry table's alpha and colour over
-// the histogram of the volume's values, the control points one at a time (position and each
-// channel as sliders, add and remove), and save / load under a folder by name. Edits the
-// points in place; the caller makes the TransferFunction and applies it.
+// The transfer-function editor as one ImGui panel: a plot of one channel of the 256-entry table
+// (red, green, blue or alpha, picked above it) over the histogram of the volume's values, with
+// the control points on it to drag (sideways: the point's position, up and down: that channel);
+// the selected point's position and colour as sliders too, add and remove, and save / load
+// under a folder by name. Edits the points in place; the caller makes the TransferFunction and
+// applies it.
 
 #include <array>
 #include <span>
@@ -17,8 +19,10 @@ namespace rubble::ui {
 struct TransferFunctionPanelState {
   std::vector<voxel::ControlPoint> points;  // strictly increasing x in 0..255
   int selected = 0;
+  int channel = 3;                          // the plotted and dragged channel: 0 red .. 3 alpha
+  int dragging = -1;                        // the point held by the mouse, -1: none
   char name[64] = "edited";                // saved as DIR/NAME.json
-  std::array<float, 256> table_alpha{};     // the current table's alpha (the caller fills it)
+  std::array<glm::vec4, 256> table{};       // the current table (the caller fills it)
   std::array<float, 64> histogram{};        // the volume's values in 64 bins over the window
   std::string note;                         // the last save or load's outcome
 };
