@@ -43,7 +43,17 @@ int run_view(const ViewOptions& o) {
   if (!size) return fail(size.error().message);
   ViewSetup setup;
   setup.file = o.file;
-  if (o.animate) {
+  if (o.file.empty()) {
+    // A saved octree on its own: what its leaves draw, in one colour.
+    if (o.octree_file.empty()) return fail("give a volume FILE, or --octree F.rbo to view a saved octree on its own");
+    if (o.animate) return fail("--animate needs a volume FILE");
+    auto only = load_octree_only(o.octree_file);
+    if (!only) return fail(only.error().message);
+    setup.file = o.octree_file;
+    setup.volume = std::move(only->volume);
+    setup.octree_only = std::move(only->panel);
+    std::printf("octree: %s on its own (no volume FILE): its leaves' voxels in one colour\n", o.octree_file.c_str());
+  } else if (o.animate) {
     auto frames = load_volume_frames(o.file, o.raw.overrides());
     if (!frames) return fail(frames.error().message);
     if (frames->size() < 2)
@@ -92,7 +102,7 @@ int run_view(const ViewOptions& o) {
   }
   setup.depth = o.depth;
   setup.builder = o.builder;
-  setup.octree_file = o.octree_file;
+  if (!setup.octree_only) setup.octree_file = o.octree_file;
   setup.tf_dir = o.tf_dir;
   setup.width = size->x;
   setup.height = size->y;
@@ -106,7 +116,7 @@ int run_view(const ViewOptions& o) {
 void register_view_command(CLI::App& app) {
   auto opt = std::make_shared<ViewOptions>();
   CLI::App* cmd = app.add_subcommand("view", "The 2011 study's volume viewer: a window with octree and rendering controls");
-  cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz); optional with --octree")->check(CLI::ExistingFile);
   add_raw_options(cmd, opt->raw);
   cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw); default: by the file's type")
       ->check(CLI::IsMember({"solid", "volume", "iso"}));

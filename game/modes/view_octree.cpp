@@ -7,6 +7,7 @@
 #include "rubble/core/clock.hpp"
 #include "rubble/octree/alpha_reader.hpp"
 #include "rubble/octree/build.hpp"
+#include "rubble/octree/inspect.hpp"
 #include "rubble/render/render_octree.hpp"
 
 namespace rubble::game {
@@ -97,6 +98,27 @@ Result<PanelOctree> load_panel_octree(const std::string& path, const LoadedVolum
   out.bytes = tree.bytes();
   out.depth = tree.depth;
   out.tree = std::move(tree);
+  return out;
+}
+
+Result<OctreeOnly> load_octree_only(const std::string& path) {
+  const std::int64_t start = now_ns();
+  RUBBLE_TRY(octree::Octree tree, octree::load_octree(path));
+  if (!tree.complete) return make_error(path, ": holds a partial octree (levels 0..", tree.ready_level, " only)");
+  OctreeOnly out;
+  RUBBLE_TRY(voxel::Volume8 indices, voxel::Volume8::create(tree.dims));
+  const std::vector<std::uint8_t> drawn = octree::drawn_voxels(tree);
+  std::copy(drawn.begin(), drawn.end(), indices.mutable_data().begin());
+  voxel::MaterialVolume m{std::move(indices), {}, std::filesystem::path(path).filename().string()};
+  m.palette.size = 2;
+  m.palette.colours[1] = {200, 190, 170, 255};
+  out.volume.material = std::move(m);
+  out.panel.builder = std::filesystem::path(path).filename().string();
+  out.panel.build_ms = ns_to_ms(now_ns() - start);
+  out.panel.nodes = tree.nodes.size() + tree.bricks.size();
+  out.panel.bytes = tree.bytes();
+  out.panel.depth = tree.depth;
+  out.panel.tree = std::move(tree);
   return out;
 }
 

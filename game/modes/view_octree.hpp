@@ -54,6 +54,14 @@ octree::OctreeSource octree_source(const LoadedVolume& volume, const octree::Alp
 Result<PanelOctree> load_panel_octree(const std::string& path, const LoadedVolume& volume,
                                       const octree::AlphaLut& lut);
 
+// A saved octree shown without the volume it was made from (`rubble view --octree F.rbo`): the
+// voxels its leaves draw, as a one-colour solid volume, and the tree itself as the panel's.
+struct OctreeOnly {
+  LoadedVolume volume;
+  PanelOctree panel;
+};
+Result<OctreeOnly> load_octree_only(const std::string& path);
+
 // Wire-frames of the nodes of `level`, placed by `model`; returns the boxes added.
 std::size_t add_panel_level(render::DebugLines& lines, const PanelOctree& built, int level, const glm::mat4& model);
 

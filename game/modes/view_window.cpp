@@ -159,6 +159,12 @@ Result<void> Viewer::start() {
   restart_render_build();
   std::snprintf(octree_.file, sizeof octree_.file, "%s", (std::filesystem::path(s_.out) / "octree.rbo").string().c_str());
   if (s_.animation.size() > 1) start_animation();
+  if (s_.octree_only) {
+    panel_tree_ = std::move(*s_.octree_only);
+    s_.octree_only.reset();
+    show_panel_octree();
+    return success();
+  }
   if (s_.octree_file.empty()) {
     // The first tree at once, whatever the mode: the window opens with a readout.
     panel_builder_.start(PanelBuildMode::AtOnce, std::make_shared<const LoadedVolume>(shown_),
@@ -476,7 +482,9 @@ void Viewer::draw_panels() {
   // A clip changes what the panel's octree holds too, when it rebuilds on change.
   if (asked.build || (changed.clip && octree_.rebuild_on_change)) rebuild_panel_octree();
   if (asked.save || asked.load) save_or_load_panel_octree(asked.save);
-  const ui::TransferFunctionPanelRequest tf = ui::transfer_function_panel(tf_panel_, &widgets_);
+  // Palette-indexed models have no transfer function to edit.
+  const ui::TransferFunctionPanelRequest tf =
+      shown_.material ? ui::TransferFunctionPanelRequest{} : ui::transfer_function_panel(tf_panel_, &widgets_);
   if (tf.changed) {
     // The panel keeps points strictly increasing; from_points checks them all the same.
     if (auto made = voxel::TransferFunction::from_points(tf_panel_.points, s_.tf.window()))

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "input_script.hpp"
+#include "view_octree.hpp"
 #include "volume_files.hpp"
 
 namespace rubble::game {
@@ -27,6 +28,7 @@ struct ViewSetup {
   int depth = -1;                        // -1: the volume's full depth
   std::string builder = "rubble";
   std::string octree_file;               // start with this saved octree as the panel's (.rbo)
+  std::optional<PanelOctree> octree_only;  // --octree without FILE: the tree, `volume` its voxels
   // An animation (more than one frame): `volume` is frames[0]; the Animation panel plays them.
   std::vector<LoadedVolume> animation;
   float fps = 8.0f;

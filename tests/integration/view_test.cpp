@@ -147,6 +147,16 @@ TEST(View, OctreeFilesFromTheCommandLineOpenAndSaveInTheViewer) {
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   EXPECT_EQ(read_bytes(dir / "out" / "octree.rbo"), read_bytes(dir / "ball.rbo")) << save.output;
+  // The saved octree on its own, without the volume: its voxels in one colour.
+  ASSERT_TRUE(write_file_text(dir / "only.txt", "4 screenshot only.png\n6 quit\n"));
+  const ViewRun only = run_view("--octree " + q(dir / "ball.rbo") + " --input-script " + q(dir / "only.txt") + " --out " + q(dir / "only"));
+  ASSERT_EQ(only.exit_code, 0) << only.output;
+  const nlohmann::json alone = read_json(dir / "only" / "view_state.json");
+  EXPECT_EQ(alone["octree"]["built_with"], "ball.rbo");
+  EXPECT_EQ(alone["octree"]["nodes"], state["octree"]["nodes"]);
+  EXPECT_EQ(alone["render"]["mode"], "solid");
+  EXPECT_EQ(alone["dims"], nlohmann::json({32, 32, 32}));
+  EXPECT_GT(middle_drawn(dir / "only" / "only.png"), 0.05) << only.output;
   // An octree of another volume is refused, not drawn over this one.
   const std::string teapot_cmd = "cd '" RUBBLE_SOURCE_DIR "' && '" RUBBLE_BINARY "' octree build " +
                                  q(test::testdata_dir() / "vox" / "teapot.vox") + " --out " + q(dir / "teapot.rbo") + " > /dev/null 2>&1";
@@ -367,6 +377,9 @@ TEST(View, BadInputIsRefusedWithAMessage) {
   const ViewRun solid = run_view(file + " --mode solid --frames 1");
   EXPECT_EQ(solid.exit_code, 1) << solid.output;
   EXPECT_NE(solid.output.find("use --mode volume or iso"), std::string::npos) << solid.output;
+  const ViewRun nothing = run_view("--frames 1");
+  EXPECT_EQ(nothing.exit_code, 1) << nothing.output;
+  EXPECT_NE(nothing.output.find("give a volume FILE, or --octree"), std::string::npos) << nothing.output;
   const ViewRun iso = run_view(file + " --iso 5000 --frames 1");
   EXPECT_EQ(iso.exit_code, 1) << iso.output;
   EXPECT_NE(iso.output.find("outside the values in"), std::string::npos) << iso.output;
