@@ -117,6 +117,7 @@ class PlayWindow {
   ui::ViewControls view_;
   bool inspector_open_ = false;
   std::optional<ObjectInspection> inspected_, last_inspected_;
+  InspectionCache inspection_cache_;
   bool running_ = true, captured_ = false, dragging_ = false, left_held_ = false, minimised_ = false;
   int mouse_x_ = 0, mouse_y_ = 0;
   std::string pending_restart_;
@@ -262,7 +263,7 @@ void PlayWindow::input() {
   tools_.update(game(), aim_ray());
   if (inspector_open_) {
     const render::Ray r = aim_ray();
-    inspected_ = inspect_at(game(), r.origin, r.direction, 100.0f);
+    inspected_ = inspect_at(game(), r.origin, r.direction, 100.0f, &inspection_cache_);
     if (inspected_) last_inspected_ = inspected_;
   }
   // The player's view is part of a recorded session (play --record).

@@ -4,15 +4,21 @@
 
 namespace rubble::game {
 
-std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const physics::BodyHandle* body) {
+std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const physics::BodyHandle* body,
+                                        InspectionCache* cache) {
   const voxel::MaterialVolume* v = game.objects().volume(id);
   if (v == nullptr) return std::nullopt;
   ObjectInspection o;
   o.name = v->name;
   o.dims = v->indices.dims();
-  const auto data = v->indices.data();
-  o.voxels = static_cast<std::uint64_t>(data.size() - std::count(data.begin(), data.end(), std::uint8_t{0}));
   o.volume_version = v->indices.version();
+  if (cache != nullptr && cache->id == id && cache->volume_version == o.volume_version) {
+    o.voxels = cache->voxels;
+  } else {
+    const auto data = v->indices.data();
+    o.voxels = static_cast<std::uint64_t>(data.size() - std::count(data.begin(), data.end(), std::uint8_t{0}));
+    if (cache != nullptr) *cache = {id, o.volume_version, o.voxels};
+  }
   if (auto tree = game.octrees().shown(id)) {
     o.has_octree = true;
     o.depth = tree->depth;
@@ -38,14 +44,15 @@ std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const phy
   return o;
 }
 
-std::optional<ObjectInspection> inspect_at(const Game& game, glm::vec3 from, glm::vec3 direction, float reach) {
+std::optional<ObjectInspection> inspect_at(const Game& game, glm::vec3 from, glm::vec3 direction, float reach,
+                                           InspectionCache* cache) {
   const physics::PhysicsWorld* w = game.simulation().existing_world();
   if (w == nullptr) return std::nullopt;
   const auto hit = w->ray_cast(glm::dvec3(from), glm::dvec3(from) + glm::dvec3(direction) * double(reach));
   if (!hit || !w->alive(hit->body)) return std::nullopt;
   const auto id = game.object_of(hit->body);
   if (!id) return std::nullopt;
-  return inspect(game, *id, &hit->body);
+  return inspect(game, *id, &hit->body, cache);
 }
 
 }  // namespace rubble::game

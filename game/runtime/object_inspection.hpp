@@ -34,8 +34,18 @@ struct ObjectInspection {
   std::string kind;                 // "prop", "wall"; "volume" in the viewer
 };
 
+// The last filled-voxel count, so that an inspector open every frame counts an object's voxels
+// again only after it changed (same object, same volume version).
+struct InspectionCache {
+  ObjectId id;
+  std::uint64_t volume_version = ~0ull;
+  std::uint64_t voxels = 0;
+};
+
 // The object a physics ray from `from` along `direction` meets first, within `reach` metres.
-std::optional<ObjectInspection> inspect_at(const Game& game, glm::vec3 from, glm::vec3 direction, float reach);
-std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const physics::BodyHandle* body);
+std::optional<ObjectInspection> inspect_at(const Game& game, glm::vec3 from, glm::vec3 direction, float reach,
+                                           InspectionCache* cache = nullptr);
+std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const physics::BodyHandle* body,
+                                        InspectionCache* cache = nullptr);
 
 }  // namespace rubble::game

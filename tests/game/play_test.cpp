@@ -10,6 +10,7 @@
 #include "first_person.hpp"
 #include "game.hpp"
 #include "input_script.hpp"
+#include "object_inspection.hpp"
 #include "player_tools.hpp"
 #include "test_support.hpp"
 
@@ -223,6 +224,38 @@ TEST(PlayerTools, EachToolChangesTheSceneThroughTheDamagePath) {
   other.tool = PlayerTool::Grab;
   other.primary(g, ray_to(eye, {2.0f, 1.8f, 0.0f}), true);
   EXPECT_FALSE(other.holding());
+}
+
+// The inspector on the wall the eye looks at: its voxels counted once and kept while the wall
+// does not change, counted again after a shot changes it.
+TEST(ObjectInspection, CountsAnObjectsVoxelsAgainOnlyAfterItChanged) {
+  auto game = demo_game();
+  Game& g = *game;
+  PlayerTools tools;
+  const glm::vec3 eye(0.0f, 1.2f, 4.0f);
+  const render::Ray at_wall = ray_to(eye, {0.0f, 1.2f, 0.0f});
+  // Inspected beside the shot's crater, so that the ray meets the wall after the shot too.
+  const render::Ray beside = ray_to(eye, {1.0f, 1.2f, 0.0f});
+  run_frames(g, tools, at_wall, 30);
+  InspectionCache cache;
+  const auto first = inspect_at(g, beside.origin, beside.direction, 100.0f, &cache);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->kind, "wall");
+  EXPECT_GT(first->voxels, 0u);
+  EXPECT_LT(first->voxels, static_cast<std::uint64_t>(first->dims.x) * first->dims.y * first->dims.z + 1);
+  EXPECT_GT(first->collision_boxes, 0u);
+  EXPECT_TRUE(first->has_octree);
+  EXPECT_EQ(cache.voxels, first->voxels);
+  // The cache is what answers while the version stands (a stale count would show here).
+  cache.voxels = 7;
+  EXPECT_EQ(inspect_at(g, beside.origin, beside.direction, 100.0f, &cache)->voxels, 7u);
+  tools.primary(g, at_wall, true);
+  run_frames(g, tools, at_wall, 30);
+  const auto after = inspect_at(g, beside.origin, beside.direction, 100.0f, &cache);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_GT(after->volume_version, first->volume_version);
+  EXPECT_LT(after->voxels, first->voxels);  // the crater
+  EXPECT_EQ(after->voxels, inspect_at(g, beside.origin, beside.direction, 100.0f)->voxels);
 }
 
 }  // namespace
