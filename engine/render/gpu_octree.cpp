@@ -139,6 +139,22 @@ void GpuOctree::take_surface_boxes(const octree::Octree& tree) {
   std::erase_if(surface_boxes_, [](const SurfaceBox& b) { return b.faces == 0; });
 }
 
+void GpuOctree::reserve(std::size_t nodes, std::size_t bricks) {
+  ensure_capacity(node_buffer_, node_capacity_, nodes * sizeof(octree::Node));
+  ensure_capacity(brick_buffer_, brick_capacity_, bricks * sizeof(std::uint64_t));
+}
+
+void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool root_subdivided, bool root_filled) {
+  dims_ = dims;
+  max_level_ = max_level;
+  depth_ = depth;
+  root_subdivided_ = root_subdivided;
+  uses_bricks_ = max_level >= 2 && depth >= max_level - 1;
+  root_filled_ = root_filled;
+  surface_boxes_.clear();
+  surface_level_ = 0;
+}
+
 void GpuOctree::upload(const octree::Octree& tree) {
   RUBBLE_ASSERT(!tree.nodes.empty(), "GpuOctree: an octree always has its root");
   take_header(tree);

@@ -58,6 +58,28 @@ Result<ShaderProgram> ShaderProgram::build(const std::string& vertex_file, const
   return p;
 }
 
+Result<ShaderProgram> ShaderProgram::build_compute(const std::string& compute_file,
+                                                   const std::vector<std::string>& defines) {
+  RUBBLE_TRY(const GLuint cs, compile(GL_COMPUTE_SHADER, compute_file, defines));
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, cs);
+  glLinkProgram(program);
+  glDeleteShader(cs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok == GL_FALSE) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    glDeleteProgram(program);
+    return make_error("shader ", compute_file, " does not link:\n", log.c_str());
+  }
+  ShaderProgram p;
+  p.id_ = program;
+  return p;
+}
+
 ShaderProgram::~ShaderProgram() {
   if (id_ != 0) glDeleteProgram(id_);
 }

@@ -6,7 +6,7 @@ add_library(rubble_vdb_peers STATIC vdb_peers.cpp)
 target_link_libraries(rubble_vdb_peers PUBLIC glm::glm PRIVATE rubble::core ${OPENVDB_LIBRARY} PkgConfig::IMATH TBB::tbb)
 rubble_set_warnings(rubble_vdb_peers)
 
-add_library(rubble_bench STATIC bench_octree.cpp bench_physics.cpp bench_render.cpp replay_report.cpp line_plot.cpp
+add_library(rubble_bench STATIC bench_octree.cpp bench_octree_gpu.cpp bench_physics.cpp bench_render.cpp replay_report.cpp line_plot.cpp
                          replay_run.cpp error_tracker.cpp replay_command.cpp bench_suite.cpp)
 target_include_directories(rubble_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # stb_easy_font (the plots' text) is third-party: a system include, never compiled with our warnings.

@@ -14,6 +14,17 @@
 
 namespace rubble::game {
 
+// The rubble-gpu row's own fields (bench_octree_gpu.hpp): the GL renderer it ran on, both
+// timings (median_ms is the fenced wall time) and whether the tree read back is the CPU's.
+struct OctreeGpuBuild {
+  std::string renderer;
+  bool software = false;        // llvmpipe and the like: the "GPU" work ran on the CPU cores
+  double wall_ms = 0.0;         // glFinish-fenced wall time
+  double timer_query_ms = 0.0;  // GL_TIME_ELAPSED (not trustworthy on llvmpipe)
+  int dispatches = 0;
+  bool identical = false;       // nodes, bricks, level_begin and root flags equal the CPU build's
+};
+
 struct OctreeBuilderRow {
   std::string name;
   int threads = 1;
@@ -81,6 +92,7 @@ struct OctreeVolumeResult {
   std::size_t volume_bytes = 0;
   double read_pass_ms = 0.0, read_pass_warm_ms = 0.0, bandwidth_gbs = 0.0;
   std::vector<OctreeBuilderRow> builders;
+  std::optional<OctreeGpuBuild> gpu;  // the rubble-gpu row's details (bench_octree_gpu.hpp)
   std::vector<OctreeRuleRow> rules;
   double exact_over_study_ms = 0.0;
   std::vector<OctreeDepthRow> per_depth;
@@ -115,6 +127,11 @@ inline nlohmann::json to_json(const OctreeVolumeResult& v) {
     if (b.cold_bandwidth_fraction) row["cold_bandwidth_fraction"] = *b.cold_bandwidth_fraction;
     if (b.bytes_per_voxel) row["bytes_per_voxel"] = *b.bytes_per_voxel;
     if (b.bricks) row["bricks"] = *b.bricks;
+    if (b.name == "rubble-gpu" && v.gpu)
+      row["gpu"] = {{"method", "compute shaders; median_ms = glFinish-fenced wall time"},
+                    {"renderer", v.gpu->renderer}, {"software", v.gpu->software}, {"wall_ms", v.gpu->wall_ms},
+                    {"timer_query_ms", v.gpu->timer_query_ms}, {"dispatches", v.gpu->dispatches},
+                    {"identical", v.gpu->identical}};
     out["builders"].push_back(row);
   }
   out["rules"] = json::array();

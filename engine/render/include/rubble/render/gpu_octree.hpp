@@ -46,6 +46,13 @@ class GpuOctree {
   void update_range(const octree::Octree& tree, std::size_t first, std::size_t count,
                     std::size_t first_brick = 0, std::size_t brick_count = 0);
 
+  // For trees generated on the GPU (gpu_octree_builder.hpp): buffers of at least `nodes` nodes
+  // and `bricks` bricks (contents undefined after growing), and the header of the tree written
+  // into them there. Surface boxes are taken from a tree on the CPU, so such a tree has none
+  // (the caster then draws the proxy box, as with `surface_boxes` off).
+  void reserve(std::size_t nodes, std::size_t bricks);
+  void set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool root_subdivided, bool root_filled);
+
   std::uint32_t node_buffer() const { return node_buffer_; }
   std::uint32_t brick_buffer() const { return brick_buffer_; }
   int max_level() const { return max_level_; }

@@ -23,6 +23,9 @@ class ShaderProgram {
   // Vertex + fragment program; `defines` select a variant ("MODE_SOLID", "USE_OCTREE 1").
   static Result<ShaderProgram> build(const std::string& vertex_file, const std::string& fragment_file,
                                      const std::vector<std::string>& defines = {});
+  // Compute program (GLSL 4.50 compute shaders, e.g. the octree generation passes).
+  static Result<ShaderProgram> build_compute(const std::string& compute_file,
+                                             const std::vector<std::string>& defines = {});
   ~ShaderProgram();
   ShaderProgram(ShaderProgram&& other) noexcept;
   ShaderProgram& operator=(ShaderProgram&& other) noexcept;

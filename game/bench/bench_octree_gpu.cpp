@@ -1,0 +1,111 @@
+#include "bench_octree_gpu.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "rubble/core/clock.hpp"
+#include "rubble/core/stats.hpp"
+#include "rubble/render/gl_context.hpp"
+#include "rubble/render/gpu_octree_builder.hpp"
+#include "rubble/render/gpu_timer.hpp"
+#include "rubble/render/gpu_volume.hpp"
+#include "rubble/voxel/material_volume.hpp"
+
+namespace rubble::game {
+namespace {
+
+struct Gpu {
+  std::unique_ptr<render::GlContext> context;
+  std::optional<render::GpuOctreeBuilder> builder;
+};
+
+// One headless context and builder for the whole run, made on first use.
+Gpu* gpu() {
+  static Gpu g;
+  static bool tried = false;
+  if (!tried) {
+    tried = true;
+    auto c = render::GlContext::create({.width = 16, .height = 16, .headless = true});
+    if (!c) {
+      std::fprintf(stderr, "bench octree: no GL context, no rubble-gpu rows: %s\n", c.error().message.c_str());
+      return nullptr;
+    }
+    g.context = std::move(c).value();
+    auto b = render::GpuOctreeBuilder::create();
+    if (!b) {
+      std::fprintf(stderr, "bench octree: no rubble-gpu rows: %s\n", b.error().message.c_str());
+      g.context.reset();
+      return nullptr;
+    }
+    g.builder.emplace(std::move(b).value());
+    std::fprintf(stderr, "bench octree: rubble-gpu on %s\n", g.context->renderer().c_str());
+  }
+  return g.context ? &g : nullptr;
+}
+
+render::GpuVolume texture_of(const voxel::Volume8& v) {
+  // R8UI: the values fetched as they are; the alpha table maps them (8-bit scalars included).
+  voxel::MaterialVolume m;
+  m.indices = v;
+  return render::GpuVolume::from_material(m);
+}
+render::GpuVolume texture_of(const voxel::Volume16& v) {
+  const voxel::ScalarVolume s = v;
+  return render::GpuVolume::from_scalar(s, voxel::TransferFunction::ramp());
+}
+
+}  // namespace
+
+template <class T>
+std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::DenseVolume<T>& volume, const octree::AlphaLut& lut,
+                                                  const octree::Octree& cpu_tree, int repeats,
+                                                  std::optional<OctreeGpuBuild>& details) {
+  Gpu* g = gpu();
+  if (g == nullptr) return std::nullopt;
+  const render::GpuVolume texture = texture_of(volume);
+  render::GpuOctree tree;
+  const octree::BuildSettings settings{};
+  // The first build compiles the passes and allocates; not timed.
+  auto first = g->builder->build(texture, lut, settings, tree);
+  if (!first) {
+    std::fprintf(stderr, "bench octree: rubble-gpu failed: %s\n", first.error().message.c_str());
+    return std::nullopt;
+  }
+  std::vector<double> wall, query;
+  render::GpuBuildInfo info;
+  for (int i = 0; i < repeats; ++i) {
+    render::GpuTimer fenced(render::TimingMethod::FinishFenced);
+    render::GpuTimer timer(render::TimingMethod::TimerQuery);
+    fenced.begin();
+    timer.begin();
+    auto r = g->builder->build(texture, lut, settings, tree);
+    query.push_back(timer.end_ms());
+    wall.push_back(fenced.end_ms());
+    if (r) info = std::move(r).value();
+  }
+  const octree::Octree back = render::GpuOctreeBuilder::download(tree, info);
+  const bool identical = back.nodes == cpu_tree.nodes && back.bricks == cpu_tree.bricks &&
+                         back.level_begin == cpu_tree.level_begin && back.root_subdivided == cpu_tree.root_subdivided &&
+                         back.root_filled == cpu_tree.root_filled;
+  OctreeBuilderRow row{};
+  row.name = "rubble-gpu";
+  row.threads = 0;  // not a CPU thread count: the GL implementation's (llvmpipe: its own threads)
+  row.depth = info.depth;
+  row.median_ms = median(wall);
+  row.nodes = back.nodes.size() + back.bricks.size();
+  row.bytes = back.bytes();
+  row.bricks = back.bricks.size();
+  details = OctreeGpuBuild{g->context->renderer(), g->context->is_software(), median(wall), median(query),
+                           info.dispatches, identical};
+  return row;
+}
+
+template std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::Volume8&, const octree::AlphaLut&,
+                                                           const octree::Octree&, int,
+                                                           std::optional<OctreeGpuBuild>&);
+template std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::Volume16&, const octree::AlphaLut&,
+                                                           const octree::Octree&, int,
+                                                           std::optional<OctreeGpuBuild>&);
+
+}  // namespace rubble::game
