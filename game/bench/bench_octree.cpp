@@ -341,9 +341,10 @@ void print_volume(const OctreeVolumeResult& v) {
                   "", "", b.cold_bandwidth_fraction.value_or(0.0));
     if (b.name == "rubble-gpu" && v.gpu)
       std::printf("%-22s compute shaders on %s%s: %.3f ms glFinish-fenced wall, %.3f ms GL_TIME_ELAPSED, %d dispatches, "
-                  "identical to rubble: %s\n",
+                  "identical to rubble: %s; crater r=8 update %.3f ms, identical: %s\n",
                   "", v.gpu->renderer.c_str(), v.gpu->software ? " (CPU work: no GPU here)" : "", v.gpu->wall_ms,
-                  v.gpu->timer_query_ms, v.gpu->dispatches, v.gpu->identical ? "yes" : "NO");
+                  v.gpu->timer_query_ms, v.gpu->dispatches, v.gpu->identical ? "yes" : "NO", v.gpu->crater8_update_ms,
+                  v.gpu->crater8_identical ? "yes" : "NO");
   }
   std::printf("rubble: %.0fx faster than seed-bfs-recursive, %.1fx than NanoVDB GridBuilder, %.1fx than OpenVDB copyFromDense\n",
               seed_ms / rubble_ms, nano_ms / rubble_ms, vdb_ms / rubble_ms);

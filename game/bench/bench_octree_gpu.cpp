@@ -4,12 +4,15 @@
 #include <memory>
 #include <vector>
 
+#include "interrupt.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
 #include "rubble/render/gpu_octree_builder.hpp"
 #include "rubble/render/gpu_timer.hpp"
 #include "rubble/render/gpu_volume.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/voxel/edits.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
 namespace rubble::game {
@@ -32,6 +35,9 @@ Gpu* gpu() {
       return nullptr;
     }
     g.context = std::move(c).value();
+    // SDL may have put its own SIGINT/SIGTERM handlers in (interrupt.hpp): Ctrl-C must still
+    // end the benchmark after the volume it is measuring.
+    install_interrupt_handlers();
     auto b = render::GpuOctreeBuilder::create();
     if (!b) {
       std::fprintf(stderr, "bench octree: no rubble-gpu rows: %s\n", b.error().message.c_str());
@@ -42,6 +48,11 @@ Gpu* gpu() {
     std::fprintf(stderr, "bench octree: rubble-gpu on %s\n", g.context->renderer().c_str());
   }
   return g.context ? &g : nullptr;
+}
+
+bool same_tree(const octree::Octree& a, const octree::Octree& b) {
+  return a.nodes == b.nodes && a.bricks == b.bricks && a.level_begin == b.level_begin &&
+         a.root_subdivided == b.root_subdivided && a.root_filled == b.root_filled;
 }
 
 render::GpuVolume texture_of(const voxel::Volume8& v) {
@@ -85,9 +96,28 @@ std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::DenseVolume<T>& v
     if (r) info = std::move(r).value();
   }
   const octree::Octree back = render::GpuOctreeBuilder::download(tree, info);
-  const bool identical = back.nodes == cpu_tree.nodes && back.bricks == cpu_tree.bricks &&
-                         back.level_begin == cpu_tree.level_begin && back.root_subdivided == cpu_tree.root_subdivided &&
-                         back.root_filled == cpu_tree.root_filled;
+  const bool identical = same_tree(back, cpu_tree);
+  // A crater of radius 8 at the centre, on a copy: the texture's box is sent untimed.
+  voxel::DenseVolume<T> carved = volume;
+  const voxel::DirtyBox box = voxel::carve_sphere(carved, glm::vec3(volume.dims()) * 0.5f, 8.0f);
+  render::GpuVolume carved_texture = texture_of(volume);
+  std::vector<double> update_wall;
+  bool crater_identical = true;
+  for (int i = 0; i < repeats; ++i) {
+    carved_texture.update_region(volume, box);  // back to the uncarved volume
+    auto undo = g->builder->build(carved_texture, lut, settings, tree);
+    carved_texture.update_region(carved, box);
+    render::GpuTimer fenced(render::TimingMethod::FinishFenced);
+    fenced.begin();
+    auto r = g->builder->update(carved_texture, box, tree);
+    update_wall.push_back(fenced.end_ms());
+    if (!undo || !r) {
+      crater_identical = false;
+      break;
+    }
+    if (i == 0)
+      crater_identical = same_tree(render::GpuOctreeBuilder::download(tree, r.value()), octree::build_octree(carved, lut, settings));
+  }
   OctreeBuilderRow row{};
   row.name = "rubble-gpu";
   row.threads = 0;  // not a CPU thread count: the GL implementation's (llvmpipe: its own threads)
@@ -97,7 +127,7 @@ std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::DenseVolume<T>& v
   row.bytes = back.bytes();
   row.bricks = back.bricks.size();
   details = OctreeGpuBuild{g->context->renderer(), g->context->is_software(), median(wall), median(query),
-                           info.dispatches, identical};
+                           info.dispatches, identical, median(update_wall), crater_identical};
   return row;
 }
 

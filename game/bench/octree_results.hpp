@@ -23,6 +23,11 @@ struct OctreeGpuBuild {
   double timer_query_ms = 0.0;  // GL_TIME_ELAPSED (not trustworthy on llvmpipe)
   int dispatches = 0;
   bool identical = false;       // nodes, bricks, level_begin and root flags equal the CPU build's
+  // A crater of radius 8 at the volume's centre: the texture's box sent (not timed), then
+  // GpuOctreeBuilder::update (base cells and pyramid of the box, every level re-emitted),
+  // glFinish-fenced wall time; identical to build_octree of the carved volume.
+  double crater8_update_ms = 0.0;
+  bool crater8_identical = false;
 };
 
 struct OctreeBuilderRow {
@@ -131,7 +136,8 @@ inline nlohmann::json to_json(const OctreeVolumeResult& v) {
       row["gpu"] = {{"method", "compute shaders; median_ms = glFinish-fenced wall time"},
                     {"renderer", v.gpu->renderer}, {"software", v.gpu->software}, {"wall_ms", v.gpu->wall_ms},
                     {"timer_query_ms", v.gpu->timer_query_ms}, {"dispatches", v.gpu->dispatches},
-                    {"identical", v.gpu->identical}};
+                    {"identical", v.gpu->identical}, {"crater8_update_ms", v.gpu->crater8_update_ms},
+                    {"crater8_identical", v.gpu->crater8_identical}};
     out["builders"].push_back(row);
   }
   out["rules"] = json::array();
