@@ -119,6 +119,13 @@ TEST(GpuOctreeBuilder, EmptyAndFullVolumes) {
   }
 }
 
+TEST(GpuOctreeBuilder, SumsBeyond32Bits) {
+  builder();  // the context first: GpuVolume needs it
+  // 257^3 voxels of alpha 255: the root's sum (4.3e9) needs the shaders' 64-bit pieces, and its
+  // cell (512^3 voxels) the average's shift by 27.
+  expect_material(make_material(glm::ivec3(257), [](int, int, int) { return true; }), "full 257^3", {-1, 3});
+}
+
 TEST(GpuOctreeBuilder, ScalarThroughAWindowedTransferFunction) {
   builder();  // the context first: GpuVolume needs it
   // 16-bit data through a window, with a two-value step and a transparent notch.
