@@ -119,6 +119,15 @@ TEST(GpuOctreeBuilder, EmptyAndFullVolumes) {
   }
 }
 
+TEST(GpuOctreeBuilder, RandomVoxelsNeedEveryLevelOfTheScan) {
+  builder();  // the context first: GpuVolume needs it
+  // Independent random voxels: every brick mixed, 42^3 = 74088 bricks at the brick level, so
+  // the scan recurses twice (blocks of 256: 74089 -> 290 -> 2 -> 1).
+  Rng rng(3);
+  expect_material(make_material(glm::ivec3(168), [&](int, int, int) { return rng.uniform_int(0, 1) == 0; }),
+                  "random 168^3");
+}
+
 TEST(GpuOctreeBuilder, SumsBeyond32Bits) {
   builder();  // the context first: GpuVolume needs it
   // 257^3 voxels of alpha 255: the root's sum (4.3e9) needs the shaders' 64-bit pieces, and its
