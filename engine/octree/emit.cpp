@@ -47,6 +47,71 @@ BrickDetail brick_detail(const AlphaReader& reader, glm::ivec3 brick, float thre
 
 }  // namespace
 
+OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool brick_level,
+                                                  const AlphaReader& reader) const {
+  // The 8 would-be children: their alpha sums (for the averages) and which exist; whether
+  // this node is subdivided.
+  NodeDecision r;
+  std::array<std::uint64_t, 8>& sums = r.sums;
+  std::uint8_t exists = 0;
+  BrickDetail detail;
+  bool subdivided = false;
+  const std::uint64_t child_voxels = d < max_level_ ? cell_voxels(max_level_, d + 1) : 1;
+  if (rule_ == SubdivisionRule::Exact) {
+    // A leaf when uniform (one alpha) or when no voxel is above the threshold.
+    const std::uint16_t range = cell_range(d, cell);
+    const unsigned lo = range & 0xffu, hi = range >> 8;
+    subdivided = d < depth_ && lo != hi && exists_at(hi, 1, threshold_);
+    if (subdivided && brick_level) {
+      const BrickBits kept = brick_bits(cell);  // no voxel is read again
+      detail.voxel_bits = kept.voxels;
+      detail.uniform = kept.uniform;
+      for (int i = 0; i < 8; ++i)
+        if (detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)]) exists |= bit8(i);
+    } else if (subdivided) {
+      for (int i = 0; i < 8; ++i) {
+        const glm::ivec3 c = cell * 2 + octant_offset(i);
+        sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, c);
+        if (exists_at(cell_range(d + 1, c) >> 8, 1, threshold_)) exists |= bit8(i);
+      }
+    }
+  } else {
+    if (brick_level && d < depth_) {
+      detail = brick_detail(reader, cell, threshold_);
+      sums = detail.sub_sums;
+    } else if (d < depth_) {
+      for (int i = 0; i < 8; ++i) sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, cell * 2 + octant_offset(i));
+    }
+    subdivided = d < depth_ && !std::all_of(sums.begin(), sums.end(), [&](std::uint64_t s) { return s == sums[0]; });
+    for (int i = 0; i < 8; ++i)
+      if (exists_at(sums[static_cast<std::size_t>(i)], child_voxels, threshold_)) exists |= bit8(i);
+  }
+  r.subdivided = subdivided;
+  r.exists = exists;
+  if (subdivided && brick_level) {
+    std::uint64_t bits = 0;
+    for (int i = 0; i < 8; ++i) {
+      if (!(exists & bit8(i))) continue;
+      const bool child_subdivided = depth_ >= max_level_ && !(detail.uniform & bit8(i));
+      if (child_subdivided)
+        bits |= detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)];
+      else
+        r.leaf_mask = static_cast<std::uint8_t>(r.leaf_mask | bit8(i));
+    }
+    r.needs_brick = r.leaf_mask != exists;
+    r.brick = bits;
+  }
+  return r;
+}
+
+Node OctreeBuilder::root_node(bool& filled) const {
+  Node root;
+  root.average = average_unorm16(cell_sum(0, glm::ivec3(0)), cell_voxels(max_level_, 0));
+  filled = rule_ == SubdivisionRule::Exact ? exists_at(cell_range(0, glm::ivec3(0)) >> 8, 1, threshold_)
+                                           : root.average > static_cast<std::uint32_t>(threshold_ * 65535.0f);
+  return root;
+}
+
 void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) const {
   Octree& out = e.octree;
   out = Octree{};
@@ -57,11 +122,8 @@ void OctreeBuilder::begin_emit(OctreeEmission& e, std::uint64_t volume_version) 
   out.rule = rule_;
   out.volume_version = volume_version;
   out.node_levels = out.uses_bricks() ? max_level_ - 1 : depth_ + 1;
-  Node root;
-  root.average = average_unorm16(cell_sum(0, glm::ivec3(0)), cell_voxels(max_level_, 0));
-  out.root_filled = rule_ == SubdivisionRule::Exact ? exists_at(cell_range(0, glm::ivec3(0)) >> 8, 1, threshold_)
-                                                    : root.average > static_cast<std::uint32_t>(threshold_ * 65535.0f);
-  out.nodes.push_back(root);
+  out.layout_serial = next_layout_serial();
+  out.nodes.push_back(root_node(out.root_filled));
   out.level_begin = {0, 1};
   out.ready_level = 0;
   out.complete = false;
@@ -159,68 +221,27 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         continue;
       }
     }
-    // The 8 would-be children: their alpha sums (for the averages) and which exist; whether
-    // this node is subdivided.
-    std::array<std::uint64_t, 8> sums{};
-    std::uint8_t exists = 0;
-    BrickDetail detail;
-    bool subdivided = false;
-    if (rule_ == SubdivisionRule::Exact) {
-      // A leaf when uniform (one alpha) or when no voxel is above the threshold.
-      const std::uint16_t range = cell_range(d, cell);
-      const unsigned lo = range & 0xffu, hi = range >> 8;
-      subdivided = d < depth_ && lo != hi && exists_at(hi, 1, threshold_);
-      if (subdivided && brick_level) {
-        const BrickBits kept = brick_bits(cell);  // no voxel is read again
-        detail.voxel_bits = kept.voxels;
-        detail.uniform = kept.uniform;
-        for (int i = 0; i < 8; ++i)
-          if (detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)]) exists |= bit8(i);
-      } else if (subdivided) {
-        for (int i = 0; i < 8; ++i) {
-          const glm::ivec3 c = cell * 2 + octant_offset(i);
-          sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, c);
-          if (exists_at(cell_range(d + 1, c) >> 8, 1, threshold_)) exists |= bit8(i);
-        }
-      }
-    } else {
-      if (brick_level && d < depth_) {
-        detail = brick_detail(reader, cell, threshold_);
-        sums = detail.sub_sums;
-      } else if (d < depth_) {
-        for (int i = 0; i < 8; ++i) sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, cell * 2 + octant_offset(i));
-      }
-      subdivided = d < depth_ && !std::all_of(sums.begin(), sums.end(), [&](std::uint64_t s) { return s == sums[0]; });
-      for (int i = 0; i < 8; ++i)
-        if (exists_at(sums[static_cast<std::size_t>(i)], child_voxels, threshold_)) exists |= bit8(i);
-    }
+    const NodeDecision dec = decide(d, cell, brick_level, reader);
     Node& node = out.nodes[j];
     node.child_mask = 0;
     node.leaf_mask = 0;
     node.first_child = brick_level ? kNoBrick : 0;
     if (d == 0) {
-      out.root_subdivided = subdivided;
-    } else if (!subdivided) {
+      out.root_subdivided = dec.subdivided;
+    } else if (!dec.subdivided) {
       Node& parent = out.nodes[e.parents[j - begin]];
       parent.leaf_mask = static_cast<std::uint8_t>(parent.leaf_mask | bit8(e.octants[j - begin]));
     }
-    if (!subdivided) continue;
-    node.child_mask = exists;
+    if (!dec.subdivided) continue;
+    node.child_mask = dec.exists;
+    const std::array<std::uint64_t, 8>& sums = dec.sums;
 
     if (brick_level) {
       // The children are the brick's 2^3 sub-cells (level L-1); theirs are its voxels.
-      std::uint64_t bits = 0;
-      for (int i = 0; i < 8; ++i) {
-        if (!(node.child_mask & bit8(i))) continue;
-        const bool child_subdivided = depth_ >= max_level_ && !(detail.uniform & bit8(i));
-        if (child_subdivided)
-          bits |= detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)];
-        else
-          node.leaf_mask = static_cast<std::uint8_t>(node.leaf_mask | bit8(i));
-      }
-      if (node.leaf_mask != node.child_mask) {
+      node.leaf_mask = dec.leaf_mask;
+      if (dec.needs_brick) {
         node.first_child = static_cast<std::uint32_t>(out.bricks.size());
-        out.bricks.push_back(bits);
+        out.bricks.push_back(dec.brick);
       }
       continue;
     }

@@ -86,6 +86,19 @@ bool ProgressiveBuild::step() {
     }
     case Phase::Reduce: {
       if (reduce_level_ < 0) {
+        if (previous_ && previous_->complete) {
+          // An edit of a complete tree: rewrite a copy of it in place, in one unit (it touches
+          // only the nodes above the dirty box), so the GPU copy needs only the written ranges.
+          auto edited = std::make_shared<Octree>(*previous_);
+          builder_->edit(*edited, *reader_, dirty_);
+          {
+            std::lock_guard lock(published_mutex_);
+            published_ = std::move(edited);
+          }
+          phase_ = Phase::Done;
+          done_.store(true, std::memory_order_release);
+          break;
+        }
         phase_ = Phase::Emit;
         builder_->begin_emit(emission_, version_, previous_, dirty_);
         publish();

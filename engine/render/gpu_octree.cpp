@@ -194,4 +194,22 @@ void GpuOctree::update_range(const octree::Octree& tree, std::size_t first, std:
   uploaded_bytes_ += count * sizeof(octree::Node) + brick_count * sizeof(std::uint64_t);
 }
 
+void GpuOctree::update_ranges(const octree::Octree& tree, const std::vector<octree::IndexRange>& node_ranges,
+                              const std::vector<octree::IndexRange>& brick_ranges) {
+  RUBBLE_ASSERT(fits(tree), "GpuOctree::update_ranges: the tree outgrew the uploaded buffers");
+  take_header(tree);
+  for (const octree::IndexRange& r : node_ranges) {
+    RUBBLE_ASSERT(std::size_t{r.first} + r.count <= tree.nodes.size(), "GpuOctree::update_ranges: node range outside the tree");
+    glNamedBufferSubData(node_buffer_, static_cast<GLintptr>(std::size_t{r.first} * sizeof(octree::Node)),
+                         static_cast<GLsizeiptr>(std::size_t{r.count} * sizeof(octree::Node)), tree.nodes.data() + r.first);
+    uploaded_bytes_ += std::size_t{r.count} * sizeof(octree::Node);
+  }
+  for (const octree::IndexRange& r : brick_ranges) {
+    RUBBLE_ASSERT(std::size_t{r.first} + r.count <= tree.bricks.size(), "GpuOctree::update_ranges: brick range outside the tree");
+    glNamedBufferSubData(brick_buffer_, static_cast<GLintptr>(std::size_t{r.first} * sizeof(std::uint64_t)),
+                         static_cast<GLsizeiptr>(std::size_t{r.count} * sizeof(std::uint64_t)), tree.bricks.data() + r.first);
+    uploaded_bytes_ += std::size_t{r.count} * sizeof(std::uint64_t);
+  }
+}
+
 }  // namespace rubble::render

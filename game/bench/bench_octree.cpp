@@ -239,23 +239,24 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
       OctreeBuilder builder(dims, full);
       const VolumeAlphaReader<T> reader(v, lut);
       builder.compute_all(reader);
-      const auto before = std::make_shared<const Octree>(builder.emit(reader));
+      Octree updated = builder.emit(reader);  // edited in place below: the copy the game keeps
       const voxel::DirtyBox box = voxel::carve_sphere(v, glm::vec3(surface_point(v, lut, rng)) + 0.5f, radius);
       const std::int64_t t0 = now_ns();
       builder.update(reader, box);
       const std::int64_t t1 = now_ns();
-      // Re-emission copies every node whose cell the crater missed from the octree before it.
-      const Octree updated = builder.emit(reader, before, box);
+      // Re-emission in place: only the nodes whose cells the crater touches are rewritten.
+      const OctreeEdit& edit = builder.edit(updated, reader, box);
       const std::int64_t t2 = now_ns();
       pyramid_ms.push_back(ns_to_ms(t1 - t0));
       emit_ms.push_back(ns_to_ms(t2 - t1));
       Octree rebuilt;
       rebuild_ms.push_back(median_ms(1, [&] { rebuilt = build_octree(v, lut, full); }));
-      identical = identical && updated.nodes == rebuilt.nodes && updated.bricks == rebuilt.bricks;
-      // This layout's emission writes a whole new node array; the GPU gets everything from
-      // the first node (and brick) that differs.
-      written.push_back(static_cast<double>(updated.nodes.size() + updated.bricks.size()));
-      uploaded.push_back(static_cast<double>(upload_range(*before, updated).bytes));
+      const Octree canonical = breadth_first_copy(updated);
+      identical = identical && canonical.nodes == rebuilt.nodes && canonical.bricks == rebuilt.bricks &&
+                  canonical.level_begin == rebuilt.level_begin;
+      // What the edit wrote, and what the GPU gets: the written ranges, merged when close.
+      written.push_back(static_cast<double>(edit.nodes_written + edit.bricks_written));
+      uploaded.push_back(static_cast<double>(edit.upload_bytes()));
     }
     out.crater.push_back({radius, median(pyramid_ms) + median(emit_ms), median(pyramid_ms), median(emit_ms),
                           median(rebuild_ms), identical, static_cast<std::size_t>(median(written)),

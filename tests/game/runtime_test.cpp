@@ -25,7 +25,9 @@
 namespace rubble::game {
 namespace {
 
-bool same_octree(const octree::Octree& a, const octree::Octree& b) {
+// Decoded equality: an in-place edit's layout is compared breadth-first.
+bool same_octree(const octree::Octree& edited, const octree::Octree& b) {
+  const octree::Octree a = edited.breadth_first ? edited : octree::breadth_first_copy(edited);
   if (a.nodes.size() != b.nodes.size() || a.bricks != b.bricks || a.level_begin != b.level_begin) return false;
   for (std::size_t i = 0; i < a.nodes.size(); ++i)
     if (std::memcmp(&a.nodes[i], &b.nodes[i], sizeof(octree::Node)) != 0) return false;

@@ -9,11 +9,41 @@
 #include "rubble/core/file.hpp"
 #include "rubble/core/hash.hpp"
 #include "rubble/octree/build.hpp"
+#include "rubble/octree/octree_builder.hpp"
 #include "rubble/octree/octree_file.hpp"
+#include "rubble/voxel/edits.hpp"
 #include "test_support.hpp"
 
 namespace rubble::octree {
 namespace {
+
+// A tree edited in place (groups moved, slack) is saved in the breadth-first layout: the file
+// loads back as the full rebuild of the edited volume.
+TEST(OctreeFile, AnEditedTreeIsSavedBreadthFirst) {
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  auto v = test::random_blobs({45, 30, 60}, 12);
+  OctreeBuilder builder(v.dims(), {});
+  const VolumeAlphaReader<std::uint8_t> reader(v, lut);
+  builder.compute_all(reader);
+  Octree t = builder.emit(reader);
+  for (const glm::vec3 c : {glm::vec3(10, 10, 10), glm::vec3(30, 20, 40), glm::vec3(20, 15, 30)}) {
+    const voxel::DirtyBox box = voxel::carve_sphere(v, c, 6.0f);
+    builder.update(reader, box);
+    builder.edit(t, reader, box);
+  }
+  ASSERT_FALSE(t.breadth_first);
+  const Octree full = build_octree(v, lut, {});
+  const OctreeSource source{volume_hash(v), lut.hash()};
+  const auto dir = test::scratch_dir("octree-file-edited");
+  ASSERT_TRUE(save_octree(dir / "e.rbo", t, source));
+  auto back = load_octree(dir / "e.rbo", source);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_TRUE(back->nodes == full.nodes);
+  EXPECT_TRUE(back->bricks == full.bricks);
+  EXPECT_EQ(back->level_begin, full.level_begin);
+  EXPECT_TRUE(back->breadth_first);
+  std::filesystem::remove_all(dir);
+}
 
 TEST(OctreeFile, RoundTripKeepsEveryNodeAndChecksTheSource) {
   const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());

@@ -56,7 +56,8 @@ TEST(OctreeStiff, AnEditEveryFrameFor1000FramesOnTheMainThread) {
     }
   }
   build->run_to_completion();
-  EXPECT_TRUE(build->latest()->nodes == build_octree(v, lut, {}).nodes);
+  // The incremental builds edit `last` in place: compare in the breadth-first layout.
+  EXPECT_TRUE(breadth_first_copy(*build->latest()).nodes == build_octree(v, lut, {}).nodes);
   EXPECT_GT(published, 0);
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
+#include "rubble/octree/octree_builder.hpp"
 #include "rubble/voxel/edits.hpp"
 
 namespace rubble::test {
@@ -43,6 +44,49 @@ TEST(Upload, DirtyBoxUploadMatchesAFreshUpload) {
   s.traversal = render::Traversal::Octree;
   const auto octree_image = render_gpu(vol, &gpu_tree, {model}, camera, s);
   EXPECT_LE(render::compare_images(octree_image.image, reference.image).rmse, kGoldenRmse);
+}
+
+// In-place octree edits send only the ranges they wrote; read back, the GPU buffers hold
+// exactly what a whole upload of the edited tree gives, over a series of edits (group moves,
+// freed slots reused), and the octree caster draws the same picture from both.
+TEST(Upload, EditRangesReproduceAWholeUpload) {
+  gl();
+  auto m = make_sphere(48, 19.0f);
+  const octree::AlphaLut lut = octree::AlphaLut::solid8();
+  octree::OctreeBuilder builder(m.indices.dims(), {});
+  const octree::VolumeAlphaReader<std::uint8_t> reader(m.indices, lut);
+  builder.compute_all(reader);
+  octree::Octree tree = builder.emit(reader);
+  render::GpuOctree gpu_tree(tree);
+  const glm::vec3 centres[] = {{24, 8, 24}, {40, 24, 30}, {24, 8, 24}, {10, 30, 20}, {30, 40, 12}, {24, 24, 44}};
+  for (int step = 0; step < 6; ++step) {
+    SCOPED_TRACE(testing::Message() << "step " << step);
+    const voxel::DirtyBox box = step == 2 ? voxel::set_sphere(m.indices, centres[step], 6.0f, std::uint8_t{1})
+                                          : voxel::carve_sphere(m.indices, centres[step], 6.0f);
+    builder.update(reader, box);
+    const octree::OctreeEdit& edit = builder.edit(tree, reader, box);
+    ASSERT_FALSE(edit.compacted);
+    ASSERT_TRUE(gpu_tree.fits(tree));
+    const std::uint64_t before = gpu_tree.uploaded_bytes();
+    gpu_tree.update_ranges(tree, edit.node_ranges, edit.brick_ranges);
+    const std::uint64_t sent = gpu_tree.uploaded_bytes() - before;
+    EXPECT_EQ(sent, edit.upload_bytes());
+    EXPECT_LT(sent, (tree.nodes.size() * sizeof(octree::Node) + tree.bricks.size() * 8) / 4);
+    const render::GpuOctree whole(tree);
+    EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == whole.download_nodes(tree.nodes.size()));
+    EXPECT_TRUE(gpu_tree.download_bricks(tree.bricks.size()) == whole.download_bricks(tree.bricks.size()));
+    EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == tree.nodes);
+  }
+  EXPECT_FALSE(tree.breadth_first);
+  const auto vol = render::GpuVolume::from_material(m);
+  const render::GpuOctree whole(tree);
+  const glm::mat4 model = render::object_model(m.indices.dims(), glm::vec3(1));
+  const auto camera = orbit_camera(m.indices.dims(), 40.0f, 30.0f);
+  render::RenderSettings s;
+  s.traversal = render::Traversal::Octree;
+  const auto ranged = render_gpu(vol, &gpu_tree, {model}, camera, s);
+  const auto reference = render_gpu(vol, &whole, {model}, camera, s);
+  EXPECT_EQ(render::compare_images(ranged.image, reference.image).rmse, 0.0);
 }
 
 TEST(Upload, ModeThatTheVolumeCannotShowIsAnError) {

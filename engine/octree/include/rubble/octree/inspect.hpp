@@ -51,9 +51,10 @@ std::vector<std::int32_t> decode_leaves(const Octree& tree);
 // draws every node of its ready level as one block, as the ray caster does.
 std::vector<std::uint8_t> drawn_voxels(const Octree& tree);
 
-// What a GPU range update sends after an edit in this layout: every node and every brick of
-// `after` from the first that differs from `before` (the layout is breadth-first, so a change
-// moves everything after it). The game's GpuObjects sends the same ranges.
+// What a GPU range update sends after a re-emission into a new breadth-first array: every
+// node and every brick of `after` from the first that differs from `before` (a change moves
+// everything after it). The game's GpuObjects falls back to these ranges when a publication
+// is not an in-place edit of what it holds (OctreeEdit's ranges are sent otherwise).
 struct UploadRange {
   std::size_t first_node = 0, first_brick = 0;
   std::size_t bytes = 0;

@@ -25,6 +25,13 @@
 // node of level L-2 (a 4^3 cell) keeps its child and leaf masks for level L-1, and, if it has
 // any subdivided child, `first_child` indexes `bricks`, a 64-bit word with one bit per voxel
 // (bit = x | y << 2 | z << 4 within the 4^3 cell) for the level-L nodes that exist.
+//
+// After an in-place edit (OctreeBuilder::edit) the layout is no longer breadth-first: the
+// casters need only that a node's children sit together in octant order at `first_child`, so
+// an edit rewrites the nodes whose cells it touches where they are and puts a sibling group
+// whose size changed into a free slot of that size (or at the end), leaving the old slot on a
+// free list (`OctreeSlack`). `breadth_first` says whether `level_begin` still describes the
+// array; `breadth_first_copy` gives the canonical layout (what a full build emits).
 
 #include <array>
 #include <cstdint>
@@ -45,6 +52,35 @@ struct Node {
 static_assert(sizeof(Node) == 8, "Node must stay 8 bytes: the GPU reads it as a uvec2");
 
 inline constexpr std::uint32_t kNoBrick = 0xffffffffu;
+
+// Unused slots left in `nodes` and `bricks` by in-place edits, for the next edits to reuse:
+// free_groups[s] holds the first index of free runs of s nodes (1..8), free_bricks free
+// brick words. Free slots hold stale data the casters never reach.
+struct OctreeSlack {
+  std::array<std::vector<std::uint32_t>, 9> free_groups;
+  std::vector<std::uint32_t> free_bricks;
+  std::size_t free_nodes = 0;  // sum over free_groups of s * size
+  bool operator==(const OctreeSlack&) const = default;
+};
+
+// A run [first, first + count) of `nodes` or `bricks`.
+struct IndexRange {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+  bool operator==(const IndexRange&) const = default;
+};
+
+// What an in-place edit (OctreeBuilder::edit) wrote, so that a copy of the tree before it (a
+// GPU buffer) is brought up to date by these ranges alone: sorted, disjoint, runs less than
+// kRangeGap elements apart merged (one upload call instead of two for a few bytes more).
+struct OctreeEdit {
+  static constexpr std::uint32_t kRangeGap = 32;
+  std::uint64_t base_serial = 0;  // `layout_serial` of the tree that was edited
+  std::vector<IndexRange> node_ranges, brick_ranges;
+  std::size_t nodes_written = 0, bricks_written = 0;  // elements changed (before merging ranges)
+  bool compacted = false;  // the slack grew too large: the tree was laid out again, all of it written
+  std::size_t upload_bytes() const;
+};
 
 // When a node is a leaf and when a child exists (see the header comment).
 enum class SubdivisionRule : std::uint8_t {
@@ -75,6 +111,15 @@ struct Octree {
   std::vector<std::uint32_t> level_begin;  // node_levels + 1 entries
   std::vector<Node> nodes;
   std::vector<std::uint64_t> bricks;
+  // False once an in-place edit moved a sibling group: `level_begin` is then stale (the
+  // children/brick indices are right; walk from the root, or take breadth_first_copy).
+  bool breadth_first = true;
+  OctreeSlack slack;
+  // Names this layout: a new value for every emission and edit (copies keep it), so a holder
+  // of a copy (the GPU) can tell whether `last_edit` applies to what it holds.
+  std::uint64_t layout_serial = 0;
+  // Set by the edit that made this tree (base_serial 0 otherwise).
+  OctreeEdit last_edit;
 
   int side() const { return 1 << max_level; }
   bool uses_bricks() const { return max_level >= 2 && depth >= max_level - 1; }
@@ -83,6 +128,13 @@ struct Octree {
            level_begin.size() * sizeof(std::uint32_t);
   }
 };
+
+// The same tree in the canonical breadth-first layout (nodes, bricks and level_begin as a
+// full build emits them, no slack); `tree` must be complete.
+Octree breadth_first_copy(const Octree& tree);
+
+// A fresh value for Octree::layout_serial (never 0).
+std::uint64_t next_layout_serial();
 
 // L for a volume: ceil(log2(largest dim)), 0 for 1x1x1.
 int max_level_for(glm::ivec3 dims);

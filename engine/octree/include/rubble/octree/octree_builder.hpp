@@ -12,6 +12,7 @@
 // Work is cut into bounded units (brick rows, pyramid levels, emitted levels) so a
 // progressive build can stop and resume between any two of them.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -45,6 +46,8 @@ struct OctreeEmission {
   std::vector<std::uint32_t> old_index, next_old_index;
   std::vector<std::uint8_t> old_leaf, next_old_leaf;
 };
+
+class TreeEditor;
 
 enum class EmitStep { Partial, LevelDone, Complete };
 
@@ -97,6 +100,15 @@ class OctreeBuilder {
   Octree emit(const AlphaReader& reader) const;
   Octree emit(const AlphaReader& reader, std::shared_ptr<const Octree> previous, const voxel::DirtyBox& dirty) const;
 
+  // In place after `update(reader, dirty)`: rewrites the nodes and bricks of `tree` (complete,
+  // built with these settings from the volume before the edit, `dirty` holding every voxel
+  // changed since) whose cells touch `dirty`; a sibling group whose size changes moves to a
+  // free slot of its size or to the end of `nodes`, its old slot goes to `tree.slack`; when the
+  // slack passes a quarter of the arrays the tree is laid out again (breadth_first_copy). The
+  // decoded tree is the full rebuild's. Returns what was written (also kept in tree.last_edit).
+  // Costs what the box touches: nodes on the paths to it, not the whole array.
+  const OctreeEdit& edit(Octree& tree, const AlphaReader& reader, const voxel::DirtyBox& dirty) const;
+
   // Sum of 8-bit alphas over the cell of level k at `cell` (0 outside the volume); k <= L-2,
   // or any k when L < 2.
   std::uint64_t cell_sum(int k, glm::ivec3 cell) const;
@@ -113,6 +125,21 @@ class OctreeBuilder {
   BrickBits brick_bits(glm::ivec3 brick) const;
 
  private:
+  friend class TreeEditor;  // edit.cpp's walk
+  // One node's emission decision from the pyramid: whether it is subdivided, which children
+  // exist and their alpha sums; at the brick level its sub-cells' leaf bits and brick word.
+  struct NodeDecision {
+    std::array<std::uint64_t, 8> sums{};
+    std::uint8_t exists = 0;
+    bool subdivided = false;
+    std::uint8_t leaf_mask = 0;    // brick level only
+    bool needs_brick = false;      // brick level only: a sub-cell is subdivided
+    std::uint64_t brick = 0;
+  };
+  NodeDecision decide(int d, glm::ivec3 cell, bool brick_level, const AlphaReader& reader) const;
+  // The root node (its average) and whether it is filled drawn as one block.
+  Node root_node(bool& filled) const;
+
   std::size_t brick_index(int bx, int by, int bz) const {
     return (static_cast<std::size_t>(bz) * brick_counts_.y + by) * brick_counts_.x + bx;
   }

@@ -32,8 +32,9 @@ class ProgressiveBuild {
   // An incremental build: `builder` holds the pyramid of an earlier version of the same volume;
   // only the bricks `dirty` touches and their ancestors are recomputed, then all levels are
   // emitted again. The builder is taken over (do not share it with another running build).
-  // With `previous` (the octree of the version the builder last finished, complete), nodes
-  // whose cells miss `dirty` are copied from it instead of recomputed.
+  // With `previous` (the octree of the version the builder last finished, complete), the
+  // result is a copy of it edited in place (OctreeBuilder::edit, one unit, no partial levels):
+  // its `last_edit` names the ranges that changed.
   ProgressiveBuild(std::shared_ptr<const AlphaReader> reader, std::shared_ptr<OctreeBuilder> builder,
                    const voxel::DirtyBox& dirty, const ProgressiveSettings& units = {},
                    std::shared_ptr<const Octree> previous = nullptr);

@@ -1,7 +1,8 @@
 #pragma once
 // GpuOctree: an object's octree in two shader storage buffers, in the engine's layout as it is
-// (rubble/octree/octree.hpp: 8-byte nodes, levels in breadth-first order, 64-bit bit bricks),
-// so publishing a level or an edit uploads only the changed node range.
+// (rubble/octree/octree.hpp: 8-byte nodes, breadth-first or as in-place edits left them,
+// 64-bit bit bricks), so publishing a level uploads the changed node range and an in-place
+// edit only the ranges it wrote (update_ranges).
 
 #include <cstdint>
 #include <vector>
@@ -45,6 +46,11 @@ class GpuOctree {
   // `tree`, whose sizes must not exceed what was uploaded; the header fields are refreshed.
   void update_range(const octree::Octree& tree, std::size_t first, std::size_t count,
                     std::size_t first_brick = 0, std::size_t brick_count = 0);
+
+  // Sends only these ranges of nodes and bricks (OctreeEdit's), for a tree whose sizes fit
+  // the buffers as allocated; the header fields are refreshed.
+  void update_ranges(const octree::Octree& tree, const std::vector<octree::IndexRange>& node_ranges,
+                     const std::vector<octree::IndexRange>& brick_ranges);
 
   std::uint32_t node_buffer() const { return node_buffer_; }
   std::uint32_t brick_buffer() const { return brick_buffer_; }
