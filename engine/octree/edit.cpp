@@ -19,9 +19,8 @@ inline std::uint32_t rank_of(std::uint8_t mask, int i) {
   return static_cast<std::uint32_t>(__builtin_popcount(mask & (bit8(i) - 1u)));
 }
 
-// Sorted, disjoint runs from single writes; runs closer than `gap` are merged.
-std::vector<IndexRange> merge_ranges(std::vector<IndexRange>& writes, std::uint32_t gap) {
-  std::sort(writes.begin(), writes.end(), [](const IndexRange& a, const IndexRange& b) { return a.first < b.first; });
+// Sorted, disjoint runs from sorted writes; runs closer than `gap` are merged.
+std::vector<IndexRange> merge_ranges(const std::vector<IndexRange>& writes, std::uint32_t gap) {
   std::vector<IndexRange> out;
   for (const IndexRange& w : writes) {
     if (!out.empty() && w.first <= out.back().first + out.back().count + gap) {
@@ -210,6 +209,8 @@ const OctreeEdit& OctreeBuilder::edit(Octree& tree, const AlphaReader& reader, c
   if (box.empty()) return report;
 
   std::vector<IndexRange> node_writes, brick_writes;
+  node_writes.reserve(512);
+  brick_writes.reserve(256);
   TreeEditor editor(*this, tree, reader, box, node_writes, brick_writes);
   bool filled = false;
   Node root = tree.nodes[0];
@@ -237,7 +238,10 @@ const OctreeEdit& OctreeBuilder::edit(Octree& tree, const AlphaReader& reader, c
     return again;
   }
   // Distinct elements written (a node can be written twice: its average, then its masks).
-  std::vector<IndexRange> nodes = merge_ranges(node_writes, 0), bricks = merge_ranges(brick_writes, 0);
+  const auto by_first = [](const IndexRange& a, const IndexRange& b) { return a.first < b.first; };
+  std::sort(node_writes.begin(), node_writes.end(), by_first);
+  std::sort(brick_writes.begin(), brick_writes.end(), by_first);
+  const std::vector<IndexRange> nodes = merge_ranges(node_writes, 0), bricks = merge_ranges(brick_writes, 0);
   for (const IndexRange& w : nodes) report.nodes_written += w.count;
   for (const IndexRange& w : bricks) report.bricks_written += w.count;
   report.node_ranges = merge_ranges(nodes, OctreeEdit::kRangeGap);

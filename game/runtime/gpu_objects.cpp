@@ -38,9 +38,10 @@ void GpuObjects::apply(std::span<const OctreePublication> publications, std::spa
     }
     GpuObject& o = it->second;
     const std::uint64_t before = o.octree.uploaded_bytes();
-    if (o.uploaded && p.octree->last_edit.base_serial != 0 &&
+    if (o.uploaded && o.uploaded->complete && p.octree->last_edit.base_serial != 0 &&
         p.octree->last_edit.base_serial == o.uploaded->layout_serial && o.octree.fits(*p.octree)) {
-      // An in-place edit of what the GPU holds: only the ranges it wrote.
+      // An in-place edit of what the GPU holds (complete: a progressive build's partial
+      // snapshots share its serial): only the ranges it wrote.
       o.octree.update_ranges(*p.octree, p.octree->last_edit.node_ranges, p.octree->last_edit.brick_ranges);
       ++stats_.octree_range_updates;
     } else if (o.uploaded && o.uploaded->complete && p.octree->complete && o.octree.fits(*p.octree)) {
