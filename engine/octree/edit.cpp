@@ -155,6 +155,9 @@ bool TreeEditor::refresh(std::uint32_t j, int d, glm::ivec3 cell, bool was_subdi
   const std::uint8_t new_mask = dec.exists;
   const bool child_bricks = brick_level(d + 1);
   std::uint32_t first = was_subdivided ? old.first_child : 0;
+  // (Study rule) a node newly subdivided with no child: a full build would point first_child
+  // where its level's next group starts, so the array is no longer the canonical one.
+  if (new_mask == 0 && !was_subdivided) moved_ = true;
   if (new_mask != old_mask) {
     // Children that are gone give back their slots; the group moves to a slot of its new size.
     for (int i = 0; i < 8; ++i)
@@ -185,6 +188,14 @@ bool TreeEditor::refresh(std::uint32_t j, int d, glm::ivec3 cell, bool was_subdi
       continue;
     }
     Node child = t_.nodes[c];
+    // Its children (or brick) are read next, after its decision: start loading them now.
+    if (existed && !old_leaf) {
+      if (child_bricks) {
+        if (child.first_child != kNoBrick) __builtin_prefetch(&t_.bricks[child.first_child]);
+      } else {
+        __builtin_prefetch(&t_.nodes[child.first_child]);
+      }
+    }
     child.average = average_unorm16(dec.sums[static_cast<std::size_t>(i)], child_voxels);
     write_node(c, child);
     const OctreeBuilder::NodeDecision child_dec = decide(d + 1, child_cell);

@@ -415,8 +415,13 @@ StateHashes Game::hashes() const {
     o.add(t->volume_version);
     o.add(t->ready_level);
     o.add(t->complete);
-    o.add_span(std::span<const octree::Node>(t->nodes));
-    o.add_span(std::span<const std::uint64_t>(t->bricks));
+    // The tree, not its layout: an edited tree is hashed breadth-first (as a full build lays it
+    // out), so replays recorded before in-place edits still verify.
+    octree::Octree canonical;
+    if (!t->breadth_first) canonical = octree::breadth_first_copy(*t);
+    const octree::Octree& c = t->breadth_first ? *t : canonical;
+    o.add_span(std::span<const octree::Node>(c.nodes));
+    o.add_span(std::span<const std::uint64_t>(c.bricks));
   });
   h.octrees = o.digest();
   StateHasher all;

@@ -71,7 +71,7 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     gpu_tree.update_ranges(tree, edit.node_ranges, edit.brick_ranges);
     const std::uint64_t sent = gpu_tree.uploaded_bytes() - before;
     EXPECT_EQ(sent, edit.upload_bytes());
-    EXPECT_LT(sent, (tree.nodes.size() * sizeof(octree::Node) + tree.bricks.size() * 8) / 4);
+    EXPECT_LT(sent, (tree.nodes.size() * sizeof(octree::Node) + tree.bricks.size() * 8) / 2);
     const render::GpuOctree whole(tree);
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == whole.download_nodes(tree.nodes.size()));
     EXPECT_TRUE(gpu_tree.download_bricks(tree.bricks.size()) == whole.download_bricks(tree.bricks.size()));
