@@ -52,8 +52,8 @@ struct OctreeCraterRow {
   double radius = 0.0;
   double update_ms = 0.0, pyramid_update_ms = 0.0, emit_ms = 0.0, full_rebuild_ms = 0.0;
   bool identical = false;
-  // Nodes and bricks the re-emission writes, and the bytes the game's GPU update sends: every
-  // node and brick from the first that differs from the octree before the crater.
+  // Nodes and bricks the in-place edit changes (emit_ms is the edit), and the bytes the game's
+  // GPU update sends: the edit's written ranges (OctreeEdit), runs closer than 32 merged.
   std::size_t nodes_written = 0, upload_bytes = 0;
 };
 
