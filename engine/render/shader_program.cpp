@@ -29,6 +29,27 @@ Result<GLuint> compile(GLenum stage, const std::string& file, const std::vector<
 
 }  // namespace
 
+// Links the compiled stages into a program (the stages are deleted either way).
+Result<ShaderProgram> ShaderProgram::link(std::initializer_list<std::uint32_t> stages, const std::string& failure) {
+  const GLuint program = glCreateProgram();
+  for (std::uint32_t stage : stages) glAttachShader(program, stage);
+  glLinkProgram(program);
+  for (std::uint32_t stage : stages) glDeleteShader(stage);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok == GL_FALSE) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    glDeleteProgram(program);
+    return make_error(failure, ":\n", log.c_str());
+  }
+  ShaderProgram p;
+  p.id_ = program;
+  return p;
+}
+
 Result<ShaderProgram> ShaderProgram::build(const std::string& vertex_file, const std::string& fragment_file,
                                            const std::vector<std::string>& defines) {
   RUBBLE_TRY(const GLuint vs, compile(GL_VERTEX_SHADER, vertex_file, defines));
@@ -37,47 +58,13 @@ Result<ShaderProgram> ShaderProgram::build(const std::string& vertex_file, const
     glDeleteShader(vs);
     return fs.error();
   }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs.value());
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs.value());
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok == GL_FALSE) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    glDeleteProgram(program);
-    return make_error("shaders ", vertex_file, " + ", fragment_file, " do not link:\n", log.c_str());
-  }
-  ShaderProgram p;
-  p.id_ = program;
-  return p;
+  return link({vs, fs.value()}, "shaders " + vertex_file + " + " + fragment_file + " do not link");
 }
 
 Result<ShaderProgram> ShaderProgram::build_compute(const std::string& compute_file,
                                                    const std::vector<std::string>& defines) {
   RUBBLE_TRY(const GLuint cs, compile(GL_COMPUTE_SHADER, compute_file, defines));
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, cs);
-  glLinkProgram(program);
-  glDeleteShader(cs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok == GL_FALSE) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    glDeleteProgram(program);
-    return make_error("shader ", compute_file, " does not link:\n", log.c_str());
-  }
-  ShaderProgram p;
-  p.id_ = program;
-  return p;
+  return link({cs}, "shader " + compute_file + " does not link");
 }
 
 ShaderProgram::~ShaderProgram() {

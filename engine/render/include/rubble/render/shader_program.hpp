@@ -4,6 +4,7 @@
 // file, line and the driver's message.
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -45,6 +46,8 @@ class ShaderProgram {
   void set(const char* name, const glm::mat4& m);
 
  private:
+  // Links compiled stages (GL shader names; deleted either way); `failure` starts the error.
+  static Result<ShaderProgram> link(std::initializer_list<std::uint32_t> stages, const std::string& failure);
   int location(const char* name);
   std::uint32_t id_ = 0;
   std::unordered_map<std::string, int> locations_;
