@@ -36,6 +36,12 @@ std::size_t OctreeEdit::upload_bytes() const {
   return bytes;
 }
 
+const Octree& breadth_first_view(const Octree& tree, Octree& scratch) {
+  if (tree.breadth_first) return tree;
+  scratch = breadth_first_copy(tree);
+  return scratch;
+}
+
 Octree breadth_first_copy(const Octree& t) {
   RUBBLE_ASSERT(t.complete && !t.nodes.empty(), "breadth_first_copy: the octree must be complete");
   Octree out;

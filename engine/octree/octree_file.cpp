@@ -99,9 +99,8 @@ template std::uint64_t volume_hash(const voxel::Volume16&);
 std::vector<std::uint8_t> serialize_octree(const Octree& tree, const OctreeSource& source) {
   RUBBLE_ASSERT(tree.complete, "only a complete octree can be saved");
   // Files hold the breadth-first layout (format unchanged): an edited tree is laid out again.
-  Octree canonical;
-  if (!tree.breadth_first) canonical = breadth_first_copy(tree);
-  const Octree& t = tree.breadth_first ? tree : canonical;
+  Octree scratch;
+  const Octree& t = breadth_first_view(tree, scratch);
   Header h{};
   std::memcpy(h.magic, kMagic, 8);
   h.version = kOctreeFileVersion;

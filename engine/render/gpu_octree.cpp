@@ -214,18 +214,17 @@ void GpuOctree::update_ranges(const octree::Octree& tree, const std::vector<octr
                               const std::vector<octree::IndexRange>& brick_ranges) {
   RUBBLE_ASSERT(fits(tree), "GpuOctree::update_ranges: the tree outgrew the uploaded buffers");
   take_header(tree);
-  for (const octree::IndexRange& r : node_ranges) {
-    RUBBLE_ASSERT(std::size_t{r.first} + r.count <= tree.nodes.size(), "GpuOctree::update_ranges: node range outside the tree");
-    glNamedBufferSubData(node_buffer_, static_cast<GLintptr>(std::size_t{r.first} * sizeof(octree::Node)),
-                         static_cast<GLsizeiptr>(std::size_t{r.count} * sizeof(octree::Node)), tree.nodes.data() + r.first);
-    uploaded_bytes_ += std::size_t{r.count} * sizeof(octree::Node);
-  }
-  for (const octree::IndexRange& r : brick_ranges) {
-    RUBBLE_ASSERT(std::size_t{r.first} + r.count <= tree.bricks.size(), "GpuOctree::update_ranges: brick range outside the tree");
-    glNamedBufferSubData(brick_buffer_, static_cast<GLintptr>(std::size_t{r.first} * sizeof(std::uint64_t)),
-                         static_cast<GLsizeiptr>(std::size_t{r.count} * sizeof(std::uint64_t)), tree.bricks.data() + r.first);
-    uploaded_bytes_ += std::size_t{r.count} * sizeof(std::uint64_t);
-  }
+  const auto send = [this](GLuint buffer, const auto& items, const std::vector<octree::IndexRange>& ranges) {
+    constexpr std::size_t size = sizeof(items[0]);
+    for (const octree::IndexRange& r : ranges) {
+      RUBBLE_ASSERT(std::size_t{r.first} + r.count <= items.size(), "GpuOctree::update_ranges: range outside the tree");
+      glNamedBufferSubData(buffer, static_cast<GLintptr>(std::size_t{r.first} * size),
+                           static_cast<GLsizeiptr>(std::size_t{r.count} * size), items.data() + r.first);
+      uploaded_bytes_ += std::size_t{r.count} * size;
+    }
+  };
+  send(node_buffer_, tree.nodes, node_ranges);
+  send(brick_buffer_, tree.bricks, brick_ranges);
 }
 
 }  // namespace rubble::render

@@ -73,7 +73,6 @@ class Viewer {
   void play_animation(const ui::AnimationPanelRequest& asked, double elapsed_ms);
   void adopt_animation_tree();
   void use_render_tree(std::shared_ptr<const octree::Octree> tree);
-  void volume_changed() { ++volume_version_; }
   bool hits_volume(float px, float py) const;
   ObjectInspection inspection() const;
   void measure_rotation_adaptation();
@@ -342,7 +341,7 @@ void Viewer::rebuild_animation_octrees() {
 void Viewer::show_animation_frame(int frame) {
   anim_panel_.current = frame;
   ++frames_shown_;
-  volume_changed();
+  ++volume_version_;
   s_.volume = anim_->frame(static_cast<std::size_t>(frame));
   shown_ = clipped_along_x(s_.volume, panel_.clip_percent);
   reupload_volume();
@@ -470,7 +469,7 @@ void Viewer::draw_panels() {
   panel_.frame_ms = last_frame_ms_;
   const ui::RenderPanelChanges changed = ui::render_panel(panel_, &widgets_);
   if (changed.clip) {
-    volume_changed();
+    ++volume_version_;
     shown_ = clipped_along_x(s_.volume, panel_.clip_percent);
     reupload_volume();
   }

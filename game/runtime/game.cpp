@@ -417,9 +417,8 @@ StateHashes Game::hashes() const {
     o.add(t->complete);
     // The tree, not its layout: an edited tree is hashed breadth-first (as a full build lays it
     // out), so replays recorded before in-place edits still verify.
-    octree::Octree canonical;
-    if (!t->breadth_first) canonical = octree::breadth_first_copy(*t);
-    const octree::Octree& c = t->breadth_first ? *t : canonical;
+    octree::Octree scratch;
+    const octree::Octree& c = octree::breadth_first_view(*t, scratch);
     o.add_span(std::span<const octree::Node>(c.nodes));
     o.add_span(std::span<const std::uint64_t>(c.bricks));
   });

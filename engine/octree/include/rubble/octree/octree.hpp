@@ -132,6 +132,9 @@ struct Octree {
 // The same tree in the canonical breadth-first layout (nodes, bricks and level_begin as a
 // full build emits them, no slack); `tree` must be complete.
 Octree breadth_first_copy(const Octree& tree);
+// `tree` itself when it is breadth-first, else its breadth_first_copy made in `scratch`: for
+// readers of the canonical layout (files, replay hashes) that need no copy of a fresh build.
+const Octree& breadth_first_view(const Octree& tree, Octree& scratch);
 
 // A fresh value for Octree::layout_serial (never 0).
 std::uint64_t next_layout_serial();
