@@ -11,17 +11,29 @@
 namespace rubble::render {
 namespace {
 
-// (Re)creates `buffer` with at least `bytes` (never 0: an empty SSBO cannot be bound).
-void ensure_capacity(GLuint& buffer, std::size_t& capacity, std::size_t bytes) {
+// (Re)creates `buffer` with at least `bytes` (never 0: an empty SSBO cannot be bound), and
+// `texture`, the buffer texture the ray caster reads it through (RG32UI: one node or one
+// brick per texel). Texel fetches, unlike SSBO loads, are gathered for a whole SIMD group
+// on software renderers (llvmpipe reads an SSBO lane by lane) and go through the texture
+// cache on hardware.
+void ensure_capacity(GLuint& buffer, GLuint& texture, std::size_t& capacity, std::size_t bytes) {
   bytes = std::max<std::size_t>(bytes, 16);
   if (buffer != 0 && capacity >= bytes) return;
   if (buffer != 0) glDeleteBuffers(1, &buffer);
+  if (texture != 0) glDeleteTextures(1, &texture);
   // Room to spare: a crater in a solid object adds nodes, and an edit that grows the tree a
   // little should still update in place.
-  const std::size_t allocate = bytes + bytes / 2 + 4096;
+  GLint max_texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+  const std::size_t max_bytes = static_cast<std::size_t>(max_texels) * 8;
+  RUBBLE_ASSERT(bytes <= max_bytes, "GpuOctree: the octree has more nodes or bricks than a buffer texture holds "
+                                    "(GL_MAX_TEXTURE_BUFFER_SIZE)");
+  const std::size_t allocate = std::min(bytes + bytes / 2 + 4096, max_bytes);
   glCreateBuffers(1, &buffer);
   glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(allocate), nullptr, GL_DYNAMIC_STORAGE_BIT);
   capacity = allocate;
+  glCreateTextures(GL_TEXTURE_BUFFER, 1, &texture);
+  glTextureBuffer(texture, GL_RG32UI, buffer);
 }
 
 }  // namespace
@@ -33,7 +45,9 @@ GpuOctree::~GpuOctree() { release(); }
 void GpuOctree::release() {
   if (node_buffer_ != 0) glDeleteBuffers(1, &node_buffer_);
   if (brick_buffer_ != 0) glDeleteBuffers(1, &brick_buffer_);
-  node_buffer_ = brick_buffer_ = 0;
+  if (node_texture_ != 0) glDeleteTextures(1, &node_texture_);
+  if (brick_texture_ != 0) glDeleteTextures(1, &brick_texture_);
+  node_buffer_ = brick_buffer_ = node_texture_ = brick_texture_ = 0;
   node_capacity_ = brick_capacity_ = 0;
 }
 
@@ -44,6 +58,8 @@ GpuOctree& GpuOctree::operator=(GpuOctree&& other) noexcept {
     release();
     node_buffer_ = std::exchange(other.node_buffer_, 0u);
     brick_buffer_ = std::exchange(other.brick_buffer_, 0u);
+    node_texture_ = std::exchange(other.node_texture_, 0u);
+    brick_texture_ = std::exchange(other.brick_texture_, 0u);
     node_capacity_ = std::exchange(other.node_capacity_, 0u);
     brick_capacity_ = std::exchange(other.brick_capacity_, 0u);
     dims_ = other.dims_;
@@ -140,8 +156,8 @@ void GpuOctree::take_surface_boxes(const octree::Octree& tree) {
 }
 
 void GpuOctree::reserve(std::size_t nodes, std::size_t bricks) {
-  ensure_capacity(node_buffer_, node_capacity_, nodes * sizeof(octree::Node));
-  ensure_capacity(brick_buffer_, brick_capacity_, bricks * sizeof(std::uint64_t));
+  ensure_capacity(node_buffer_, node_texture_, node_capacity_, nodes * sizeof(octree::Node));
+  ensure_capacity(brick_buffer_, brick_texture_, brick_capacity_, bricks * sizeof(std::uint64_t));
 }
 
 void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool root_subdivided, bool root_filled) {
@@ -160,8 +176,8 @@ void GpuOctree::upload(const octree::Octree& tree) {
   take_header(tree);
   const std::size_t node_bytes = tree.nodes.size() * sizeof(octree::Node);
   const std::size_t brick_bytes = tree.bricks.size() * sizeof(std::uint64_t);
-  ensure_capacity(node_buffer_, node_capacity_, node_bytes);
-  ensure_capacity(brick_buffer_, brick_capacity_, brick_bytes);
+  ensure_capacity(node_buffer_, node_texture_, node_capacity_, node_bytes);
+  ensure_capacity(brick_buffer_, brick_texture_, brick_capacity_, brick_bytes);
   glNamedBufferSubData(node_buffer_, 0, static_cast<GLsizeiptr>(node_bytes), tree.nodes.data());
   if (brick_bytes > 0)
     glNamedBufferSubData(brick_buffer_, 0, static_cast<GLsizeiptr>(brick_bytes), tree.bricks.data());

@@ -34,7 +34,11 @@ void make_buffer(GLuint& buffer, std::size_t bytes) {
                        GL_DYNAMIC_STORAGE_BIT);
 }
 
-void barrier() { glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT); }
+// Texture fetches too: the ray caster reads the tree's buffers as buffer textures.
+void barrier() {
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
+                  GL_TEXTURE_FETCH_BARRIER_BIT);
+}
 
 std::uint32_t read_uint(GLuint buffer, std::size_t index) {
   std::uint32_t v = 0;

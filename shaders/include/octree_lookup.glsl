@@ -13,8 +13,12 @@
 //   octant of it is left in one step.
 // A point lookup needs no child order by ray direction: the child is the octant the voxel is in.
 
-layout(std430, binding = 0) readonly buffer OctreeNodes { uvec2 nodes[]; };
-layout(std430, binding = 1) readonly buffer OctreeBricks { uvec2 bricks[]; };  // (low, high) words
+// Read as buffer textures (one RG32UI texel per node or brick): a texel fetch is gathered for
+// a whole SIMD group, where llvmpipe loads an SSBO lane by lane.
+layout(binding = 2) uniform usamplerBuffer u_oct_nodes;
+layout(binding = 3) uniform usamplerBuffer u_oct_bricks;  // (low, high) words
+
+uvec2 oct_node(uint i) { return texelFetch(u_oct_nodes, int(i)).xy; }
 
 uniform int u_oct_max_level;        // L: the cube has side 1 << L
 uniform int u_oct_depth;            // the tree's depth: nodes there are leaves
@@ -36,7 +40,7 @@ struct OctWalk {
 
 OctWalk oct_walk() {
   return OctWalk(uvec2(0u), uvec2(0u), uvec2(0u), kNoLevel, kNoLevel, kNoLevel, ivec3(0), uvec2(0u), ivec3(-1 << 20),
-                 nodes[0]);
+                 oct_node(0u));
 }
 
 // The 2^3 octants set in `m` (4 bits: x | y << 1 of one z half) as bits of a brick word.
@@ -104,7 +108,7 @@ bool octree_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
       size_log2 = cs;
       return true;
     }
-    n = nodes[n.x + uint(bitCount(child_mask & ((1u << bit) - 1u)))];
+    n = oct_node(n.x + uint(bitCount(child_mask & ((1u << bit) - 1u))));
     w.n2 = w.n1; w.l2 = w.l1;
     w.n1 = w.n0; w.l1 = w.l0;
     w.n0 = n; w.l0 = level + 1;
@@ -114,7 +118,7 @@ bool octree_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
     // whole (leaves, or at the draw level) expanded, the voxels of the others from its brick.
     uint child_mask = n.y & 0xffu;
     uint whole = level + 1 >= limit ? child_mask : (n.y >> 8) & 0xffu;
-    uvec2 b = (child_mask & ~whole) != 0u ? bricks[n.x] : uvec2(0u);
+    uvec2 b = (child_mask & ~whole) != 0u ? texelFetch(u_oct_bricks, int(n.x)).xy : uvec2(0u);
     w.brick = b | uvec2(expand_octants(whole & 15u), expand_octants(whole >> 4));
     w.brick_min = (v >> 2) << 2;
     return brick_cell(w, v, size_log2);

@@ -1,6 +1,6 @@
 // The octree generated on the GPU (render::GpuOctreeBuilder, compute shaders on llvmpipe here)
 // is node for node, brick for brick the CPU's (octree::build_octree, exact rule): read back
-// with glGetBufferSubData from the SSBOs the ray caster binds, on the inputs that can go wrong.
+// with glGetBufferSubData from the buffers the ray caster reads, on the inputs that can go wrong.
 
 #include <gtest/gtest.h>
 

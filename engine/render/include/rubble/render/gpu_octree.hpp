@@ -1,5 +1,6 @@
 #pragma once
-// GpuOctree: an object's octree in two shader storage buffers, in the engine's layout as it is
+// GpuOctree: an object's octree in two buffers (written as shader storage, read by the ray
+// caster as buffer textures), in the engine's layout as it is
 // (rubble/octree/octree.hpp: 8-byte nodes, breadth-first or as in-place edits left them,
 // 64-bit bit bricks), so publishing a level uploads the changed node range and an in-place
 // edit only the ranges it wrote (update_ranges).
@@ -60,6 +61,9 @@ class GpuOctree {
 
   std::uint32_t node_buffer() const { return node_buffer_; }
   std::uint32_t brick_buffer() const { return brick_buffer_; }
+  // The same buffers as RG32UI buffer textures: what the ray caster reads.
+  std::uint32_t node_texture() const { return node_texture_; }
+  std::uint32_t brick_texture() const { return brick_texture_; }
   int max_level() const { return max_level_; }
   int depth() const { return depth_; }
   bool root_subdivided() const { return root_subdivided_; }
@@ -80,6 +84,8 @@ class GpuOctree {
   void take_surface_boxes(const octree::Octree& tree);
   std::uint32_t node_buffer_ = 0;
   std::uint32_t brick_buffer_ = 0;
+  std::uint32_t node_texture_ = 0;
+  std::uint32_t brick_texture_ = 0;
   std::size_t node_capacity_ = 0;   // bytes
   std::size_t brick_capacity_ = 0;  // bytes
   glm::ivec3 dims_{0};
