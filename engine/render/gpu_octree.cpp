@@ -1,7 +1,6 @@
 #include "rubble/render/gpu_octree.hpp"
 
 #include <algorithm>
-#include <utility>
 
 #include <glm/vector_relational.hpp>
 
@@ -16,11 +15,9 @@ namespace {
 // brick per texel). Texel fetches, unlike SSBO loads, are gathered for a whole SIMD group
 // on software renderers (llvmpipe reads an SSBO lane by lane) and go through the texture
 // cache on hardware.
-void ensure_capacity(GLuint& buffer, GLuint& texture, std::size_t& capacity, std::size_t bytes) {
+void ensure_capacity(GlBuffer& buffer, GlTexture& texture, std::size_t& capacity, std::size_t bytes) {
   bytes = std::max<std::size_t>(bytes, 16);
-  if (buffer != 0 && capacity >= bytes) return;
-  if (buffer != 0) glDeleteBuffers(1, &buffer);
-  if (texture != 0) glDeleteTextures(1, &texture);
+  if (buffer && capacity >= bytes) return;
   // Room to spare: a crater in a solid object adds nodes, and an edit that grows the tree a
   // little should still update in place.
   GLint max_texels = 0;
@@ -29,51 +26,19 @@ void ensure_capacity(GLuint& buffer, GLuint& texture, std::size_t& capacity, std
   RUBBLE_ASSERT(bytes <= max_bytes, "GpuOctree: the octree has more nodes or bricks than a buffer texture holds "
                                     "(GL_MAX_TEXTURE_BUFFER_SIZE)");
   const std::size_t allocate = std::min(bytes + bytes / 2 + 4096, max_bytes);
-  glCreateBuffers(1, &buffer);
-  glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(allocate), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  GLuint name = 0;
+  glCreateBuffers(1, &name);
+  glNamedBufferStorage(name, static_cast<GLsizeiptr>(allocate), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  buffer.reset(name);
   capacity = allocate;
-  glCreateTextures(GL_TEXTURE_BUFFER, 1, &texture);
-  glTextureBuffer(texture, GL_RG32UI, buffer);
+  glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
+  glTextureBuffer(name, GL_RG32UI, buffer.get());
+  texture.reset(name);
 }
 
 }  // namespace
 
 GpuOctree::GpuOctree(const octree::Octree& tree) { upload(tree); }
-
-GpuOctree::~GpuOctree() { release(); }
-
-void GpuOctree::release() {
-  if (node_buffer_ != 0) glDeleteBuffers(1, &node_buffer_);
-  if (brick_buffer_ != 0) glDeleteBuffers(1, &brick_buffer_);
-  if (node_texture_ != 0) glDeleteTextures(1, &node_texture_);
-  if (brick_texture_ != 0) glDeleteTextures(1, &brick_texture_);
-  node_buffer_ = brick_buffer_ = node_texture_ = brick_texture_ = 0;
-  node_capacity_ = brick_capacity_ = 0;
-}
-
-GpuOctree::GpuOctree(GpuOctree&& other) noexcept { *this = std::move(other); }
-
-GpuOctree& GpuOctree::operator=(GpuOctree&& other) noexcept {
-  if (this != &other) {
-    release();
-    node_buffer_ = std::exchange(other.node_buffer_, 0u);
-    brick_buffer_ = std::exchange(other.brick_buffer_, 0u);
-    node_texture_ = std::exchange(other.node_texture_, 0u);
-    brick_texture_ = std::exchange(other.brick_texture_, 0u);
-    node_capacity_ = std::exchange(other.node_capacity_, 0u);
-    brick_capacity_ = std::exchange(other.brick_capacity_, 0u);
-    dims_ = other.dims_;
-    max_level_ = other.max_level_;
-    depth_ = other.depth_;
-    root_subdivided_ = other.root_subdivided_;
-    uses_bricks_ = other.uses_bricks_;
-    root_filled_ = other.root_filled_;
-    uploaded_bytes_ = other.uploaded_bytes_;
-    surface_boxes_ = std::move(other.surface_boxes_);
-    surface_level_ = other.surface_level_;
-  }
-  return *this;
-}
 
 void GpuOctree::take_header(const octree::Octree& tree) {
   dims_ = tree.dims;
@@ -178,9 +143,9 @@ void GpuOctree::upload(const octree::Octree& tree) {
   const std::size_t brick_bytes = tree.bricks.size() * sizeof(std::uint64_t);
   ensure_capacity(node_buffer_, node_texture_, node_capacity_, node_bytes);
   ensure_capacity(brick_buffer_, brick_texture_, brick_capacity_, brick_bytes);
-  glNamedBufferSubData(node_buffer_, 0, static_cast<GLsizeiptr>(node_bytes), tree.nodes.data());
+  glNamedBufferSubData(node_buffer_.get(), 0, static_cast<GLsizeiptr>(node_bytes), tree.nodes.data());
   if (brick_bytes > 0)
-    glNamedBufferSubData(brick_buffer_, 0, static_cast<GLsizeiptr>(brick_bytes), tree.bricks.data());
+    glNamedBufferSubData(brick_buffer_.get(), 0, static_cast<GLsizeiptr>(brick_bytes), tree.bricks.data());
   uploaded_bytes_ += node_bytes + brick_bytes;
 }
 
@@ -196,15 +161,15 @@ std::vector<T> read_buffer(GLuint buffer, std::size_t capacity, std::size_t coun
 }  // namespace
 
 std::vector<octree::Node> GpuOctree::download_nodes(std::size_t nodes) const {
-  return read_buffer<octree::Node>(node_buffer_, node_capacity_, nodes);
+  return read_buffer<octree::Node>(node_buffer_.get(), node_capacity_, nodes);
 }
 
 std::vector<std::uint64_t> GpuOctree::download_bricks(std::size_t bricks) const {
-  return read_buffer<std::uint64_t>(brick_buffer_, brick_capacity_, bricks);
+  return read_buffer<std::uint64_t>(brick_buffer_.get(), brick_capacity_, bricks);
 }
 
 bool GpuOctree::fits(const octree::Octree& tree) const {
-  return node_buffer_ != 0 && tree.nodes.size() * sizeof(octree::Node) <= node_capacity_ &&
+  return node_buffer_ && tree.nodes.size() * sizeof(octree::Node) <= node_capacity_ &&
          tree.bricks.size() * sizeof(std::uint64_t) <= brick_capacity_;
 }
 
@@ -217,10 +182,10 @@ void GpuOctree::update_range(const octree::Octree& tree, std::size_t first, std:
                 "GpuOctree::update_range: brick range outside the uploaded buffer");
   take_header(tree);
   if (count > 0)
-    glNamedBufferSubData(node_buffer_, static_cast<GLintptr>(first * sizeof(octree::Node)),
+    glNamedBufferSubData(node_buffer_.get(), static_cast<GLintptr>(first * sizeof(octree::Node)),
                          static_cast<GLsizeiptr>(count * sizeof(octree::Node)), tree.nodes.data() + first);
   if (brick_count > 0)
-    glNamedBufferSubData(brick_buffer_, static_cast<GLintptr>(first_brick * sizeof(std::uint64_t)),
+    glNamedBufferSubData(brick_buffer_.get(), static_cast<GLintptr>(first_brick * sizeof(std::uint64_t)),
                          static_cast<GLsizeiptr>(brick_count * sizeof(std::uint64_t)),
                          tree.bricks.data() + first_brick);
   uploaded_bytes_ += count * sizeof(octree::Node) + brick_count * sizeof(std::uint64_t);
@@ -239,8 +204,8 @@ void GpuOctree::update_ranges(const octree::Octree& tree, const std::vector<octr
       uploaded_bytes_ += std::size_t{r.count} * size;
     }
   };
-  send(node_buffer_, tree.nodes, node_ranges);
-  send(brick_buffer_, tree.bricks, brick_ranges);
+  send(node_buffer_.get(), tree.nodes, node_ranges);
+  send(brick_buffer_.get(), tree.bricks, brick_ranges);
 }
 
 }  // namespace rubble::render

@@ -27,11 +27,11 @@ struct LevelInfoStd140 {
 };
 constexpr int kMaxLevels = 16;
 
-void make_buffer(GLuint& buffer, std::size_t bytes) {
-  if (buffer != 0) glDeleteBuffers(1, &buffer);
-  glCreateBuffers(1, &buffer);
-  glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), nullptr,
-                       GL_DYNAMIC_STORAGE_BIT);
+void make_buffer(GlBuffer& buffer, std::size_t bytes) {
+  GLuint name = 0;
+  glCreateBuffers(1, &name);
+  glNamedBufferStorage(name, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  buffer.reset(name);
 }
 
 // Texture fetches too: the ray caster reads the tree's buffers as buffer textures.
@@ -55,8 +55,7 @@ Result<GpuOctreeBuilder> GpuOctreeBuilder::create() {
   RUBBLE_TRY(b.pyramid_, ShaderProgram::build_compute("octree_pyramid.comp", {"VOLUME_KIND 0"}));
   RUBBLE_TRY(b.scan_blocks_, ShaderProgram::build_compute("octree_scan.comp", {"SCAN_BLOCKS"}));
   RUBBLE_TRY(b.scan_add_, ShaderProgram::build_compute("octree_scan.comp", {"SCAN_ADD"}));
-  glCreateBuffers(1, &b.levels_ubo_);
-  glNamedBufferStorage(b.levels_ubo_, sizeof(LevelInfoStd140) * kMaxLevels, nullptr, GL_DYNAMIC_STORAGE_BIT);
+  make_buffer(b.levels_ubo_, sizeof(LevelInfoStd140) * kMaxLevels);
   make_buffer(b.header_, 4 * sizeof(std::uint32_t));
   return b;
 }
@@ -74,54 +73,8 @@ Result<GpuOctreeBuilder::Programs*> GpuOctreeBuilder::programs_for(VolumeKind ki
   return programs_[k].get();
 }
 
-GpuOctreeBuilder::~GpuOctreeBuilder() { release(); }
-
-void GpuOctreeBuilder::release() {
-  for (GLuint* b : {&alpha_table_, &pyramid_buffer_, &base_bits_, &cells_[0], &cells_[1], &scan_buffer_, &header_,
-                    &levels_ubo_}) {
-    if (*b != 0) glDeleteBuffers(1, b);
-    *b = 0;
-  }
-}
-
-GpuOctreeBuilder::GpuOctreeBuilder(GpuOctreeBuilder&& other) noexcept { *this = std::move(other); }
-
-GpuOctreeBuilder& GpuOctreeBuilder::operator=(GpuOctreeBuilder&& other) noexcept {
-  if (this != &other) {
-    release();
-    programs_ = std::move(other.programs_);
-    pyramid_ = std::move(other.pyramid_);
-    scan_blocks_ = std::move(other.scan_blocks_);
-    scan_add_ = std::move(other.scan_add_);
-    dims_ = other.dims_;
-    max_level_ = other.max_level_;
-    depth_ = other.depth_;
-    base_level_ = other.base_level_;
-    base_size_ = other.base_size_;
-    node_levels_ = other.node_levels_;
-    threshold_ = other.threshold_;
-    a_min_ = other.a_min_;
-    grids_ = std::move(other.grids_);
-    offsets_ = std::move(other.offsets_);
-    max_level_nodes_ = other.max_level_nodes_;
-    node_bound_ = other.node_bound_;
-    brick_bound_ = other.brick_bound_;
-    dispatches_ = other.dispatches_;
-    alpha_entries_ = other.alpha_entries_;
-    alpha_table_ = std::exchange(other.alpha_table_, 0u);
-    pyramid_buffer_ = std::exchange(other.pyramid_buffer_, 0u);
-    base_bits_ = std::exchange(other.base_bits_, 0u);
-    cells_[0] = std::exchange(other.cells_[0], 0u);
-    cells_[1] = std::exchange(other.cells_[1], 0u);
-    scan_buffer_ = std::exchange(other.scan_buffer_, 0u);
-    header_ = std::exchange(other.header_, 0u);
-    levels_ubo_ = std::exchange(other.levels_ubo_, 0u);
-  }
-  return *this;
-}
-
 void GpuOctreeBuilder::allocate(glm::ivec3 dims, int max_level, int depth) {
-  const bool same = dims == dims_ && max_level == max_level_ && depth == depth_ && pyramid_buffer_ != 0;
+  const bool same = dims == dims_ && max_level == max_level_ && depth == depth_ && pyramid_buffer_;
   dims_ = dims;
   max_level_ = max_level;
   depth_ = depth;
@@ -153,7 +106,7 @@ void GpuOctreeBuilder::allocate(glm::ivec3 dims, int max_level, int depth) {
   }
   const glm::ivec3 bg = grids_.back();
   brick_bound_ = bricks ? static_cast<std::size_t>(bg.x) * bg.y * bg.z : 0;
-  glNamedBufferSubData(levels_ubo_, 0, static_cast<GLsizeiptr>(sizeof(LevelInfoStd140) * info.size()), info.data());
+  glNamedBufferSubData(levels_ubo_.get(), 0, static_cast<GLsizeiptr>(sizeof(LevelInfoStd140) * info.size()), info.data());
   if (same) return;
   make_buffer(pyramid_buffer_, total * 4 * sizeof(std::uint32_t));
   make_buffer(base_bits_, static_cast<std::size_t>(bg.x) * bg.y * bg.z * 2 * sizeof(std::uint32_t));
@@ -170,10 +123,10 @@ void GpuOctreeBuilder::allocate(glm::ivec3 dims, int max_level, int depth) {
 
 void GpuOctreeBuilder::bind_common(const GpuVolume& volume) {
   glBindTextureUnit(0, volume.volume_texture());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, alpha_table_);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pyramid_buffer_);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, base_bits_);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, levels_ubo_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, alpha_table_.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pyramid_buffer_.get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, base_bits_.get());
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, levels_ubo_.get());
 }
 
 void GpuOctreeBuilder::run_bricks(const GpuVolume& volume, glm::ivec3 box_min, glm::ivec3 box_max) {
@@ -256,11 +209,11 @@ Result<GpuBuildInfo> GpuOctreeBuilder::build(const GpuVolume& volume, const octr
   // The table, one uint per entry (a 16-bit window's 65536 entries: 256 KiB, sent per build).
   const auto table = alpha.table();
   std::vector<std::uint32_t> entries(table.begin(), table.end());
-  if (alpha_table_ == 0 || alpha_entries_ != entries.size()) {
+  if (!alpha_table_ || alpha_entries_ != entries.size()) {
     make_buffer(alpha_table_, entries.size() * sizeof(std::uint32_t));
     alpha_entries_ = entries.size();
   }
-  glNamedBufferSubData(alpha_table_, 0, static_cast<GLsizeiptr>(entries.size() * sizeof(std::uint32_t)), entries.data());
+  glNamedBufferSubData(alpha_table_.get(), 0, static_cast<GLsizeiptr>(entries.size() * sizeof(std::uint32_t)), entries.data());
   allocate(dims, max_level, depth);
   bind_common(volume);
   run_bricks(volume, glm::ivec3(0), grids_.back());
@@ -271,7 +224,7 @@ Result<GpuBuildInfo> GpuOctreeBuilder::build(const GpuVolume& volume, const octr
 
 Result<GpuBuildInfo> GpuOctreeBuilder::update(const GpuVolume& volume, const voxel::DirtyBox& dirty, GpuOctree& out) {
   RUBBLE_PROFILE_SCOPE("octree.gpu_update");
-  RUBBLE_ASSERT(pyramid_buffer_ != 0 && volume.dims() == dims_, "GpuOctreeBuilder::update: build this volume first");
+  RUBBLE_ASSERT(pyramid_buffer_ && volume.dims() == dims_, "GpuOctreeBuilder::update: build this volume first");
   dispatches_ = 0;
   const voxel::DirtyBox box = dirty.clamped(dims_);
   if (!box.empty()) {
@@ -292,12 +245,12 @@ Result<GpuBuildInfo> GpuOctreeBuilder::emit(const GpuVolume& volume, GpuOctree& 
   Programs* p = programs_[static_cast<std::size_t>(volume.kind())].get();
   out.reserve(node_bound_, brick_bound_);
   bind_common(volume);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, scan_buffer_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, scan_buffer_.get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, out.node_buffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, out.brick_buffer());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, header_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, header_.get());
   const std::uint32_t root_cell = 0;
-  glNamedBufferSubData(cells_[0], 0, sizeof(root_cell), &root_cell);
+  glNamedBufferSubData(cells_[0].get(), 0, sizeof(root_cell), &root_cell);
   GpuBuildInfo info;
   info.dims = dims_;
   info.max_level = max_level_;
@@ -311,8 +264,8 @@ Result<GpuBuildInfo> GpuOctreeBuilder::emit(const GpuVolume& volume, GpuOctree& 
   for (int d = 0; d < node_levels_; ++d) {
     const bool brick_level = uses_bricks && d == max_level_ - 2;
     const bool last = brick_level || d + 1 >= node_levels_;
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, cells_[current]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, cells_[1 - current]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, cells_[current].get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, cells_[1 - current].get());
     for (ShaderProgram* prog : {&p->emit_count, &p->emit_write}) {
       prog->set("dims", dims_);
       prog->set("a_min", a_min_);
@@ -330,7 +283,7 @@ Result<GpuBuildInfo> GpuOctreeBuilder::emit(const GpuVolume& volume, GpuOctree& 
     ++dispatches_;
     barrier();
     scan(0, static_cast<int>(n + 1), static_cast<int>((n + 1 + 63) / 64 * 64));
-    const std::size_t total = read_uint(scan_buffer_, n);  // the one value per level that comes back
+    const std::size_t total = read_uint(scan_buffer_.get(), n);  // the one value per level that comes back
     p->emit_write.use();
     glDispatchCompute(static_cast<GLuint>(groups(n, kLocal)), 1, 1);
     ++dispatches_;
@@ -346,7 +299,7 @@ Result<GpuBuildInfo> GpuOctreeBuilder::emit(const GpuVolume& volume, GpuOctree& 
   }
   info.node_count = info.level_begin.back();
   std::uint32_t header[2] = {0, 0};
-  glGetNamedBufferSubData(header_, 0, sizeof(header), header);
+  glGetNamedBufferSubData(header_.get(), 0, sizeof(header), header);
   info.root_subdivided = header[0] != 0;
   info.root_filled = header[1] != 0;
   info.dispatches = dispatches_;

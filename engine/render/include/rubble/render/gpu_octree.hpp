@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rubble/octree/octree.hpp"
+#include "rubble/render/gl_handle.hpp"
 
 namespace rubble::render {
 
@@ -30,9 +31,9 @@ class GpuOctree {
   GpuOctree() = default;
   // Uploads the whole tree (a first publish or a rebuild).
   explicit GpuOctree(const octree::Octree& tree);
-  ~GpuOctree();
-  GpuOctree(GpuOctree&& other) noexcept;
-  GpuOctree& operator=(GpuOctree&& other) noexcept;
+  ~GpuOctree() = default;
+  GpuOctree(GpuOctree&& other) noexcept = default;
+  GpuOctree& operator=(GpuOctree&& other) noexcept = default;
   GpuOctree(const GpuOctree&) = delete;
   GpuOctree& operator=(const GpuOctree&) = delete;
 
@@ -59,11 +60,11 @@ class GpuOctree {
   void reserve(std::size_t nodes, std::size_t bricks);
   void set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool root_subdivided, bool root_filled);
 
-  std::uint32_t node_buffer() const { return node_buffer_; }
-  std::uint32_t brick_buffer() const { return brick_buffer_; }
+  std::uint32_t node_buffer() const { return node_buffer_.get(); }
+  std::uint32_t brick_buffer() const { return brick_buffer_.get(); }
   // The same buffers as RG32UI buffer textures: what the ray caster reads.
-  std::uint32_t node_texture() const { return node_texture_; }
-  std::uint32_t brick_texture() const { return brick_texture_; }
+  std::uint32_t node_texture() const { return node_texture_.get(); }
+  std::uint32_t brick_texture() const { return brick_texture_.get(); }
   int max_level() const { return max_level_; }
   int depth() const { return depth_; }
   bool root_subdivided() const { return root_subdivided_; }
@@ -79,13 +80,10 @@ class GpuOctree {
   int surface_level() const { return surface_level_; }
 
  private:
-  void release();
   void take_header(const octree::Octree& tree);
   void take_surface_boxes(const octree::Octree& tree);
-  std::uint32_t node_buffer_ = 0;
-  std::uint32_t brick_buffer_ = 0;
-  std::uint32_t node_texture_ = 0;
-  std::uint32_t brick_texture_ = 0;
+  GlBuffer node_buffer_, brick_buffer_;
+  GlTexture node_texture_, brick_texture_;
   std::size_t node_capacity_ = 0;   // bytes
   std::size_t brick_capacity_ = 0;  // bytes
   glm::ivec3 dims_{0};

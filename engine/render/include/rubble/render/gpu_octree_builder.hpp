@@ -22,6 +22,7 @@
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/octree.hpp"
+#include "rubble/render/gl_handle.hpp"
 #include "rubble/render/gpu_octree.hpp"
 #include "rubble/render/gpu_volume.hpp"
 #include "rubble/render/shader_program.hpp"
@@ -49,9 +50,9 @@ class GpuOctreeBuilder {
  public:
   // Compiles the passes for the volume kinds on first use; fails with the driver's message.
   static Result<GpuOctreeBuilder> create();
-  ~GpuOctreeBuilder();
-  GpuOctreeBuilder(GpuOctreeBuilder&& other) noexcept;
-  GpuOctreeBuilder& operator=(GpuOctreeBuilder&& other) noexcept;
+  ~GpuOctreeBuilder() = default;
+  GpuOctreeBuilder(GpuOctreeBuilder&& other) noexcept = default;
+  GpuOctreeBuilder& operator=(GpuOctreeBuilder&& other) noexcept = default;
   GpuOctreeBuilder(const GpuOctreeBuilder&) = delete;
   GpuOctreeBuilder& operator=(const GpuOctreeBuilder&) = delete;
 
@@ -73,7 +74,6 @@ class GpuOctreeBuilder {
     ShaderProgram bricks, emit_count, emit_write;
   };
   Result<Programs*> programs_for(VolumeKind kind);
-  void release();
   void allocate(glm::ivec3 dims, int max_level, int depth);
   void run_bricks(const GpuVolume& volume, glm::ivec3 box_min, glm::ivec3 box_max);
   void run_pyramid(int level, glm::ivec3 box_min, glm::ivec3 box_max);
@@ -98,8 +98,7 @@ class GpuOctreeBuilder {
   std::size_t node_bound_ = 0, brick_bound_ = 0;
   int dispatches_ = 0;
   // GL objects.
-  std::uint32_t alpha_table_ = 0, pyramid_buffer_ = 0, base_bits_ = 0, cells_[2] = {0, 0}, scan_buffer_ = 0,
-                header_ = 0, levels_ubo_ = 0;
+  GlBuffer alpha_table_, pyramid_buffer_, base_bits_, cells_[2], scan_buffer_, header_, levels_ubo_;
   std::size_t alpha_entries_ = 0;
 };
 
