@@ -46,6 +46,37 @@ TEST(Upload, DirtyBoxUploadMatchesAFreshUpload) {
   EXPECT_LE(render::compare_images(octree_image.image, reference.image).rmse, kGoldenRmse);
 }
 
+// A GpuOctree moves with its GL objects (gl_handle.hpp): the moved-to tree draws what the
+// original drew, the moved-from one holds none, and one assigned over takes them.
+TEST(Upload, AMovedOctreeKeepsItsBuffersAndDrawsTheSame) {
+  gl();
+  const auto m = make_sphere(32, 13.0f);
+  const auto vol = render::GpuVolume::from_material(m);
+  const auto tree = solid_octree(m);
+  render::GpuOctree original(tree);
+  const std::uint32_t nodes = original.node_buffer(), texture = original.node_texture();
+  ASSERT_NE(nodes, 0u);
+  ASSERT_NE(texture, 0u);
+  const glm::mat4 model = render::object_model(m.indices.dims(), glm::vec3(1));
+  const auto camera = orbit_camera(m.indices.dims(), 40.0f, 30.0f);
+  render::RenderSettings s;
+  s.traversal = render::Traversal::Octree;
+  const auto before = render_gpu(vol, &original, {model}, camera, s);
+
+  render::GpuOctree moved(std::move(original));
+  EXPECT_EQ(moved.node_buffer(), nodes);
+  EXPECT_EQ(moved.node_texture(), texture);
+  EXPECT_EQ(original.node_buffer(), 0u);  // NOLINT(bugprone-use-after-move): what a move leaves is the point
+  EXPECT_EQ(original.node_texture(), 0u);
+  EXPECT_EQ(moved.download_nodes(tree.nodes.size()), tree.nodes);
+  EXPECT_EQ(render::compare_images(render_gpu(vol, &moved, {model}, camera, s).image, before.image).rmse, 0.0);
+
+  render::GpuOctree other(solid_octree(make_sphere(16, 6.0f)));
+  other = std::move(moved);
+  EXPECT_EQ(other.node_buffer(), nodes);
+  EXPECT_EQ(render::compare_images(render_gpu(vol, &other, {model}, camera, s).image, before.image).rmse, 0.0);
+}
+
 // In-place octree edits send only the ranges they wrote; read back, the GPU buffers hold
 // exactly what a whole upload of the edited tree gives, over a series of edits (group moves,
 // freed slots reused), and the octree caster draws the same picture from both.
