@@ -67,6 +67,47 @@ void brick_min_max(const T* mn, const T* mx, int w, int nb, T* blo, T* bhi) {
   }
 }
 
+#if defined(__SSE2__)
+// 16 bricks of a full brick row of 8-bit values (64 voxels of x from `x`, all 16 rows): each
+// row is read once into registers, nothing is stored until the end. Gives each brick's value
+// min and max (blo/bhi[0..15]) and those of the 16 together.
+void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std::uint8_t* blo, std::uint8_t* bhi,
+                    unsigned& chunk_lo, unsigned& chunk_hi) {
+  __m128i lo[4], hi[4];
+  for (int k = 0; k < 4; ++k) lo[k] = hi[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + x + 16 * k));
+  for (std::size_t r = 1; r < 16; ++r)
+    for (int k = 0; k < 4; ++k) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[r] + x + 16 * k));
+      lo[k] = _mm_min_epu8(lo[k], v);
+      hi[k] = _mm_max_epu8(hi[k], v);
+    }
+  __m128i cl = _mm_min_epu8(_mm_min_epu8(lo[0], lo[1]), _mm_min_epu8(lo[2], lo[3]));
+  __m128i ch = _mm_max_epu8(_mm_max_epu8(hi[0], hi[1]), _mm_max_epu8(hi[2], hi[3]));
+  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 8));
+  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 8));
+  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 4));
+  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 4));
+  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 2));
+  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 2));
+  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 1));
+  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 1));
+  chunk_lo = static_cast<unsigned>(_mm_cvtsi128_si32(cl)) & 0xffu;
+  chunk_hi = static_cast<unsigned>(_mm_cvtsi128_si32(ch)) & 0xffu;
+  // Each dword is one brick's 4 x entries: reduce it into its low byte, then pack the 16 bytes.
+  const __m128i low = _mm_set1_epi32(0xff);
+  for (int k = 0; k < 4; ++k) {
+    lo[k] = _mm_min_epu8(lo[k], _mm_srli_epi32(lo[k], 8));
+    hi[k] = _mm_max_epu8(hi[k], _mm_srli_epi32(hi[k], 8));
+    lo[k] = _mm_and_si128(_mm_min_epu8(lo[k], _mm_srli_epi32(lo[k], 16)), low);
+    hi[k] = _mm_and_si128(_mm_max_epu8(hi[k], _mm_srli_epi32(hi[k], 16)), low);
+  }
+  const __m128i pl = _mm_packus_epi16(_mm_packs_epi32(lo[0], lo[1]), _mm_packs_epi32(lo[2], lo[3]));
+  const __m128i ph = _mm_packus_epi16(_mm_packs_epi32(hi[0], hi[1]), _mm_packs_epi32(hi[2], hi[3]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(blo), pl);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(bhi), ph);
+}
+#endif
+
 // Everything the builder keeps of one brick, from its 64 alphas (padding 0).
 #if defined(__SSE2__)
 // SSE2 (every x86-64): the brick is four 16-byte z slices of 4x4 voxels. Sum by psadbw,
@@ -150,10 +191,12 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
 }
 #endif
 
-// One brick row, read once. Pass 1 takes the element-wise value min and max over the row's
-// (up to) 16 x rows, so each brick's value range is the min/max of 4 entries; the transfer
-// function's alpha range over it decides every brick whose alphas are all equal. Pass 2 looks
-// up the alphas of the other bricks only, from cache (their rows were just read).
+// One brick row, read once. Pass 1 gives each brick's value range: for full rows of 8-bit data
+// 16 bricks at a time in registers (brick_ranges16), else from the element-wise value min and
+// max over the row's (up to) 16 x rows, each brick's the min/max of 4 entries. The transfer
+// function's alpha range over it decides every brick whose alphas are all equal (a group of 16
+// at once where the group's range does). Pass 2 looks up the alphas of the other bricks only,
+// from cache (their rows were just read).
 template <class T>
 void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, int bx0, int bx1, int by, int bz,
                    const BrickRowOutput& out) {
@@ -170,19 +213,49 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   int nrows = 0;
   for (int z = z0; z < z1; ++z)
     for (int y = y0; y < y1; ++y) rows[static_cast<std::size_t>(nrows++)] = volume.data().data() + volume.index(x0, y, z);
-  std::array<T, 4 * kMaxBricks> mn, mx;
-  std::copy(rows[0], rows[0] + w, mn.data());
-  std::copy(rows[0], rows[0] + w, mx.data());
-  for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)], w);
-  // Each brick's value range: the min/max of its 4 entries (padding past x1 is left out).
   const int nb = bx1 - bx0;
   std::array<T, kMaxBricks> blo, bhi;
-  brick_min_max(mn.data(), mx.data(), w, nb, blo.data(), bhi.data());
+  // Full rows of 8-bit data, 16 bricks at a time (each brick row read once, in registers):
+  // bricks [0, fused) come with the alpha range of their group of 16, which decides a group
+  // of empty space or solid interior at once.
+  int fused = 0;
+  std::array<std::uint16_t, kMaxBricks / 16> group_range;
+#if defined(__SSE2__)
+  if constexpr (sizeof(T) == 1) {
+    if (!partial_rows)
+      for (; 4 * fused + 64 <= w; fused += 16) {
+        unsigned glo, ghi;
+        brick_ranges16(rows, 4 * fused, blo.data() + fused, bhi.data() + fused, glo, ghi);
+        group_range[static_cast<std::size_t>(fused / 16)] = alpha.alpha_range(glo, ghi);
+      }
+  }
+#endif
+  if (fused < nb) {
+    // The rest: the element-wise min/max over the rows, then each brick's of its 4 entries
+    // (padding past x1 is left out).
+    const int xs = 4 * fused, wr = w - xs;
+    std::array<T, 4 * kMaxBricks> mn, mx;
+    std::copy(rows[0] + xs, rows[0] + w, mn.data());
+    std::copy(rows[0] + xs, rows[0] + w, mx.data());
+    for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
+    brick_min_max(mn.data(), mx.data(), wr, nb - fused, blo.data() + fused, bhi.data() + fused);
+  }
   std::array<std::uint8_t, 64> a;
   // Runs of bricks with the same value range (empty space) share one alpha_range lookup.
   T last_lo = blo[0], last_hi = bhi[0];
   std::uint16_t range = alpha.alpha_range(last_lo, last_hi);
   for (int b = 0; b < nb; ++b) {
+    if (b < fused && b % 16 == 0) {
+      const std::uint16_t g = group_range[static_cast<std::size_t>(b / 16)];
+      if ((g & 0xffu) == (g >> 8)) {
+        // 16 full bricks whose voxels all have alpha `g & 0xff`.
+        const unsigned alo = g & 0xffu;
+        std::fill_n(out.sums + b, 16, 64u * alo);
+        if (out.ranges) std::fill_n(out.ranges + b, 16, static_cast<std::uint16_t>(alo | (alo << 8)));
+        b += 15;
+        continue;
+      }
+    }
     const int xs = b * 4, xe = std::min(xs + 4, w);
     const T vlo = blo[static_cast<std::size_t>(b)], vhi = bhi[static_cast<std::size_t>(b)];
     if (vlo != last_lo || vhi != last_hi) {
