@@ -18,15 +18,38 @@ namespace {
 // (measured on bonsai 256^3, one thread: ~600 page faults and ~6 ms of CPU time a build).
 // compute_all rewrites every cell, so a kept builder gives the same tree. Only volumes up to
 // 2^26 voxels use it (a builder of at most ~15 MB: ~14 bytes per 4^3 brick).
-thread_local std::unique_ptr<OctreeBuilder> t_builder;
+// The emission's per-level arrays (cells, parents, octants) are kept the same way, and the
+// output's nodes and bricks are reserved at the last build's sizes, so that a rebuild neither
+// grows them by doubling (a copy and new pages each time) nor faults in new scratch.
+struct KeptBuild {
+  std::unique_ptr<OctreeBuilder> builder;
+  OctreeEmission emission;
+  std::size_t nodes = 0, bricks = 0;  // of the last tree this builder emitted
+};
+thread_local KeptBuild t_kept;
 
 OctreeBuilder& builder_for(glm::ivec3 dims, const BuildSettings& settings) {
   const int levels = max_level_for(dims);
   const int depth = settings.depth < 0 ? levels : std::min(settings.depth, levels);
-  if (!t_builder || t_builder->dims() != dims || t_builder->depth() != depth ||
-      t_builder->threshold() != settings.threshold || t_builder->rule() != settings.rule)
-    t_builder = std::make_unique<OctreeBuilder>(dims, settings);
-  return *t_builder;
+  const std::unique_ptr<OctreeBuilder>& b = t_kept.builder;
+  if (!b || b->dims() != dims || b->depth() != depth || b->threshold() != settings.threshold ||
+      b->rule() != settings.rule) {
+    t_kept.builder = std::make_unique<OctreeBuilder>(dims, settings);
+    t_kept.nodes = t_kept.bricks = 0;
+  }
+  return *t_kept.builder;
+}
+
+Octree emit_kept(const OctreeBuilder& builder, const AlphaReader& reader) {
+  OctreeEmission& e = t_kept.emission;
+  builder.begin_emit(e, reader.version());
+  e.octree.nodes.reserve(t_kept.nodes);
+  e.octree.bricks.reserve(t_kept.bricks);
+  while (builder.emit_next_level(e, reader)) {
+  }
+  t_kept.nodes = e.octree.nodes.size();
+  t_kept.bricks = e.octree.bricks.size();
+  return std::move(e.octree);
 }
 
 }  // namespace
@@ -43,7 +66,7 @@ Octree build_octree(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, 
   }
   OctreeBuilder& builder = builder_for(volume.dims(), settings);
   builder.compute_all(reader);
-  return builder.emit(reader);
+  return emit_kept(builder, reader);
 }
 
 template <class T>

@@ -47,6 +47,28 @@ BrickDetail brick_detail(const AlphaReader& reader, glm::ivec3 brick, float thre
 
 }  // namespace
 
+void OctreeBuilder::child_summaries(int k, glm::ivec3 parent, std::array<std::uint64_t, 8>& sums,
+                                    std::array<std::uint16_t, 8>& ranges) const {
+  const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
+  const glm::ivec3 c = parent * 2;
+  const bool from_bricks = k == max_level_ - 2;
+  const std::uint16_t* rg = from_bricks ? brick_ranges_.data() : level_ranges_[static_cast<std::size_t>(k)].data();
+  const std::size_t base = (static_cast<std::size_t>(c.z) * n.y + c.y) * n.x + c.x;
+  const std::size_t sy = static_cast<std::size_t>(n.x), sz = static_cast<std::size_t>(n.x) * n.y;
+  const bool inside = c.x + 1 < n.x && c.y + 1 < n.y && c.z + 1 < n.z;
+  for (int i = 0; i < 8; ++i) {
+    const int ox = i & 1, oy = (i >> 1) & 1, oz = (i >> 2) & 1;
+    if (!inside && (c.x + ox >= n.x || c.y + oy >= n.y || c.z + oz >= n.z)) {
+      sums[static_cast<std::size_t>(i)] = 0;  // outside the volume
+      ranges[static_cast<std::size_t>(i)] = 0;
+      continue;
+    }
+    const std::size_t ci = base + static_cast<std::size_t>(ox) + oy * sy + oz * sz;
+    sums[static_cast<std::size_t>(i)] = from_bricks ? brick_sums_[ci] : level_sums_[static_cast<std::size_t>(k)][ci];
+    ranges[static_cast<std::size_t>(i)] = rg[ci];
+  }
+}
+
 OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool brick_level,
                                                   const AlphaReader& reader) const {
   // The 8 would-be children: their alpha sums (for the averages) and which exist; whether
@@ -61,19 +83,24 @@ OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool b
     // A leaf when uniform (one alpha) or when no voxel is above the threshold.
     const std::uint16_t range = cell_range(d, cell);
     const unsigned lo = range & 0xffu, hi = range >> 8;
-    subdivided = d < depth_ && lo != hi && exists_at(hi, 1, threshold_);
+    subdivided = d < depth_ && lo != hi && hi >= exists_from_;
     if (subdivided && brick_level) {
       const BrickBits kept = brick_bits(cell);  // no voxel is read again
       detail.voxel_bits = kept.voxels;
       detail.uniform = kept.uniform;
       for (int i = 0; i < 8; ++i)
         if (detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)]) exists |= bit8(i);
-    } else if (subdivided) {
+    } else if (subdivided && !bricked()) {
       for (int i = 0; i < 8; ++i) {
         const glm::ivec3 c = cell * 2 + octant_offset(i);
         sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, c);
-        if (exists_at(cell_range(d + 1, c) >> 8, 1, threshold_)) exists |= bit8(i);
+        if ((cell_range(d + 1, c) >> 8) >= exists_from_) exists |= bit8(i);
       }
+    } else if (subdivided) {
+      std::array<std::uint16_t, 8> ranges;
+      child_summaries(d + 1, cell, sums, ranges);
+      for (int i = 0; i < 8; ++i)
+        if ((ranges[static_cast<std::size_t>(i)] >> 8) >= exists_from_) exists |= bit8(i);
     }
   } else {
     if (brick_level && d < depth_) {
@@ -171,7 +198,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   const bool last_level = brick_level || d + 1 >= out.node_levels;
   const std::uint32_t begin = out.level_begin[static_cast<std::size_t>(d)];
   const std::uint32_t end = out.level_begin[static_cast<std::size_t>(d) + 1];
-  const std::uint64_t child_voxels = d < max_level_ ? cell_voxels(max_level_, d + 1) : 1;
+  const int child_shift = d < max_level_ ? 3 * (max_level_ - d - 1) : 0;  // child cells hold 2^child_shift voxels
 
   std::vector<glm::ivec3>& next_cells = e.next_cells;
   std::vector<std::uint32_t>& next_parents = e.next_parents;
@@ -253,7 +280,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     for (int i = 0; i < 8; ++i) {
       if (!(child_mask & bit8(i))) continue;
       Node child;
-      child.average = average_unorm16(sums[static_cast<std::size_t>(i)], child_voxels);
+      child.average = average_unorm16_pow2(sums[static_cast<std::size_t>(i)], child_shift);
       out.nodes.push_back(child);
       next_cells.push_back(cell * 2 + octant_offset(i));
       next_parents.push_back(j);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 
+#include "octree_math.hpp"
 #include "rubble/core/assert.hpp"
 
 namespace rubble::octree {
@@ -19,6 +21,7 @@ std::uint16_t average_unorm16(std::uint64_t alpha_sum, std::uint64_t count) {
   // alpha_sum / (255 * count) in 0..1, scaled to 0..65535 with rounding, in integers so every
   // builder gets the same value.
   // Sums stay below 255 * 2^36 (4096^3 cube), so these fit in 64 bits.
+  if (std::has_single_bit(count)) return detail::average_unorm16_pow2(alpha_sum, std::countr_zero(count));
   const std::uint64_t num = alpha_sum * 65535u * 2u + 255u * count;
   const std::uint64_t den = 255u * count * 2u;
   return static_cast<std::uint16_t>(num / den);

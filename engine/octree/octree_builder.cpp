@@ -21,6 +21,8 @@ OctreeBuilder::OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings)
   threshold_ = settings.threshold;
   rule_ = settings.rule;
   const bool ranges = rule_ == SubdivisionRule::Exact;
+  for (unsigned a = 0; a < 256 && exists_from_ == 256; ++a)
+    if (exists_at(a, 1, threshold_)) exists_from_ = a;
   if (!bricked()) {
     small_alpha_.assign(64, 0);
     return;
@@ -44,12 +46,6 @@ OctreeBuilder::OctreeBuilder(glm::ivec3 dims, const BuildSettings& settings)
     // Left uninitialised: only bricks with unequal alphas are written, and only those read.
     brick_bits_.resize(bricks);
     brick_uniform_.resize(bricks);
-    exists_from_ = 256;
-    for (unsigned a = 0; a < 256; ++a)
-      if (exists_at(a, 1, threshold_)) {
-        exists_from_ = a;
-        break;
-      }
   }
 }
 
@@ -129,9 +125,20 @@ void OctreeBuilder::compute_all(const AlphaReader& reader) {
     compute_brick_rows(reader, 0, 1);
     return;
   }
-  parallel_for(0, brick_rows(), 8, [&](int first, int end) { compute_brick_rows(reader, first, end); });
+  // Work below kSerialBricks bricks (a 64^3 volume) or cells costs less than handing it to
+  // the pool: it runs on the calling thread.
+  constexpr std::size_t kSerialBricks = 4096;
+  const std::size_t bricks = static_cast<std::size_t>(brick_counts_.x) * brick_counts_.y * brick_counts_.z;
+  if (bricks <= kSerialBricks)
+    compute_brick_rows(reader, 0, brick_rows());
+  else
+    parallel_for(0, brick_rows(), 8, [&](int first, int end) { compute_brick_rows(reader, first, end); });
   for (int k = max_level_ - 3; k >= 0; --k) {
     const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
+    if (static_cast<std::size_t>(n.x) * n.y * n.z * 8 <= kSerialBricks) {
+      reduce_level(k);
+      continue;
+    }
     parallel_for(0, n.z, 1, [&](int z0, int z1) {
       reduce_level(k, glm::ivec3(0, 0, z0), glm::ivec3(n.x, n.y, z1));
     });

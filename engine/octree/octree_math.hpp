@@ -19,6 +19,14 @@ inline std::uint64_t cell_voxels(int max_level, int k) {
   return side * side * side;
 }
 
+// average_unorm16 of a cell of 2^shift voxels: the same value without a 64-bit division by a
+// variable (num / (510 * 2^shift) == (num >> shift) / 510, and the compiler turns / 510 into
+// a multiply).
+inline std::uint16_t average_unorm16_pow2(std::uint64_t alpha_sum, int shift) {
+  const std::uint64_t num = alpha_sum * 65535u * 2u + (std::uint64_t{255} << shift);
+  return static_cast<std::uint16_t>((num >> shift) / 510u);
+}
+
 inline std::uint8_t bit8(int i) { return static_cast<std::uint8_t>(1u << i); }
 
 // Bit of voxel (x, y, z) inside a 4^3 brick.

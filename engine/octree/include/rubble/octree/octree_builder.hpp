@@ -137,6 +137,10 @@ class OctreeBuilder {
     std::uint64_t brick = 0;
   };
   NodeDecision decide(int d, glm::ivec3 cell, bool brick_level, const AlphaReader& reader) const;
+  // The alpha sums and ranges of the 8 children (level k) of a cell of level k - 1, k <= L-2,
+  // bricked, exact rule: cell_sum and cell_range of each, from one base index.
+  void child_summaries(int k, glm::ivec3 parent, std::array<std::uint64_t, 8>& sums,
+                       std::array<std::uint16_t, 8>& ranges) const;
   // The root node (its average) and whether it is filled drawn as one block.
   Node root_node(bool& filled) const;
 
@@ -188,7 +192,7 @@ class OctreeBuilder {
   };
   std::vector<std::uint64_t, DefaultInit<std::uint64_t>> brick_bits_;
   std::vector<std::uint8_t, DefaultInit<std::uint8_t>> brick_uniform_;
-  unsigned exists_from_ = 256;  // the smallest alpha above the threshold
+  unsigned exists_from_ = 256;  // the smallest alpha above the threshold (256: none)
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
 
