@@ -43,6 +43,7 @@ OctreeBuilder& builder_for(glm::ivec3 dims, const BuildSettings& settings) {
 Octree emit_kept(const OctreeBuilder& builder, const AlphaReader& reader) {
   OctreeEmission& e = t_kept.emission;
   builder.begin_emit(e, reader.version());
+  e.parallel = true;
   e.octree.nodes.reserve(t_kept.nodes);
   e.octree.bricks.reserve(t_kept.bricks);
   while (builder.emit_next_level(e, reader)) {

@@ -5,6 +5,7 @@
 
 #include <glm/vector_relational.hpp>
 
+#include "rubble/core/parallel.hpp"
 #include "rubble/core/profile.hpp"
 #include "octree_math.hpp"
 #include "rubble/octree/octree_builder.hpp"
@@ -206,6 +207,22 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   const std::uint32_t stop = end - begin - e.cursor > max_nodes ? begin + e.cursor + max_nodes : end;
   const Octree* prev = e.previous.get();
   const int cell_size = 1 << (max_level_ - d);
+  // The brick level's decisions (most of the nodes, each reading its brick's kept bits at a
+  // place the breadth-first order does not predict) in parallel, when the level goes whole.
+  constexpr std::uint32_t kParallelNodes = 2048;
+  const bool decided = e.parallel && brick_level && !prev && e.cursor == 0 && stop == end && end - begin >= kParallelNodes;
+  if (decided) {
+    e.decided_bricks.resize(end - begin);
+    e.decided_masks.resize(end - begin);
+    parallel_for(0, static_cast<int>(end - begin), 512, [&](int first, int last) {
+      for (int i = first; i < last; ++i) {
+        const NodeDecision dec = decide(d, e.cells[static_cast<std::size_t>(i)], true, reader);
+        e.decided_bricks[static_cast<std::size_t>(i)] = dec.brick;
+        e.decided_masks[static_cast<std::size_t>(i)] = dec.exists | (static_cast<std::uint32_t>(dec.leaf_mask) << 8) |
+                                                        (dec.subdivided ? 1u << 16 : 0u) | (dec.needs_brick ? 1u << 17 : 0u);
+      }
+    });
+  }
   for (std::uint32_t j = begin + e.cursor; j < stop; ++j) {
     const glm::ivec3 cell = e.cells[j - begin];
     const std::uint32_t old = prev ? e.old_index[j - begin] : OctreeEmission::kNoOld;
@@ -248,7 +265,17 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         continue;
       }
     }
-    const NodeDecision dec = decide(d, cell, brick_level, reader);
+    NodeDecision dec;
+    if (decided) {
+      const std::uint32_t m = e.decided_masks[j - begin];
+      dec.exists = static_cast<std::uint8_t>(m & 0xffu);
+      dec.leaf_mask = static_cast<std::uint8_t>((m >> 8) & 0xffu);
+      dec.subdivided = (m >> 16) & 1u;
+      dec.needs_brick = (m >> 17) & 1u;
+      dec.brick = e.decided_bricks[j - begin];
+    } else {
+      dec = decide(d, cell, brick_level, reader);
+    }
     Node& node = out.nodes[j];
     node.child_mask = 0;
     node.leaf_mask = 0;

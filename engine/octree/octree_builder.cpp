@@ -95,28 +95,42 @@ void OctreeBuilder::reduce_level(int k, glm::ivec3 lo, glm::ivec3 hi) {
   const bool ranges = rule_ == SubdivisionRule::Exact;
   const std::uint16_t* child_ranges =
       !ranges ? nullptr : from_bricks ? brick_ranges_.data() : level_ranges_[static_cast<std::size_t>(k) + 1].data();
+  std::uint16_t* ranges_out = ranges ? level_ranges_[static_cast<std::size_t>(k)].data() : nullptr;
   for (int z = lo.z; z < hi.z; ++z)
-    for (int y = lo.y; y < hi.y; ++y)
+    for (int y = lo.y; y < hi.y; ++y) {
+      // The 4 child rows (y, z offsets) under this row of cells; a row past the edge is padding.
+      std::array<std::size_t, 4> row{};
+      int nrows = 0;
+      for (int r = 0; r < 4; ++r) {
+        const int cy = 2 * y + (r & 1), cz = 2 * z + (r >> 1);
+        if (cy < child_n.y && cz < child_n.z)
+          row[static_cast<std::size_t>(nrows++)] = (static_cast<std::size_t>(cz) * child_n.y + cy) * child_n.x;
+      }
+      const bool rows_padded = nrows < 4;
+      const std::size_t ni0 = cell_index(k, {0, y, z});
       for (int x = lo.x; x < hi.x; ++x) {
+        const int cx = 2 * x;
+        const bool pair = cx + 1 < child_n.x;  // else the odd child is padding
         std::uint64_t s = 0;
-        unsigned mn = 255, mx = 0;
-        for (int i = 0; i < 8; ++i) {
-          const glm::ivec3 c = glm::ivec3(x, y, z) * 2 + octant_offset(i);
-          if (c.x >= child_n.x || c.y >= child_n.y || c.z >= child_n.z) {
-            mn = 0;  // that child is padding
-            continue;
-          }
-          const std::size_t ci = (static_cast<std::size_t>(c.z) * child_n.y + c.y) * child_n.x + c.x;
+        unsigned mn = rows_padded || !pair ? 0u : 255u, mx = 0;
+        for (int r = 0; r < nrows; ++r) {
+          const std::size_t ci = row[static_cast<std::size_t>(r)] + static_cast<std::size_t>(cx);
           s += from_bricks ? child16[ci] : child64[ci];
+          if (pair) s += from_bricks ? child16[ci + 1] : child64[ci + 1];
           if (ranges) {
             mn = std::min(mn, static_cast<unsigned>(child_ranges[ci] & 0xffu));
             mx = std::max(mx, static_cast<unsigned>(child_ranges[ci] >> 8));
+            if (pair) {
+              mn = std::min(mn, static_cast<unsigned>(child_ranges[ci + 1] & 0xffu));
+              mx = std::max(mx, static_cast<unsigned>(child_ranges[ci + 1] >> 8));
+            }
           }
         }
-        const std::size_t ni = cell_index(k, {x, y, z});
+        const std::size_t ni = ni0 + static_cast<std::size_t>(x);
         sums[ni] = s;
-        if (ranges) level_ranges_[static_cast<std::size_t>(k)][ni] = static_cast<std::uint16_t>(mn | (mx << 8));
+        if (ranges) ranges_out[ni] = static_cast<std::uint16_t>(mn | (mx << 8));
       }
+    }
 }
 
 void OctreeBuilder::compute_all(const AlphaReader& reader) {

@@ -45,6 +45,13 @@ struct OctreeEmission {
   voxel::DirtyBox dirty;
   std::vector<std::uint32_t> old_index, next_old_index;
   std::vector<std::uint8_t> old_leaf, next_old_leaf;
+  // When set (build_octree's full builds), a brick level processed whole (no previous octree)
+  // is decided in parallel over the pool first, into these (per node: the brick word, and its
+  // child mask | leaf mask << 8 | subdivided << 16 | needs a brick << 17); the nodes and
+  // bricks are then written in order on the calling thread.
+  bool parallel = false;
+  std::vector<std::uint64_t> decided_bricks;
+  std::vector<std::uint32_t> decided_masks;
 };
 
 class TreeEditor;
