@@ -113,9 +113,9 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
 // SSE2 (every x86-64): the brick is four 16-byte z slices of 4x4 voxels. Sum by psadbw,
 // min/max by pminub/pmaxub, voxel bits by one compare and movemask a slice, and sub-cell
 // uniformity from equal neighbours along x (bytes i, i ^ 1), y (dwords, i ^ 4) and z (slices).
-void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
-  __m128i v[4];
-  for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k));
+// `v` holds the 4 slices in registers (built there by row_summaries: loading 16 bytes just
+// stored as 4 words would stall on store forwarding).
+void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out) {
   const __m128i zero = _mm_setzero_si128();
   __m128i sad = _mm_add_epi64(_mm_add_epi64(_mm_sad_epu8(v[0], zero), _mm_sad_epu8(v[1], zero)),
                               _mm_add_epi64(_mm_sad_epu8(v[2], zero), _mm_sad_epu8(v[3], zero)));
@@ -164,6 +164,12 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
   }
   out.voxel_bits[b] = bits;
   out.uniform[b] = uniform;
+}
+
+void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
+  __m128i v[4];
+  for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k));
+  summarise_slices(v, b, out);
 }
 #else
 void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
@@ -272,6 +278,21 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
       continue;
     }
     if (!partial) {
+#if defined(__SSE2__)
+      // Slice z (16 bytes) is rows 4z .. 4z + 3, 4 alphas each.
+      __m128i v[4];
+      for (int z = 0; z < 4; ++z) {
+        std::array<int, 4> w;
+        for (int y = 0; y < 4; ++y) {
+          const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
+          w[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
+                                                            (static_cast<std::uint32_t>(lut[row[3]]) << 24));
+        }
+        v[z] = _mm_set_epi32(w[3], w[2], w[1], w[0]);
+      }
+      summarise_slices(v, static_cast<std::size_t>(b), out);
+      continue;
+#endif
       // 16 rows of 4: row r = y + 4z is a[4r .. 4r + 3].
       for (int r = 0; r < 16; ++r) {
         const T* row = rows[static_cast<std::size_t>(r)] + xs;
