@@ -68,6 +68,23 @@ void brick_min_max(const T* mn, const T* mx, int w, int nb, T* blo, T* bhi) {
 }
 
 #if defined(__SSE2__)
+// The min over the 64 bytes of lo[0..3] | the max over those of hi[0..3] << 8.
+std::uint16_t min_max_of(const __m128i* lo, const __m128i* hi) {
+  __m128i mn = _mm_min_epu8(_mm_min_epu8(lo[0], lo[1]), _mm_min_epu8(lo[2], lo[3]));
+  __m128i mx = _mm_max_epu8(_mm_max_epu8(hi[0], hi[1]), _mm_max_epu8(hi[2], hi[3]));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 8));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 8));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 4));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 4));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 2));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 2));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 1));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 1));
+  const unsigned l = static_cast<unsigned>(_mm_cvtsi128_si32(mn)) & 0xffu;
+  const unsigned h = static_cast<unsigned>(_mm_cvtsi128_si32(mx)) & 0xffu;
+  return static_cast<std::uint16_t>(l | (h << 8));
+}
+
 // 16 bricks of a full brick row of 8-bit values (64 voxels of x from `x`, all 16 rows): each
 // row is read once into registers, nothing is stored until the end. Gives each brick's value
 // min and max (blo/bhi[0..15]) and those of the 16 together.
@@ -81,18 +98,9 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
       lo[k] = _mm_min_epu8(lo[k], v);
       hi[k] = _mm_max_epu8(hi[k], v);
     }
-  __m128i cl = _mm_min_epu8(_mm_min_epu8(lo[0], lo[1]), _mm_min_epu8(lo[2], lo[3]));
-  __m128i ch = _mm_max_epu8(_mm_max_epu8(hi[0], hi[1]), _mm_max_epu8(hi[2], hi[3]));
-  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 8));
-  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 8));
-  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 4));
-  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 4));
-  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 2));
-  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 2));
-  cl = _mm_min_epu8(cl, _mm_srli_si128(cl, 1));
-  ch = _mm_max_epu8(ch, _mm_srli_si128(ch, 1));
-  chunk_lo = static_cast<unsigned>(_mm_cvtsi128_si32(cl)) & 0xffu;
-  chunk_hi = static_cast<unsigned>(_mm_cvtsi128_si32(ch)) & 0xffu;
+  const std::uint16_t range = min_max_of(lo, hi);
+  chunk_lo = range & 0xffu;
+  chunk_hi = range >> 8;
   // Each dword is one brick's 4 x entries: reduce it into its low byte, then pack the 16 bytes.
   const __m128i low = _mm_set1_epi32(0xff);
   for (int k = 0; k < 4; ++k) {
@@ -122,19 +130,7 @@ void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out
   sad = _mm_add_epi64(sad, _mm_srli_si128(sad, 8));
   out.sums[b] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(sad));
   if (out.ranges) {
-    __m128i mn = _mm_min_epu8(_mm_min_epu8(v[0], v[1]), _mm_min_epu8(v[2], v[3]));
-    __m128i mx = _mm_max_epu8(_mm_max_epu8(v[0], v[1]), _mm_max_epu8(v[2], v[3]));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 8));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 8));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 4));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 4));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 2));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 2));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 1));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 1));
-    const unsigned lo = static_cast<unsigned>(_mm_cvtsi128_si32(mn)) & 0xffu;
-    const unsigned hi = static_cast<unsigned>(_mm_cvtsi128_si32(mx)) & 0xffu;
-    out.ranges[b] = static_cast<std::uint16_t>(lo | (hi << 8));
+    out.ranges[b] = min_max_of(v, v);
   }
   if (!out.voxel_bits) return;
   std::uint64_t bits = 0;
