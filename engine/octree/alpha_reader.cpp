@@ -206,6 +206,7 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   RUBBLE_ASSERT(bx1 - bx0 <= kMaxBricks && bx0 < bx1, "row_summaries: at most 256 bricks at a time");
   const glm::ivec3 d = volume.dims();
   const std::uint8_t* lut = alpha.table().data();
+  [[maybe_unused]] const bool identity = alpha.identity();
   const int x0 = bx0 * 4, x1 = std::min(bx1 * 4, d.x), w = x1 - x0;
   const int y0 = by * 4, y1 = std::min(y0 + 4, d.y), z0 = bz * 4, z1 = std::min(z0 + 4, d.z);
   const int ny = y1 - y0;
@@ -281,6 +282,12 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
         std::array<int, 4> w;
         for (int y = 0; y < 4; ++y) {
           const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
+          if constexpr (sizeof(T) == 1) {
+            if (identity) {
+              std::memcpy(&w[static_cast<std::size_t>(y)], row, 4);  // the alphas are the values
+              continue;
+            }
+          }
           w[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
                                                             (static_cast<std::uint32_t>(lut[row[3]]) << 24));
         }
