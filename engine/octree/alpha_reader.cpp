@@ -279,19 +279,19 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
       // Slice z (16 bytes) is rows 4z .. 4z + 3, 4 alphas each.
       __m128i v[4];
       for (int z = 0; z < 4; ++z) {
-        std::array<int, 4> w;
+        std::array<int, 4> words;
         for (int y = 0; y < 4; ++y) {
           const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
           if constexpr (sizeof(T) == 1) {
             if (identity) {
-              std::memcpy(&w[static_cast<std::size_t>(y)], row, 4);  // the alphas are the values
+              std::memcpy(&words[static_cast<std::size_t>(y)], row, 4);  // the alphas are the values
               continue;
             }
           }
-          w[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
+          words[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
                                                             (static_cast<std::uint32_t>(lut[row[3]]) << 24));
         }
-        v[z] = _mm_set_epi32(w[3], w[2], w[1], w[0]);
+        v[z] = _mm_set_epi32(words[3], words[2], words[1], words[0]);
       }
       summarise_slices(v, static_cast<std::size_t>(b), out);
       continue;
