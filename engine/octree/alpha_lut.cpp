@@ -36,8 +36,9 @@ AlphaLut AlphaLut::solid8() {
 
 void AlphaLut::make_ranges() {
   const std::size_t n = table_.size();
-  identity_ = n == 256;
+  identity_ = two_valued_ = n == 256;
   for (std::size_t v = 0; v < n && identity_; ++v) identity_ = table_[v] == v;
+  for (std::size_t v = 2; v < n && two_valued_; ++v) two_valued_ = table_[v] == table_[1];
   const int levels = static_cast<int>(std::bit_width(n));  // runs of 1 .. n values
   ranges_.resize(static_cast<std::size_t>(levels) * n);
   for (std::size_t v = 0; v < n; ++v) ranges_[v] = static_cast<std::uint16_t>(table_[v] | (table_[v] << 8));

@@ -206,7 +206,11 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   RUBBLE_ASSERT(bx1 - bx0 <= kMaxBricks && bx0 < bx1, "row_summaries: at most 256 bricks at a time");
   const glm::ivec3 d = volume.dims();
   const std::uint8_t* lut = alpha.table().data();
-  [[maybe_unused]] const bool identity = alpha.identity();
+  const bool two_valued = sizeof(T) == 1 && !alpha.identity() && alpha.two_valued();
+  [[maybe_unused]] const bool from_values = sizeof(T) == 1 && (alpha.identity() || two_valued);
+#if defined(__SSE2__)
+  const __m128i alpha0 = _mm_set1_epi8(static_cast<char>(lut[0])), alpha1 = _mm_set1_epi8(static_cast<char>(lut[1]));
+#endif
   const int x0 = bx0 * 4, x1 = std::min(bx1 * 4, d.x), w = x1 - x0;
   const int y0 = by * 4, y1 = std::min(y0 + 4, d.y), z0 = bz * 4, z1 = std::min(z0 + 4, d.z);
   const int ny = y1 - y0;
@@ -283,8 +287,8 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
         for (int y = 0; y < 4; ++y) {
           const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
           if constexpr (sizeof(T) == 1) {
-            if (identity) {
-              std::memcpy(&words[static_cast<std::size_t>(y)], row, 4);  // the alphas are the values
+            if (from_values) {
+              std::memcpy(&words[static_cast<std::size_t>(y)], row, 4);  // the values, for now
               continue;
             }
           }
@@ -292,6 +296,11 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
                                                             (static_cast<std::uint32_t>(lut[row[3]]) << 24));
         }
         v[z] = _mm_set_epi32(words[3], words[2], words[1], words[0]);
+        if (two_valued) {
+          // Alpha lut[0] where the value is 0, lut[1] elsewhere.
+          const __m128i is0 = _mm_cmpeq_epi8(v[z], _mm_setzero_si128());
+          v[z] = _mm_or_si128(_mm_and_si128(is0, alpha0), _mm_andnot_si128(is0, alpha1));
+        }
       }
       summarise_slices(v, static_cast<std::size_t>(b), out);
       continue;

@@ -35,9 +35,11 @@ class AlphaLut {
     const unsigned mn = std::min(a & 0xffu, b & 0xffu), mx = std::max(a >> 8, b >> 8);
     return static_cast<std::uint16_t>(mn | (mx << 8));
   }
-  // 8-bit data whose alpha is the value itself (the ramp transfer function): a brick's alphas
-  // are its values, read without a lookup.
+  // 8-bit tables a brick's alphas are computed from its values by, without a lookup each:
+  // alpha = value (the ramp transfer function), or one alpha for 0 and one for every other
+  // value (solid8, material volumes).
   bool identity() const { return identity_; }
+  bool two_valued() const { return two_valued_; }
   // XXH3 of the table: identifies the transfer function in saved octrees.
   std::uint64_t hash() const;
 
@@ -45,7 +47,7 @@ class AlphaLut {
   int bits_ = 8;
   void make_ranges();
   std::vector<std::uint8_t> table_;  // 256 or 65536 entries
-  bool identity_ = false;
+  bool identity_ = false, two_valued_ = false;
   // Level k, entry v: the alpha range (min | max << 8) over values v..v + 2^k - 1 (clipped to
   // the table); 9 levels for 8-bit data (4.5 KiB), 17 for 16-bit (2.1 MiB).
   std::vector<std::uint16_t> ranges_;
