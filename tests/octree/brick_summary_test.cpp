@@ -218,6 +218,31 @@ TEST(BrickSummary, NonMonotoneTransferFunction) {
   expect_both_kinds(seen);
 }
 
+// Tables whose alphas the voxel pass computes from the values instead of looking them up:
+// the identity (the ramp) and two-valued ones, here with an alpha other than 0 for value 0.
+TEST(BrickSummary, IdentityAndTwoValuedTablesWithoutLookups) {
+  auto tf = voxel::TransferFunction::from_points({{0.0f, glm::vec4(0.4f)}, {1.0f, glm::vec4(1.0f)}, {255.0f, glm::vec4(1.0f)}});
+  ASSERT_TRUE(tf.ok());
+  const AlphaLut opaque_zero = AlphaLut::from_transfer_function8(tf.value());
+  ASSERT_TRUE(opaque_zero.two_valued());
+  ASSERT_NE(opaque_zero(0), 0);
+  ASSERT_TRUE(test::ramp_lut().identity());
+  ASSERT_TRUE(AlphaLut::solid8().two_valued());
+  Seen seen;
+  for (glm::ivec3 dims : {glm::ivec3(64), glm::ivec3(71, 9, 13)}) {
+    SCOPED_TRACE(voxel::dims_string(dims));
+    const auto v = straddling<std::uint8_t>(dims, 1, 2, static_cast<std::uint64_t>(dims.x + dims.y));
+    for (const AlphaLut& lut : {opaque_zero, AlphaLut::solid8(), test::ramp_lut()}) {
+      const VolumeAlphaReader<std::uint8_t> reader(v, lut);
+      for (float threshold : {0.0f, 0.5f}) {
+        expect_summaries_match(reader, threshold, seen);
+        expect_reproduces(v, lut, threshold);
+      }
+    }
+  }
+  expect_both_kinds(seen);
+}
+
 TEST(BrickSummary, SixteenBitDataThroughAWindow) {
   Seen seen;
   // The step sits at about 1000 + 100.5 / 255 * 2000 = 1788; straddle it, and the window's ends.
