@@ -67,33 +67,70 @@ void brick_min_max(const T* mn, const T* mx, int w, int nb, T* blo, T* bhi) {
   }
 }
 
+#if defined(__SSE2__)
+// The min over the 64 bytes of lo[0..3] | the max over those of hi[0..3] << 8.
+std::uint16_t min_max_of(const __m128i* lo, const __m128i* hi) {
+  __m128i mn = _mm_min_epu8(_mm_min_epu8(lo[0], lo[1]), _mm_min_epu8(lo[2], lo[3]));
+  __m128i mx = _mm_max_epu8(_mm_max_epu8(hi[0], hi[1]), _mm_max_epu8(hi[2], hi[3]));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 8));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 8));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 4));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 4));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 2));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 2));
+  mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 1));
+  mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 1));
+  const unsigned l = static_cast<unsigned>(_mm_cvtsi128_si32(mn)) & 0xffu;
+  const unsigned h = static_cast<unsigned>(_mm_cvtsi128_si32(mx)) & 0xffu;
+  return static_cast<std::uint16_t>(l | (h << 8));
+}
+
+// 16 bricks of a full brick row of 8-bit values (64 voxels of x from `x`, all 16 rows): each
+// row is read once into registers, nothing is stored until the end. Gives each brick's value
+// min and max (blo/bhi[0..15]) and those of the 16 together.
+void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std::uint8_t* blo, std::uint8_t* bhi,
+                    unsigned& chunk_lo, unsigned& chunk_hi) {
+  __m128i lo[4], hi[4];
+  for (int k = 0; k < 4; ++k) lo[k] = hi[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + x + 16 * k));
+  for (std::size_t r = 1; r < 16; ++r)
+    for (int k = 0; k < 4; ++k) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[r] + x + 16 * k));
+      lo[k] = _mm_min_epu8(lo[k], v);
+      hi[k] = _mm_max_epu8(hi[k], v);
+    }
+  const std::uint16_t range = min_max_of(lo, hi);
+  chunk_lo = range & 0xffu;
+  chunk_hi = range >> 8;
+  // Each dword is one brick's 4 x entries: reduce it into its low byte, then pack the 16 bytes.
+  const __m128i low = _mm_set1_epi32(0xff);
+  for (int k = 0; k < 4; ++k) {
+    lo[k] = _mm_min_epu8(lo[k], _mm_srli_epi32(lo[k], 8));
+    hi[k] = _mm_max_epu8(hi[k], _mm_srli_epi32(hi[k], 8));
+    lo[k] = _mm_and_si128(_mm_min_epu8(lo[k], _mm_srli_epi32(lo[k], 16)), low);
+    hi[k] = _mm_and_si128(_mm_max_epu8(hi[k], _mm_srli_epi32(hi[k], 16)), low);
+  }
+  const __m128i pl = _mm_packus_epi16(_mm_packs_epi32(lo[0], lo[1]), _mm_packs_epi32(lo[2], lo[3]));
+  const __m128i ph = _mm_packus_epi16(_mm_packs_epi32(hi[0], hi[1]), _mm_packs_epi32(hi[2], hi[3]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(blo), pl);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(bhi), ph);
+}
+#endif
+
 // Everything the builder keeps of one brick, from its 64 alphas (padding 0).
 #if defined(__SSE2__)
 // SSE2 (every x86-64): the brick is four 16-byte z slices of 4x4 voxels. Sum by psadbw,
 // min/max by pminub/pmaxub, voxel bits by one compare and movemask a slice, and sub-cell
 // uniformity from equal neighbours along x (bytes i, i ^ 1), y (dwords, i ^ 4) and z (slices).
-void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
-  __m128i v[4];
-  for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k));
+// `v` holds the 4 slices in registers (built there by row_summaries: loading 16 bytes just
+// stored as 4 words would stall on store forwarding).
+void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out) {
   const __m128i zero = _mm_setzero_si128();
   __m128i sad = _mm_add_epi64(_mm_add_epi64(_mm_sad_epu8(v[0], zero), _mm_sad_epu8(v[1], zero)),
                               _mm_add_epi64(_mm_sad_epu8(v[2], zero), _mm_sad_epu8(v[3], zero)));
   sad = _mm_add_epi64(sad, _mm_srli_si128(sad, 8));
   out.sums[b] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(sad));
   if (out.ranges) {
-    __m128i mn = _mm_min_epu8(_mm_min_epu8(v[0], v[1]), _mm_min_epu8(v[2], v[3]));
-    __m128i mx = _mm_max_epu8(_mm_max_epu8(v[0], v[1]), _mm_max_epu8(v[2], v[3]));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 8));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 8));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 4));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 4));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 2));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 2));
-    mn = _mm_min_epu8(mn, _mm_srli_si128(mn, 1));
-    mx = _mm_max_epu8(mx, _mm_srli_si128(mx, 1));
-    const unsigned lo = static_cast<unsigned>(_mm_cvtsi128_si32(mn)) & 0xffu;
-    const unsigned hi = static_cast<unsigned>(_mm_cvtsi128_si32(mx)) & 0xffu;
-    out.ranges[b] = static_cast<std::uint16_t>(lo | (hi << 8));
+    out.ranges[b] = min_max_of(v, v);
   }
   if (!out.voxel_bits) return;
   std::uint64_t bits = 0;
@@ -124,6 +161,12 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
   out.voxel_bits[b] = bits;
   out.uniform[b] = uniform;
 }
+
+void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
+  __m128i v[4];
+  for (int k = 0; k < 4; ++k) v[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 16 * k));
+  summarise_slices(v, b, out);
+}
 #else
 void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
   std::uint32_t sum = 0;
@@ -150,10 +193,12 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
 }
 #endif
 
-// One brick row, read once. Pass 1 takes the element-wise value min and max over the row's
-// (up to) 16 x rows, so each brick's value range is the min/max of 4 entries; the transfer
-// function's alpha range over it decides every brick whose alphas are all equal. Pass 2 looks
-// up the alphas of the other bricks only, from cache (their rows were just read).
+// One brick row, read once. Pass 1 gives each brick's value range: for full rows of 8-bit data
+// 16 bricks at a time in registers (brick_ranges16), else from the element-wise value min and
+// max over the row's (up to) 16 x rows, each brick's the min/max of 4 entries. The transfer
+// function's alpha range over it decides every brick whose alphas are all equal (a group of 16
+// at once where the group's range does). Pass 2 looks up the alphas of the other bricks only,
+// from cache (their rows were just read).
 template <class T>
 void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, int bx0, int bx1, int by, int bz,
                    const BrickRowOutput& out) {
@@ -161,6 +206,11 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   RUBBLE_ASSERT(bx1 - bx0 <= kMaxBricks && bx0 < bx1, "row_summaries: at most 256 bricks at a time");
   const glm::ivec3 d = volume.dims();
   const std::uint8_t* lut = alpha.table().data();
+  const bool two_valued = sizeof(T) == 1 && !alpha.identity() && alpha.two_valued();
+  [[maybe_unused]] const bool from_values = sizeof(T) == 1 && (alpha.identity() || two_valued);
+#if defined(__SSE2__)
+  const __m128i alpha0 = _mm_set1_epi8(static_cast<char>(lut[0])), alpha1 = _mm_set1_epi8(static_cast<char>(lut[1]));
+#endif
   const int x0 = bx0 * 4, x1 = std::min(bx1 * 4, d.x), w = x1 - x0;
   const int y0 = by * 4, y1 = std::min(y0 + 4, d.y), z0 = bz * 4, z1 = std::min(z0 + 4, d.z);
   const int ny = y1 - y0;
@@ -170,19 +220,49 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   int nrows = 0;
   for (int z = z0; z < z1; ++z)
     for (int y = y0; y < y1; ++y) rows[static_cast<std::size_t>(nrows++)] = volume.data().data() + volume.index(x0, y, z);
-  std::array<T, 4 * kMaxBricks> mn, mx;
-  std::copy(rows[0], rows[0] + w, mn.data());
-  std::copy(rows[0], rows[0] + w, mx.data());
-  for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)], w);
-  // Each brick's value range: the min/max of its 4 entries (padding past x1 is left out).
   const int nb = bx1 - bx0;
   std::array<T, kMaxBricks> blo, bhi;
-  brick_min_max(mn.data(), mx.data(), w, nb, blo.data(), bhi.data());
+  // Full rows of 8-bit data, 16 bricks at a time (each brick row read once, in registers):
+  // bricks [0, fused) come with the alpha range of their group of 16, which decides a group
+  // of empty space or solid interior at once.
+  int fused = 0;
+  std::array<std::uint16_t, kMaxBricks / 16> group_range;
+#if defined(__SSE2__)
+  if constexpr (sizeof(T) == 1) {
+    if (!partial_rows)
+      for (; 4 * fused + 64 <= w; fused += 16) {
+        unsigned glo, ghi;
+        brick_ranges16(rows, 4 * fused, blo.data() + fused, bhi.data() + fused, glo, ghi);
+        group_range[static_cast<std::size_t>(fused / 16)] = alpha.alpha_range(glo, ghi);
+      }
+  }
+#endif
+  if (fused < nb) {
+    // The rest: the element-wise min/max over the rows, then each brick's of its 4 entries
+    // (padding past x1 is left out).
+    const int xs = 4 * fused, wr = w - xs;
+    std::array<T, 4 * kMaxBricks> mn, mx;
+    std::copy(rows[0] + xs, rows[0] + w, mn.data());
+    std::copy(rows[0] + xs, rows[0] + w, mx.data());
+    for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
+    brick_min_max(mn.data(), mx.data(), wr, nb - fused, blo.data() + fused, bhi.data() + fused);
+  }
   std::array<std::uint8_t, 64> a;
   // Runs of bricks with the same value range (empty space) share one alpha_range lookup.
   T last_lo = blo[0], last_hi = bhi[0];
   std::uint16_t range = alpha.alpha_range(last_lo, last_hi);
   for (int b = 0; b < nb; ++b) {
+    if (b < fused && b % 16 == 0) {
+      const std::uint16_t g = group_range[static_cast<std::size_t>(b / 16)];
+      if ((g & 0xffu) == (g >> 8)) {
+        // 16 full bricks whose voxels all have alpha `g & 0xff`.
+        const unsigned alo = g & 0xffu;
+        std::fill_n(out.sums + b, 16, 64u * alo);
+        if (out.ranges) std::fill_n(out.ranges + b, 16, static_cast<std::uint16_t>(alo | (alo << 8)));
+        b += 15;
+        continue;
+      }
+    }
     const int xs = b * 4, xe = std::min(xs + 4, w);
     const T vlo = blo[static_cast<std::size_t>(b)], vhi = bhi[static_cast<std::size_t>(b)];
     if (vlo != last_lo || vhi != last_hi) {
@@ -199,6 +279,32 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
       continue;
     }
     if (!partial) {
+#if defined(__SSE2__)
+      // Slice z (16 bytes) is rows 4z .. 4z + 3, 4 alphas each.
+      __m128i v[4];
+      for (int z = 0; z < 4; ++z) {
+        std::array<int, 4> words;
+        for (int y = 0; y < 4; ++y) {
+          const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
+          if constexpr (sizeof(T) == 1) {
+            if (from_values) {
+              std::memcpy(&words[static_cast<std::size_t>(y)], row, 4);  // the values, for now
+              continue;
+            }
+          }
+          words[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
+                                                            (static_cast<std::uint32_t>(lut[row[3]]) << 24));
+        }
+        v[z] = _mm_set_epi32(words[3], words[2], words[1], words[0]);
+        if (two_valued) {
+          // Alpha lut[0] where the value is 0, lut[1] elsewhere.
+          const __m128i is0 = _mm_cmpeq_epi8(v[z], _mm_setzero_si128());
+          v[z] = _mm_or_si128(_mm_and_si128(is0, alpha0), _mm_andnot_si128(is0, alpha1));
+        }
+      }
+      summarise_slices(v, static_cast<std::size_t>(b), out);
+      continue;
+#endif
       // 16 rows of 4: row r = y + 4z is a[4r .. 4r + 3].
       for (int r = 0; r < 16; ++r) {
         const T* row = rows[static_cast<std::size_t>(r)] + xs;

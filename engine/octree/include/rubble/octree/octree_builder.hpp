@@ -45,6 +45,13 @@ struct OctreeEmission {
   voxel::DirtyBox dirty;
   std::vector<std::uint32_t> old_index, next_old_index;
   std::vector<std::uint8_t> old_leaf, next_old_leaf;
+  // When set (build_octree's full builds), a brick level processed whole (no previous octree)
+  // is decided in parallel over the pool first, into these (per node: the brick word, and its
+  // child mask | leaf mask << 8 | subdivided << 16 | needs a brick << 17); the nodes and
+  // bricks are then written in order on the calling thread.
+  bool parallel = false;
+  std::vector<std::uint64_t> decided_bricks;
+  std::vector<std::uint32_t> decided_masks;
 };
 
 class TreeEditor;
@@ -137,6 +144,10 @@ class OctreeBuilder {
     std::uint64_t brick = 0;
   };
   NodeDecision decide(int d, glm::ivec3 cell, bool brick_level, const AlphaReader& reader) const;
+  // The alpha sums and ranges of the 8 children (level k) of a cell of level k - 1, k <= L-2,
+  // bricked, exact rule: cell_sum and cell_range of each, from one base index.
+  void child_summaries(int k, glm::ivec3 parent, std::array<std::uint64_t, 8>& sums,
+                       std::array<std::uint16_t, 8>& ranges) const;
   // The root node (its average) and whether it is filled drawn as one block.
   Node root_node(bool& filled) const;
 
@@ -188,7 +199,7 @@ class OctreeBuilder {
   };
   std::vector<std::uint64_t, DefaultInit<std::uint64_t>> brick_bits_;
   std::vector<std::uint8_t, DefaultInit<std::uint8_t>> brick_uniform_;
-  unsigned exists_from_ = 256;  // the smallest alpha above the threshold
+  unsigned exists_from_ = 256;  // the smallest alpha above the threshold (256: none)
   std::vector<std::uint8_t> small_alpha_;      // L < 2 only: the alphas of the (at most 8) voxels
 };
 
