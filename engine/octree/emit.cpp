@@ -212,14 +212,11 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   constexpr std::uint32_t kParallelNodes = 2048;
   const bool decided = e.parallel && brick_level && !prev && e.cursor == 0 && stop == end && end - begin >= kParallelNodes;
   if (decided) {
-    e.decided_bricks.resize(end - begin);
-    e.decided_masks.resize(end - begin);
+    e.decided.resize(end - begin);
     parallel_for(0, static_cast<int>(end - begin), 512, [&](int first, int last) {
       for (int i = first; i < last; ++i) {
         const NodeDecision dec = decide(d, e.cells[static_cast<std::size_t>(i)], true, reader);
-        e.decided_bricks[static_cast<std::size_t>(i)] = dec.brick;
-        e.decided_masks[static_cast<std::size_t>(i)] = dec.exists | (static_cast<std::uint32_t>(dec.leaf_mask) << 8) |
-                                                        (dec.subdivided ? 1u << 16 : 0u) | (dec.needs_brick ? 1u << 17 : 0u);
+        e.decided[static_cast<std::size_t>(i)] = {dec.brick, dec.exists, dec.leaf_mask, dec.subdivided, dec.needs_brick};
       }
     });
   }
@@ -267,12 +264,12 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     }
     NodeDecision dec;
     if (decided) {
-      const std::uint32_t m = e.decided_masks[j - begin];
-      dec.exists = static_cast<std::uint8_t>(m & 0xffu);
-      dec.leaf_mask = static_cast<std::uint8_t>((m >> 8) & 0xffu);
-      dec.subdivided = (m >> 16) & 1u;
-      dec.needs_brick = (m >> 17) & 1u;
-      dec.brick = e.decided_bricks[j - begin];
+      const OctreeEmission::BrickDecision& b = e.decided[j - begin];
+      dec.exists = b.exists;
+      dec.leaf_mask = b.leaf_mask;
+      dec.subdivided = b.subdivided;
+      dec.needs_brick = b.needs_brick;
+      dec.brick = b.brick;
     } else {
       dec = decide(d, cell, brick_level, reader);
     }

@@ -10,9 +10,8 @@
 namespace rubble::render {
 namespace {
 
-// (Re)creates `buffer` with at least `bytes` (never 0: an empty SSBO cannot be bound), and
-// `texture`, the buffer texture the ray caster reads it through (RG32UI: one node or one
-// brick per texel). Texel fetches, unlike SSBO loads, are gathered for a whole SIMD group
+// (Re)creates `buffer` with at least `bytes`, and `texture`, the buffer texture the ray
+// caster reads it through (RG32UI: one node or one brick per texel). Texel fetches, unlike SSBO loads, are gathered for a whole SIMD group
 // on software renderers (llvmpipe reads an SSBO lane by lane) and go through the texture
 // cache on hardware.
 void ensure_capacity(GlBuffer& buffer, GlTexture& texture, std::size_t& capacity, std::size_t bytes) {
@@ -26,11 +25,9 @@ void ensure_capacity(GlBuffer& buffer, GlTexture& texture, std::size_t& capacity
   RUBBLE_ASSERT(bytes <= max_bytes, "GpuOctree: the octree has more nodes or bricks than a buffer texture holds "
                                     "(GL_MAX_TEXTURE_BUFFER_SIZE)");
   const std::size_t allocate = std::min(bytes + bytes / 2 + 4096, max_bytes);
-  GLuint name = 0;
-  glCreateBuffers(1, &name);
-  glNamedBufferStorage(name, static_cast<GLsizeiptr>(allocate), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  buffer.reset(name);
+  buffer = create_storage_buffer(allocate);
   capacity = allocate;
+  GLuint name = 0;
   glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
   glTextureBuffer(name, GL_RG32UI, buffer.get());
   texture.reset(name);

@@ -27,13 +27,6 @@ struct LevelInfoStd140 {
 };
 constexpr int kMaxLevels = 16;
 
-void make_buffer(GlBuffer& buffer, std::size_t bytes) {
-  GLuint name = 0;
-  glCreateBuffers(1, &name);
-  glNamedBufferStorage(name, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  buffer.reset(name);
-}
-
 // Texture fetches too: the ray caster reads the tree's buffers as buffer textures.
 void barrier() {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT |
@@ -55,8 +48,8 @@ Result<GpuOctreeBuilder> GpuOctreeBuilder::create() {
   RUBBLE_TRY(b.pyramid_, ShaderProgram::build_compute("octree_pyramid.comp", {"VOLUME_KIND 0"}));
   RUBBLE_TRY(b.scan_blocks_, ShaderProgram::build_compute("octree_scan.comp", {"SCAN_BLOCKS"}));
   RUBBLE_TRY(b.scan_add_, ShaderProgram::build_compute("octree_scan.comp", {"SCAN_ADD"}));
-  make_buffer(b.levels_ubo_, sizeof(LevelInfoStd140) * kMaxLevels);
-  make_buffer(b.header_, 4 * sizeof(std::uint32_t));
+  b.levels_ubo_ = create_storage_buffer(sizeof(LevelInfoStd140) * kMaxLevels);
+  b.header_ = create_storage_buffer(4 * sizeof(std::uint32_t));
   return b;
 }
 
@@ -108,17 +101,17 @@ void GpuOctreeBuilder::allocate(glm::ivec3 dims, int max_level, int depth) {
   brick_bound_ = bricks ? static_cast<std::size_t>(bg.x) * bg.y * bg.z : 0;
   glNamedBufferSubData(levels_ubo_.get(), 0, static_cast<GLsizeiptr>(sizeof(LevelInfoStd140) * info.size()), info.data());
   if (same) return;
-  make_buffer(pyramid_buffer_, total * 4 * sizeof(std::uint32_t));
-  make_buffer(base_bits_, static_cast<std::size_t>(bg.x) * bg.y * bg.z * 2 * sizeof(std::uint32_t));
-  make_buffer(cells_[0], max_level_nodes_ * sizeof(std::uint32_t));
-  make_buffer(cells_[1], max_level_nodes_ * sizeof(std::uint32_t));
+  pyramid_buffer_ = create_storage_buffer(total * 4 * sizeof(std::uint32_t));
+  base_bits_ = create_storage_buffer(static_cast<std::size_t>(bg.x) * bg.y * bg.z * 2 * sizeof(std::uint32_t));
+  cells_[0] = create_storage_buffer(max_level_nodes_ * sizeof(std::uint32_t));
+  cells_[1] = create_storage_buffer(max_level_nodes_ * sizeof(std::uint32_t));
   // The counts (N + 1) and the block totals of each recursion of the scan, each aligned.
   std::size_t scan_entries = 0;
   for (std::size_t n = max_level_nodes_ + 1; ; n = (n + kScanBlock - 1) / kScanBlock) {
     scan_entries += (n + 63) / 64 * 64;
     if (n <= 1) break;
   }
-  make_buffer(scan_buffer_, (scan_entries + 64) * sizeof(std::uint32_t));
+  scan_buffer_ = create_storage_buffer((scan_entries + 64) * sizeof(std::uint32_t));
 }
 
 void GpuOctreeBuilder::bind_common(const GpuVolume& volume) {
@@ -210,7 +203,7 @@ Result<GpuBuildInfo> GpuOctreeBuilder::build(const GpuVolume& volume, const octr
   const auto table = alpha.table();
   std::vector<std::uint32_t> entries(table.begin(), table.end());
   if (!alpha_table_ || alpha_entries_ != entries.size()) {
-    make_buffer(alpha_table_, entries.size() * sizeof(std::uint32_t));
+    alpha_table_ = create_storage_buffer(entries.size() * sizeof(std::uint32_t));
     alpha_entries_ = entries.size();
   }
   glNamedBufferSubData(alpha_table_.get(), 0, static_cast<GLsizeiptr>(entries.size() * sizeof(std::uint32_t)), entries.data());

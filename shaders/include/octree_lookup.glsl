@@ -19,6 +19,7 @@ layout(binding = 2) uniform usamplerBuffer u_oct_nodes;
 layout(binding = 3) uniform usamplerBuffer u_oct_bricks;  // (low, high) words
 
 uvec2 oct_node(uint i) { return texelFetch(u_oct_nodes, int(i)).xy; }
+uvec2 oct_brick(uint i) { return texelFetch(u_oct_bricks, int(i)).xy; }
 
 uniform int u_oct_max_level;        // L: the cube has side 1 << L
 uniform int u_oct_depth;            // the tree's depth: nodes there are leaves
@@ -118,7 +119,7 @@ bool octree_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
     // whole (leaves, or at the draw level) expanded, the voxels of the others from its brick.
     uint child_mask = n.y & 0xffu;
     uint whole = level + 1 >= limit ? child_mask : (n.y >> 8) & 0xffu;
-    uvec2 b = (child_mask & ~whole) != 0u ? texelFetch(u_oct_bricks, int(n.x)).xy : uvec2(0u);
+    uvec2 b = (child_mask & ~whole) != 0u ? oct_brick(n.x) : uvec2(0u);
     w.brick = b | uvec2(expand_octants(whole & 15u), expand_octants(whole >> 4));
     w.brick_min = (v >> 2) << 2;
     return brick_cell(w, v, size_log2);

@@ -46,12 +46,15 @@ struct OctreeEmission {
   std::vector<std::uint32_t> old_index, next_old_index;
   std::vector<std::uint8_t> old_leaf, next_old_leaf;
   // When set (build_octree's full builds), a brick level processed whole (no previous octree)
-  // is decided in parallel over the pool first, into these (per node: the brick word, and its
-  // child mask | leaf mask << 8 | subdivided << 16 | needs a brick << 17); the nodes and
+  // is decided in parallel over the pool first, into `decided` (one per node); the nodes and
   // bricks are then written in order on the calling thread.
   bool parallel = false;
-  std::vector<std::uint64_t> decided_bricks;
-  std::vector<std::uint32_t> decided_masks;
+  struct BrickDecision {  // OctreeBuilder::NodeDecision without the sums (unused at the brick level)
+    std::uint64_t brick = 0;
+    std::uint8_t exists = 0, leaf_mask = 0;
+    bool subdivided = false, needs_brick = false;
+  };
+  std::vector<BrickDecision> decided;
 };
 
 class TreeEditor;

@@ -3,6 +3,7 @@
 // that classes holding GL objects get their moves and destructor from the compiler instead of
 // a hand-kept list of fields. No GL headers here (the public headers keep GL out).
 
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 
@@ -39,5 +40,9 @@ class GlHandle {
 
 using GlBuffer = GlHandle<&delete_gl_buffer>;
 using GlTexture = GlHandle<&delete_gl_texture>;
+
+// A new immutable buffer of at least `bytes` (never 0: an empty buffer cannot be bound),
+// contents undefined, updated with glNamedBufferSubData (GL_DYNAMIC_STORAGE_BIT).
+GlBuffer create_storage_buffer(std::size_t bytes);
 
 }  // namespace rubble::render
