@@ -205,7 +205,10 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
   for (int k = 0; k < (solid ? 3 : 2); ++k) {
     s.traversal = k == 1 ? render::Traversal::BruteForce : render::Traversal::Octree;
     s.surface_boxes = k == 2;
-    if (auto ok = caster.render(target, camera_at(0), objects, s); !ok) return ok.error();
+    for (bool count : {false, true}) {
+      s.count_steps = count;
+      if (auto ok = caster.render(target, camera_at(0), objects, s); !ok) return ok.error();
+    }
   }
   for (int f = 0; f < o.frames; ++f) {
     const render::Camera camera = camera_at(f);
@@ -213,11 +216,16 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
     for (int k = 0; k < (solid ? 3 : 2); ++k) {
       s.traversal = k == 1 ? render::Traversal::BruteForce : render::Traversal::Octree;
       s.surface_boxes = k == 2;
+      // Timed as the game draws (no step counter); the steps come from a second, untimed draw
+      // of the same frame that counts them.
+      s.count_steps = false;
       timer.begin();
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const double ms = timer.end_ms();
       (k == 0 ? t_oct : k == 1 ? t_brute : t_surface).push_back(ms);
       images[k] = target.read_color();
+      s.count_steps = true;
+      if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const render::StepStats st = target.step_stats(static_cast<std::uint32_t>(s.max_steps));
       (k == 0 ? st_oct : k == 1 ? st_brute : st_surface).push_back(st.mean);
       // The whole draw over all its steps: fixed costs (clear, fence, shading the hit) included.

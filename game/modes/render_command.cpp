@@ -156,6 +156,9 @@ int run_render(const RenderOptions& o) {
     const double ms = timer.end_ms();
     timing = str(ms, " ms (", render::timing_method_name(timer.method()), ", ", context.value()->renderer(), ")");
     image = target.read_color();
+    // Timed as the game draws; the steps per ray come from a second draw that counts them.
+    settings.count_steps = true;
+    if (auto ok = caster->render(target, camera, {&object, 1}, settings); !ok) return fail(ok.error().message);
     steps = target.step_stats(static_cast<std::uint32_t>(settings.max_steps));
   }
   if (auto ok = write_png_file(o.out, image); !ok) return fail(ok.error().message);

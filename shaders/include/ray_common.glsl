@@ -1,5 +1,5 @@
 // Shared by every ray-casting fragment shader: the ray in object (voxel) space, the box test,
-// depth, lighting and the per-pixel step counter.
+// depth, lighting and the per-pixel step counter (COUNT_STEPS).
 
 uniform mat4 u_model;          // voxel coordinates -> world
 uniform mat4 u_inv_model;
@@ -67,6 +67,10 @@ vec3 shade(vec3 albedo, vec3 n_obj, bool two_sided) {
   return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
 }
 
+// Only in the COUNT_STEPS variant (RenderSettings::count_steps): it costs an image atomic per
+// fragment.
 void record_steps(int steps) {
+#ifdef COUNT_STEPS
   if (steps > 0) imageAtomicAdd(u_step_image, ivec2(gl_FragCoord.xy), uint(steps));
+#endif
 }

@@ -129,7 +129,7 @@ TEST(Agreement, SurfaceBoxesMatchProxyBoxesAndBruteForce) {
                 distance, vs_proxy, vs_brute, boxes.steps.mean, proxy.steps.mean);
   }
   const auto names = caster().program_names();
-  EXPECT_NE(std::find(names.begin(), names.end(), "solid/octree+boxes"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "solid/octree+boxes+steps"), names.end());
 }
 
 // While only coarse levels are published, each node is drawn as a block: every pixel the full
@@ -198,6 +198,43 @@ TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
   const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
   for (const ModeSteps& steps : expect_scalar_agreement(vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f, "blob"))
     EXPECT_LT(steps.octree, steps.brute) << "the octree should skip empty space";
+}
+
+// Steps are counted only when asked (RenderSettings::count_steps): the variant that counts
+// none draws the same picture, in every mode and traversal, and leaves the step image empty.
+TEST(Agreement, StepsAreCountedOnlyWhenAsked) {
+  gl();
+  const auto ball = make_sphere(24, 10.0f);
+  const auto vol = render::GpuVolume::from_material(ball);
+  const render::GpuOctree tree(solid_octree(ball));
+  const auto field = shell_field(32);
+  const auto tf = voxel::TransferFunction::ramp();
+  const voxel::ScalarVolume scalar = field;
+  const auto scalar_vol = render::GpuVolume::from_scalar(scalar, tf);
+  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
+  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, 0.5f));
+  for (RenderMode mode : {RenderMode::Solid, RenderMode::Volume, RenderMode::Isosurface}) {
+    for (Traversal t : {Traversal::BruteForce, Traversal::Octree}) {
+      const bool solid = mode == RenderMode::Solid;
+      const render::GpuVolume& v = solid ? vol : scalar_vol;
+      const render::GpuOctree* o = solid ? &tree : mode == RenderMode::Volume ? &alpha_tree : &iso_tree;
+      const glm::ivec3 dims = solid ? ball.indices.dims() : field.dims();
+      const render::RenderObject object{&v, o, render::object_model(dims, glm::vec3(1), {20.0f, 30.0f, 0.0f})};
+      const auto camera = orbit_camera(dims, 35.0f, 20.0f);
+      RenderSettings s = settings(mode, t);
+      render::RenderTarget target(kWidth, kHeight);
+      s.count_steps = true;
+      ASSERT_TRUE(caster().render(target, camera, {&object, 1}, s).ok());
+      const render::Image counted = target.read_color();
+      const render::StepStats steps = target.step_stats(static_cast<std::uint32_t>(s.max_steps));
+      s.count_steps = false;
+      ASSERT_TRUE(caster().render(target, camera, {&object, 1}, s).ok());
+      const std::string what = std::string(render::render_mode_name(mode)) + "/" + render::traversal_name(t);
+      EXPECT_GT(steps.rays, 1000u) << what << ": the counting variant counts";
+      EXPECT_EQ(target.step_stats(static_cast<std::uint32_t>(s.max_steps)).rays, 0u) << what << ": counted no steps";
+      EXPECT_EQ(render::compare_images(counted, target.read_color()).rmse, 0.0) << what;
+    }
+  }
 }
 
 }  // namespace

@@ -78,7 +78,9 @@ GpuRender render_gpu(const render::GpuVolume& volume, const render::GpuOctree* t
   render::RenderTarget target(width, height);
   std::vector<render::RenderObject> objects;
   for (const glm::mat4& m : models) objects.push_back({&volume, tree, m});
-  auto ok = caster().render(target, camera, objects, settings);
+  render::RenderSettings counted = settings;  // the tests read every render's steps
+  counted.count_steps = true;
+  auto ok = caster().render(target, camera, objects, counted);
   EXPECT_TRUE(ok.ok()) << (ok ? "" : ok.error().message);
   return {target.read_color(), target.step_stats(static_cast<std::uint32_t>(settings.max_steps))};
 }

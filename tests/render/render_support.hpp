@@ -41,7 +41,8 @@ voxel::MaterialVolume make_sphere(int n, float r);
 // The full-depth octree of a material volume (solid alpha).
 octree::Octree solid_octree(const voxel::MaterialVolume& m);
 
-// Renders objects (all of the same volume and octree, at the given model matrices) on the GPU.
+// Renders objects (all of the same volume and octree, at the given model matrices) on the GPU,
+// counting steps (RenderSettings::count_steps).
 struct GpuRender {
   render::Image image;
   render::StepStats steps;

@@ -48,6 +48,10 @@ struct RenderSettings {
   // llvmpipe it measured slower than the proxy box (docs/render.md, "Rays that start at the
   // surface"); bench render draws both.
   bool surface_boxes = false;
+  // Adds each pixel's traversal steps into the target's step image (RenderTarget::step_stats),
+  // for benchmarks and tests. Off in play: an image atomic per fragment was about a fifth of
+  // the courtyard's frame on llvmpipe (docs/render.md, "The fixed part of a ray").
+  bool count_steps = false;
 };
 
 // One object: its volume, its octree (needed for Traversal::Octree) and its placement.
@@ -80,18 +84,18 @@ class RayCaster {
   Result<void> render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
                       const RenderSettings& settings);
   // Builds the variant now (so that a benchmark does not time the compile).
-  Result<void> prepare(RenderMode mode, Traversal traversal);
-  // The variants built so far, as "solid/octree", "iso/bruteforce", ...: only what was drawn
+  Result<void> prepare(RenderMode mode, Traversal traversal, bool count_steps = false);
+  // The variants built so far, as "solid/octree", "iso/bruteforce+steps", ...: only what was drawn
   // or prepared is ever compiled.
   std::vector<std::string> program_names() const;
 
  private:
   RayCaster() = default;
-  Result<ShaderProgram*> program(RenderMode mode, Traversal traversal, bool surface_boxes = false);
+  Result<ShaderProgram*> program(RenderMode mode, Traversal traversal, bool surface_boxes, bool count_steps);
   std::uint32_t vao_ = 0;
   std::uint32_t box_buffer_ = 0;         // this frame's surface boxes, object after object
   std::size_t box_buffer_bytes_ = 0;
-  std::map<std::pair<int, int>, ShaderProgram> programs_;  // (mode, traversal * 2 + boxes)
+  std::map<std::pair<int, int>, ShaderProgram> programs_;  // (mode, traversal * 4 + boxes * 2 + steps)
 };
 
 }  // namespace rubble::render
