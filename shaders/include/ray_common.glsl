@@ -28,27 +28,21 @@ Ray object_ray() {
   return Ray(o, normalize(v_obj - o));
 }
 
-// Slab test against [bmin, bmax]. Axis-parallel rays (d[i] == 0) are tested by position, so no
-// 0 * inf NaN can arise. t_enter < 0 when the origin is inside.
+// Slab test against [bmin, bmax], all three axes at once (no per-axis branch). An axis-parallel
+// component (d[i] == 0) is tested by position, so no 0 * inf NaN can arise. t_enter < 0 when
+// the origin is inside; the entry axis is the lowest of those that give t_enter.
 bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_exit, out int enter_axis) {
-  t_enter = -kBig;
-  t_exit = kBig;
-  enter_axis = 0;
-  for (int i = 0; i < 3; ++i) {
-    if (r.d[i] == 0.0) {
-      if (r.o[i] < bmin[i] || r.o[i] > bmax[i]) return false;
-      continue;
-    }
-    float ta = (bmin[i] - r.o[i]) / r.d[i];
-    float tb = (bmax[i] - r.o[i]) / r.d[i];
-    float tn = min(ta, tb);
-    if (tn > t_enter) {
-      t_enter = tn;
-      enter_axis = i;
-    }
-    t_exit = min(t_exit, max(ta, tb));
-  }
-  return t_exit >= max(t_enter, 0.0);
+  bvec3 parallel = equal(r.d, vec3(0.0));
+  vec3 inv = 1.0 / mix(r.d, vec3(1.0), parallel);
+  vec3 ta = (bmin - r.o) * inv;
+  vec3 tb = (bmax - r.o) * inv;
+  vec3 tn = mix(min(ta, tb), vec3(-kBig), parallel);
+  vec3 tf = mix(max(ta, tb), vec3(kBig), parallel);
+  bvec3 off_slab = bvec3(uvec3(lessThan(r.o, bmin)) | uvec3(greaterThan(r.o, bmax)));
+  t_enter = max(max(tn.x, tn.y), tn.z);
+  t_exit = min(min(tf.x, tf.y), tf.z);
+  enter_axis = tn.x == t_enter ? 0 : (tn.y == t_enter ? 1 : 2);
+  return !any(bvec3(uvec3(parallel) & uvec3(off_slab))) && t_exit >= max(t_enter, 0.0);
 }
 
 // Window depth of a point; 0 for a point at or behind the eye (camera inside a filled cell),
