@@ -1,7 +1,8 @@
 #pragma once
 // RenderTarget: an offscreen framebuffer the casters draw into: RGBA8 colour and 24-bit depth,
-// plus an R32UI image where the casters add the traversal steps of each pixel's rays (an image,
-// not an attachment, so rays that miss and discard are still counted).
+// plus an R32UI image where the casters add the traversal steps of each pixel's rays when asked
+// (RenderSettings::count_steps; an image, not an attachment, so rays that miss and discard are
+// still counted).
 
 #include <cstdint>
 #include <vector>
