@@ -89,8 +89,7 @@ OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool b
       const BrickBits kept = brick_bits(cell);  // no voxel is read again
       detail.voxel_bits = kept.voxels;
       detail.uniform = kept.uniform;
-      for (int i = 0; i < 8; ++i)
-        if (detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)]) exists |= bit8(i);
+      exists = sub_cells_any(kept.voxels);
     } else if (subdivided && !bricked()) {
       for (int i = 0; i < 8; ++i) {
         const glm::ivec3 c = cell * 2 + octant_offset(i);
@@ -117,17 +116,12 @@ OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool b
   r.subdivided = subdivided;
   r.exists = exists;
   if (subdivided && brick_level) {
-    std::uint64_t bits = 0;
-    for (int i = 0; i < 8; ++i) {
-      if (!(exists & bit8(i))) continue;
-      const bool child_subdivided = depth_ >= max_level_ && !(detail.uniform & bit8(i));
-      if (child_subdivided)
-        bits |= detail.voxel_bits & kSubCellMask[static_cast<std::size_t>(i)];
-      else
-        r.leaf_mask = static_cast<std::uint8_t>(r.leaf_mask | bit8(i));
-    }
-    r.needs_brick = r.leaf_mask != exists;
-    r.brick = bits;
+    // An existing sub-cell is subdivided (its voxels go to the brick word) unless it is
+    // uniform or the tree stops above the voxels.
+    const std::uint8_t subdivided_cells = depth_ >= max_level_ ? static_cast<std::uint8_t>(exists & ~detail.uniform) : 0;
+    r.leaf_mask = static_cast<std::uint8_t>(exists & ~subdivided_cells);
+    r.needs_brick = subdivided_cells != 0;
+    r.brick = detail.voxel_bits & sub_cells_mask(subdivided_cells);
   }
   return r;
 }
@@ -210,11 +204,16 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   // The brick level's decisions (most of the nodes, each reading its brick's kept bits at a
   // place the breadth-first order does not predict) in parallel, when the level goes whole.
   constexpr std::uint32_t kParallelNodes = 2048;
+  constexpr std::uint32_t kPrefetchAhead = 8;
   const bool decided = e.parallel && brick_level && !prev && e.cursor == 0 && stop == end && end - begin >= kParallelNodes;
   if (decided) {
     e.decided.resize(end - begin);
     parallel_for(0, static_cast<int>(end - begin), 512, [&](int first, int last) {
       for (int i = first; i < last; ++i) {
+        // The kept summaries of a brick level node are cache misses (bricks at places the row
+        // order of the voxel pass did not leave in cache): ask for them some nodes ahead.
+        if (rule_ == SubdivisionRule::Exact && i + static_cast<int>(kPrefetchAhead) < last)
+          prefetch_brick(e.cells[static_cast<std::size_t>(i) + kPrefetchAhead]);
         const NodeDecision dec = decide(d, e.cells[static_cast<std::size_t>(i)], true, reader);
         e.decided[static_cast<std::size_t>(i)] = {dec.brick, dec.exists, dec.leaf_mask, dec.subdivided, dec.needs_brick};
       }

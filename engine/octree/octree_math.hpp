@@ -45,4 +45,46 @@ constexpr std::array<std::uint64_t, 8> make_sub_cell_masks() {
 }
 inline constexpr std::array<std::uint64_t, 8> kSubCellMask = make_sub_cell_masks();
 
+// Bit i set iff voxel word `bits` has a bit in sub-cell i (bits & kSubCellMask[i]): ORs each
+// 2^3 sub-cell into its lowest voxel (bit 2sx + 8sy + 32sz), then packs those 8 bits. The
+// same as the loop over kSubCellMask, without its 8 data-dependent branches.
+constexpr std::uint8_t sub_cells_any(std::uint64_t bits) {
+  std::uint64_t t = bits | (bits >> 1);  // x pairs
+  t |= t >> 4;                           // y pairs
+  t |= t >> 16;                          // z pairs
+  t &= 0x0000050500000505ull;            // bits 0, 2, 8, 10, 32, 34, 40, 42
+  t = (t | (t >> 1)) & 0x0000030300000303ull;
+  t = (t | (t >> 6)) & 0x0000000f0000000full;
+  return static_cast<std::uint8_t>((t | (t >> 28)) & 0xffu);
+}
+
+// The voxel mask of the sub-cells in `cells` (bit i: sub-cell i): the OR of their
+// kSubCellMask, without a loop.
+constexpr std::uint64_t sub_cells_mask(std::uint8_t cells) {
+  const std::uint64_t c = cells;
+  std::uint64_t t = (c & 0x03u) | ((c & 0x0cu) << 6) | ((c & 0x30u) << 28) | ((c & 0xc0u) << 34);  // bits 0,1,8,9,32,33,40,41
+  t = (t & 0x0000010100000101ull) | ((t & 0x0000020200000202ull) << 1);  // bits 0,2,8,10,32,34,40,42
+  t |= t << 1;
+  t |= t << 4;
+  return t | (t << 16);
+}
+
+// Both checked against kSubCellMask at compile time: every voxel bit alone (sub_cells_any is
+// made of shifts, ORs and ANDs with constants, so it distributes over OR: single bits cover
+// every word) and every set of sub-cells.
+constexpr bool sub_cell_helpers_agree() {
+  for (int v = 0; v < 64; ++v) {
+    const int sub = ((v >> 1) & 1) | (((v >> 3) & 1) << 1) | (((v >> 5) & 1) << 2);
+    if (sub_cells_any(std::uint64_t{1} << v) != (1u << sub)) return false;
+  }
+  for (unsigned c = 0; c < 256; ++c) {
+    std::uint64_t m = 0;
+    for (int i = 0; i < 8; ++i)
+      if (c & (1u << i)) m |= kSubCellMask[static_cast<std::size_t>(i)];
+    if (sub_cells_mask(static_cast<std::uint8_t>(c)) != m) return false;
+  }
+  return true;
+}
+static_assert(sub_cell_helpers_agree(), "sub_cells_any / sub_cells_mask disagree with kSubCellMask");
+
 }  // namespace rubble::octree::detail

@@ -133,6 +133,8 @@ class OctreeBuilder {
     std::uint8_t uniform = 0;
   };
   BrickBits brick_bits(glm::ivec3 brick) const;
+  // A hint: brick_bits and cell_range of this brick will be read soon (exact rule only).
+  void prefetch_brick(glm::ivec3 brick) const;
 
  private:
   friend class TreeEditor;  // edit.cpp's walk
@@ -219,6 +221,13 @@ inline std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
 inline OctreeBuilder::BrickBits OctreeBuilder::brick_bits(glm::ivec3 brick) const {
   const std::size_t i = brick_index(brick.x, brick.y, brick.z);
   return {brick_bits_[i], brick_uniform_[i]};
+}
+
+inline void OctreeBuilder::prefetch_brick(glm::ivec3 brick) const {
+  const std::size_t i = brick_index(brick.x, brick.y, brick.z);
+  __builtin_prefetch(brick_bits_.data() + i);
+  __builtin_prefetch(brick_uniform_.data() + i);
+  __builtin_prefetch(brick_ranges_.data() + i);
 }
 
 inline std::uint16_t OctreeBuilder::cell_range(int k, glm::ivec3 cell) const {
