@@ -46,6 +46,32 @@ BrickDetail brick_detail(const AlphaReader& reader, glm::ivec3 brick, float thre
 
 
 
+// Writes a brick level decided in parallel (nodes [begin, begin + decided.size()), no previous
+// tree) in order: the same nodes, bricks and parent leaf bits as emit_step's general loop,
+// without its per-node tests for a previous tree, the root and the level's kind.
+void write_decided_bricks(Octree& out, std::uint32_t begin, const std::vector<OctreeEmission::BrickDecision>& decided,
+                          const std::vector<std::uint32_t>& parents, const std::vector<std::uint8_t>& octants) {
+  Node* nodes = out.nodes.data() + begin;
+  for (std::size_t i = 0; i < decided.size(); ++i) {
+    const OctreeEmission::BrickDecision& b = decided[i];
+    Node& node = nodes[i];
+    node.first_child = kNoBrick;
+    if (!b.subdivided) {
+      node.child_mask = 0;
+      node.leaf_mask = 0;
+      Node& parent = out.nodes[parents[i]];
+      parent.leaf_mask = static_cast<std::uint8_t>(parent.leaf_mask | bit8(octants[i]));
+      continue;
+    }
+    node.child_mask = b.exists;
+    node.leaf_mask = b.leaf_mask;
+    if (b.needs_brick) {
+      node.first_child = static_cast<std::uint32_t>(out.bricks.size());
+      out.bricks.push_back(b.brick);
+    }
+  }
+}
+
 }  // namespace
 
 void OctreeBuilder::child_summaries(int k, glm::ivec3 parent, std::array<std::uint64_t, 8>& sums,
@@ -218,6 +244,11 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         e.decided[static_cast<std::size_t>(i)] = {dec.brick, dec.exists, dec.leaf_mask, dec.subdivided, dec.needs_brick};
       }
     });
+    // The brick level is the last: the tree is complete once it is written.
+    write_decided_bricks(out, begin, e.decided, e.parents, e.octants);
+    e.cursor = 0;
+    out.complete = true;
+    return EmitStep::Complete;
   }
   for (std::uint32_t j = begin + e.cursor; j < stop; ++j) {
     const glm::ivec3 cell = e.cells[j - begin];
@@ -261,17 +292,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         continue;
       }
     }
-    NodeDecision dec;
-    if (decided) {
-      const OctreeEmission::BrickDecision& b = e.decided[j - begin];
-      dec.exists = b.exists;
-      dec.leaf_mask = b.leaf_mask;
-      dec.subdivided = b.subdivided;
-      dec.needs_brick = b.needs_brick;
-      dec.brick = b.brick;
-    } else {
-      dec = decide(d, cell, brick_level, reader);
-    }
+    const NodeDecision dec = decide(d, cell, brick_level, reader);
     Node& node = out.nodes[j];
     node.child_mask = 0;
     node.leaf_mask = 0;
