@@ -123,15 +123,14 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
 // uniformity from equal neighbours along x (bytes i, i ^ 1), y (dwords, i ^ 4) and z (slices).
 // `v` holds the 4 slices in registers (built there by row_summaries: loading 16 bytes just
 // stored as 4 words would stall on store forwarding).
-void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out) {
+// `known_range` >= 0: the brick's alpha range, already known exactly (no reduction needed).
+void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out, int known_range = -1) {
   const __m128i zero = _mm_setzero_si128();
   __m128i sad = _mm_add_epi64(_mm_add_epi64(_mm_sad_epu8(v[0], zero), _mm_sad_epu8(v[1], zero)),
                               _mm_add_epi64(_mm_sad_epu8(v[2], zero), _mm_sad_epu8(v[3], zero)));
   sad = _mm_add_epi64(sad, _mm_srli_si128(sad, 8));
   out.sums[b] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(sad));
-  if (out.ranges) {
-    out.ranges[b] = min_max_of(v, v);
-  }
+  if (out.ranges) out.ranges[b] = known_range >= 0 ? static_cast<std::uint16_t>(known_range) : min_max_of(v, v);
   if (!out.voxel_bits) return;
   std::uint64_t bits = 0;
   if (out.exists_from <= 255) {
@@ -302,7 +301,11 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
           v[z] = _mm_or_si128(_mm_and_si128(is0, alpha0), _mm_andnot_si128(is0, alpha1));
         }
       }
-      summarise_slices(v, static_cast<std::size_t>(b), out);
+      // Alphas computed from the values have the range alpha_range gave: the values' min and
+      // max are voxels of this brick, and the table maps [vlo, vhi] onto exactly the alphas
+      // those and the values between them can take here (all of them under identity; lut[0]
+      // iff vlo is 0 and lut[1] iff vhi is not, under two values).
+      summarise_slices(v, static_cast<std::size_t>(b), out, from_values ? static_cast<int>(range) : -1);
       continue;
 #endif
       // 16 rows of 4: row r = y + 4z is a[4r .. 4r + 3].
