@@ -220,6 +220,13 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   for (int z = z0; z < z1; ++z)
     for (int y = y0; y < y1; ++y) rows[static_cast<std::size_t>(nrows++)] = volume.data().data() + volume.index(x0, y, z);
   const int nb = bx1 - bx0;
+  constexpr int kAheadY = 4;  // one brick row; 8 measured no different
+  // The next brick row's rows (y + 4), which the pass reads after this one: asked for now so
+  // that they arrive while this row is summarised.
+  if (y1 + kAheadY <= d.y)
+    for (int r = 0; r < nrows; ++r)
+      for (int x = 0; x < w * static_cast<int>(sizeof(T)); x += 64)
+        __builtin_prefetch(reinterpret_cast<const char*>(rows[static_cast<std::size_t>(r)] + kAheadY * d.x) + x);
   std::array<T, kMaxBricks> blo, bhi;
   // Full rows of 8-bit data, 16 bricks at a time (each brick row read once, in registers):
   // bricks [0, fused) come with the alpha range of their group of 16, which decides a group
