@@ -9,6 +9,10 @@
 #include "rubble/core/parallel.hpp"
 #include "rubble/core/profile.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rubble::octree {
 
 using namespace detail;
@@ -81,6 +85,40 @@ void OctreeBuilder::compute_brick_rows(const AlphaReader& reader, int first, int
   }
 }
 
+#if defined(__SSE2__)
+namespace {
+
+// 4 cells of the level above the bricks from their 4 x 8 bricks: the sums and alpha ranges
+// of children [cx, cx + 8) of each of the 4 child rows, all inside the grid. The same values as
+// reduce_level's loop: a sum of 8 brick sums, the min of their mins and the max of their maxes.
+void reduce_from_bricks4(const std::uint16_t* sums16, const std::uint16_t* ranges16, const std::array<std::size_t, 4>& row,
+                         std::size_t cx, std::uint64_t* sums_out, std::uint16_t* ranges_out) {
+  const __m128i ones = _mm_set1_epi16(1);
+  __m128i s = _mm_setzero_si128(), mn = _mm_set1_epi8(-1), mx = _mm_setzero_si128();
+  for (const std::size_t r : row) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sums16 + r + cx));
+    s = _mm_add_epi32(s, _mm_madd_epi16(v, ones));  // pairs; a brick's sum <= 64 * 255 fits int16
+    const __m128i g = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ranges16 + r + cx));
+    mn = _mm_min_epu8(mn, g);
+    mx = _mm_max_epu8(mx, g);
+  }
+  const __m128i zero = _mm_setzero_si128();
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(sums_out), _mm_unpacklo_epi32(s, zero));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(sums_out + 2), _mm_unpackhi_epi32(s, zero));
+  // Dword c holds cell c's two children: min over its bytes 0 and 2, max over bytes 1 and 3.
+  mn = _mm_min_epu8(mn, _mm_srli_epi32(mn, 16));
+  mx = _mm_max_epu8(mx, _mm_srli_epi32(mx, 16));
+  __m128i rg = _mm_or_si128(_mm_and_si128(mn, _mm_set1_epi32(0xff)), _mm_and_si128(mx, _mm_set1_epi32(0xff00)));
+  // The low words of the 4 dwords into the low 8 bytes.
+  rg = _mm_shufflelo_epi16(rg, _MM_SHUFFLE(3, 1, 2, 0));
+  rg = _mm_shufflehi_epi16(rg, _MM_SHUFFLE(3, 1, 2, 0));
+  rg = _mm_shuffle_epi32(rg, _MM_SHUFFLE(3, 1, 2, 0));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(ranges_out), rg);
+}
+
+}  // namespace
+#endif
+
 void OctreeBuilder::reduce_level(int k) {
   reduce_level(k, glm::ivec3(0), level_counts_[static_cast<std::size_t>(k)]);
 }
@@ -108,7 +146,17 @@ void OctreeBuilder::reduce_level(int k, glm::ivec3 lo, glm::ivec3 hi) {
       }
       const bool rows_padded = nrows < 4;
       const std::size_t ni0 = cell_index(k, {0, y, z});
-      for (int x = lo.x; x < hi.x; ++x) {
+      int x = lo.x;
+#if defined(__SSE2__)
+      // From the bricks with all 4 rows and both children of each cell inside: 4 cells at a
+      // time (SSE2, reduce_from_bricks4), the rest below.
+      if (from_bricks && ranges && !rows_padded)
+        for (; x + 4 <= hi.x && 2 * x + 8 <= child_n.x; x += 4) {
+          const std::size_t ni = ni0 + static_cast<std::size_t>(x);
+          reduce_from_bricks4(child16, child_ranges, row, static_cast<std::size_t>(2 * x), sums.data() + ni, ranges_out + ni);
+        }
+#endif
+      for (; x < hi.x; ++x) {
         const int cx = 2 * x;
         const bool pair = cx + 1 < child_n.x;  // else the odd child is padding
         std::uint64_t s = 0;

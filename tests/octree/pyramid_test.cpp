@@ -1,0 +1,72 @@
+// The pyramid (OctreeBuilder's sums and alpha ranges per cell, levels 0..L-2) held to a
+// per-voxel reference on every cell, on shapes where reduce_level's 4-cells-at-a-time path
+// (SSE2, from the bricks) runs beside its per-cell loop: cells whose 8 x children are inside
+// the grid, cells at the x edge with one child, rows of cells at the y and z edges.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "octree_test_volumes.hpp"
+#include "rubble/octree/alpha_reader.hpp"
+#include "rubble/octree/octree_builder.hpp"
+
+namespace rubble::octree {
+namespace {
+
+// Random values, a third of them 0: ranges that differ from brick to brick.
+voxel::Volume8 noise(glm::ivec3 dims, std::uint64_t seed) {
+  auto v = voxel::Volume8::create(dims).value();
+  Rng rng(seed);
+  for (auto& x : v.mutable_data()) x = rng.uniform_int(0, 2) == 0 ? 0 : static_cast<std::uint8_t>(rng.uniform_int(0, 255));
+  return v;
+}
+
+void expect_pyramid_matches_voxels(const voxel::Volume8& v, const AlphaLut& lut) {
+  OctreeBuilder b(v.dims(), BuildSettings{});
+  ASSERT_TRUE(b.bricked());
+  const VolumeAlphaReader<std::uint8_t> reader(v, lut);
+  b.compute_all(reader);
+  const glm::ivec3 d = v.dims();
+  for (int k = 0; k <= b.max_level() - 2; ++k) {
+    const glm::ivec3 n = b.cells_at(k);
+    const int size = 1 << (b.max_level() - k);
+    const std::size_t cells = static_cast<std::size_t>(n.x) * n.y * n.z;
+    std::vector<std::uint64_t> sum(cells, 0);
+    std::vector<unsigned> lo(cells, 255), hi(cells, 0);
+    for (int z = 0; z < d.z; ++z)
+      for (int y = 0; y < d.y; ++y)
+        for (int x = 0; x < d.x; ++x) {
+          const std::size_t c = (static_cast<std::size_t>(z / size) * n.y + y / size) * n.x + x / size;
+          const unsigned a = lut(v.get(x, y, z));
+          sum[c] += a;
+          lo[c] = std::min(lo[c], a);
+          hi[c] = std::max(hi[c], a);
+        }
+    for (int z = 0; z < n.z; ++z)
+      for (int y = 0; y < n.y; ++y)
+        for (int x = 0; x < n.x; ++x) {
+          const std::size_t c = (static_cast<std::size_t>(z) * n.y + y) * n.x + x;
+          const glm::ivec3 end = (glm::ivec3(x, y, z) + 1) * size;
+          const bool padded = end.x > d.x || end.y > d.y || end.z > d.z;  // padding: alpha 0
+          const unsigned want_lo = padded ? 0u : lo[c];
+          ASSERT_EQ(b.cell_sum(k, {x, y, z}), sum[c]) << "level " << k << " cell " << x << "," << y << "," << z;
+          ASSERT_EQ(b.cell_range(k, {x, y, z}), want_lo | (hi[c] << 8))
+              << "level " << k << " cell " << x << "," << y << "," << z;
+        }
+  }
+}
+
+TEST(OctreePyramid, EveryCellMatchesItsVoxels) {
+  const AlphaLut ramp = test::ramp_lut();
+  for (const glm::ivec3 dims : {glm::ivec3(97, 40, 36), glm::ivec3(128, 12, 9), glm::ivec3(64, 64, 64), glm::ivec3(33, 70, 17)}) {
+    SCOPED_TRACE(testing::Message() << dims.x << "x" << dims.y << "x" << dims.z);
+    expect_pyramid_matches_voxels(noise(dims, 7), ramp);
+    expect_pyramid_matches_voxels(test::random_blobs(dims, 11), ramp);
+    expect_pyramid_matches_voxels(test::random_blobs(dims, 12), AlphaLut::solid8());
+  }
+}
+
+}  // namespace
+}  // namespace rubble::octree
