@@ -248,9 +248,32 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
     // (padding past x1 is left out).
     const int xs = 4 * fused, wr = w - xs;
     std::array<T, 4 * kMaxBricks> mn, mx;
-    std::copy(rows[0] + xs, rows[0] + w, mn.data());
-    std::copy(rows[0] + xs, rows[0] + w, mx.data());
-    for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
+    bool done = false;
+#if defined(__SSE2__)
+    if constexpr (sizeof(T) == 1) {
+      // A tail of at most 16 values (the x edge of a row of full bricks, e.g. brain's last 5):
+      // one 16-byte load a row instead of a call each. The bytes past w belong to the next
+      // row or slice and are left out by brick_min_max; the last row's load must stay inside
+      // the volume.
+      const T* end = volume.data().data() + volume.data().size();
+      if (wr <= 16 && rows[static_cast<std::size_t>(nrows - 1)] + xs + 16 <= end) {
+        __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + xs)), hi = lo;
+        for (int r = 1; r < nrows; ++r) {
+          const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[static_cast<std::size_t>(r)] + xs));
+          lo = _mm_min_epu8(lo, v);
+          hi = _mm_max_epu8(hi, v);
+        }
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(mn.data()), lo);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(mx.data()), hi);
+        done = true;
+      }
+    }
+#endif
+    if (!done) {
+      std::copy(rows[0] + xs, rows[0] + w, mn.data());
+      std::copy(rows[0] + xs, rows[0] + w, mx.data());
+      for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
+    }
     brick_min_max(mn.data(), mx.data(), wr, nb - fused, blo.data() + fused, bhi.data() + fused);
   }
   std::array<std::uint8_t, 64> a;
