@@ -123,15 +123,14 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
 // uniformity from equal neighbours along x (bytes i, i ^ 1), y (dwords, i ^ 4) and z (slices).
 // `v` holds the 4 slices in registers (built there by row_summaries: loading 16 bytes just
 // stored as 4 words would stall on store forwarding).
-void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out) {
+// `known_range` >= 0: the brick's alpha range, already known exactly (no reduction needed).
+void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out, int known_range = -1) {
   const __m128i zero = _mm_setzero_si128();
   __m128i sad = _mm_add_epi64(_mm_add_epi64(_mm_sad_epu8(v[0], zero), _mm_sad_epu8(v[1], zero)),
                               _mm_add_epi64(_mm_sad_epu8(v[2], zero), _mm_sad_epu8(v[3], zero)));
   sad = _mm_add_epi64(sad, _mm_srli_si128(sad, 8));
   out.sums[b] = static_cast<std::uint32_t>(_mm_cvtsi128_si32(sad));
-  if (out.ranges) {
-    out.ranges[b] = min_max_of(v, v);
-  }
+  if (out.ranges) out.ranges[b] = known_range >= 0 ? static_cast<std::uint16_t>(known_range) : min_max_of(v, v);
   if (!out.voxel_bits) return;
   std::uint64_t bits = 0;
   if (out.exists_from <= 255) {
@@ -221,6 +220,13 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   for (int z = z0; z < z1; ++z)
     for (int y = y0; y < y1; ++y) rows[static_cast<std::size_t>(nrows++)] = volume.data().data() + volume.index(x0, y, z);
   const int nb = bx1 - bx0;
+  constexpr int kAheadY = 4;  // one brick row; 8 measured no different
+  // The next brick row's rows (y + 4), which the pass reads after this one: asked for now so
+  // that they arrive while this row is summarised.
+  if (y1 + kAheadY <= d.y)
+    for (int r = 0; r < nrows; ++r)
+      for (int x = 0; x < w * static_cast<int>(sizeof(T)); x += 64)
+        __builtin_prefetch(reinterpret_cast<const char*>(rows[static_cast<std::size_t>(r)] + kAheadY * d.x) + x);
   std::array<T, kMaxBricks> blo, bhi;
   // Full rows of 8-bit data, 16 bricks at a time (each brick row read once, in registers):
   // bricks [0, fused) come with the alpha range of their group of 16, which decides a group
@@ -242,9 +248,32 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
     // (padding past x1 is left out).
     const int xs = 4 * fused, wr = w - xs;
     std::array<T, 4 * kMaxBricks> mn, mx;
-    std::copy(rows[0] + xs, rows[0] + w, mn.data());
-    std::copy(rows[0] + xs, rows[0] + w, mx.data());
-    for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
+    bool done = false;
+#if defined(__SSE2__)
+    if constexpr (sizeof(T) == 1) {
+      // A tail of at most 16 values (the x edge of a row of full bricks, e.g. brain's last 5):
+      // one 16-byte load a row instead of a call each. The bytes past w belong to the next
+      // row or slice and are left out by brick_min_max; the last row's load must stay inside
+      // the volume.
+      const T* end = volume.data().data() + volume.data().size();
+      if (wr <= 16 && rows[static_cast<std::size_t>(nrows - 1)] + xs + 16 <= end) {
+        __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + xs)), hi = lo;
+        for (int r = 1; r < nrows; ++r) {
+          const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[static_cast<std::size_t>(r)] + xs));
+          lo = _mm_min_epu8(lo, v);
+          hi = _mm_max_epu8(hi, v);
+        }
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(mn.data()), lo);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(mx.data()), hi);
+        done = true;
+      }
+    }
+#endif
+    if (!done) {
+      std::copy(rows[0] + xs, rows[0] + w, mn.data());
+      std::copy(rows[0] + xs, rows[0] + w, mx.data());
+      for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
+    }
     brick_min_max(mn.data(), mx.data(), wr, nb - fused, blo.data() + fused, bhi.data() + fused);
   }
   std::array<std::uint8_t, 64> a;
@@ -302,7 +331,11 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
           v[z] = _mm_or_si128(_mm_and_si128(is0, alpha0), _mm_andnot_si128(is0, alpha1));
         }
       }
-      summarise_slices(v, static_cast<std::size_t>(b), out);
+      // Alphas computed from the values have the range alpha_range gave: the values' min and
+      // max are voxels of this brick, and the table maps [vlo, vhi] onto exactly the alphas
+      // those and the values between them can take here (all of them under identity; lut[0]
+      // iff vlo is 0 and lut[1] iff vhi is not, under two values).
+      summarise_slices(v, static_cast<std::size_t>(b), out, from_values ? static_cast<int>(range) : -1);
       continue;
 #endif
       // 16 rows of 4: row r = y + 4z is a[4r .. 4r + 3].
