@@ -45,29 +45,40 @@ BrickDetail brick_detail(const AlphaReader& reader, glm::ivec3 brick, float thre
 }
 
 
+// Parent `parent` gets child `octant` as a leaf.
+void mark_leaf_child(Octree& out, std::uint32_t parent, std::uint8_t octant) {
+  Node& p = out.nodes[parent];
+  p.leaf_mask = static_cast<std::uint8_t>(p.leaf_mask | bit8(octant));
+}
+
+// A subdivided node of the brick level: its sub-cells (level L-1) and, when one of them is
+// subdivided, its brick word. `Decision` is NodeDecision or OctreeEmission::BrickDecision.
+template <class Decision>
+void write_brick_node(Octree& out, Node& node, const Decision& dec) {
+  node.child_mask = dec.exists;
+  node.leaf_mask = dec.leaf_mask;
+  node.first_child = kNoBrick;
+  if (dec.needs_brick) {
+    node.first_child = static_cast<std::uint32_t>(out.bricks.size());
+    out.bricks.push_back(dec.brick);
+  }
+}
 
 // Writes a brick level decided in parallel (nodes [begin, begin + decided.size()), no previous
 // tree) in order: the same nodes, bricks and parent leaf bits as emit_step's general loop,
 // without its per-node tests for a previous tree, the root and the level's kind.
 void write_decided_bricks(Octree& out, std::uint32_t begin, const std::vector<OctreeEmission::BrickDecision>& decided,
                           const std::vector<std::uint32_t>& parents, const std::vector<std::uint8_t>& octants) {
-  Node* nodes = out.nodes.data() + begin;
   for (std::size_t i = 0; i < decided.size(); ++i) {
     const OctreeEmission::BrickDecision& b = decided[i];
-    Node& node = nodes[i];
-    node.first_child = kNoBrick;
-    if (!b.subdivided) {
+    Node& node = out.nodes[begin + i];
+    if (b.subdivided) {
+      write_brick_node(out, node, b);
+    } else {
       node.child_mask = 0;
       node.leaf_mask = 0;
-      Node& parent = out.nodes[parents[i]];
-      parent.leaf_mask = static_cast<std::uint8_t>(parent.leaf_mask | bit8(octants[i]));
-      continue;
-    }
-    node.child_mask = b.exists;
-    node.leaf_mask = b.leaf_mask;
-    if (b.needs_brick) {
-      node.first_child = static_cast<std::uint32_t>(out.bricks.size());
-      out.bricks.push_back(b.brick);
+      node.first_child = kNoBrick;
+      mark_leaf_child(out, parents[i], octants[i]);
     }
   }
 }
@@ -266,7 +277,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         node.leaf_mask = o.leaf_mask;
         node.first_child = brick_level ? kNoBrick : 0;
         if (d == 0) out.root_subdivided = !leaf;
-        else if (leaf) out.nodes[e.parents[j - begin]].leaf_mask |= bit8(e.octants[j - begin]);
+        else if (leaf) mark_leaf_child(out, e.parents[j - begin], e.octants[j - begin]);
         if (leaf) continue;
         if (brick_level) {
           if (o.first_child != kNoBrick) {
@@ -300,8 +311,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     if (d == 0) {
       out.root_subdivided = dec.subdivided;
     } else if (!dec.subdivided) {
-      Node& parent = out.nodes[e.parents[j - begin]];
-      parent.leaf_mask = static_cast<std::uint8_t>(parent.leaf_mask | bit8(e.octants[j - begin]));
+      mark_leaf_child(out, e.parents[j - begin], e.octants[j - begin]);
     }
     if (!dec.subdivided) continue;
     node.child_mask = dec.exists;
@@ -309,11 +319,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
 
     if (brick_level) {
       // The children are the brick's 2^3 sub-cells (level L-1); theirs are its voxels.
-      node.leaf_mask = dec.leaf_mask;
-      if (dec.needs_brick) {
-        node.first_child = static_cast<std::uint32_t>(out.bricks.size());
-        out.bricks.push_back(dec.brick);
-      }
+      write_brick_node(out, node, dec);
       continue;
     }
     // Level d + 1 follows level d in the array, children in octant order.

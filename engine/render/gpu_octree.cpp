@@ -11,9 +11,9 @@ namespace rubble::render {
 namespace {
 
 // (Re)creates `buffer` with at least `bytes`, and `texture`, the buffer texture the ray
-// caster reads it through (RG32UI: one node or one brick per texel). Texel fetches, unlike SSBO loads, are gathered for a whole SIMD group
-// on software renderers (llvmpipe reads an SSBO lane by lane) and go through the texture
-// cache on hardware.
+// caster reads it through (RG32UI: one node or one brick per texel). Texel fetches, unlike
+// SSBO loads, are gathered for a whole SIMD group on software renderers (llvmpipe reads an
+// SSBO lane by lane) and go through the texture cache on hardware.
 void ensure_capacity(GlBuffer& buffer, GlTexture& texture, std::size_t& capacity, std::size_t bytes) {
   bytes = std::max<std::size_t>(bytes, 16);
   if (buffer && capacity >= bytes) return;

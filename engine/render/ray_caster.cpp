@@ -70,32 +70,31 @@ RayCaster& RayCaster::operator=(RayCaster&& other) noexcept {
   return *this;
 }
 
-Result<ShaderProgram*> RayCaster::program(RenderMode mode, Traversal traversal, bool surface_boxes, bool count_steps) {
-  const auto key = std::make_pair(static_cast<int>(mode),
-                                  static_cast<int>(traversal) * 4 + (surface_boxes ? 2 : 0) + (count_steps ? 1 : 0));
+Result<ShaderProgram*> RayCaster::program(const ProgramKey& key) {
   auto it = programs_.find(key);
   if (it != programs_.end()) return &it->second;
-  const char* fragment = mode == RenderMode::Solid ? "solid.frag" : mode == RenderMode::Volume ? "volume.frag" : "iso.frag";
+  const char* fragment = key.mode == RenderMode::Solid    ? "solid.frag"
+                         : key.mode == RenderMode::Volume ? "volume.frag"
+                                                          : "iso.frag";
   std::vector<std::string> defines;
-  if (traversal == Traversal::Octree) defines.emplace_back("USE_OCTREE 1");
-  if (surface_boxes) defines.emplace_back("SURFACE_BOXES 1");
-  if (count_steps) defines.emplace_back("COUNT_STEPS 1");
+  if (key.traversal == Traversal::Octree) defines.emplace_back("USE_OCTREE 1");
+  if (key.surface_boxes) defines.emplace_back("SURFACE_BOXES 1");
+  if (key.count_steps) defines.emplace_back("COUNT_STEPS 1");
   RUBBLE_TRY(ShaderProgram built,
-             ShaderProgram::build(surface_boxes ? "surface_boxes.vert" : "proxy_box.vert", fragment, defines));
+             ShaderProgram::build(key.surface_boxes ? "surface_boxes.vert" : "proxy_box.vert", fragment, defines));
   return &programs_.emplace(key, std::move(built)).first->second;
 }
 
 std::vector<std::string> RayCaster::program_names() const {
   std::vector<std::string> names;
   for (const auto& [key, program] : programs_)
-    names.push_back(std::string(render_mode_name(static_cast<RenderMode>(key.first))) + "/" +
-                    traversal_name(static_cast<Traversal>(key.second / 4)) + ((key.second & 2) != 0 ? "+boxes" : "") +
-                    ((key.second & 1) != 0 ? "+steps" : ""));
+    names.push_back(std::string(render_mode_name(key.mode)) + "/" + traversal_name(key.traversal) +
+                    (key.surface_boxes ? "+boxes" : "") + (key.count_steps ? "+steps" : ""));
   return names;
 }
 
-Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal, bool count_steps) {
-  auto p = program(mode, traversal, false, count_steps);
+Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
+  auto p = program({mode, traversal, false, false});
   if (!p) return p.error();
   return success();
 }
@@ -131,7 +130,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     if (settings.traversal == Traversal::Octree && o.octree == nullptr)
       return make_error("the octree ray caster needs the object's octree");
   }
-  RUBBLE_TRY(ShaderProgram* prog, program(settings.mode, settings.traversal, false, settings.count_steps));
+  RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, settings.count_steps}));
 
   // Surface boxes: which objects get them, nearest object first and each object's boxes
   // nearest first (by centre), all in one buffer: (min, size_log2), (node, level, filled, 0).
@@ -169,7 +168,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       boxed[i] = true;
     }
     if (!box_draws.empty()) {
-      RUBBLE_TRY(box_prog, program(settings.mode, settings.traversal, true, settings.count_steps));
+      RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, settings.count_steps}));
       std::sort(box_draws.begin(), box_draws.end(),
                 [](const BoxDraw& a, const BoxDraw& b) { return a.distance2 < b.distance2; });
       const std::size_t bytes = staging.size() * sizeof(glm::ivec4);

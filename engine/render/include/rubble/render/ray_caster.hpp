@@ -4,6 +4,7 @@
 // marcher over the 3D texture, and the octree traversal with empty-space skipping. Only the
 // shader variants a frame uses are compiled (on first use).
 
+#include <compare>
 #include <map>
 #include <span>
 #include <utility>
@@ -84,18 +85,26 @@ class RayCaster {
   Result<void> render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
                       const RenderSettings& settings);
   // Builds the variant now (so that a benchmark does not time the compile).
-  Result<void> prepare(RenderMode mode, Traversal traversal, bool count_steps = false);
+  Result<void> prepare(RenderMode mode, Traversal traversal);
   // The variants built so far, as "solid/octree", "iso/bruteforce+steps", ...: only what was drawn
   // or prepared is ever compiled.
   std::vector<std::string> program_names() const;
 
  private:
   RayCaster() = default;
-  Result<ShaderProgram*> program(RenderMode mode, Traversal traversal, bool surface_boxes, bool count_steps);
+  // One shader variant: the defines it is built with.
+  struct ProgramKey {
+    RenderMode mode;
+    Traversal traversal;
+    bool surface_boxes;
+    bool count_steps;
+    auto operator<=>(const ProgramKey&) const = default;
+  };
+  Result<ShaderProgram*> program(const ProgramKey& key);
   std::uint32_t vao_ = 0;
   std::uint32_t box_buffer_ = 0;         // this frame's surface boxes, object after object
   std::size_t box_buffer_bytes_ = 0;
-  std::map<std::pair<int, int>, ShaderProgram> programs_;  // (mode, traversal * 4 + boxes * 2 + steps)
+  std::map<ProgramKey, ShaderProgram> programs_;
 };
 
 }  // namespace rubble::render
