@@ -173,8 +173,10 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
     const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, seed_full, b); });
     builders.push_back({seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes(), {}, {}, 0.0, {}, {}});
   }
+  // Builds of rubble and the peers: a warm-up, then `repeats` and at least kMinTimedMs of them.
+  constexpr double kMinTimedMs = 20.0;
   Octree tree;
-  const double rubble_ms = median_ms(repeats, [&] { tree = build_octree(volume, lut, full); });
+  const double rubble_ms = warm_median_ms(repeats, kMinTimedMs, [&] { tree = build_octree(volume, lut, full); });
   builders.push_back({"rubble", ctx.threads, tree.depth, rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes(),
                       static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count()), tree.bricks.size(), 0.0, {}, {}});
   {
@@ -188,21 +190,23 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
     builders.back().cold_bandwidth_fraction = out.read_pass_ms / median(cold);
   }
   Octree octants_tree;
-  const double octants_ms = median_ms(repeats, [&] { octants_tree = build_octree_octants(volume, lut, full); });
+  const double octants_ms = warm_median_ms(repeats, kMinTimedMs, [&] { octants_tree = build_octree_octants(volume, lut, full); });
   builders.push_back({"rubble-octants", 8, octants_tree.depth, octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(),
                       octants_tree.bytes(), {}, {}, 0.0, {}, {}});
   // The same exact tree generated on the GPU from the volume's texture (issue 15, part 3).
   if (ctx.opt.gpu && ctx.rule == SubdivisionRule::Exact)
     if (auto row = bench_gpu_builder(volume, lut, tree, repeats, out.gpu)) builders.push_back(std::move(*row));
   {
-    std::vector<double> nano_ms, vdb_ms;
     PeerBuild nano, vdb;
-    for (int i = 0; i < std::max(1, big ? 1 : repeats / 2); ++i) {
+    const int peer_repeats = std::max(1, big ? 1 : repeats / 2);
+    const std::vector<double> nano_ms = timed_calls(peer_repeats, kMinTimedMs, [&] {
       nano = nanovdb_grid_builder(alpha, dims);
-      nano_ms.push_back(nano.ms);
+      return nano.ms;
+    });
+    const std::vector<double> vdb_ms = timed_calls(peer_repeats, kMinTimedMs, [&] {
       vdb = openvdb_copy_from_dense(alpha, dims);
-      vdb_ms.push_back(vdb.ms);
-    }
+      return vdb.ms;
+    });
     builders.push_back({"nanovdb-gridbuilder", 1, 0, median(nano_ms), nano.nodes, nano.bytes, {}, {}, 0.0, {}, {}});
     builders.push_back({"openvdb-copyfromdense", ctx.threads, 0, median(vdb_ms), vdb.nodes, vdb.bytes, {}, {}, 0.0, {}, {}});
   }
@@ -215,7 +219,7 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
     Octree t;
     const BuildSettings s{-1, 0.0f, rule};
-    const double ms = rule == ctx.rule ? rubble_ms : median_ms(repeats, [&] { t = build_octree(volume, lut, s); });
+    const double ms = rule == ctx.rule ? rubble_ms : warm_median_ms(repeats, kMinTimedMs, [&] { t = build_octree(volume, lut, s); });
     if (rule == ctx.rule) t = tree;
     rule_ms[static_cast<int>(rule)] = ms;
     const std::uint64_t wrong = (rule == ctx.rule ? errors : error_per_depth(volume, lut, t)).back().misclassified_voxels;
@@ -227,7 +231,7 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   // --- error and time per depth ----------------------------------------------------------------
   for (int d = 0; d <= L; ++d) {
     Octree t;
-    const double ms = median_ms(repeats, [&] { t = build_octree(volume, lut, {d, 0.0f, ctx.rule}); });
+    const double ms = warm_median_ms(repeats, kMinTimedMs, [&] { t = build_octree(volume, lut, {d, 0.0f, ctx.rule}); });
     SeedOctree s;
     const double seed_ms = median_ms(1, [&] { s = build_seed_octree(volume, lut, {d, 0.0f, SubdivisionRule::Study}, SeedBuilder::Dfs); });
     out.per_depth.push_back({d, ms, t.nodes.size() + t.bricks.size(), errors[static_cast<std::size_t>(d)].alpha_mae,

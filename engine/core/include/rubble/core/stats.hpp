@@ -34,4 +34,32 @@ double median_ms(int repeats, F&& f) {
   return median(times);
 }
 
+// Timings of `f`, which returns the milliseconds of its own work: one untimed warm-up call (the
+// first call pays for scratch that later ones keep, and threads that were asleep), then
+// `repeats` calls and, where they are quick, more until the timed calls add up to
+// `min_total_ms`, at most `max_calls` in all. A median of three sub-millisecond builds is
+// mostly the machine's noise; one of a few hundred is the build.
+template <class F>
+std::vector<double> timed_calls(int repeats, double min_total_ms, F&& f, int max_calls = 1000) {
+  f();
+  std::vector<double> times;
+  double total = 0.0;
+  while (static_cast<int>(times.size()) < std::max(1, repeats) ||
+         (total < min_total_ms && static_cast<int>(times.size()) < max_calls)) {
+    times.push_back(f());
+    total += times.back();
+  }
+  return times;
+}
+
+// The median wall time of `f` in milliseconds over timed_calls.
+template <class F>
+double warm_median_ms(int repeats, double min_total_ms, F&& f) {
+  return median(timed_calls(repeats, min_total_ms, [&] {
+    const std::int64_t t0 = now_ns();
+    f();
+    return ns_to_ms(now_ns() - t0);
+  }));
+}
+
 }  // namespace rubble
