@@ -187,9 +187,12 @@ void OctreeBuilder::compute_all(const AlphaReader& reader) {
     compute_brick_rows(reader, 0, 1);
     return;
   }
-  // Work below kSerialBricks bricks (a 64^3 volume) or cells costs less than handing it to
-  // the pool: it runs on the calling thread.
-  constexpr std::size_t kSerialBricks = 4096;
+  // Work below kSerialBricks bricks (a 40^3 volume) or cells costs less than handing it to
+  // the pool: it runs on the calling thread. 64^3 (fuel) took 0.085 ms on one thread and
+  // 0.069 ms on two (five rounds alternating, 2026-12-20).
+  constexpr std::size_t kSerialBricks = 1024;
+  // A pyramid level reads 8 children a cell, far less than a brick's 64 voxels.
+  constexpr std::size_t kSerialChildren = 4096;
   const std::size_t bricks = static_cast<std::size_t>(brick_counts_.x) * brick_counts_.y * brick_counts_.z;
   if (bricks <= kSerialBricks)
     compute_brick_rows(reader, 0, brick_rows());
@@ -197,7 +200,7 @@ void OctreeBuilder::compute_all(const AlphaReader& reader) {
     parallel_for(0, brick_rows(), 8, [&](int first, int end) { compute_brick_rows(reader, first, end); });
   for (int k = max_level_ - 3; k >= 0; --k) {
     const glm::ivec3 n = level_counts_[static_cast<std::size_t>(k)];
-    if (static_cast<std::size_t>(n.x) * n.y * n.z * 8 <= kSerialBricks) {
+    if (static_cast<std::size_t>(n.x) * n.y * n.z * 8 <= kSerialChildren) {
       reduce_level(k);
       continue;
     }
