@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstring>
 
 #include <glm/common.hpp>
 
+#include "octree_math.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 namespace rubble::octree {
@@ -88,9 +94,8 @@ std::uint16_t min_max_of(const __m128i* lo, const __m128i* hi) {
 // 16 bricks of a full brick row of 8-bit values (64 voxels of x from `x`, all 16 rows): each
 // row is read once into registers, nothing is stored until the end. Gives each brick's value
 // min and max (blo/bhi[0..15]) and those of the 16 together.
-void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std::uint8_t* blo, std::uint8_t* bhi,
-                    unsigned& chunk_lo, unsigned& chunk_hi) {
-  __m128i lo[4], hi[4];
+// The element-wise min and max over the 16 rows of bytes [x, x + 64), as 4 x 16 bytes.
+void rows_min_max64(const std::array<const std::uint8_t*, 16>& rows, int x, __m128i* lo, __m128i* hi) {
   for (int k = 0; k < 4; ++k) lo[k] = hi[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + x + 16 * k));
   for (std::size_t r = 1; r < 16; ++r)
     for (int k = 0; k < 4; ++k) {
@@ -98,6 +103,47 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
       lo[k] = _mm_min_epu8(lo[k], v);
       hi[k] = _mm_max_epu8(hi[k], v);
     }
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// The same with 32-byte loads, for CPUs that have AVX2 (chosen at run time: the build targets
+// baseline x86-64). Half the loads and min/max of the SSE2 loop, which is most of a sparse
+// volume's voxel pass.
+__attribute__((target("avx2"))) void rows_min_max64_avx2(const std::array<const std::uint8_t*, 16>& rows, int x,
+                                                          __m128i* lo, __m128i* hi) {
+  __m256i l0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rows[0] + x));
+  __m256i l1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rows[0] + x + 32));
+  __m256i h0 = l0, h1 = l1;
+  for (std::size_t r = 1; r < 16; ++r) {
+    const __m256i v0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rows[r] + x));
+    const __m256i v1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rows[r] + x + 32));
+    l0 = _mm256_min_epu8(l0, v0);
+    h0 = _mm256_max_epu8(h0, v0);
+    l1 = _mm256_min_epu8(l1, v1);
+    h1 = _mm256_max_epu8(h1, v1);
+  }
+  lo[0] = _mm256_castsi256_si128(l0);
+  lo[1] = _mm256_extracti128_si256(l0, 1);
+  lo[2] = _mm256_castsi256_si128(l1);
+  lo[3] = _mm256_extracti128_si256(l1, 1);
+  hi[0] = _mm256_castsi256_si128(h0);
+  hi[1] = _mm256_extracti128_si256(h0, 1);
+  hi[2] = _mm256_castsi256_si128(h1);
+  hi[3] = _mm256_extracti128_si256(h1, 1);
+}
+const bool kCpuHasAvx2 = __builtin_cpu_supports("avx2");
+std::atomic<bool> g_use_avx2{kCpuHasAvx2};
+#endif
+
+void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std::uint8_t* blo, std::uint8_t* bhi,
+                    unsigned& chunk_lo, unsigned& chunk_hi) {
+  __m128i lo[4], hi[4];
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (g_use_avx2.load(std::memory_order_relaxed))
+    rows_min_max64_avx2(rows, x, lo, hi);
+  else
+#endif
+    rows_min_max64(rows, x, lo, hi);
   const std::uint16_t range = min_max_of(lo, hi);
   chunk_lo = range & 0xffu;
   chunk_hi = range >> 8;
@@ -115,6 +161,24 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
   _mm_storeu_si128(reinterpret_cast<__m128i*>(bhi), ph);
 }
 #endif
+
+// The 4 bricks at bytes [x, x + 16) of the 16 rows of a full brick row of 8-bit data, each as
+// its 4 z slices (out[k][z]: brick k's rows 4z .. 4z + 3, 4 bytes each, as summarise_slices
+// takes them): per slice, a 4x4 transpose of dwords. Replaces 16 4-byte loads a brick.
+void block_slices(const std::array<const std::uint8_t*, 16>& rows, int x, __m128i (*out)[4]) {
+  for (std::size_t z = 0; z < 4; ++z) {
+    const __m128i r0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[4 * z] + x));
+    const __m128i r1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[4 * z + 1] + x));
+    const __m128i r2 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[4 * z + 2] + x));
+    const __m128i r3 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[4 * z + 3] + x));
+    const __m128i t0 = _mm_unpacklo_epi32(r0, r1), t1 = _mm_unpacklo_epi32(r2, r3);  // bricks 0, 1
+    const __m128i t2 = _mm_unpackhi_epi32(r0, r1), t3 = _mm_unpackhi_epi32(r2, r3);  // bricks 2, 3
+    out[0][z] = _mm_unpacklo_epi64(t0, t1);
+    out[1][z] = _mm_unpackhi_epi64(t0, t1);
+    out[2][z] = _mm_unpacklo_epi64(t2, t3);
+    out[3][z] = _mm_unpackhi_epi64(t2, t3);
+  }
+}
 
 // Everything the builder keeps of one brick, from its 64 alphas (padding 0).
 #if defined(__SSE2__)
@@ -159,6 +223,26 @@ void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out
   }
   out.voxel_bits[b] = bits;
   out.uniform[b] = uniform;
+}
+
+// The same summary under a two-valued table (alpha a0 where the value is 0, a1 != a0
+// elsewhere) from the brick's values `v`: the alphas follow the non-zero bits, so the sum is a
+// popcount, a sub-cell is uniform iff its 8 bits agree, and the voxel bits are those bits (or
+// all or none, by where exists_from lies). `range` is the brick's alpha range (alpha_range).
+void summarise_two_valued(const __m128i* v, std::size_t b, const BrickRowOutput& out, std::uint16_t range, unsigned a0,
+                          unsigned a1) {
+  const __m128i zero = _mm_setzero_si128();
+  std::uint64_t nonzero = 0;
+  for (int k = 0; k < 4; ++k)
+    nonzero |= static_cast<std::uint64_t>(~static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v[k], zero))) & 0xffffu)
+               << (16 * k);
+  const unsigned n1 = detail::popcount64(nonzero);
+  out.sums[b] = n1 * a1 + (64u - n1) * a0;
+  if (out.ranges) out.ranges[b] = range;
+  if (!out.voxel_bits) return;
+  const std::uint64_t ones = ~std::uint64_t{0};
+  out.voxel_bits[b] = a0 >= out.exists_from ? ones : a1 >= out.exists_from ? nonzero : 0;
+  out.uniform[b] = static_cast<std::uint8_t>(~(detail::sub_cells_any(nonzero) & detail::sub_cells_any(~nonzero)));
 }
 
 void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput& out) {
@@ -207,9 +291,6 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
   const std::uint8_t* lut = alpha.table().data();
   const bool two_valued = sizeof(T) == 1 && !alpha.identity() && alpha.two_valued();
   [[maybe_unused]] const bool from_values = sizeof(T) == 1 && (alpha.identity() || two_valued);
-#if defined(__SSE2__)
-  const __m128i alpha0 = _mm_set1_epi8(static_cast<char>(lut[0])), alpha1 = _mm_set1_epi8(static_cast<char>(lut[1]));
-#endif
   const int x0 = bx0 * 4, x1 = std::min(bx1 * 4, d.x), w = x1 - x0;
   const int y0 = by * 4, y1 = std::min(y0 + 4, d.y), z0 = bz * 4, z1 = std::min(z0 + 4, d.z);
   const int ny = y1 - y0;
@@ -251,20 +332,24 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
     bool done = false;
 #if defined(__SSE2__)
     if constexpr (sizeof(T) == 1) {
-      // A tail of at most 16 values (the x edge of a row of full bricks, e.g. brain's last 5):
-      // one 16-byte load a row instead of a call each. The bytes past w belong to the next
-      // row or slice and are left out by brick_min_max; the last row's load must stay inside
-      // the volume.
+      // A tail of at most 32 values (the x edge of a row of full bricks, e.g. brain's last 5,
+      // menger's 17): one or two 16-byte loads a row instead of a call each. The bytes past w
+      // belong to the next row or slice and are left out by brick_min_max; the last row's
+      // loads must stay inside the volume.
       const T* end = volume.data().data() + volume.data().size();
-      if (wr <= 16 && rows[static_cast<std::size_t>(nrows - 1)] + xs + 16 <= end) {
-        __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + xs)), hi = lo;
-        for (int r = 1; r < nrows; ++r) {
-          const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[static_cast<std::size_t>(r)] + xs));
-          lo = _mm_min_epu8(lo, v);
-          hi = _mm_max_epu8(hi, v);
+      const int chunks = (wr + 15) / 16;
+      if (chunks <= 2 && rows[static_cast<std::size_t>(nrows - 1)] + xs + 16 * chunks <= end) {
+        for (int c = 0; c < chunks; ++c) {
+          const int o = xs + 16 * c;
+          __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + o)), hi = lo;
+          for (int r = 1; r < nrows; ++r) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[static_cast<std::size_t>(r)] + o));
+            lo = _mm_min_epu8(lo, v);
+            hi = _mm_max_epu8(hi, v);
+          }
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(mn.data() + 16 * c), lo);
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(mx.data() + 16 * c), hi);
         }
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(mn.data()), lo);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(mx.data()), hi);
         done = true;
       }
     }
@@ -277,6 +362,10 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
     brick_min_max(mn.data(), mx.data(), wr, nb - fused, blo.data() + fused, bhi.data() + fused);
   }
   std::array<std::uint8_t, 64> a;
+#if defined(__SSE2__)
+  int block = -1;  // the block of 4 bricks whose slices block_v holds
+  __m128i block_v[4][4];
+#endif
   // Runs of bricks with the same value range (empty space) share one alpha_range lookup.
   T last_lo = blo[0], last_hi = bhi[0];
   std::uint16_t range = alpha.alpha_range(last_lo, last_hi);
@@ -311,7 +400,20 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
 #if defined(__SSE2__)
       // Slice z (16 bytes) is rows 4z .. 4z + 3, 4 alphas each.
       __m128i v[4];
-      for (int z = 0; z < 4; ++z) {
+      bool have_slices = false;
+      if constexpr (sizeof(T) == 1) {
+        if (from_values && b < fused) {
+          // Bricks of the fused groups, values as they are: their slices come from the
+          // transpose of their block of 4 (once per block that has a brick to summarise).
+          if (b / 4 != block) {
+            block = b / 4;
+            block_slices(rows, 16 * block, block_v);
+          }
+          for (int z = 0; z < 4; ++z) v[z] = block_v[b % 4][z];
+          have_slices = true;
+        }
+      }
+      for (int z = 0; z < 4 && !have_slices; ++z) {
         std::array<int, 4> words;
         for (int y = 0; y < 4; ++y) {
           const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
@@ -325,11 +427,10 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
                                                             (static_cast<std::uint32_t>(lut[row[3]]) << 24));
         }
         v[z] = _mm_set_epi32(words[3], words[2], words[1], words[0]);
-        if (two_valued) {
-          // Alpha lut[0] where the value is 0, lut[1] elsewhere.
-          const __m128i is0 = _mm_cmpeq_epi8(v[z], _mm_setzero_si128());
-          v[z] = _mm_or_si128(_mm_and_si128(is0, alpha0), _mm_andnot_si128(is0, alpha1));
-        }
+      }
+      if (two_valued) {
+        summarise_two_valued(v, static_cast<std::size_t>(b), out, range, lut[0], lut[1]);
+        continue;
       }
       // Alphas computed from the values have the range alpha_range gave: the values' min and
       // max are voxels of this brick, and the table maps [vlo, vhi] onto exactly the alphas
@@ -360,6 +461,14 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
 }
 
 }  // namespace
+
+void set_voxel_pass_simd(VoxelPassSimd simd) {
+#if defined(__SSE2__) && defined(__GNUC__) && defined(__x86_64__)
+  g_use_avx2.store(simd == VoxelPassSimd::Best && kCpuHasAvx2);
+#else
+  (void)simd;
+#endif
+}
 
 template <class T>
 void VolumeAlphaReader<T>::brick_summaries(int bx0, int bx1, int by, int bz, const BrickRowOutput& out) const {

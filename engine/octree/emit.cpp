@@ -107,8 +107,36 @@ void OctreeBuilder::child_summaries(int k, glm::ivec3 parent, std::array<std::ui
   }
 }
 
+OctreeEmission::BrickDecision OctreeBuilder::decide_brick(int d, glm::ivec3 cell) const {
+  // A cell outside the volume has range 0 (cell_range): never subdivided.
+  if (cell.x >= brick_counts_.x || cell.y >= brick_counts_.y || cell.z >= brick_counts_.z) return {};
+  const std::size_t i = brick_index(cell.x, cell.y, cell.z);
+  const std::uint16_t range = brick_ranges_[i];
+  const unsigned lo = range & 0xffu, hi = range >> 8;
+  // A leaf when uniform (one alpha) or when no voxel is above the threshold.
+  if (!(d < depth_ && lo != hi && hi >= exists_from_)) return {};
+  // The kept bits: no voxel is read again.
+  const std::uint64_t voxels = brick_bits_[i];
+  const std::uint8_t exists = sub_cells_any(voxels);
+  // An existing sub-cell is subdivided (its voxels go to the brick word) unless it is
+  // uniform or the tree stops above the voxels.
+  const std::uint8_t subdivided_cells = depth_ >= max_level_ ? static_cast<std::uint8_t>(exists & ~brick_uniform_[i]) : 0;
+  return {voxels & sub_cells_mask(subdivided_cells), exists, static_cast<std::uint8_t>(exists & ~subdivided_cells), true,
+          subdivided_cells != 0};
+}
+
 OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool brick_level,
                                                   const AlphaReader& reader) const {
+  if (rule_ == SubdivisionRule::Exact && brick_level && bricked()) {
+    const OctreeEmission::BrickDecision b = decide_brick(d, cell);
+    NodeDecision r;
+    r.subdivided = b.subdivided;
+    r.exists = b.exists;
+    r.leaf_mask = b.leaf_mask;
+    r.needs_brick = b.needs_brick;
+    r.brick = b.brick;
+    return r;
+  }
   // The 8 would-be children: their alpha sums (for the averages) and which exist; whether
   // this node is subdivided.
   NodeDecision r;
@@ -122,12 +150,7 @@ OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool b
     const std::uint16_t range = cell_range(d, cell);
     const unsigned lo = range & 0xffu, hi = range >> 8;
     subdivided = d < depth_ && lo != hi && hi >= exists_from_;
-    if (subdivided && brick_level) {
-      const BrickBits kept = brick_bits(cell);  // no voxel is read again
-      detail.voxel_bits = kept.voxels;
-      detail.uniform = kept.uniform;
-      exists = sub_cells_any(kept.voxels);
-    } else if (subdivided && !bricked()) {
+    if (subdivided && !bricked()) {
       for (int i = 0; i < 8; ++i) {
         const glm::ivec3 c = cell * 2 + octant_offset(i);
         sums[static_cast<std::size_t>(i)] = cell_sum(d + 1, c);
@@ -251,7 +274,12 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
         // order of the voxel pass did not leave in cache): ask for them some nodes ahead.
         if (rule_ == SubdivisionRule::Exact && i + static_cast<int>(kPrefetchAhead) < last)
           prefetch_brick(e.cells[static_cast<std::size_t>(i) + kPrefetchAhead]);
-        const NodeDecision dec = decide(d, e.cells[static_cast<std::size_t>(i)], true, reader);
+        const glm::ivec3 cell = e.cells[static_cast<std::size_t>(i)];
+        if (rule_ == SubdivisionRule::Exact) {
+          e.decided[static_cast<std::size_t>(i)] = decide_brick(d, cell);
+          continue;
+        }
+        const NodeDecision dec = decide(d, cell, true, reader);
         e.decided[static_cast<std::size_t>(i)] = {dec.brick, dec.exists, dec.leaf_mask, dec.subdivided, dec.needs_brick};
       }
     });

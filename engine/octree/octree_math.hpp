@@ -45,6 +45,17 @@ constexpr std::array<std::uint64_t, 8> make_sub_cell_masks() {
 }
 inline constexpr std::array<std::uint64_t, 8> kSubCellMask = make_sub_cell_masks();
 
+// The set bits of a voxel word. Inline arithmetic: the baseline x86-64 target has no popcnt
+// instruction, and __builtin_popcountll there is a call into libgcc (5 % of a menger build).
+constexpr unsigned popcount64(std::uint64_t x) {
+  x -= (x >> 1) & 0x5555555555555555ull;
+  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+  return static_cast<unsigned>((x * 0x0101010101010101ull) >> 56);
+}
+static_assert(popcount64(0) == 0 && popcount64(~0ull) == 64 && popcount64(0x8000000000000001ull) == 2 &&
+              popcount64(0x00ff00ff00ff00ffull) == 32);
+
 // Bit i set iff voxel word `bits` has a bit in sub-cell i (bits & kSubCellMask[i]): ORs each
 // 2^3 sub-cell into its lowest voxel (bit 2sx + 8sy + 32sz), then packs those 8 bits. The
 // same as the loop over kSubCellMask, without its 8 data-dependent branches.

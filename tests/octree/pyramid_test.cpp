@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "octree_test_volumes.hpp"
 #include "rubble/octree/alpha_reader.hpp"
+#include "rubble/octree/build.hpp"
 #include "rubble/octree/octree_builder.hpp"
 
 namespace rubble::octree {
@@ -58,13 +60,51 @@ void expect_pyramid_matches_voxels(const voxel::Volume8& v, const AlphaLut& lut)
   }
 }
 
+// Shapes whose rows have full groups of 16 bricks, tails of 1..32 values past them, and y and z
+// edges.
+const glm::ivec3 kShapes[] = {glm::ivec3(97, 40, 36), glm::ivec3(128, 12, 9), glm::ivec3(64, 64, 64), glm::ivec3(33, 70, 17),
+                              glm::ivec3(81, 21, 19)};
+
+// The voxel pass's SIMD level for one test, put back after it.
+struct SimdLevel {
+  explicit SimdLevel(VoxelPassSimd simd) { set_voxel_pass_simd(simd); }
+  ~SimdLevel() { set_voxel_pass_simd(VoxelPassSimd::Best); }
+};
+
 TEST(OctreePyramid, EveryCellMatchesItsVoxels) {
   const AlphaLut ramp = test::ramp_lut();
-  for (const glm::ivec3 dims : {glm::ivec3(97, 40, 36), glm::ivec3(128, 12, 9), glm::ivec3(64, 64, 64), glm::ivec3(33, 70, 17)}) {
+  for (const VoxelPassSimd simd : {VoxelPassSimd::Best, VoxelPassSimd::Sse2}) {
+    const SimdLevel level(simd);
+    for (const glm::ivec3 dims : kShapes) {
+      SCOPED_TRACE(testing::Message() << dims.x << "x" << dims.y << "x" << dims.z << (simd == VoxelPassSimd::Sse2 ? " sse2" : ""));
+      expect_pyramid_matches_voxels(noise(dims, 7), ramp);
+      expect_pyramid_matches_voxels(test::random_blobs(dims, 11), ramp);
+      expect_pyramid_matches_voxels(test::random_blobs(dims, 12), AlphaLut::solid8());
+    }
+  }
+}
+
+// The kept voxel bits and sub-cell uniformity, not only sums and ranges: the whole tree is the
+// same whichever vector code read the voxels.
+TEST(OctreePyramid, TreesDoNotDependOnTheSimdLevel) {
+  const AlphaLut ramp = test::ramp_lut();
+  for (const glm::ivec3 dims : kShapes) {
     SCOPED_TRACE(testing::Message() << dims.x << "x" << dims.y << "x" << dims.z);
-    expect_pyramid_matches_voxels(noise(dims, 7), ramp);
-    expect_pyramid_matches_voxels(test::random_blobs(dims, 11), ramp);
-    expect_pyramid_matches_voxels(test::random_blobs(dims, 12), AlphaLut::solid8());
+    for (const auto& [v, lut] : {std::pair{noise(dims, 5), ramp}, std::pair{test::random_blobs(dims, 6), ramp},
+                                 std::pair{test::random_blobs(dims, 8), AlphaLut::solid8()}}) {
+      Octree best, sse2;
+      {
+        const SimdLevel level(VoxelPassSimd::Best);
+        best = build_octree(v, lut);
+      }
+      {
+        const SimdLevel level(VoxelPassSimd::Sse2);
+        sse2 = build_octree(v, lut);
+      }
+      EXPECT_EQ(best.nodes, sse2.nodes);
+      EXPECT_EQ(best.bricks, sse2.bricks);
+      EXPECT_EQ(best.level_begin, sse2.level_begin);
+    }
   }
 }
 

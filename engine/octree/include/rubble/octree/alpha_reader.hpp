@@ -16,6 +16,12 @@
 
 namespace rubble::octree {
 
+// The voxel pass's vector code: AVX2 where the CPU has it (chosen at run time; the build
+// targets baseline x86-64), or SSE2 alone. Both give the same summaries; the tests run both,
+// so a machine with AVX2 also checks the SSE2 path. Set it before builds start, not during one.
+enum class VoxelPassSimd { Best, Sse2 };
+void set_voxel_pass_simd(VoxelPassSimd simd);
+
 // Where a brick row's summaries go. `sums` is always written; the others when not null.
 struct BrickRowOutput {
   std::uint32_t* sums = nullptr;    // alpha sum per brick

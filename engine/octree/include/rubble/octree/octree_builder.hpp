@@ -149,6 +149,9 @@ class OctreeBuilder {
     std::uint64_t brick = 0;
   };
   NodeDecision decide(int d, glm::ivec3 cell, bool brick_level, const AlphaReader& reader) const;
+  // The same for an existing node of the brick level d = L-2 under the exact rule, from the
+  // kept summaries alone (no sums: the brick level's children carry no averages of their own).
+  OctreeEmission::BrickDecision decide_brick(int d, glm::ivec3 cell) const;
   // The alpha sums and ranges of the 8 children (level k) of a cell of level k - 1, k <= L-2,
   // bricked, exact rule: cell_sum and cell_range of each, from one base index.
   void child_summaries(int k, glm::ivec3 parent, std::array<std::uint64_t, 8>& sums,
