@@ -131,7 +131,13 @@ __attribute__((target("avx2"))) void rows_min_max64_avx2(const std::array<const 
   hi[2] = _mm256_castsi256_si128(h1);
   hi[3] = _mm256_extracti128_si256(h1, 1);
 }
-const bool kCpuHasAvx2 = __builtin_cpu_supports("avx2");
+// Read during static initialisation, possibly before the runtime's own CPU detection has run:
+// __builtin_cpu_init first, as GCC's manual asks of code that runs in constructors.
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+const bool kCpuHasAvx2 = cpu_has_avx2();
 std::atomic<bool> g_use_avx2{kCpuHasAvx2};
 #endif
 

@@ -47,10 +47,20 @@ TEST(ProgressiveBuild, RunUntilStopsAtTheDeadline) {
   const auto v = test::random_blobs({128, 128, 128}, 8);
   auto reader = std::make_shared<VolumeAlphaReader<std::uint8_t>>(v, lut);
   ProgressiveBuild build(reader, BuildSettings{});
-  int frames = 0;
-  while (!build.run_until(now_ns() + 200'000)) ++frames;  // 0.2 ms slices
-  EXPECT_GT(frames, 3);
+  // A deadline already passed runs no unit.
+  EXPECT_FALSE(build.run_until(now_ns() - 1));
+  EXPECT_EQ(build.units_done(), 0u);
+  // 0.2 ms slices: a call returns unfinished only once its deadline has passed. (No count of
+  // slices is asserted: how many a build needs is the machine's speed, and a warm build of
+  // 128^3 can fit in a few.)
+  for (int slices = 0; slices < 1'000'000; ++slices) {
+    const std::int64_t deadline = now_ns() + 200'000;
+    if (build.run_until(deadline)) break;
+    EXPECT_GE(now_ns(), deadline);
+  }
+  EXPECT_TRUE(build.done());
   EXPECT_TRUE(build.latest()->complete);
+  EXPECT_GT(build.units_done(), 1u);  // cut into units
 }
 
 TEST(ProgressiveBuild, CancelStopsBetweenUnits) {
