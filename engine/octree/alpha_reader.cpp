@@ -166,7 +166,6 @@ void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std:
   _mm_storeu_si128(reinterpret_cast<__m128i*>(blo), pl);
   _mm_storeu_si128(reinterpret_cast<__m128i*>(bhi), ph);
 }
-#endif
 
 // The 4 bricks at bytes [x, x + 16) of the 16 rows of a full brick row of 8-bit data, each as
 // its 4 z slices (out[k][z]: brick k's rows 4z .. 4z + 3, 4 bytes each, as summarise_slices
@@ -185,6 +184,7 @@ void block_slices(const std::array<const std::uint8_t*, 16>& rows, int x, __m128
     out[3][z] = _mm_unpackhi_epi64(t2, t3);
   }
 }
+#endif
 
 // Everything the builder keeps of one brick, from its 64 alphas (padding 0).
 #if defined(__SSE2__)
@@ -233,8 +233,8 @@ void summarise_slices(const __m128i* v, std::size_t b, const BrickRowOutput& out
 
 // The same summary under a two-valued table (alpha a0 where the value is 0, a1 != a0
 // elsewhere) from the brick's values `v`: the alphas follow the non-zero bits, so the sum is a
-// popcount, a sub-cell is uniform iff its 8 bits agree, and the voxel bits are those bits (or
-// all or none, by where exists_from lies). `range` is the brick's alpha range (alpha_range).
+// popcount, a sub-cell is uniform iff its 8 bits agree, and a voxel is above the threshold
+// where its value's alpha is (a0 may be the larger). `range` is the brick's alpha range.
 void summarise_two_valued(const __m128i* v, std::size_t b, const BrickRowOutput& out, std::uint16_t range, unsigned a0,
                           unsigned a1) {
   const __m128i zero = _mm_setzero_si128();
@@ -246,8 +246,7 @@ void summarise_two_valued(const __m128i* v, std::size_t b, const BrickRowOutput&
   out.sums[b] = n1 * a1 + (64u - n1) * a0;
   if (out.ranges) out.ranges[b] = range;
   if (!out.voxel_bits) return;
-  const std::uint64_t ones = ~std::uint64_t{0};
-  out.voxel_bits[b] = a0 >= out.exists_from ? ones : a1 >= out.exists_from ? nonzero : 0;
+  out.voxel_bits[b] = (a0 >= out.exists_from ? ~nonzero : 0) | (a1 >= out.exists_from ? nonzero : 0);
   out.uniform[b] = static_cast<std::uint8_t>(~(detail::sub_cells_any(nonzero) & detail::sub_cells_any(~nonzero)));
 }
 

@@ -226,13 +226,19 @@ TEST(BrickSummary, IdentityAndTwoValuedTablesWithoutLookups) {
   const AlphaLut opaque_zero = AlphaLut::from_transfer_function8(tf.value());
   ASSERT_TRUE(opaque_zero.two_valued());
   ASSERT_NE(opaque_zero(0), 0);
+  // And one where value 0 is the more opaque: at threshold 0.5 only the zeros exist.
+  auto inverted_tf = voxel::TransferFunction::from_points({{0.0f, glm::vec4(1.0f)}, {1.0f, glm::vec4(0.2f)}, {255.0f, glm::vec4(0.2f)}});
+  ASSERT_TRUE(inverted_tf.ok());
+  const AlphaLut inverted = AlphaLut::from_transfer_function8(inverted_tf.value());
+  ASSERT_TRUE(inverted.two_valued());
+  ASSERT_GT(inverted(0), inverted(1));
   ASSERT_TRUE(test::ramp_lut().identity());
   ASSERT_TRUE(AlphaLut::solid8().two_valued());
   Seen seen;
-  for (glm::ivec3 dims : {glm::ivec3(64), glm::ivec3(71, 9, 13)}) {
+  for (glm::ivec3 dims : {glm::ivec3(64), glm::ivec3(71, 9, 13), glm::ivec3(81, 10, 9)}) {
     SCOPED_TRACE(voxel::dims_string(dims));
     const auto v = straddling<std::uint8_t>(dims, 1, 2, static_cast<std::uint64_t>(dims.x + dims.y));
-    for (const AlphaLut& lut : {opaque_zero, AlphaLut::solid8(), test::ramp_lut()}) {
+    for (const AlphaLut& lut : {opaque_zero, inverted, AlphaLut::solid8(), test::ramp_lut()}) {
       const VolumeAlphaReader<std::uint8_t> reader(v, lut);
       for (float threshold : {0.0f, 0.5f}) {
         expect_summaries_match(reader, threshold, seen);
