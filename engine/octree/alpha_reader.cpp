@@ -91,9 +91,6 @@ std::uint16_t min_max_of(const __m128i* lo, const __m128i* hi) {
   return static_cast<std::uint16_t>(l | (h << 8));
 }
 
-// 16 bricks of a full brick row of 8-bit values (64 voxels of x from `x`, all 16 rows): each
-// row is read once into registers, nothing is stored until the end. Gives each brick's value
-// min and max (blo/bhi[0..15]) and those of the 16 together.
 // The element-wise min and max over the 16 rows of bytes [x, x + 64), as 4 x 16 bytes.
 void rows_min_max64(const std::array<const std::uint8_t*, 16>& rows, int x, __m128i* lo, __m128i* hi) {
   for (int k = 0; k < 4; ++k) lo[k] = hi[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + x + 16 * k));
@@ -141,6 +138,9 @@ const bool kCpuHasAvx2 = cpu_has_avx2();
 std::atomic<bool> g_use_avx2{kCpuHasAvx2};
 #endif
 
+// 16 bricks of a full brick row of 8-bit values (64 voxels of x from `x`, all 16 rows): each
+// row is read once into registers, nothing is stored until the end. Gives each brick's value
+// min and max (blo/bhi[0..15]) and those of the 16 together.
 void brick_ranges16(const std::array<const std::uint8_t*, 16>& rows, int x, std::uint8_t* blo, std::uint8_t* bhi,
                     unsigned& chunk_lo, unsigned& chunk_hi) {
   __m128i lo[4], hi[4];
@@ -341,9 +341,10 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
       // menger's 17): one or two 16-byte loads a row instead of a call each. The bytes past w
       // belong to the next row or slice and are left out by brick_min_max; the last row's
       // loads must stay inside the volume.
-      const T* end = volume.data().data() + volume.data().size();
+      // (Compared as offsets: a pointer past the end of the array would be undefined.)
+      const std::size_t last_row = static_cast<std::size_t>(rows[static_cast<std::size_t>(nrows - 1)] - volume.data().data());
       const int chunks = (wr + 15) / 16;
-      if (chunks <= 2 && rows[static_cast<std::size_t>(nrows - 1)] + xs + 16 * chunks <= end) {
+      if (chunks <= 2 && last_row + static_cast<std::size_t>(xs + 16 * chunks) <= volume.data().size()) {
         for (int c = 0; c < chunks; ++c) {
           const int o = xs + 16 * c;
           __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + o)), hi = lo;

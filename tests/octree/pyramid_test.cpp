@@ -60,10 +60,11 @@ void expect_pyramid_matches_voxels(const voxel::Volume8& v, const AlphaLut& lut)
   }
 }
 
-// Shapes whose rows have full groups of 16 bricks, tails of 1..32 values past them, and y and z
-// edges.
+// Shapes with y and z edges whose rows are: groups of 16 bricks and nothing else (128, 64),
+// groups and a tail of 7 or 17 values (one or two SSE2 loads a row: 71, 81), or of 33 (the
+// element-wise loop: 97, and 33 with no group at all).
 const glm::ivec3 kShapes[] = {glm::ivec3(97, 40, 36), glm::ivec3(128, 12, 9), glm::ivec3(64, 64, 64), glm::ivec3(33, 70, 17),
-                              glm::ivec3(81, 21, 19)};
+                              glm::ivec3(81, 21, 19), glm::ivec3(71, 13, 10)};
 
 // The voxel pass's SIMD level for one test, put back after it.
 struct SimdLevel {
@@ -84,6 +85,12 @@ TEST(OctreePyramid, EveryCellMatchesItsVoxels) {
   }
 }
 
+// A two-valued table whose value 0 is the more opaque (alpha 255 at 0, 51 elsewhere).
+AlphaLut inverted_two_valued() {
+  auto tf = voxel::TransferFunction::from_points({{0.0f, glm::vec4(1.0f)}, {1.0f, glm::vec4(0.2f)}, {255.0f, glm::vec4(0.2f)}});
+  return AlphaLut::from_transfer_function8(tf.value());
+}
+
 // The kept voxel bits and sub-cell uniformity, not only sums and ranges: the whole tree is the
 // same whichever vector code read the voxels.
 TEST(OctreePyramid, TreesDoNotDependOnTheSimdLevel) {
@@ -91,19 +98,23 @@ TEST(OctreePyramid, TreesDoNotDependOnTheSimdLevel) {
   for (const glm::ivec3 dims : kShapes) {
     SCOPED_TRACE(testing::Message() << dims.x << "x" << dims.y << "x" << dims.z);
     for (const auto& [v, lut] : {std::pair{noise(dims, 5), ramp}, std::pair{test::random_blobs(dims, 6), ramp},
-                                 std::pair{test::random_blobs(dims, 8), AlphaLut::solid8()}}) {
-      Octree best, sse2;
-      {
-        const SimdLevel level(VoxelPassSimd::Best);
-        best = build_octree(v, lut);
+                                 std::pair{test::random_blobs(dims, 8), AlphaLut::solid8()},
+                                 std::pair{test::random_blobs(dims, 9), inverted_two_valued()}}) {
+      for (const float threshold : {0.0f, 0.5f}) {
+        const BuildSettings settings{-1, threshold, SubdivisionRule::Exact};
+        Octree best, sse2;
+        {
+          const SimdLevel level(VoxelPassSimd::Best);
+          best = build_octree(v, lut, settings);
+        }
+        {
+          const SimdLevel level(VoxelPassSimd::Sse2);
+          sse2 = build_octree(v, lut, settings);
+        }
+        EXPECT_EQ(best.nodes, sse2.nodes);
+        EXPECT_EQ(best.bricks, sse2.bricks);
+        EXPECT_EQ(best.level_begin, sse2.level_begin);
       }
-      {
-        const SimdLevel level(VoxelPassSimd::Sse2);
-        sse2 = build_octree(v, lut);
-      }
-      EXPECT_EQ(best.nodes, sse2.nodes);
-      EXPECT_EQ(best.bricks, sse2.bricks);
-      EXPECT_EQ(best.level_begin, sse2.level_begin);
     }
   }
 }
