@@ -117,24 +117,24 @@ OctreeEmission::BrickDecision OctreeBuilder::decide_brick(int d, glm::ivec3 cell
   if (!(d < depth_ && lo != hi && hi >= exists_from_)) return {};
   // The kept bits: no voxel is read again.
   const std::uint64_t voxels = brick_bits_[i];
-  const std::uint8_t exists = sub_cells_any(voxels);
+  return subdivided_brick(sub_cells_any(voxels), brick_uniform_[i], voxels);
+}
+
+OctreeEmission::BrickDecision OctreeBuilder::subdivided_brick(std::uint8_t exists, std::uint8_t uniform,
+                                                              std::uint64_t voxels) const {
   // An existing sub-cell is subdivided (its voxels go to the brick word) unless it is
   // uniform or the tree stops above the voxels.
-  const std::uint8_t subdivided_cells = depth_ >= max_level_ ? static_cast<std::uint8_t>(exists & ~brick_uniform_[i]) : 0;
+  const std::uint8_t subdivided_cells = depth_ >= max_level_ ? static_cast<std::uint8_t>(exists & ~uniform) : 0;
   return {voxels & sub_cells_mask(subdivided_cells), exists, static_cast<std::uint8_t>(exists & ~subdivided_cells), true,
           subdivided_cells != 0};
 }
 
+
 OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool brick_level,
                                                   const AlphaReader& reader) const {
   if (rule_ == SubdivisionRule::Exact && brick_level && bricked()) {
-    const OctreeEmission::BrickDecision b = decide_brick(d, cell);
     NodeDecision r;
-    r.subdivided = b.subdivided;
-    r.exists = b.exists;
-    r.leaf_mask = b.leaf_mask;
-    r.needs_brick = b.needs_brick;
-    r.brick = b.brick;
+    r.set_brick(decide_brick(d, cell));
     return r;
   }
   // The 8 would-be children: their alpha sums (for the averages) and which exist; whether
@@ -175,14 +175,7 @@ OctreeBuilder::NodeDecision OctreeBuilder::decide(int d, glm::ivec3 cell, bool b
   }
   r.subdivided = subdivided;
   r.exists = exists;
-  if (subdivided && brick_level) {
-    // An existing sub-cell is subdivided (its voxels go to the brick word) unless it is
-    // uniform or the tree stops above the voxels.
-    const std::uint8_t subdivided_cells = depth_ >= max_level_ ? static_cast<std::uint8_t>(exists & ~detail.uniform) : 0;
-    r.leaf_mask = static_cast<std::uint8_t>(exists & ~subdivided_cells);
-    r.needs_brick = subdivided_cells != 0;
-    r.brick = detail.voxel_bits & sub_cells_mask(subdivided_cells);
-  }
+  if (subdivided && brick_level) r.set_brick(subdivided_brick(exists, detail.uniform, detail.voxel_bits));
   return r;
 }
 

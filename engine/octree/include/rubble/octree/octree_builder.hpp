@@ -125,15 +125,8 @@ class OctreeBuilder {
   // Alpha range of the same cell as min | max << 8 (padding counts as 0; a cell outside the
   // volume is 0 | 0); exact rule only.
   std::uint16_t cell_range(int k, glm::ivec3 cell) const;
-  // Exact rule, a brick whose range has min != max: the voxels above the threshold (bit
-  // x | y << 2 | z << 4) and which of its 2^3 sub-cells have 8 equal alphas, kept by the voxel
-  // pass so that emission never reads the brick again.
-  struct BrickBits {
-    std::uint64_t voxels = 0;
-    std::uint8_t uniform = 0;
-  };
-  BrickBits brick_bits(glm::ivec3 brick) const;
-  // A hint: brick_bits and cell_range of this brick will be read soon (exact rule only).
+  // A hint: this brick's kept summaries (range, voxel bits, uniformity) will be read soon
+  // (exact rule only).
   void prefetch_brick(glm::ivec3 brick) const;
 
  private:
@@ -147,11 +140,22 @@ class OctreeBuilder {
     std::uint8_t leaf_mask = 0;    // brick level only
     bool needs_brick = false;      // brick level only: a sub-cell is subdivided
     std::uint64_t brick = 0;
+    // The brick level's fields from a BrickDecision (the sums are not used there).
+    void set_brick(const OctreeEmission::BrickDecision& b) {
+      subdivided = b.subdivided;
+      exists = b.exists;
+      leaf_mask = b.leaf_mask;
+      needs_brick = b.needs_brick;
+      brick = b.brick;
+    }
   };
   NodeDecision decide(int d, glm::ivec3 cell, bool brick_level, const AlphaReader& reader) const;
   // The same for an existing node of the brick level d = L-2 under the exact rule, from the
   // kept summaries alone (no sums: the brick level's children carry no averages of their own).
   OctreeEmission::BrickDecision decide_brick(int d, glm::ivec3 cell) const;
+  // A subdivided brick-level node, either rule: its sub-cells' leaf bits and brick word from
+  // which sub-cells exist, which are uniform and the brick's voxel bits.
+  OctreeEmission::BrickDecision subdivided_brick(std::uint8_t exists, std::uint8_t uniform, std::uint64_t voxels) const;
   // The alpha sums and ranges of the 8 children (level k) of a cell of level k - 1, k <= L-2,
   // bricked, exact rule: cell_sum and cell_range of each, from one base index.
   void child_summaries(int k, glm::ivec3 parent, std::array<std::uint64_t, 8>& sums,
@@ -188,8 +192,10 @@ class OctreeBuilder {
   // Exact rule only: alpha min | max << 8 per cell, levels 0..L-3 and the bricks.
   std::vector<std::vector<std::uint16_t>> level_ranges_;
   std::vector<std::uint16_t> brick_ranges_;
-  // Exact rule only, per brick, written for those whose alphas are not all equal (BrickBits);
-  // not zeroed (DefaultInit), so a sparse volume never touches most of their pages.
+  // Exact rule only, per brick, written for those whose alphas are not all equal: the voxels
+  // above the threshold (bit x | y << 2 | z << 4) and which of its 2^3 sub-cells have 8 equal
+  // alphas, so that emission never reads the brick again. Not zeroed (DefaultInit), so a
+  // sparse volume never touches most of their pages.
   template <class T>
   struct DefaultInit : std::allocator<T> {
     template <class U>
@@ -219,11 +225,6 @@ inline std::uint64_t OctreeBuilder::cell_sum(int k, glm::ivec3 cell) const {
   if (!in_level(k, cell)) return 0;
   if (k == b) return brick_sums_[brick_index(cell.x, cell.y, cell.z)];
   return level_sums_[static_cast<std::size_t>(k)][cell_index(k, cell)];
-}
-
-inline OctreeBuilder::BrickBits OctreeBuilder::brick_bits(glm::ivec3 brick) const {
-  const std::size_t i = brick_index(brick.x, brick.y, brick.z);
-  return {brick_bits_[i], brick_uniform_[i]};
 }
 
 inline void OctreeBuilder::prefetch_brick(glm::ivec3 brick) const {
