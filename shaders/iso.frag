@@ -15,7 +15,16 @@ void main() {
   float t_enter, t_exit;
   int axis;
   if (!intersect_box(r, vec3(0.0), vec3(u_dims), t_enter, t_exit, axis)) discard;
-  float t_start = max(t_enter, 0.0);
+  float t_start = max(t_enter, 0.0);  // samples are where the brute-force marcher takes them
+  int k_first = 0;
+#ifdef USE_OCTREE
+  // Samples outside the box of the tree's occupied cells read only invisible voxels: start at
+  // the sample before the box and stop just past it.
+  float box_enter, box_exit;
+  if (!intersect_box(r, vec3(u_box_min), vec3(u_box_max), box_enter, box_exit, axis)) discard;
+  k_first = max(0, int(ceil((box_enter - t_start) / u_step - 0.5)) - 1);
+  t_exit = min(t_exit, box_exit + u_step);
+#endif
   int steps = 0;
   bool have_prev = false;
   float prev = 0.0;
@@ -25,11 +34,15 @@ void main() {
   float f_hit = 0.0;
 #ifdef USE_OCTREE
   ivec3 known_min = ivec3(0), known_max = ivec3(0);
-  bool prev_pending = false;  // prev is at t_prev but not sampled yet
+  bool prev_pending = k_first > 0;  // prev is at t_prev but not sampled yet
+  if (prev_pending) {
+    t_prev = sample_t(t_start, k_first - 1);
+    have_prev = true;
+  }
   RayWalk rw = ray_walk(r);
   OctWalk ow = oct_walk();
 #endif
-  for (int k = 0; steps < u_max_steps; ++k) {
+  for (int k = k_first; steps < u_max_steps; ++k) {
 #ifdef USE_OCTREE
     // Empty nodes are skipped in a loop of their own, so that the sample below (which a SIMD
     // group takes for all of its lanes) is paid once per sample, not once per skip.

@@ -27,16 +27,16 @@ void main() {
 #ifdef SURFACE_BOXES
   const ivec3 lo = v_cell_min, hi = v_cell_max;  // the ray enters the hull through this cell
 #else
-  const ivec3 lo = ivec3(0), hi = u_dims;
+  const ivec3 lo = u_box_min, hi = u_box_max;
 #endif
   Ray r = object_ray();
+  RayWalk w = ray_walk(r);
   float t_enter, t_exit;
   int axis;
-  if (!intersect_box(r, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
+  if (!enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
   bool started_inside = t_enter < 0.0;
   float t = max(t_enter, 0.0);
-  ivec3 v = clamp(ivec3(floor(r.o + r.d * t)), lo, hi - 1);
-  RayWalk w = ray_walk(r);
+  ivec3 v = started_inside ? clamp(ivec3(floor(r.o)), lo, hi - 1) : entry_voxel(r, w, t, axis, lo, hi);
 #ifdef USE_OCTREE
   OctWalk ow = oct_walk();
 #endif
@@ -47,15 +47,15 @@ void main() {
     steps = 1;
     hit = true;
   }
-  while (!hit && steps < u_max_steps && inside_dims(v)) {
+  while (!hit && steps < u_max_steps && inside_box(v)) {
 #else
-  while (steps < u_max_steps && inside_dims(v)) {
+  while (steps < u_max_steps && inside_box(v)) {
 #endif
 #ifdef USE_OCTREE
     // The voxels of the brick in registers are bit tests, walked in a loop of their own so that
     // the lookup below (node reads, run for all lanes of a SIMD group) is paid once per brick.
     bool in_filled = false;
-    while (steps < u_max_steps && inside_dims(v) && all(equal(v >> 2, ow.brick_min >> 2))) {
+    while (steps < u_max_steps && inside_box(v) && all(equal(v >> 2, ow.brick_min >> 2))) {
       ++steps;
       int s;
       in_filled = brick_cell(ow, v, s);
@@ -68,7 +68,7 @@ void main() {
       hit = true;
       break;
     }
-    if (steps >= u_max_steps || !inside_dims(v)) break;
+    if (steps >= u_max_steps || !inside_box(v)) break;
     ++steps;
     int size_log2;
     bool filled = octree_lookup(ow, v, size_log2);
@@ -85,19 +85,18 @@ void main() {
       break;
     }
     started_inside = false;
+#ifdef USE_OCTREE
     t = leave_cell(r, w, cmin, cmax, v, axis);
+#else
+    t = leave_cell(r, w, cmin, cmax, v, axis);
+#endif
   }
   record_steps(steps);
   if (!hit) discard;
 
   uint index = texelFetch(u_volume, v, 0).r;
   vec3 albedo = index != 0u ? texelFetch(u_palette, int(index), 0).rgb : u_block_colour;
-  vec3 n = vec3(0.0);
-  if (started_inside) {
-    n = -r.d;  // the camera is inside a filled cell: face the viewer
-  } else {
-    n[axis] = r.d[axis] > 0.0 ? -1.0 : 1.0;
-  }
-  o_color = vec4(shade(albedo, n, false), 1.0);
+  // The camera inside a filled cell: face the viewer.
+  o_color = vec4(started_inside ? shade(albedo, -r.d, false) : shade_face(albedo, axis, !(r.d[axis] > 0.0)), 1.0);
   gl_FragDepth = depth_at(r.o + r.d * t);
 }

@@ -13,7 +13,16 @@ void main() {
   float t_enter, t_exit;
   int axis;
   if (!intersect_box(r, vec3(0.0), vec3(u_dims), t_enter, t_exit, axis)) discard;
-  float t_start = max(t_enter, 0.0);
+  float t_start = max(t_enter, 0.0);  // samples are where the brute-force marcher takes them
+  int k_first = 0;
+#ifdef USE_OCTREE
+  // Samples outside the box of the tree's occupied cells read only invisible voxels: start at
+  // the sample before the box and stop just past it.
+  float box_enter, box_exit;
+  if (!intersect_box(r, vec3(u_box_min), vec3(u_box_max), box_enter, box_exit, axis)) discard;
+  k_first = max(0, int(ceil((box_enter - t_start) / u_step - 0.5)) - 1);
+  t_exit = min(t_exit, box_exit + u_step);
+#endif
   vec4 acc = vec4(0.0);
   float first_depth = 1.0;
   int steps = 0;
@@ -22,7 +31,7 @@ void main() {
   RayWalk rw = ray_walk(r);
   OctWalk ow = oct_walk();
 #endif
-  for (int k = 0; steps < u_max_steps; ++k) {
+  for (int k = k_first; steps < u_max_steps; ++k) {
 #ifdef USE_OCTREE
     // Empty nodes are skipped in a loop of their own: the sampling and shading below, which a
     // SIMD group runs for all of its lanes, is then paid once per sample taken, not per skip.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
 #include "gl.hpp"
@@ -45,6 +46,48 @@ void GpuOctree::take_header(const octree::Octree& tree) {
   uses_bricks_ = tree.uses_bricks();
   root_filled_ = tree.root_filled;
   take_surface_boxes(tree);
+  take_occupied_box(tree);
+}
+
+void GpuOctree::take_occupied_box(const octree::Octree& tree) {
+  occupied_min_ = glm::ivec3(0);
+  occupied_max_ = tree.dims;
+  occupied_level_ = 0;
+  // The deepest level whose nodes are there with their child masks (a progressive build's
+  // nodes of its ready level are drawn as blocks and have none); nodes at the depth are leaves.
+  const int mask_level =
+      tree.complete ? std::min(tree.node_levels - 1, tree.depth - 1) : std::min(tree.node_levels - 1, tree.ready_level - 1);
+  if (!tree.root_subdivided || mask_level < 0 || tree.nodes.empty()) return;
+  glm::ivec3 lo = tree.dims, hi(0);
+  struct Item {
+    std::uint32_t node;
+    glm::ivec3 min;
+    int level;
+  };
+  std::vector<Item> todo{{0u, glm::ivec3(0), 0}};
+  while (!todo.empty()) {
+    const Item it = todo.back();
+    todo.pop_back();
+    const octree::Node& n = tree.nodes[it.node];
+    const int child_log2 = tree.max_level - it.level - 1;
+    int rank = 0;
+    for (int c = 0; c < 8; ++c) {
+      if ((n.child_mask & (1u << c)) == 0) continue;
+      const std::uint32_t child = n.first_child + static_cast<std::uint32_t>(rank++);
+      const glm::ivec3 cmin = it.min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * (1 << child_log2);
+      if (glm::any(glm::greaterThanEqual(cmin, tree.dims))) continue;  // holds no voxel
+      if ((n.leaf_mask & (1u << c)) != 0 || it.level + 1 > mask_level) {
+        lo = glm::min(lo, cmin);
+        hi = glm::max(hi, glm::min(cmin + (1 << child_log2), tree.dims));
+      } else {
+        todo.push_back({child, cmin, it.level + 1});
+      }
+    }
+  }
+  if (glm::any(glm::greaterThanEqual(lo, hi))) return;  // nothing drawn: the whole box is as good
+  occupied_min_ = lo;
+  occupied_max_ = hi;
+  occupied_level_ = mask_level + 1;
 }
 
 void GpuOctree::take_surface_boxes(const octree::Octree& tree) {
@@ -131,6 +174,9 @@ void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool r
   root_filled_ = root_filled;
   surface_boxes_.clear();
   surface_level_ = 0;
+  occupied_min_ = glm::ivec3(0);
+  occupied_max_ = dims;
+  occupied_level_ = 0;
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {

@@ -1,6 +1,7 @@
 #include "rubble/render/ray_caster.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <utility>
 #include <vector>
@@ -27,7 +28,12 @@ const char* render_mode_name(RenderMode mode) {
 }
 
 const char* traversal_name(Traversal traversal) {
-  return traversal == Traversal::Octree ? "octree" : "bruteforce";
+  switch (traversal) {
+    case Traversal::BruteForce: return "bruteforce";
+    case Traversal::Octree: return "octree";
+    case Traversal::OctreeV1: return "octree-v1";
+  }
+  return "?";
 }
 
 glm::mat4 object_model(glm::ivec3 dims, glm::vec3 spacing, glm::vec3 rotation_degrees, glm::vec3 position) {
@@ -73,9 +79,10 @@ RayCaster& RayCaster::operator=(RayCaster&& other) noexcept {
 Result<ShaderProgram*> RayCaster::program(const ProgramKey& key) {
   auto it = programs_.find(key);
   if (it != programs_.end()) return &it->second;
-  const char* fragment = key.mode == RenderMode::Solid    ? "solid.frag"
-                         : key.mode == RenderMode::Volume ? "volume.frag"
-                                                          : "iso.frag";
+  const char* fragment = key.traversal == Traversal::OctreeV1 ? "baseline/solid_octree_v1.frag"
+                         : key.mode == RenderMode::Solid       ? "solid.frag"
+                         : key.mode == RenderMode::Volume      ? "volume.frag"
+                                                               : "iso.frag";
   std::vector<std::string> defines;
   if (key.traversal == Traversal::Octree) defines.emplace_back("USE_OCTREE 1");
   if (key.surface_boxes) defines.emplace_back("SURFACE_BOXES 1");
@@ -127,9 +134,11 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       return make_error("solid mode draws palette-indexed objects (.vox); use volume or iso for scalar data");
     if (settings.mode != RenderMode::Solid && material)
       return make_error(render_mode_name(settings.mode), " mode draws scalar volumes (.raw); use solid for .vox");
-    if (settings.traversal == Traversal::Octree && o.octree == nullptr)
+    if (settings.traversal != Traversal::BruteForce && o.octree == nullptr)
       return make_error("the octree ray caster needs the object's octree");
   }
+  if (settings.traversal == Traversal::OctreeV1 && (settings.mode != RenderMode::Solid || settings.surface_boxes))
+    return make_error("the first octree caster (octree-v1) draws solid mode from the proxy box only");
   RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, settings.count_steps}));
 
   // Surface boxes: which objects get them, nearest object first and each object's boxes
@@ -202,16 +211,46 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     p->set("u_iso_colour", settings.iso_colour);
     p->set("u_block_colour", settings.block_colour);
   };
-  auto set_object = [&](ShaderProgram* p, const RenderObject& o) {
+  // `tight`: the octree casters from the proxy box cast in the box of the object's occupied
+  // cells when they draw at their level or deeper.
+  // The world direction of the ray through window position (x, y), as the projection and
+  // view above make it: forward + right * ndc_x * tan(fov / 2) * aspect + up * ndc_y * tan(fov / 2),
+  // ndc = 2 * window / size - 1; linear in (x, y).
+  const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+  const glm::vec3 up = glm::cross(right, forward);
+  const float tan_half = std::tan(0.5f * glm::radians(camera.fov_y_degrees));
+  const glm::vec3 ray_dx = right * (2.0f * tan_half * aspect / float(target.width()));
+  const glm::vec3 ray_dy = up * (2.0f * tan_half / float(target.height()));
+  const glm::vec3 ray_base = forward - right * (tan_half * aspect) - up * tan_half;
+  auto set_object = [&](ShaderProgram* p, const RenderObject& o, bool tight) {
+    const glm::mat4 inv_model = glm::inverse(o.model);
+    const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(o.model));
+    const glm::mat4 clip = view_proj * o.model;
     p->set("u_model", o.model);
-    p->set("u_inv_model", glm::inverse(o.model));
-    p->set("u_normal_matrix", glm::inverseTranspose(glm::mat3(o.model)));
+    p->set("u_inv_model", inv_model);
+    p->set("u_normal_matrix", normal_matrix);
+    p->set("u_eye_obj", glm::vec3(inv_model * glm::vec4(camera.eye, 1.0f)));
+    const glm::mat3 to_obj(inv_model);
+    p->set("u_ray_dx", to_obj * ray_dx);
+    p->set("u_ray_dy", to_obj * ray_dy);
+    p->set("u_ray_base", to_obj * ray_base);
+    p->set("u_clip_z", glm::vec4(clip[0][2], clip[1][2], clip[2][2], clip[3][2]));
+    p->set("u_clip_w", glm::vec4(clip[0][3], clip[1][3], clip[2][3], clip[3][3]));
+    const glm::vec3 light = glm::normalize(settings.light_dir);
+    p->set("u_axis_diffuse", glm::vec3(glm::dot(glm::normalize(normal_matrix[0]), light),
+                                       glm::dot(glm::normalize(normal_matrix[1]), light),
+                                       glm::dot(glm::normalize(normal_matrix[2]), light)));
     p->set("u_dims", o.volume->dims());
+    const bool occupied = tight && o.octree != nullptr &&
+                          std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level();
+    p->set("u_box_min", occupied ? o.octree->occupied_min() : glm::ivec3(0));
+    p->set("u_box_max", occupied ? o.octree->occupied_max() : o.volume->dims());
     p->set("u_window_lo", o.volume->window_lo());
     p->set("u_window_hi", o.volume->window_hi());
     glBindTextureUnit(0, o.volume->volume_texture());
     glBindTextureUnit(1, o.volume->lookup_texture());
-    if (settings.traversal == Traversal::Octree) {
+    if (settings.traversal != Traversal::BruteForce) {
       const GpuOctree& t = *o.octree;
       RUBBLE_ASSERT(t.dims() == o.volume->dims(), "octree and volume of an object differ in dims");
       p->set("u_oct_max_level", t.max_level());
@@ -222,6 +261,10 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       p->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
       glBindTextureUnit(2, t.node_texture());
       glBindTextureUnit(3, t.brick_texture());
+      if (settings.traversal == Traversal::OctreeV1) {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());
+      }
     }
   };
   if (box_prog != nullptr) {
@@ -230,7 +273,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, box_buffer_);
     use(box_prog);
     for (const BoxDraw& d : box_draws) {
-      set_object(box_prog, objects[d.object]);
+      set_object(box_prog, objects[d.object], false);
       box_prog->set("u_eye_voxel", d.eye_voxel);
       glDrawArrays(GL_TRIANGLES, 18 * d.first, 18 * d.count);
     }
@@ -240,7 +283,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   use(prog);
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (boxed[i]) continue;
-    set_object(prog, objects[i]);
+    set_object(prog, objects[i], settings.traversal == Traversal::Octree);
     glDrawArrays(GL_TRIANGLES, 0, 36);
   }
   // The step image is read back with glGetTextureImage after the draws.

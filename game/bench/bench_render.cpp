@@ -190,7 +190,7 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
   s.step = bc.mode == render::RenderMode::Solid ? 0.5f : 1.0f;
   render::RenderTarget target(size.x, size.y);
   render::GpuTimer timer(method);
-  std::vector<double> t_oct, t_brute, t_surface, t_cpu, rmse, surface_rmse, st_oct, st_brute, st_surface, st_cpu, ns_oct,
+  std::vector<double> t_oct, t_brute, t_surface, t_v1, t_cpu, rmse, surface_rmse, v1_rmse, st_oct, st_brute, st_surface, st_cpu, ns_oct,
       ns_brute;
   // Solid cases also draw the octree caster with rays that start at the surface (surface
   // boxes); the octree caster proper is the default, every object's proxy box.
@@ -200,30 +200,41 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
     const float az = 360.0f * float(f) / float(o.frames) + bc.azimuth;
     return render::Camera::orbit(bc.target, bc.scene_radius, az, bc.elevation + 10.0f * std::sin(float(f)), distance);
   };
-  // Compile and first-touch outside the timing, from the first camera (so that every variant a
-  // frame draws is built and llvmpipe has compiled it for this state).
-  for (int k = 0; k < (solid ? 3 : 2); ++k) {
-    s.traversal = k == 1 ? render::Traversal::BruteForce : render::Traversal::Octree;
+  // The variants a frame draws: octree (proxy box), brute force and, for solid cases, the
+  // octree caster from surface boxes and the first octree caster (the baseline of the
+  // proxy-box caster's own speed-up).
+  const int variants = solid ? 4 : 2;
+  auto set_variant = [&](int k) {
+    s.traversal = k == 1 ? render::Traversal::BruteForce : k == 3 ? render::Traversal::OctreeV1 : render::Traversal::Octree;
     s.surface_boxes = k == 2;
-    for (bool count : {false, true}) {
-      s.count_steps = count;
-      if (auto ok = caster.render(target, camera_at(0), objects, s); !ok) return ok.error();
+  };
+  // Compile and first-touch outside the timing, from the first camera, twice: after one
+  // round the first timed draw of a run still took 130 ms against 18-28 ms for the next
+  // frames (solid_64, llvmpipe); after two it is in line with them.
+  for (int round = 0; round < 2; ++round) {
+    for (int k = 0; k < variants; ++k) {
+      set_variant(k);
+      for (bool count : {false, true}) {
+        s.count_steps = count;
+        if (auto ok = caster.render(target, camera_at(0), objects, s); !ok) return ok.error();
+      }
     }
   }
   for (int f = 0; f < o.frames; ++f) {
     const render::Camera camera = camera_at(f);
-    render::Image images[3];
-    for (int k = 0; k < (solid ? 3 : 2); ++k) {
-      s.traversal = k == 1 ? render::Traversal::BruteForce : render::Traversal::Octree;
-      s.surface_boxes = k == 2;
+    render::Image images[4];
+    for (int k = 0; k < variants; ++k) {
+      set_variant(k);
       // Timed as the game draws (no step counter); the steps come from a second, untimed draw
       // of the same frame that counts them.
       s.count_steps = false;
       timer.begin();
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const double ms = timer.end_ms();
-      (k == 0 ? t_oct : k == 1 ? t_brute : t_surface).push_back(ms);
+      if (std::getenv("RUBBLE_BENCH_FRAMES")) std::fprintf(stderr, "%s f%d k%d %.2f\n", bc.name.c_str(), f, k, ms);
+      (k == 0 ? t_oct : k == 1 ? t_brute : k == 2 ? t_surface : t_v1).push_back(ms);
       images[k] = target.read_color();
+      if (k == 3) continue;  // the first caster's steps are the octree caster's (one lookup per cell)
       s.count_steps = true;
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const render::StepStats st = target.step_stats(static_cast<std::uint32_t>(s.max_steps));
@@ -234,7 +245,10 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
     }
     s.surface_boxes = false;
     rmse.push_back(render::compare_images(images[0], images[1]).rmse);
-    if (solid) surface_rmse.push_back(render::compare_images(images[2], images[1]).rmse);
+    if (solid) {
+      surface_rmse.push_back(render::compare_images(images[2], images[1]).rmse);
+      v1_rmse.push_back(render::compare_images(images[3], images[1]).rmse);
+    }
     render::Image cpu_image;
     // The CPU ray caster in every mode (not the courtyard: bc.cpu), so the study's CPU/GPU
     // comparison holds in each.
@@ -276,6 +290,11 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
     r.surface_vs_proxy = *r.surface_ms > 0 ? r.octree_ms / *r.surface_ms : 0.0;
     r.surface_rmse = mean(surface_rmse);
     r.steps_per_ray.surface = mean(st_surface);
+  }
+  if (!t_v1.empty()) {
+    r.v1_ms = mean(t_v1);
+    r.vs_v1 = r.octree_ms > 0 ? *r.v1_ms / r.octree_ms : 0.0;
+    r.v1_rmse = mean(v1_rmse);
   }
   if (!t_cpu.empty()) {
     r.cpu_ms = mean(t_cpu);
@@ -377,16 +396,17 @@ std::string cell(const std::optional<double>& v) { return v ? str(*v).substr(0, 
 
 void print_header(const RenderBenchResult& r) {
   std::printf("renderer: %s; GPU times: %s; %d frames per case\n", r.renderer.c_str(), r.timing_method.c_str(), r.frames);
-  std::printf("%-15s %-7s %-8s %10s %14s %9s %8s %8s %9s %8s %13s %13s %9s %8s %8s\n", "case", "mode", "size",
-              "octree_ms", "bruteforce_ms", "cpu_ms", "speedup", "rmse", "surf_ms", "x_proxy", "steps_octree",
-              "steps_brute", "steps_cpu", "ns_oct", "ns_brute");
+  std::printf("%-15s %-7s %-8s %10s %14s %9s %8s %8s %9s %8s %9s %8s %13s %13s %9s %8s %8s\n", "case", "mode",
+              "size", "octree_ms", "bruteforce_ms", "cpu_ms", "speedup", "rmse", "surf_ms", "x_proxy", "v1_ms", "x_v1",
+              "steps_octree", "steps_brute", "steps_cpu", "ns_oct", "ns_brute");
 }
 
 void print_case(const RenderCaseRow& c) {
   const std::string size = std::to_string(c.width) + "x" + std::to_string(c.height);
-  std::printf("%-15s %-7s %-8s %10.2f %14.2f %9s %8.2f %8.4f %9s %8s %13.2f %13.2f %9s %8.2f %8.2f\n", c.name.c_str(),
-              c.mode.c_str(), size.c_str(), c.octree_ms, c.bruteforce_ms, cell(c.cpu_ms).c_str(), c.speedup,
-              c.image_rmse, cell(c.surface_ms).c_str(), cell(c.surface_vs_proxy).c_str(), c.steps_per_ray.octree,
+  std::printf("%-15s %-7s %-8s %10.2f %14.2f %9s %8.2f %8.4f %9s %8s %9s %8s %13.2f %13.2f %9s %8.2f %8.2f\n",
+              c.name.c_str(), c.mode.c_str(), size.c_str(), c.octree_ms, c.bruteforce_ms, cell(c.cpu_ms).c_str(),
+              c.speedup, c.image_rmse, cell(c.surface_ms).c_str(), cell(c.surface_vs_proxy).c_str(),
+              cell(c.v1_ms).c_str(), cell(c.vs_v1).c_str(), c.steps_per_ray.octree,
               c.steps_per_ray.bruteforce, cell(c.steps_per_ray.cpu).c_str(), c.ns_per_step.octree,
               c.ns_per_step.bruteforce);
   std::fflush(stdout);

@@ -41,6 +41,10 @@ struct RenderCaseRow {
   // surface_boxes on; octree_ms is the proxy-box caster, the default), its speed against the
   // proxy-box caster (octree_ms / surface_ms) and its RMSE against brute force.
   std::optional<double> surface_ms, surface_vs_proxy, surface_rmse;
+  // Solid cases: the first octree caster (Traversal::OctreeV1, frozen at the start of the
+  // ray-casting work), the octree caster's speed against it (v1_ms / octree_ms) and its RMSE
+  // against brute force.
+  std::optional<double> v1_ms, vs_v1, v1_rmse;
   RenderStepsPerRay steps_per_ray;
   RenderNsPerStep ns_per_step;
 };
@@ -78,6 +82,8 @@ inline nlohmann::json to_json(const RenderBenchResult& r) {
                             {"surface_ms", optional_json(c.surface_ms)},
                             {"surface_vs_proxy", optional_json(c.surface_vs_proxy)},
                             {"surface_rmse", optional_json(c.surface_rmse)},
+                            {"v1_ms", optional_json(c.v1_ms)}, {"vs_v1", optional_json(c.vs_v1)},
+                            {"v1_rmse", optional_json(c.v1_rmse)},
                             {"steps_per_ray", {{"octree", c.steps_per_ray.octree},
                                                {"bruteforce", c.steps_per_ray.bruteforce},
                                                {"cpu", optional_json(c.steps_per_ray.cpu)},

@@ -10,6 +10,16 @@ uniform ivec3 u_dims;
 uniform int u_max_steps;       // every ray stops after this many steps (no infinite loops)
 uniform vec3 u_light_dir;      // world space, unit, towards the light
 uniform float u_ambient;
+// Per object, so that a fragment does not redo them: the eye in voxel coordinates, the rows
+// of (view_proj * model) that give clip z and w, and the diffuse term of each axis's +normal.
+uniform vec3 u_eye_obj;
+uniform vec4 u_clip_z;
+uniform vec4 u_clip_w;
+uniform vec3 u_axis_diffuse;
+// The box rays are cast in: the volume's, or for the solid octree caster the box of the cells
+// that hold content (GpuOctree::occupied_min/max), which proxy_box.vert rasterises.
+uniform ivec3 u_box_min;
+uniform ivec3 u_box_max;
 
 layout(r32ui, binding = 0) uniform coherent uimage2D u_step_image;  // steps summed per pixel
 
@@ -23,9 +33,13 @@ struct Ray {
   vec3 d;  // unit length in voxel coordinates: t counts voxels
 };
 
+// The pixel's ray from its window position, not from the point of the box being drawn, so a
+// pixel gets the same ray whichever box (the volume's, its occupied part, a surface cell)
+// covers it: the direction in voxel coordinates is linear in the window position.
+uniform vec3 u_ray_dx, u_ray_dy, u_ray_base;  // direction = dx * x + dy * y + base, unnormalised
+
 Ray object_ray() {
-  vec3 o = (u_inv_model * vec4(u_camera_world, 1.0)).xyz;
-  return Ray(o, normalize(v_obj - o));
+  return Ray(u_eye_obj, normalize(fma(u_ray_dx, vec3(gl_FragCoord.x), fma(u_ray_dy, vec3(gl_FragCoord.y), u_ray_base))));
 }
 
 // Slab test against [bmin, bmax], all three axes at once (no per-axis branch). An axis-parallel
@@ -48,9 +62,9 @@ bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_e
 // Window depth of a point; 0 for a point at or behind the eye (camera inside a filled cell),
 // where clip.w <= 0 would give NaN.
 float depth_at(vec3 p_obj) {
-  vec4 clip = u_view_proj * (u_model * vec4(p_obj, 1.0));
-  if (clip.w <= 1e-6) return 0.0;
-  return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+  float w = dot(u_clip_w, vec4(p_obj, 1.0));
+  if (w <= 1e-6) return 0.0;
+  return clamp(dot(u_clip_z, vec4(p_obj, 1.0)) / w * 0.5 + 0.5, 0.0, 1.0);
 }
 
 // Diffuse + ambient; two-sided for volume data, whose gradients point either way.
@@ -59,6 +73,12 @@ vec3 shade(vec3 albedo, vec3 n_obj, bool two_sided) {
   float d = dot(n, u_light_dir);
   float diffuse = two_sided ? abs(d) : max(d, 0.0);
   return albedo * (u_ambient + (1.0 - u_ambient) * diffuse);
+}
+
+// shade() for the face of a cell whose normal is +axis (positive) or -axis, one-sided.
+vec3 shade_face(vec3 albedo, int axis, bool positive) {
+  float d = axis == 0 ? u_axis_diffuse.x : (axis == 1 ? u_axis_diffuse.y : u_axis_diffuse.z);
+  return albedo * (u_ambient + (1.0 - u_ambient) * max(positive ? d : -d, 0.0));
 }
 
 // Only in the COUNT_STEPS variant (RenderSettings::count_steps): it costs an image atomic per

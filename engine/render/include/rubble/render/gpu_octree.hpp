@@ -78,10 +78,19 @@ class GpuOctree {
   static constexpr int kSurfaceBoxLog2 = 4;
   const std::vector<SurfaceBox>& surface_boxes() const { return surface_boxes_; }
   int surface_level() const { return surface_level_; }
+  // The box of the cells that hold content, at the level occupied_level() (2-voxel cells of a
+  // complete tree with bricks; a progressive build's ready level), clipped to the volume: what
+  // the solid caster rasterises instead of the volume's box when it draws at that level or
+  // deeper (a coarser block can stick out of it). The whole volume for trees generated on the
+  // GPU and trees with nothing to draw.
+  glm::ivec3 occupied_min() const { return occupied_min_; }
+  glm::ivec3 occupied_max() const { return occupied_max_; }
+  int occupied_level() const { return occupied_level_; }
 
  private:
   void take_header(const octree::Octree& tree);
   void take_surface_boxes(const octree::Octree& tree);
+  void take_occupied_box(const octree::Octree& tree);
   GlBuffer node_buffer_, brick_buffer_;
   GlTexture node_texture_, brick_texture_;
   std::size_t node_capacity_ = 0;   // bytes
@@ -95,6 +104,8 @@ class GpuOctree {
   std::uint64_t uploaded_bytes_ = 0;
   std::vector<SurfaceBox> surface_boxes_;
   int surface_level_ = 0;
+  glm::ivec3 occupied_min_{0}, occupied_max_{0};
+  int occupied_level_ = 0;
 };
 
 }  // namespace rubble::render

@@ -24,10 +24,13 @@ class GpuOctree;
 class RenderTarget;
 
 enum class RenderMode { Solid, Volume, Isosurface };
-enum class Traversal { BruteForce, Octree };
+// OctreeV1: the solid octree caster as it was before the ray-casting work of issue 16
+// (shaders/baseline/solid_octree_v1.frag, frozen), solid mode only; a measured baseline for
+// `bench render`, never drawn in play. It always adds its steps to the step image, as it did.
+enum class Traversal { BruteForce, Octree, OctreeV1 };
 
 const char* render_mode_name(RenderMode mode);      // "solid", "volume", "iso"
-const char* traversal_name(Traversal traversal);    // "bruteforce", "octree"
+const char* traversal_name(Traversal traversal);    // "bruteforce", "octree", "octree-v1"
 
 struct RenderSettings {
   RenderMode mode = RenderMode::Solid;
