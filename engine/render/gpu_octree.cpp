@@ -49,6 +49,53 @@ void GpuOctree::take_header(const octree::Octree& tree) {
   take_occupied_box(tree);
 }
 
+namespace {
+
+// How far the drawn cells of `tree` reach along `axis`: the lowest voxel coordinate of any of
+// them (high false) or one past the highest (high true). Cells are the children of nodes down
+// to `mask_level` (leaves higher up), clipped to the volume. Depth first with the children
+// nearest that side first, and a subtree skipped when its cell cannot reach past the best so
+// far, so only the nodes along that side are visited, not the tree.
+int occupied_extent(const octree::Octree& tree, int mask_level, int axis, bool high) {
+  struct Item {
+    std::uint32_t node;
+    glm::ivec3 min;
+    int level;
+  };
+  int best = high ? 0 : tree.dims[axis];
+  auto beats = [&](const glm::ivec3& cmin, int log2) {
+    return high ? std::min(cmin[axis] + (1 << log2), tree.dims[axis]) > best : cmin[axis] < best;
+  };
+  std::vector<Item> todo{{0u, glm::ivec3(0), 0}};
+  while (!todo.empty()) {
+    const Item it = todo.back();
+    todo.pop_back();
+    const int child_log2 = tree.max_level - it.level - 1;
+    if (!beats(it.min, child_log2 + 1)) continue;
+    const octree::Node& n = tree.nodes[it.node];
+    // Children on the far side of the axis are pushed first, so the near ones are taken first.
+    for (int pass = 0; pass < 2; ++pass) {
+      const int side = high ? pass : 1 - pass;
+      int rank = 0;
+      for (int c = 0; c < 8; ++c) {
+        if ((n.child_mask & (1u << c)) == 0) continue;
+        const std::uint32_t child = n.first_child + static_cast<std::uint32_t>(rank++);
+        if (((c >> axis) & 1) != side) continue;
+        const glm::ivec3 cmin = it.min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * (1 << child_log2);
+        if (glm::any(glm::greaterThanEqual(cmin, tree.dims))) continue;  // holds no voxel
+        if (!beats(cmin, child_log2)) continue;
+        if ((n.leaf_mask & (1u << c)) != 0 || it.level + 1 > mask_level)
+          best = high ? std::min(cmin[axis] + (1 << child_log2), tree.dims[axis]) : cmin[axis];
+        else
+          todo.push_back({child, cmin, it.level + 1});
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 void GpuOctree::take_occupied_box(const octree::Octree& tree) {
   occupied_min_ = glm::ivec3(0);
   occupied_max_ = tree.dims;
@@ -58,31 +105,10 @@ void GpuOctree::take_occupied_box(const octree::Octree& tree) {
   const int mask_level =
       tree.complete ? std::min(tree.node_levels - 1, tree.depth - 1) : std::min(tree.node_levels - 1, tree.ready_level - 1);
   if (!tree.root_subdivided || mask_level < 0 || tree.nodes.empty()) return;
-  glm::ivec3 lo = tree.dims, hi(0);
-  struct Item {
-    std::uint32_t node;
-    glm::ivec3 min;
-    int level;
-  };
-  std::vector<Item> todo{{0u, glm::ivec3(0), 0}};
-  while (!todo.empty()) {
-    const Item it = todo.back();
-    todo.pop_back();
-    const octree::Node& n = tree.nodes[it.node];
-    const int child_log2 = tree.max_level - it.level - 1;
-    int rank = 0;
-    for (int c = 0; c < 8; ++c) {
-      if ((n.child_mask & (1u << c)) == 0) continue;
-      const std::uint32_t child = n.first_child + static_cast<std::uint32_t>(rank++);
-      const glm::ivec3 cmin = it.min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * (1 << child_log2);
-      if (glm::any(glm::greaterThanEqual(cmin, tree.dims))) continue;  // holds no voxel
-      if ((n.leaf_mask & (1u << c)) != 0 || it.level + 1 > mask_level) {
-        lo = glm::min(lo, cmin);
-        hi = glm::max(hi, glm::min(cmin + (1 << child_log2), tree.dims));
-      } else {
-        todo.push_back({child, cmin, it.level + 1});
-      }
-    }
+  glm::ivec3 lo, hi;
+  for (int axis = 0; axis < 3; ++axis) {
+    lo[axis] = occupied_extent(tree, mask_level, axis, false);
+    hi[axis] = occupied_extent(tree, mask_level, axis, true);
   }
   if (glm::any(glm::greaterThanEqual(lo, hi))) return;  // nothing drawn: the whole box is as good
   occupied_min_ = lo;

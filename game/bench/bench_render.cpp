@@ -231,7 +231,6 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
       timer.begin();
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const double ms = timer.end_ms();
-      if (std::getenv("RUBBLE_BENCH_FRAMES")) std::fprintf(stderr, "%s f%d k%d %.2f\n", bc.name.c_str(), f, k, ms);
       (k == 0 ? t_oct : k == 1 ? t_brute : k == 2 ? t_surface : t_v1).push_back(ms);
       images[k] = target.read_color();
       if (k == 3) continue;  // the first caster's steps are the octree caster's (one lookup per cell)

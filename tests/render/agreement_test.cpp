@@ -123,6 +123,9 @@ TEST(Agreement, SurfaceBoxesMatchProxyBoxesAndBruteForce) {
     const double vs_proxy = render::compare_images(boxes.image, proxy.image).rmse;
     const double vs_brute = render::compare_images(boxes.image, brute.image).rmse;
     EXPECT_LE(vs_proxy, 0.5) << "distance " << distance;
+    // At 0.6 radii the eye is inside the first knight's volume box but outside the box of its
+    // occupied cells, which the proxy-box caster casts in (GpuOctree::occupied_min/max).
+    EXPECT_LE(render::compare_images(proxy.image, brute.image).rmse, 0.5) << "distance " << distance;
     EXPECT_LE(vs_brute, 0.5) << "distance " << distance;
     EXPECT_GT(covered_pixels(boxes.image, s), 1000u);
     std::printf("distance %.1f radii: surface boxes vs proxy RMSE %.4f, vs brute %.4f; steps/ray boxes %.2f proxy %.2f\n",

@@ -1,6 +1,13 @@
 // After an edit only the dirty box goes to the GPU, and the picture is the one a full upload
 // gives.
 
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
@@ -118,6 +125,61 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
   const auto ranged = render_gpu(vol, &gpu_tree, {model}, camera, s);
   const auto reference = render_gpu(vol, &whole, {model}, camera, s);
   EXPECT_EQ(render::compare_images(ranged.image, reference.image).rmse, 0.0);
+}
+
+// The box the octree casters rasterise (GpuOctree::occupied_min/max) is the box of the drawn
+// cells: for a complete tree the 2-voxel cells that hold a voxel, for a tree published down
+// to level k its cells of that level, clipped to the volume; the whole volume when nothing is
+// drawn. Shapes off-centre in an odd-sized volume, lone voxels at its corners, a plate.
+TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
+  gl();
+  const glm::ivec3 dims(50, 37, 61);
+  const glm::ivec3 far_corner = dims - 1;
+  const std::vector<std::pair<const char*, std::function<bool(int, int, int)>>> shapes = {
+      {"off-centre ball", [](int x, int y, int z) { return glm::length(glm::vec3(x - 31, y - 12, z - 40)) < 9.5f; }},
+      {"far corner voxel", [&](int x, int y, int z) { return glm::ivec3(x, y, z) == far_corner; }},
+      {"two corner voxels", [&](int x, int y, int z) { return glm::ivec3(x, y, z) == far_corner || x + y + z == 0; }},
+      {"plate", [](int, int y, int z) { return y == 17 && z >= 3 && z < 58; }},
+      {"full", [](int, int, int) { return true; }},
+      {"empty", [](int, int, int) { return false; }}};
+  for (const auto& [name, inside] : shapes) {
+    const voxel::MaterialVolume m = make_material(dims, inside);
+    octree::Octree tree = solid_octree(m);
+    ASSERT_TRUE(tree.complete);
+    // The box of the cells of side 2^cell_log2 that hold a voxel, clipped to the volume.
+    auto expected = [&](int cell_log2) {
+      glm::ivec3 lo = dims, hi(0);
+      for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+          for (int x = 0; x < dims.x; ++x) {
+            if (!inside(x, y, z)) continue;
+            const glm::ivec3 c = (glm::ivec3(x, y, z) >> cell_log2) << cell_log2;
+            lo = glm::min(lo, c);
+            hi = glm::max(hi, glm::min(c + (1 << cell_log2), dims));
+          }
+      return std::make_pair(lo, hi);
+    };
+    const render::GpuOctree complete(tree);
+    const auto [lo, hi] = expected(1);
+    if (std::string(name) == "empty") {
+      EXPECT_EQ(complete.occupied_min(), glm::ivec3(0)) << name;
+      EXPECT_EQ(complete.occupied_max(), dims) << name;
+      continue;
+    }
+    EXPECT_EQ(complete.occupied_level(), tree.max_level - 1) << name;
+    EXPECT_EQ(complete.occupied_min(), lo) << name;
+    EXPECT_EQ(complete.occupied_max(), hi) << name;
+    // Published down to level k: cells of that level (the full tree's nodes stand for them).
+    for (int k = 1; k < tree.max_level; ++k) {
+      tree.complete = false;
+      tree.ready_level = k;
+      const render::GpuOctree partial(tree);
+      const auto [plo, phi] = expected(tree.max_level - k);
+      EXPECT_EQ(partial.occupied_level(), k) << name << " level " << k;
+      EXPECT_EQ(partial.occupied_min(), plo) << name << " level " << k;
+      EXPECT_EQ(partial.occupied_max(), phi) << name << " level " << k;
+    }
+  }
 }
 
 TEST(Upload, ModeThatTheVolumeCannotShowIsAnError) {
