@@ -61,16 +61,8 @@ vec3 crossed_voxel(Ray r, RayWalk w, float te, int axis) {
 // intersect_box for the walk: the slabs' t from the walk's own multiply-add, so the entry t
 // and axis are those at which the voxel walk would cross the same plane.
 bool enter_box(Ray r, RayWalk w, vec3 bmin, vec3 bmax, out float t_enter, out float t_exit, out int enter_axis) {
-  bvec3 parallel = equal(w.inv, vec3(0.0));
-  vec3 ta = fma(bmin, w.inv, w.bias);
-  vec3 tb = fma(bmax, w.inv, w.bias);
-  vec3 tn = mix(min(ta, tb), vec3(-kBig), parallel);
-  vec3 tf = mix(max(ta, tb), vec3(kBig), parallel);
-  bvec3 off_slab = bvec3(uvec3(lessThan(r.o, bmin)) | uvec3(greaterThan(r.o, bmax)));
-  t_enter = max(max(tn.x, tn.y), tn.z);
-  t_exit = min(min(tf.x, tf.y), tf.z);
-  enter_axis = tn.x == t_enter ? 0 : (tn.y == t_enter ? 1 : 2);
-  return !any(bvec3(uvec3(parallel) & uvec3(off_slab))) && t_exit >= max(t_enter, 0.0);
+  return slab_test(r, bmin, bmax, equal(w.inv, vec3(0.0)), fma(bmin, w.inv, w.bias), fma(bmax, w.inv, w.bias), t_enter,
+                   t_exit, enter_axis);
 }
 
 // The voxel a ray entering the box [lo, hi) at t_enter > 0 through its face on `axis` is in.

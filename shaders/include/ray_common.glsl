@@ -42,14 +42,11 @@ Ray object_ray() {
   return Ray(u_eye_obj, normalize(fma(u_ray_dx, vec3(gl_FragCoord.x), fma(u_ray_dy, vec3(gl_FragCoord.y), u_ray_base))));
 }
 
-// Slab test against [bmin, bmax], all three axes at once (no per-axis branch). An axis-parallel
-// component (d[i] == 0) is tested by position, so no 0 * inf NaN can arise. t_enter < 0 when
-// the origin is inside; the entry axis is the lowest of those that give t_enter.
-bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_exit, out int enter_axis) {
-  bvec3 parallel = equal(r.d, vec3(0.0));
-  vec3 inv = 1.0 / mix(r.d, vec3(1.0), parallel);
-  vec3 ta = (bmin - r.o) * inv;
-  vec3 tb = (bmax - r.o) * inv;
+// The slab test from each axis's t at bmin and bmax (ta, tb): an axis-parallel component is
+// tested by position instead, so no 0 * inf NaN can arise. t_enter < 0 when the origin is
+// inside; the entry axis is the lowest of those that give t_enter.
+bool slab_test(Ray r, vec3 bmin, vec3 bmax, bvec3 parallel, vec3 ta, vec3 tb, out float t_enter, out float t_exit,
+               out int enter_axis) {
   vec3 tn = mix(min(ta, tb), vec3(-kBig), parallel);
   vec3 tf = mix(max(ta, tb), vec3(kBig), parallel);
   bvec3 off_slab = bvec3(uvec3(lessThan(r.o, bmin)) | uvec3(greaterThan(r.o, bmax)));
@@ -57,6 +54,13 @@ bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_e
   t_exit = min(min(tf.x, tf.y), tf.z);
   enter_axis = tn.x == t_enter ? 0 : (tn.y == t_enter ? 1 : 2);
   return !any(bvec3(uvec3(parallel) & uvec3(off_slab))) && t_exit >= max(t_enter, 0.0);
+}
+
+// Slab test against [bmin, bmax], all three axes at once (no per-axis branch).
+bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_exit, out int enter_axis) {
+  bvec3 parallel = equal(r.d, vec3(0.0));
+  vec3 inv = 1.0 / mix(r.d, vec3(1.0), parallel);
+  return slab_test(r, bmin, bmax, parallel, (bmin - r.o) * inv, (bmax - r.o) * inv, t_enter, t_exit, enter_axis);
 }
 
 // Window depth of a point; 0 for a point at or behind the eye (camera inside a filled cell),
