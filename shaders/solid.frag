@@ -85,11 +85,7 @@ void main() {
       break;
     }
     started_inside = false;
-#ifdef USE_OCTREE
     t = leave_cell(r, w, cmin, cmax, v, axis);
-#else
-    t = leave_cell(r, w, cmin, cmax, v, axis);
-#endif
   }
   record_steps(steps);
   if (!hit) discard;

@@ -242,8 +242,11 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
                                        glm::dot(glm::normalize(normal_matrix[1]), light),
                                        glm::dot(glm::normalize(normal_matrix[2]), light)));
     p->set("u_dims", o.volume->dims());
+    // A solid block drawn coarser than the box's level can stick out of it; the sampling casters
+    // read the volume, so any level of theirs only skips less and the box holds.
     const bool occupied = tight && o.octree != nullptr &&
-                          std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level();
+                          (settings.mode != RenderMode::Solid ||
+                           std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level());
     p->set("u_box_min", occupied ? o.octree->occupied_min() : glm::ivec3(0));
     p->set("u_box_max", occupied ? o.octree->occupied_max() : o.volume->dims());
     p->set("u_window_lo", o.volume->window_lo());

@@ -233,7 +233,7 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
       const double ms = timer.end_ms();
       (k == 0 ? t_oct : k == 1 ? t_brute : k == 2 ? t_surface : t_v1).push_back(ms);
       images[k] = target.read_color();
-      if (k == 3) continue;  // the first caster's steps are the octree caster's (one lookup per cell)
+      if (k == 3) continue;  // the baseline is timed and compared; its steps are not reported
       s.count_steps = true;
       if (auto ok = caster.render(target, camera, objects, s); !ok) return ok.error();
       const render::StepStats st = target.step_stats(static_cast<std::uint32_t>(s.max_steps));
@@ -265,7 +265,10 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
       // A picture that cannot be written fails the run (exit 1 with the file and the reason).
       RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_octree.png"), images[0]));
       RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_bruteforce.png"), images[1]));
-      if (solid) RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_surface.png"), images[2]));
+      if (solid) {
+        RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_surface.png"), images[2]));
+        RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_octree_v1.png"), images[3]));
+      }
       if (!cpu_image.rgba.empty()) RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_cpu.png"), cpu_image));
     }
   }

@@ -16,8 +16,8 @@ uniform vec3 u_eye_obj;
 uniform vec4 u_clip_z;
 uniform vec4 u_clip_w;
 uniform vec3 u_axis_diffuse;
-// The box rays are cast in: the volume's, or for the solid octree caster the box of the cells
-// that hold content (GpuOctree::occupied_min/max), which proxy_box.vert rasterises.
+// The box rays are cast in: the volume's, or for the octree casters the box of the cells that
+// hold content (GpuOctree::occupied_min/max), which proxy_box.vert rasterises.
 uniform ivec3 u_box_min;
 uniform ivec3 u_box_max;
 

@@ -2,7 +2,10 @@
 // (within the golden tolerance), and the octree takes fewer steps where there is empty space.
 
 #include <algorithm>
+#include <string>
 
+#include <glm/matrix.hpp>
+#include <glm/vector_relational.hpp>
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
@@ -201,6 +204,38 @@ TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
   const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
   for (const ModeSteps& steps : expect_scalar_agreement(vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f, "blob"))
     EXPECT_LT(steps.octree, steps.brute) << "the octree should skip empty space";
+}
+
+// The scalar casters take their samples from the one before the box of the occupied cells to
+// the one just past it, at the marcher's positions: with the eye inside the volume's box but
+// outside the occupied box, and inside both, the pictures are the marcher's.
+TEST(Agreement, ScalarCastersWithTheEyeBetweenTheVolumeAndTheOccupiedBox) {
+  gl();
+  const auto field = shell_field(48);
+  const auto tf = voxel::TransferFunction::ramp();
+  const voxel::ScalarVolume scalar = field;
+  const auto vol = render::GpuVolume::from_scalar(scalar, tf);
+  const glm::mat4 model = render::object_model(field.dims(), glm::vec3(1));
+  const std::uint8_t iso = 120;
+  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
+  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
+  for (const float distance : {0.5f, 0.15f}) {
+    for (const glm::vec2 view : {glm::vec2(0.0f, 0.0f), glm::vec2(30.0f, 20.0f)}) {
+      const auto camera = orbit_camera(field.dims(), view.x, view.y, distance);
+      const glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(camera.eye, 1.0f));
+      ASSERT_TRUE(glm::all(glm::greaterThan(eye, glm::vec3(0.0f))) &&
+                  glm::all(glm::lessThan(eye, glm::vec3(field.dims()))))
+          << "the eye should be inside the volume's box";
+      for (const render::GpuOctree* tree : {&alpha_tree, &iso_tree}) {
+        const bool in_occupied = glm::all(glm::greaterThanEqual(eye, glm::vec3(tree->occupied_min()))) &&
+                                 glm::all(glm::lessThan(eye, glm::vec3(tree->occupied_max())));
+        EXPECT_EQ(in_occupied, distance < 0.3f) << "distance " << distance << ": eye " << eye.x << ", " << eye.y << ", "
+                                                << eye.z << " against the occupied box";
+      }
+      expect_scalar_agreement(vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f,
+                              "eye " + std::to_string(distance) + " radii out");
+    }
+  }
 }
 
 // Steps are counted only when asked (RenderSettings::count_steps): the variant that counts

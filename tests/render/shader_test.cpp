@@ -65,6 +65,9 @@ TEST(ShaderProgram, EveryRayCasterVariantBuilds) {
       EXPECT_TRUE(ok.ok()) << render::render_mode_name(mode) << "/" << render::traversal_name(traversal) << ": "
                            << (ok ? "" : ok.error().message);
     }
+  // The frozen baseline of bench render (solid only).
+  auto v1 = caster().prepare(render::RenderMode::Solid, render::Traversal::OctreeV1);
+  EXPECT_TRUE(v1.ok()) << (v1 ? "" : v1.error().message);
 }
 
 TEST(GlContext, ReportsRendererAndTimingMethod) {

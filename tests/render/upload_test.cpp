@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
+#include "rubble/octree/alpha_lut.hpp"
+#include "rubble/octree/build.hpp"
 #include "rubble/octree/octree_builder.hpp"
 #include "rubble/voxel/edits.hpp"
 
@@ -114,6 +116,9 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == whole.download_nodes(tree.nodes.size()));
     EXPECT_TRUE(gpu_tree.download_bricks(tree.bricks.size()) == whole.download_bricks(tree.bricks.size()));
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == tree.nodes);
+    // The box follows the edits, step 2's sphere reaching outside the ball included.
+    EXPECT_EQ(gpu_tree.occupied_min(), whole.occupied_min());
+    EXPECT_EQ(gpu_tree.occupied_max(), whole.occupied_max());
   }
   EXPECT_FALSE(tree.breadth_first);
   const auto vol = render::GpuVolume::from_material(m);
@@ -142,7 +147,9 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
       {"plate", [](int, int y, int z) { return y == 17 && z >= 3 && z < 58; }},
       {"full", [](int, int, int) { return true; }},
       {"empty", [](int, int, int) { return false; }}};
-  for (const auto& [name, inside] : shapes) {
+  for (const auto& shape : shapes) {
+    const char* name = shape.first;
+    const auto& inside = shape.second;  // not a structured binding: lambdas below capture it
     const voxel::MaterialVolume m = make_material(dims, inside);
     octree::Octree tree = solid_octree(m);
     ASSERT_TRUE(tree.complete);
@@ -164,6 +171,7 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
     if (std::string(name) == "empty") {
       EXPECT_EQ(complete.occupied_min(), glm::ivec3(0)) << name;
       EXPECT_EQ(complete.occupied_max(), dims) << name;
+      EXPECT_EQ(complete.occupied_level(), 0) << name;
       continue;
     }
     EXPECT_EQ(complete.occupied_level(), tree.max_level - 1) << name;
@@ -179,7 +187,22 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
       EXPECT_EQ(partial.occupied_min(), plo) << name << " level " << k;
       EXPECT_EQ(partial.occupied_max(), phi) << name << " level " << k;
     }
+    // A tree cut at depth d (no bricks below L-1): its leaves at level d are the cells.
+    for (int d = 1; d < tree.max_level - 1; ++d) {
+      const render::GpuOctree shallow(octree::build_octree(m.indices, octree::AlphaLut::solid8(), {.depth = d}));
+      const auto [dlo, dhi] = expected(tree.max_level - d);
+      EXPECT_EQ(shallow.occupied_level(), d) << name << " depth " << d;
+      EXPECT_EQ(shallow.occupied_min(), dlo) << name << " depth " << d;
+      EXPECT_EQ(shallow.occupied_max(), dhi) << name << " depth " << d;
+    }
   }
+  // A tree generated on the GPU has only its header on the CPU: the whole volume.
+  render::GpuOctree generated;
+  generated.reserve(16, 16);
+  generated.set_gpu_header(dims, 6, 6, true, false);
+  EXPECT_EQ(generated.occupied_min(), glm::ivec3(0));
+  EXPECT_EQ(generated.occupied_max(), dims);
+  EXPECT_EQ(generated.occupied_level(), 0);
 }
 
 TEST(Upload, ModeThatTheVolumeCannotShowIsAnError) {

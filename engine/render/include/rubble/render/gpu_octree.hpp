@@ -78,11 +78,12 @@ class GpuOctree {
   static constexpr int kSurfaceBoxLog2 = 4;
   const std::vector<SurfaceBox>& surface_boxes() const { return surface_boxes_; }
   int surface_level() const { return surface_level_; }
-  // The box of the cells that hold content, at the level occupied_level() (2-voxel cells of a
-  // complete tree with bricks; a progressive build's ready level), clipped to the volume: what
-  // the solid caster rasterises instead of the volume's box when it draws at that level or
-  // deeper (a coarser block can stick out of it). The whole volume for trees generated on the
-  // GPU and trees with nothing to draw.
+  // The box of the cells that hold content, at the level occupied_level() (the children of the
+  // deepest nodes with child masks: 2-voxel cells of a complete tree with bricks, the leaves of
+  // a tree cut at its depth, a progressive build's ready level), clipped to the volume: what
+  // the octree casters (Traversal::Octree, every mode) rasterise instead of the volume's box;
+  // solid mode only when it draws at that level or deeper (a coarser block can stick out of
+  // it). The whole volume for trees generated on the GPU and trees with nothing to draw.
   glm::ivec3 occupied_min() const { return occupied_min_; }
   glm::ivec3 occupied_max() const { return occupied_max_; }
   int occupied_level() const { return occupied_level_; }
