@@ -32,6 +32,19 @@ Camera Camera::orbit(glm::vec3 center, float radius, float azimuth_degrees, floa
   return c;
 }
 
+WindowRays window_rays(const Camera& camera, int width, int height) {
+  // The view's rows are the camera's right, up and backward axes (glm::lookAt).
+  const glm::mat4 view = camera.view();
+  const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
+  const glm::vec3 up(view[0][1], view[1][1], view[2][1]);
+  const glm::vec3 forward(-view[0][2], -view[1][2], -view[2][2]);
+  const float aspect = float(width) / float(height);
+  const float tan_half = std::tan(0.5f * glm::radians(camera.fov_y_degrees));
+  // ndc = 2 * window / size - 1 on each axis, scaled by the half extent of the view plane.
+  return {right * (2.0f * tan_half * aspect / float(width)), up * (2.0f * tan_half / float(height)),
+          forward - right * (tan_half * aspect) - up * tan_half};
+}
+
 Ray pixel_ray(const Camera& camera, int width, int height, int px, int py) {
   const float aspect = float(width) / float(height);
   const glm::mat4 inv = glm::inverse(camera.projection(aspect) * camera.view());

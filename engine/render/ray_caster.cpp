@@ -1,7 +1,6 @@
 #include "rubble/render/ray_caster.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include <utility>
 #include <vector>
@@ -211,18 +210,9 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     p->set("u_iso_colour", settings.iso_colour);
     p->set("u_block_colour", settings.block_colour);
   };
+  const WindowRays rays = window_rays(camera, target.width(), target.height());
   // `tight`: the octree casters from the proxy box cast in the box of the object's occupied
-  // cells when they draw at their level or deeper.
-  // The world direction of the ray through window position (x, y), as the projection and
-  // view above make it: forward + right * ndc_x * tan(fov / 2) * aspect + up * ndc_y * tan(fov / 2),
-  // ndc = 2 * window / size - 1; linear in (x, y).
-  const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
-  const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
-  const glm::vec3 up = glm::cross(right, forward);
-  const float tan_half = std::tan(0.5f * glm::radians(camera.fov_y_degrees));
-  const glm::vec3 ray_dx = right * (2.0f * tan_half * aspect / float(target.width()));
-  const glm::vec3 ray_dy = up * (2.0f * tan_half / float(target.height()));
-  const glm::vec3 ray_base = forward - right * (tan_half * aspect) - up * tan_half;
+  // cells (solid mode: when it draws at their level or deeper).
   auto set_object = [&](ShaderProgram* p, const RenderObject& o, bool tight) {
     const glm::mat4 inv_model = glm::inverse(o.model);
     const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(o.model));
@@ -232,9 +222,9 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     p->set("u_normal_matrix", normal_matrix);
     p->set("u_eye_obj", glm::vec3(inv_model * glm::vec4(camera.eye, 1.0f)));
     const glm::mat3 to_obj(inv_model);
-    p->set("u_ray_dx", to_obj * ray_dx);
-    p->set("u_ray_dy", to_obj * ray_dy);
-    p->set("u_ray_base", to_obj * ray_base);
+    p->set("u_ray_dx", to_obj * rays.dx);
+    p->set("u_ray_dy", to_obj * rays.dy);
+    p->set("u_ray_base", to_obj * rays.base);
     p->set("u_clip_z", glm::vec4(clip[0][2], clip[1][2], clip[2][2], clip[3][2]));
     p->set("u_clip_w", glm::vec4(clip[0][3], clip[1][3], clip[2][3], clip[3][3]));
     const glm::vec3 light = glm::normalize(settings.light_dir);

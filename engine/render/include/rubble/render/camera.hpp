@@ -29,6 +29,15 @@ struct Ray {
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit length
 };
 
+// The world direction of the ray through window position (x, y) of a width x height target
+// (GL window coordinates: y up, pixel centres at .5) is dx * x + dy * y + base, unnormalised:
+// linear in the position, from the view's basis and the field of view. The GPU casters take
+// their rays from it, so a pixel's ray does not depend on the box being rasterised.
+struct WindowRays {
+  glm::vec3 dx{0.0f}, dy{0.0f}, base{0.0f};
+};
+WindowRays window_rays(const Camera& camera, int width, int height);
+
 // The ray through the centre of pixel (px, py) of a width x height image, py = 0 the top row.
 Ray pixel_ray(const Camera& camera, int width, int height, int px, int py);
 
