@@ -22,7 +22,9 @@ int& exit_code() {
 }
 
 bool NumberRange::contains(double v) const {
-  return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  // Every option with an open low bound stores a float (--spacing, --camera's distance), and
+  // a positive double such as 1e-50 is 0 as a float: the bound must hold for what is stored.
+  return std::isfinite(v) && (lo_open ? v > lo && static_cast<float>(v) > lo : v >= lo) && v <= hi;
 }
 
 std::string NumberRange::text() const {
@@ -67,7 +69,11 @@ std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
 std::string number_problem(std::string_view text, const NumberRange& range) {
   const auto v = parse_number(text);
   if (v && range.contains(*v)) return {};
-  return "must be a finite number in " + range.text() + ", got " + shown(text);
+  const bool underflows = range.lo_open && v && std::isfinite(*v) && *v > range.lo && static_cast<float>(*v) <= range.lo;
+  std::ostringstream out;
+  out << "must be a finite number in " << range.text() << ", got " << shown(text);
+  if (underflows) out << " (which is " << range.lo << " in single precision)";
+  return out.str();
 }
 
 CLI::Validator finite_in(double lo, double hi) {

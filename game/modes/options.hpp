@@ -48,7 +48,8 @@ std::filesystem::path data_dir_from(const std::string& option);
 // whole (no trailing junk, no silent saturation), be finite (CLI11's Range lets NaN through)
 // and lie in a range the message names: `--step: must be a finite number in [0.05, 8], got nan`.
 
-// A closed range [lo, hi], or (lo, hi] with lo_open, of finite numbers.
+// A closed range [lo, hi], or (lo, hi] with lo_open, of finite numbers. An open low bound
+// must also hold in single precision (the options that have one store floats).
 struct NumberRange {
   double lo = 0.0;
   double hi = 0.0;

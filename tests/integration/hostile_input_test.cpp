@@ -52,6 +52,12 @@ TEST(HostileInput, NanAndInfinityAreRefusedNamingTheRange) {
   const CommandRun inf = run_rubble("render " + q(teapot()) + " --camera 35,20,inf --out /dev/null");
   EXPECT_NE(inf.exit_code, 0);
   EXPECT_TRUE(has(inf, "--camera: distance must be a finite number in (0, 1000], got inf")) << inf.output;
+  // Positive, but 0 once stored as the float the camera keeps (found by fuzz_cli_values).
+  const CommandRun tiny = run_rubble("render " + q(teapot()) + " --camera 35,20,1e-50 --out /dev/null");
+  EXPECT_NE(tiny.exit_code, 0);
+  EXPECT_TRUE(has(tiny, "--camera: distance must be a finite number in (0, 1000], got 1e-50 (which is 0 in single "
+                        "precision)"))
+      << tiny.output;
   const CommandRun few = run_rubble("render " + q(teapot()) + " --camera 35,20 --out /dev/null");
   EXPECT_NE(few.exit_code, 0);
   EXPECT_TRUE(has(few, "is not 3 comma-separated numbers (azimuth,elevation,distance)")) << few.output;
@@ -95,7 +101,7 @@ TEST(HostileInput, CountsHaveUpperBoundsAndParseWhole) {
 }
 
 TEST(HostileInput, CommandLineSpacingGetsTheSidecarsChecks) {
-  for (const char* spacing : {"0 0 0", "1 -1 1", "1 nan 1", "1 1 1e9"}) {
+  for (const char* spacing : {"0 0 0", "1 -1 1", "1 nan 1", "1 1 1e9", "1 1e-50 1"}) {
     SCOPED_TRACE(spacing);
     const CommandRun r = run_rubble("info " + q(brain()) + " --spacing " + spacing);
     EXPECT_NE(r.exit_code, 0) << r.output;
