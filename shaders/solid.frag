@@ -24,16 +24,25 @@ flat in ivec3 v_cell_node;  // node, level, filled
 #endif
 
 void main() {
-#ifdef SURFACE_BOXES
-  const ivec3 lo = v_cell_min, hi = v_cell_max;  // the ray enters the hull through this cell
-#else
-  const ivec3 lo = u_box_min, hi = u_box_max;
-#endif
   Ray r = object_ray();
   RayWalk w = ray_walk(r);
   float t_enter, t_exit;
   int axis;
+#ifdef SURFACE_BOXES
+  // The ray enters the hull through this cell. A ray that grazes it (the rasterised face covers
+  // the pixel, the slab test misses by float error) starts at the object's box instead: with
+  // a discard there, 2 of 76,800 pixels of props_100 and 3 of the courtyard were background.
+  ivec3 lo = v_cell_min, hi = v_cell_max;
+  const bool in_cell = enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis);
+  if (!in_cell) {
+    lo = u_box_min;
+    hi = u_box_max;
+  }
+  if (!in_cell && !enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
+#else
+  const ivec3 lo = u_box_min, hi = u_box_max;
   if (!enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
+#endif
   bool started_inside = t_enter < 0.0;
   float t = max(t_enter, 0.0);
   ivec3 v = started_inside ? clamp(ivec3(floor(r.o)), lo, hi - 1) : entry_voxel(r, w, t, axis, lo, hi);
@@ -43,7 +52,7 @@ void main() {
   int steps = 0;
   bool hit = false;
 #ifdef SURFACE_BOXES
-  if (v_cell_node.z != 0) {  // a whole leaf: filled where the ray enters it
+  if (in_cell && v_cell_node.z != 0) {  // a whole leaf: filled where the ray enters it
     steps = 1;
     hit = true;
   }
