@@ -69,7 +69,8 @@ std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
 std::string number_problem(std::string_view text, const NumberRange& range) {
   const auto v = parse_number(text);
   if (v && range.contains(*v)) return {};
-  const bool underflows = range.lo_open && v && std::isfinite(*v) && *v > range.lo && static_cast<float>(*v) <= range.lo;
+  const bool underflows =
+      range.lo_open && v && std::isfinite(*v) && *v > range.lo && static_cast<float>(*v) <= range.lo;
   std::ostringstream out;
   out << "must be a finite number in " << range.text() << ", got " << shown(text);
   if (underflows) out << " (which is " << range.lo << " in single precision)";
