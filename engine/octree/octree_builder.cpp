@@ -187,8 +187,8 @@ void OctreeBuilder::compute_all(const AlphaReader& reader) {
     compute_brick_rows(reader, 0, 1);
     return;
   }
-  // Work below kSerialBricks bricks (a 40^3 volume) or cells costs less than handing it to
-  // the pool: it runs on the calling thread. 64^3 (fuel) took 0.085 ms on one thread and
+  // Work below kSerialBricks bricks (a 40^3 volume) costs less than handing it to the pool: it
+  // runs on the calling thread. 64^3 (fuel) took 0.085 ms on one thread and
   // 0.069 ms on two (five rounds alternating, 2026-12-20).
   constexpr std::size_t kSerialBricks = 1024;
   // A pyramid level reads 8 children a cell, far less than a brick's 64 voxels.
