@@ -5,7 +5,8 @@
 // voxel; a node at the deepest published level is drawn as a block.
 // SURFACE_BOXES (with USE_OCTREE): the fragment is where the ray enters the hull of the
 // object's surface boxes (coarse cells that hold voxels, surface_boxes.vert): the walk starts
-// there, not at the object's box; a cell that is a whole leaf is a hit where it is entered.
+// there, not at the object's box (unless the ray only grazes that cell); a cell that is a
+// whole leaf is a hit where it is entered.
 
 #include "include/ray_common.glsl"
 #include "include/cell_walk.glsl"

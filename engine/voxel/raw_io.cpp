@@ -37,14 +37,17 @@ Result<glm::ivec3> read_dims(const json& j, std::string_view source) {
 Result<glm::vec3> read_spacing(const json& j, std::string_view source) {
   if (!j.is_array() || j.size() != 3)
     return make_error(source, ": \"spacing\" must be an array of three positive numbers");
-  glm::vec3 s;
+  glm::vec3 s(0.0f);
   for (int i = 0; i < 3; ++i) {
     const json& e = j[static_cast<std::size_t>(i)];
     if (!e.is_number()) return make_error(source, ": \"spacing\" must hold numbers");
     const double v = e.get<double>();
     if (!std::isfinite(v) || v <= 0.0 || v > 1e6)
       return make_error(source, ": \"spacing\" value ", v, " must be positive and finite");
+    // Stored as a float, where a positive double such as 1e-50 is 0.
     s[i] = static_cast<float>(v);
+    if (s[i] <= 0.0f)
+      return make_error(source, ": \"spacing\" value ", v, " is 0 in single precision; it must be positive");
   }
   return s;
 }

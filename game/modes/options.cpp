@@ -24,7 +24,7 @@ int& exit_code() {
 bool NumberRange::contains(double v) const {
   // Every option with an open low bound stores a float (--spacing, --camera's distance), and
   // a positive double such as 1e-50 is 0 as a float: the bound must hold for what is stored.
-  return std::isfinite(v) && (lo_open ? v > lo && static_cast<float>(v) > lo : v >= lo) && v <= hi;
+  return std::isfinite(v) && v <= hi && (lo_open ? v > lo && static_cast<float>(v) > lo : v >= lo);
 }
 
 std::string NumberRange::text() const {
@@ -69,11 +69,11 @@ std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
 std::string number_problem(std::string_view text, const NumberRange& range) {
   const auto v = parse_number(text);
   if (v && range.contains(*v)) return {};
-  const bool underflows =
-      range.lo_open && v && std::isfinite(*v) && *v > range.lo && static_cast<float>(*v) <= range.lo;
+  const bool underflows = range.lo_open && v && std::isfinite(*v) && *v > range.lo && *v <= range.hi &&
+                          static_cast<float>(*v) <= range.lo;
   std::ostringstream out;
   out << "must be a finite number in " << range.text() << ", got " << shown(text);
-  if (underflows) out << " (which is " << range.lo << " in single precision)";
+  if (underflows) out << " (which is " << static_cast<float>(*v) << " in single precision)";
   return out.str();
 }
 

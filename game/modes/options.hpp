@@ -64,7 +64,9 @@ std::optional<double> parse_number(std::string_view text);
 std::optional<std::int64_t> parse_integer(std::string_view text);
 std::optional<std::uint64_t> parse_unsigned(std::string_view text);
 
-// "must be a finite number in [lo, hi], got TEXT" when TEXT is not such a number, else "".
+// "must be a finite number in [lo, hi], got TEXT" when TEXT is not such a number, else ""; a
+// number above an open low bound that is not above it as a float gets "(which is 0 in single
+// precision)" after it.
 std::string number_problem(std::string_view text, const NumberRange& range);
 
 // CLI11 validators built on the above (CLI11 puts the option's name in front of the message).

@@ -150,6 +150,7 @@ TEST(RawSidecar, ParsesAndRejectsWithReasons) {
       {R"({"dims":[3,4,5.5]})", "integers"},
       {R"({"dims":[3,4,5],"bits":12})", "8 or 16"},
       {R"({"dims":[3,4,5],"spacing":[1,-1,1]})", "positive"},
+      {R"({"dims":[3,4,5],"spacing":[1,1e-50,1]})", "is 0 in single precision"},
       {R"({"dims":[3,4,5],"endian":"middle"})", "little"},
       {R"({"dims":[3,4,5],"dim":1})", "unknown key \"dim\""},
       {R"({"dims":[3,4,5],"dims":[9,9,9]})", "key \"dims\" appears twice"},  // issue 14: not the last silently
