@@ -39,11 +39,11 @@ void main() {
     lo = u_box_min;
     hi = u_box_max;
   }
-  if (!in_cell && !enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
 #else
   const ivec3 lo = u_box_min, hi = u_box_max;
-  if (!enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
+  const bool in_cell = false;
 #endif
+  if (!in_cell && !enter_box(r, w, vec3(lo), vec3(hi), t_enter, t_exit, axis)) discard;
   bool started_inside = t_enter < 0.0;
   float t = max(t_enter, 0.0);
   ivec3 v = started_inside ? clamp(ivec3(floor(r.o)), lo, hi - 1) : entry_voxel(r, w, t, axis, lo, hi);

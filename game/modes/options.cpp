@@ -69,8 +69,8 @@ std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
 std::string number_problem(std::string_view text, const NumberRange& range) {
   const auto v = parse_number(text);
   if (v && range.contains(*v)) return {};
-  const bool underflows = range.lo_open && v && std::isfinite(*v) && *v > range.lo && *v <= range.hi &&
-                          static_cast<float>(*v) <= range.lo;
+  // contains() said no: a finite number above lo and at most hi failed only as a float.
+  const bool underflows = range.lo_open && v && std::isfinite(*v) && *v > range.lo && *v <= range.hi;
   std::ostringstream out;
   out << "must be a finite number in " << range.text() << ", got " << shown(text);
   if (underflows) out << " (which is " << static_cast<float>(*v) << " in single precision)";
