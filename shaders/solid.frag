@@ -7,6 +7,8 @@
 // object's surface boxes (coarse cells that hold voxels, surface_boxes.vert): the walk starts
 // there, not at the object's box (unless the ray only grazes that cell); a cell that is a
 // whole leaf is a hit where it is entered.
+// DIAGONAL_SLABS (with USE_OCTREE): rays are also clipped to the occupied cells' diagonal slabs
+// (GpuOctree::diagonal_slabs): a ray outside them is discarded, others start where they enter.
 
 #include "include/ray_common.glsl"
 #include "include/cell_walk.glsl"
@@ -47,6 +49,19 @@ void main() {
   bool started_inside = t_enter < 0.0;
   float t = max(t_enter, 0.0);
   ivec3 v = started_inside ? clamp(ivec3(floor(r.o)), lo, hi - 1) : entry_voxel(r, w, t, axis, lo, hi);
+#if defined(DIAGONAL_SLABS) && !defined(SURFACE_BOXES)
+  // A ray outside the occupied cells' diagonal slabs misses them; one that enters them after
+  // the box starts there, in the voxel the voxel walk is in at that t (empty: the slabs are
+  // widened by an eighth of a voxel).
+  float slab_in = t_enter, slab_out = t_exit;
+  clip_to_diagonal_slabs(r, slab_in, slab_out);
+  if (slab_in > slab_out || slab_out < 0.0) discard;
+  if (slab_in > t) {
+    t = slab_in;
+    v = clamp(ivec3(crossed_voxel(r, w, t, 3)), lo, hi - 1);
+    started_inside = false;
+  }
+#endif
 #ifdef USE_OCTREE
   OctWalk ow = oct_walk();
 #endif

@@ -16,12 +16,7 @@ void main() {
   float t_start = max(t_enter, 0.0);  // samples are where the brute-force marcher takes them
   int k_first = 0;
 #ifdef USE_OCTREE
-  // Samples outside the box of the tree's occupied cells read only invisible voxels: start at
-  // the sample before the box and stop just past it.
-  float box_enter, box_exit;
-  if (!intersect_box(r, vec3(u_box_min), vec3(u_box_max), box_enter, box_exit, axis)) discard;
-  k_first = max(0, int(ceil((box_enter - t_start) / u_step - 0.5)) - 1);
-  t_exit = min(t_exit, box_exit + u_step);
+  if (!occupied_samples(r, t_start, t_exit, k_first)) discard;
 #endif
   vec4 acc = vec4(0.0);
   float first_depth = 1.0;

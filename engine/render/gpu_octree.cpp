@@ -1,6 +1,8 @@
 #include "rubble/render/gpu_octree.hpp"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
@@ -51,45 +53,62 @@ void GpuOctree::take_header(const octree::Octree& tree) {
 
 namespace {
 
-// How far the drawn cells of `tree` reach along `axis`: the lowest voxel coordinate of any of
-// them (high false) or one past the highest (high true). Cells are the children of nodes down
-// to `mask_level` (leaves higher up), clipped to the volume. Depth first with the children
-// nearest that side first, and a subtree skipped when its cell cannot reach past the best so
-// far, so only the nodes along that side are visited, not the tree.
-int occupied_extent(const octree::Octree& tree, int mask_level, int axis, bool high) {
+// The range of n . x over the box [lo, hi].
+glm::ivec2 box_extent(glm::ivec3 n, glm::ivec3 lo, glm::ivec3 hi) {
+  glm::ivec2 e(0);
+  for (int i = 0; i < 3; ++i) {
+    e.x += n[i] * (n[i] > 0 ? lo[i] : hi[i]);
+    e.y += n[i] * (n[i] > 0 ? hi[i] : lo[i]);
+  }
+  return e;
+}
+
+// How far the drawn cells of `tree` reach in direction `n` (components -1, 0 or 1): the
+// largest n . x over the points x of any of them. Cells are the children of nodes down to
+// `mask_level` (leaves higher up), clipped to the volume; the result is an integer, as cell
+// corners are. Depth first with the child that reaches furthest taken first, and a subtree
+// skipped when its cell cannot reach past the best so far, so only the nodes along that side
+// are visited, not the tree. `none` when no cell is drawn.
+constexpr int kNoExtent = std::numeric_limits<int>::min();
+
+int drawn_extent(const octree::Octree& tree, int mask_level, glm::ivec3 n) {
   struct Item {
     std::uint32_t node;
     glm::ivec3 min;
     int level;
   };
-  int best = high ? 0 : tree.dims[axis];
-  auto beats = [&](const glm::ivec3& cmin, int log2) {
-    return high ? std::min(cmin[axis] + (1 << log2), tree.dims[axis]) > best : cmin[axis] < best;
+  auto reach = [&](const glm::ivec3& cmin, int log2) {  // max of n . x over the clipped cell
+    return box_extent(n, cmin, glm::min(cmin + (1 << log2), tree.dims)).y;
   };
+  int best = kNoExtent;
   std::vector<Item> todo{{0u, glm::ivec3(0), 0}};
+  std::array<std::pair<int, Item>, 8> children;
   while (!todo.empty()) {
     const Item it = todo.back();
     todo.pop_back();
     const int child_log2 = tree.max_level - it.level - 1;
-    if (!beats(it.min, child_log2 + 1)) continue;
-    const octree::Node& n = tree.nodes[it.node];
-    // Children on the far side of the axis are pushed first, so the near ones are taken first.
-    for (int pass = 0; pass < 2; ++pass) {
-      const int side = high ? pass : 1 - pass;
-      int rank = 0;
-      for (int c = 0; c < 8; ++c) {
-        if ((n.child_mask & (1u << c)) == 0) continue;
-        const std::uint32_t child = n.first_child + static_cast<std::uint32_t>(rank++);
-        if (((c >> axis) & 1) != side) continue;
-        const glm::ivec3 cmin = it.min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * (1 << child_log2);
-        if (glm::any(glm::greaterThanEqual(cmin, tree.dims))) continue;  // holds no voxel
-        if (!beats(cmin, child_log2)) continue;
-        if ((n.leaf_mask & (1u << c)) != 0 || it.level + 1 > mask_level)
-          best = high ? std::min(cmin[axis] + (1 << child_log2), tree.dims[axis]) : cmin[axis];
-        else
-          todo.push_back({child, cmin, it.level + 1});
+    if (reach(it.min, child_log2 + 1) <= best) continue;
+    const octree::Node& node = tree.nodes[it.node];
+    std::size_t count = 0;
+    int rank = 0;
+    for (int c = 0; c < 8; ++c) {
+      if ((node.child_mask & (1u << c)) == 0) continue;
+      const std::uint32_t child = node.first_child + static_cast<std::uint32_t>(rank++);
+      const glm::ivec3 cmin = it.min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * (1 << child_log2);
+      if (glm::any(glm::greaterThanEqual(cmin, tree.dims))) continue;  // holds no voxel
+      const int r = reach(cmin, child_log2);
+      if (r <= best) continue;
+      if ((node.leaf_mask & (1u << c)) != 0 || it.level + 1 > mask_level)
+        best = r;
+      else {  // kept sorted by reach (insertion: at most 8)
+        std::size_t at = count++;
+        for (; at > 0 && children[at - 1].first > r; --at) children[at] = children[at - 1];
+        children[at] = {r, Item{child, cmin, it.level + 1}};
       }
     }
+    // The child that reaches furthest is pushed last, so it is taken first.
+    for (std::size_t i = 0; i < count; ++i)
+      if (children[i].first > best) todo.push_back(children[i].second);
   }
   return best;
 }
@@ -100,6 +119,7 @@ void GpuOctree::take_occupied_box(const octree::Octree& tree) {
   occupied_min_ = glm::ivec3(0);
   occupied_max_ = tree.dims;
   occupied_level_ = 0;
+  clear_diagonal_slabs();
   // The deepest level whose nodes are there with their child masks (a progressive build's
   // nodes of its ready level are drawn as blocks and have none); nodes at the depth are leaves.
   const int mask_level =
@@ -107,13 +127,28 @@ void GpuOctree::take_occupied_box(const octree::Octree& tree) {
   if (!tree.root_subdivided || mask_level < 0 || tree.nodes.empty()) return;
   glm::ivec3 lo, hi;
   for (int axis = 0; axis < 3; ++axis) {
-    lo[axis] = occupied_extent(tree, mask_level, axis, false);
-    hi[axis] = occupied_extent(tree, mask_level, axis, true);
+    glm::ivec3 n(0);
+    n[axis] = 1;
+    hi[axis] = drawn_extent(tree, mask_level, n);
+    if (hi[axis] == kNoExtent) return;  // nothing drawn: the whole box is as good
+    lo[axis] = -drawn_extent(tree, mask_level, -n);
   }
-  if (glm::any(glm::greaterThanEqual(lo, hi))) return;  // nothing drawn: the whole box is as good
   occupied_min_ = lo;
   occupied_max_ = hi;
   occupied_level_ = mask_level + 1;
+  for (std::size_t i = 0; i < kDiagonals.size(); ++i) {
+    const glm::ivec3 n = kDiagonals[i];
+    const glm::ivec2 slab(-drawn_extent(tree, mask_level, -n), drawn_extent(tree, mask_level, n));
+    diagonal_slabs_[i] = slab;
+    const glm::ivec2 box = box_extent(n, lo, hi);
+    if (10 * ((slab.x - box.x) + (box.y - slab.y)) >= box.y - box.x) diagonal_slabs_pay_ = true;
+  }
+}
+
+void GpuOctree::clear_diagonal_slabs() {
+  // The volume's box reaches this far: slabs that cut nothing off it.
+  for (std::size_t i = 0; i < kDiagonals.size(); ++i) diagonal_slabs_[i] = box_extent(kDiagonals[i], glm::ivec3(0), dims_);
+  diagonal_slabs_pay_ = false;
 }
 
 void GpuOctree::take_surface_boxes(const octree::Octree& tree) {
@@ -203,6 +238,7 @@ void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool r
   occupied_min_ = glm::ivec3(0);
   occupied_max_ = dims;
   occupied_level_ = 0;
+  clear_diagonal_slabs();
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {

@@ -1,6 +1,7 @@
 #include "rubble/render/ray_caster.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include <utility>
 #include <vector>
@@ -85,6 +86,7 @@ Result<ShaderProgram*> RayCaster::program(const ProgramKey& key) {
   std::vector<std::string> defines;
   if (key.traversal == Traversal::Octree) defines.emplace_back("USE_OCTREE 1");
   if (key.surface_boxes) defines.emplace_back("SURFACE_BOXES 1");
+  if (key.diagonal_slabs) defines.emplace_back("DIAGONAL_SLABS 1");
   if (key.count_steps) defines.emplace_back("COUNT_STEPS 1");
   RUBBLE_TRY(ShaderProgram built,
              ShaderProgram::build(key.surface_boxes ? "surface_boxes.vert" : "proxy_box.vert", fragment, defines));
@@ -95,13 +97,17 @@ std::vector<std::string> RayCaster::program_names() const {
   std::vector<std::string> names;
   for (const auto& [key, program] : programs_)
     names.push_back(std::string(render_mode_name(key.mode)) + "/" + traversal_name(key.traversal) +
-                    (key.surface_boxes ? "+boxes" : "") + (key.count_steps ? "+steps" : ""));
+                    (key.surface_boxes ? "+boxes" : "") + (key.diagonal_slabs ? "+slabs" : "") +
+                    (key.count_steps ? "+steps" : ""));
   return names;
 }
 
 Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
-  auto p = program({mode, traversal, false, false});
-  if (!p) return p.error();
+  for (bool slabs : {false, true}) {
+    if (slabs && traversal != Traversal::Octree) break;
+    auto p = program({mode, traversal, false, slabs, false});
+    if (!p) return p.error();
+  }
   return success();
 }
 
@@ -122,6 +128,31 @@ bool use_surface_boxes(const RenderObject& o, const Camera& camera, const Render
   return glm::any(glm::lessThan(eye_voxel, lo)) || glm::any(glm::greaterThan(eye_voxel, hi));
 }
 
+// The uniform u_diag_slabs (ray_common.glsl): each of the occupied cells' diagonal slabs as
+// (lo, hi) - n . eye, widened by an eighth of a voxel so that float error in the ray's t (about
+// 1e-6 of it) cannot cut a cell off; slabs that cut nothing without a tree.
+std::array<glm::vec2, GpuOctree::kDiagonals.size()> diagonal_slabs_from_eye(const GpuOctree* tree, glm::vec3 eye) {
+  std::array<glm::vec2, GpuOctree::kDiagonals.size()> out;
+  out.fill(glm::vec2(-3.0e38f, 3.0e38f));
+  if (tree == nullptr) return out;
+  constexpr float kMargin = 0.125f;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const float eye_n = glm::dot(glm::vec3(GpuOctree::kDiagonals[i]), eye);
+    const glm::vec2 slab(tree->diagonal_slabs()[i]);
+    out[i] = glm::vec2(slab.x - kMargin - eye_n, slab.y + kMargin - eye_n);
+  }
+  return out;
+}
+
+// Whether the octree casters from the proxy box cast `o` in its occupied cells' box (and may
+// clip to their diagonal slabs): a solid block drawn coarser than the box's level can stick
+// out of it; the sampling casters read the volume, so any level of theirs only skips less and
+// the box holds.
+bool casts_in_occupied_cells(const RenderObject& o, const RenderSettings& settings) {
+  return o.octree != nullptr && (settings.mode != RenderMode::Solid ||
+                                 std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level());
+}
+
 }  // namespace
 
 Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
@@ -138,7 +169,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   }
   if (settings.traversal == Traversal::OctreeV1 && (settings.mode != RenderMode::Solid || settings.surface_boxes))
     return make_error("the first octree caster (octree-v1) draws solid mode from the proxy box only");
-  RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, settings.count_steps}));
+  RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, false, settings.count_steps}));
 
   // Surface boxes: which objects get them, nearest object first and each object's boxes
   // nearest first (by centre), all in one buffer: (min, size_log2), (node, level, filled, 0).
@@ -176,7 +207,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       boxed[i] = true;
     }
     if (!box_draws.empty()) {
-      RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, settings.count_steps}));
+      RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, false, settings.count_steps}));
       std::sort(box_draws.begin(), box_draws.end(),
                 [](const BoxDraw& a, const BoxDraw& b) { return a.distance2 < b.distance2; });
       const std::size_t bytes = staging.size() * sizeof(glm::ivec4);
@@ -220,7 +251,8 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     p->set("u_model", o.model);
     p->set("u_inv_model", inv_model);
     p->set("u_normal_matrix", normal_matrix);
-    p->set("u_eye_obj", glm::vec3(inv_model * glm::vec4(camera.eye, 1.0f)));
+    const glm::vec3 eye_obj(inv_model * glm::vec4(camera.eye, 1.0f));
+    p->set("u_eye_obj", eye_obj);
     const glm::mat3 to_obj(inv_model);
     p->set("u_ray_dx", to_obj * rays.dx);
     p->set("u_ray_dy", to_obj * rays.dy);
@@ -232,13 +264,10 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
                                        glm::dot(glm::normalize(normal_matrix[1]), light),
                                        glm::dot(glm::normalize(normal_matrix[2]), light)));
     p->set("u_dims", o.volume->dims());
-    // A solid block drawn coarser than the box's level can stick out of it; the sampling casters
-    // read the volume, so any level of theirs only skips less and the box holds.
-    const bool occupied = tight && o.octree != nullptr &&
-                          (settings.mode != RenderMode::Solid ||
-                           std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level());
+    const bool occupied = tight && casts_in_occupied_cells(o, settings);
     p->set("u_box_min", occupied ? o.octree->occupied_min() : glm::ivec3(0));
     p->set("u_box_max", occupied ? o.octree->occupied_max() : o.volume->dims());
+    p->set("u_diag_slabs", diagonal_slabs_from_eye(occupied ? o.octree : nullptr, eye_obj));
     p->set("u_window_lo", o.volume->window_lo());
     p->set("u_window_hi", o.volume->window_hi());
     glBindTextureUnit(0, o.volume->volume_texture());
@@ -273,11 +302,24 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     glEnable(GL_CULL_FACE);
   }
   glCullFace(GL_FRONT);  // back faces only: correct with the camera inside the box
-  use(prog);
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    if (boxed[i]) continue;
-    set_object(prog, objects[i], settings.traversal == Traversal::Octree);
-    glDrawArrays(GL_TRIANGLES, 0, 36);
+  // Objects whose diagonal slabs pay for their test (round ones) get the variant that clips
+  // rays to them, drawn after the others.
+  const bool octree = settings.traversal == Traversal::Octree;
+  auto slabbed = [&](const RenderObject& o) {
+    return octree && casts_in_occupied_cells(o, settings) && o.octree->diagonal_slabs_pay();
+  };
+  for (bool slabs : {false, true}) {
+    ShaderProgram* p = prog;
+    if (slabs) {
+      if (std::none_of(objects.begin(), objects.end(), slabbed)) break;
+      RUBBLE_TRY(p, program({settings.mode, settings.traversal, false, true, settings.count_steps}));
+    }
+    use(p);
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      if (boxed[i] || slabbed(objects[i]) != slabs) continue;
+      set_object(p, objects[i], octree);
+      glDrawArrays(GL_TRIANGLES, 0, 36);
+    }
   }
   // The step image is read back with glGetTextureImage after the draws.
   glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

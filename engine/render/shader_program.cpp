@@ -107,5 +107,9 @@ void ShaderProgram::set(const char* name, const glm::mat3& m) {
 void ShaderProgram::set(const char* name, const glm::mat4& m) {
   glProgramUniformMatrix4fv(id_, location(name), 1, GL_FALSE, glm::value_ptr(m));
 }
+void ShaderProgram::set(const char* name, std::span<const glm::vec2> v) {
+  RUBBLE_ASSERT(!v.empty(), "ShaderProgram::set: an empty uniform array");
+  glProgramUniform2fv(id_, location(name), static_cast<GLsizei>(v.size()), glm::value_ptr(v[0]));
+}
 
 }  // namespace rubble::render

@@ -56,6 +56,27 @@ bool slab_test(Ray r, vec3 bmin, vec3 bmax, bvec3 parallel, vec3 ta, vec3 tb, ou
   return !any(bvec3(uvec3(parallel) & uvec3(off_slab))) && t_exit >= max(t_enter, 0.0);
 }
 
+// The occupied cells' diagonal slabs (GpuOctree::diagonal_slabs: lo <= n . p <= hi for each
+// direction n below, in the same order), per object as (lo, hi) - n . eye and widened by an
+// eighth of a voxel: with the box, a polytope that follows a round object far closer.
+uniform vec2 u_diag_slabs[10];
+const vec3 kDiagonals[10] = vec3[10](vec3(1, 1, 0), vec3(1, -1, 0), vec3(1, 0, 1), vec3(1, 0, -1), vec3(0, 1, 1),
+                                     vec3(0, 1, -1), vec3(1, 1, 1), vec3(1, 1, -1), vec3(1, -1, 1), vec3(-1, 1, 1));
+
+// Narrows [t_in, t_out] to the part of the ray (from the eye) inside the diagonal slabs:
+// t_in > t_out when it misses them.
+void clip_to_diagonal_slabs(Ray r, inout float t_in, inout float t_out) {
+  for (int i = 0; i < 10; ++i) {
+    float dn = dot(kDiagonals[i], r.d);
+    vec2 s = u_diag_slabs[i];
+    bool parallel = dn == 0.0;
+    bool off = s.x > 0.0 || s.y < 0.0;  // the eye is outside this slab
+    vec2 ts = s * (1.0 / (parallel ? 1.0 : dn));
+    t_in = max(t_in, parallel ? (off ? kBig : -kBig) : min(ts.x, ts.y));
+    t_out = min(t_out, parallel ? (off ? -kBig : kBig) : max(ts.x, ts.y));
+  }
+}
+
 // Slab test against [bmin, bmax], all three axes at once (no per-axis branch).
 bool intersect_box(Ray r, vec3 bmin, vec3 bmax, out float t_enter, out float t_exit, out int enter_axis) {
   bvec3 parallel = equal(r.d, vec3(0.0));

@@ -28,6 +28,24 @@ float sample_t(float t_start, int k) { return t_start + (float(k) + 0.5) * u_ste
 #include "cell_walk.glsl"
 #include "octree_lookup.glsl"
 
+// Samples outside the tree's occupied cells (their box, and with DIAGONAL_SLABS their diagonal
+// slabs) read only invisible voxels: the ray's samples are from the one before it enters them
+// to the one just past where it leaves them (k_first and t_exit, narrowed). False when it
+// misses them.
+bool occupied_samples(Ray r, float t_start, inout float t_exit, out int k_first) {
+  float box_enter, box_exit;
+  int axis;
+  k_first = 0;
+  if (!intersect_box(r, vec3(u_box_min), vec3(u_box_max), box_enter, box_exit, axis)) return false;
+#ifdef DIAGONAL_SLABS
+  clip_to_diagonal_slabs(r, box_enter, box_exit);
+  if (box_enter > box_exit || box_exit < 0.0) return false;
+#endif
+  k_first = max(0, int(ceil((box_enter - t_start) / u_step - 0.5)) - 1);
+  t_exit = min(t_exit, box_exit + u_step);
+  return true;
+}
+
 // Empty-space skipping over the octree of the dilated visible voxels (render_octree.hpp): a
 // sample in an empty node reads only invisible voxels, so the whole node is skipped.
 // `known_min/max` is the last filled cell looked up, inside which samples are taken without

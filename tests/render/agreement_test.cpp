@@ -238,6 +238,72 @@ TEST(Agreement, ScalarCastersWithTheEyeBetweenTheVolumeAndTheOccupiedBox) {
   }
 }
 
+// Round objects get the casters that clip rays to the occupied cells' diagonal slabs
+// (GpuOctree::diagonal_slabs): rays outside them are discarded and the others start where
+// they enter them. With the eye far out, and inside the occupied box but outside a slab (in a
+// corner the slabs cut off), the pictures are brute force's in every mode.
+TEST(Agreement, RaysClippedToTheDiagonalSlabsDrawWhatBruteForceDraws) {
+  gl();
+  const auto ball = make_sphere(40, 16.0f);
+  const auto vol = render::GpuVolume::from_material(ball);
+  const render::GpuOctree tree(solid_octree(ball));
+  const auto field = shell_field(48);
+  const auto tf = voxel::TransferFunction::ramp();
+  const voxel::ScalarVolume scalar = field;
+  const auto scalar_vol = render::GpuVolume::from_scalar(scalar, tf);
+  const std::uint8_t iso = 120;
+  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
+  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
+  for (const render::GpuOctree* t : {&tree, &alpha_tree, &iso_tree})
+    ASSERT_TRUE(t->diagonal_slabs_pay()) << "a ball and a shell should get the diagonal slabs";
+  // Where the eye is against tree `t`: inside its occupied box, and outside one of its slabs.
+  auto where = [](const render::GpuOctree& t, glm::vec3 eye) {
+    const bool in_box = glm::all(glm::greaterThan(eye, glm::vec3(t.occupied_min()))) &&
+                        glm::all(glm::lessThan(eye, glm::vec3(t.occupied_max())));
+    bool off_slab = false;
+    for (std::size_t i = 0; i < t.diagonal_slabs().size(); ++i) {
+      const float d = glm::dot(glm::vec3(render::GpuOctree::kDiagonals[i]), eye);
+      off_slab = off_slab || d < float(t.diagonal_slabs()[i].x) || d > float(t.diagonal_slabs()[i].y);
+    }
+    return std::make_pair(in_box, off_slab);
+  };
+  // The eye far out, then in a corner of the tree's occupied box: 1.35 times the box's half
+  // side from its centre, on a diagonal (a round object's slabs are about one half side out).
+  auto distances = [](const render::GpuOctree& t, glm::ivec3 dims) {
+    const float half_side = 0.5f * float(t.occupied_max().x - t.occupied_min().x);
+    return std::array<float, 2>{2.2f, 1.35f * half_side / (0.5f * glm::length(glm::vec3(dims)))};
+  };
+  for (const glm::vec2 view : {glm::vec2(45.0f, 35.0f), glm::vec2(-135.0f, -35.0f)}) {
+    for (const render::GpuOctree* t : {&tree, &alpha_tree, &iso_tree}) {
+      const bool solid = t == &tree;
+      const glm::ivec3 dims = solid ? ball.indices.dims() : field.dims();
+      const glm::mat4 model = render::object_model(dims, glm::vec3(1));
+      for (const float distance : distances(*t, dims)) {
+        const bool far = distance > 2.0f;
+        const auto camera = orbit_camera(dims, view.x, view.y, distance);
+        const glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(camera.eye, 1.0f));
+        const std::string what = std::string(solid ? "ball" : t == &alpha_tree ? "shell (volume)" : "shell (iso)") +
+                                 ", eye " + std::to_string(distance) + " radii out, view " + std::to_string(view.x);
+        const auto [in_box, off_slab] = where(*t, eye);
+        ASSERT_TRUE(off_slab && in_box != far) << what << ": the eye should be " << (far ? "outside" : "inside")
+                                               << " the occupied box and outside a slab";
+        if (!solid) {
+          expect_scalar_agreement(scalar_vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f, what);
+          continue;
+        }
+        const auto brute = render_gpu(vol, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
+        const auto oct = render_gpu(vol, &tree, {model}, camera, settings(RenderMode::Solid, Traversal::Octree));
+        EXPECT_GT(covered_pixels(oct.image, settings(RenderMode::Solid, Traversal::Octree)), 500u) << what;
+        EXPECT_EQ(render::compare_images(brute.image, oct.image).rmse, 0.0) << what;
+      }
+    }
+  }
+  const std::vector<std::string> names = caster().program_names();
+  for (const char* variant : {"solid/octree+slabs", "volume/octree+slabs", "iso/octree+slabs"})
+    EXPECT_TRUE(std::any_of(names.begin(), names.end(), [&](const std::string& n) { return n.starts_with(variant); }))
+        << variant << " was not drawn";
+}
+
 // Steps are counted only when asked (RenderSettings::count_steps): the variant that counts
 // none draws the same picture, in every mode and traversal, and leaves the step image empty.
 TEST(Agreement, StepsAreCountedOnlyWhenAsked) {
@@ -268,7 +334,11 @@ TEST(Agreement, StepsAreCountedOnlyWhenAsked) {
       s.count_steps = false;
       ASSERT_TRUE(caster().render(target, camera, {&object, 1}, s).ok());
       const std::string what = std::string(render::render_mode_name(mode)) + "/" + render::traversal_name(t);
-      EXPECT_GT(steps.rays, 1000u) << what << ": the counting variant counts";
+      // Every pixel drawn took at least one step (rays that miss the object's occupied cells
+      // are discarded before they step, so the count is that of the pixels drawn, about).
+      const std::size_t drawn = covered_pixels(counted, s);
+      EXPECT_GT(drawn, 300u) << what << ": the object is in the picture";
+      EXPECT_GE(steps.rays, drawn) << what << ": the counting variant counts";
       EXPECT_EQ(target.step_stats(static_cast<std::uint32_t>(s.max_steps)).rays, 0u) << what << ": counted no steps";
       EXPECT_EQ(render::compare_images(counted, target.read_color()).rmse, 0.0) << what;
     }

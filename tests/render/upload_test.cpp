@@ -1,6 +1,8 @@
 // After an edit only the dirty box goes to the GPU, and the picture is the one a full upload
 // gives.
 
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <string>
 #include <utility>
@@ -119,6 +121,8 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     // The box follows the edits, step 2's sphere reaching outside the ball included.
     EXPECT_EQ(gpu_tree.occupied_min(), whole.occupied_min());
     EXPECT_EQ(gpu_tree.occupied_max(), whole.occupied_max());
+    EXPECT_TRUE(gpu_tree.diagonal_slabs() == whole.diagonal_slabs());
+    EXPECT_EQ(gpu_tree.diagonal_slabs_pay(), whole.diagonal_slabs_pay());
   }
   EXPECT_FALSE(tree.breadth_first);
   const auto vol = render::GpuVolume::from_material(m);
@@ -132,11 +136,12 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
   EXPECT_EQ(render::compare_images(ranged.image, reference.image).rmse, 0.0);
 }
 
-// The box the octree casters rasterise (GpuOctree::occupied_min/max) is the box of the drawn
-// cells: for a complete tree the 2-voxel cells that hold a voxel, for a tree published down
-// to level k its cells of that level, clipped to the volume; the whole volume when nothing is
-// drawn. Shapes off-centre in an odd-sized volume, lone voxels at its corners, a plate.
-TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
+// The box the octree casters rasterise (GpuOctree::occupied_min/max) and the diagonal slabs
+// they clip rays to are those of the drawn cells: for a complete tree the 2-voxel cells that
+// hold a voxel, for a tree published down to level k its cells of that level, clipped to the
+// volume; the whole volume when nothing is drawn. Shapes off-centre in an odd-sized volume,
+// lone voxels at its corners, a plate.
+TEST(Upload, OccupiedBoxAndSlabsAreThoseOfTheDrawnCells) {
   gl();
   const glm::ivec3 dims(50, 37, 61);
   const glm::ivec3 far_corner = dims - 1;
@@ -153,18 +158,34 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
     const voxel::MaterialVolume m = make_material(dims, inside);
     octree::Octree tree = solid_octree(m);
     ASSERT_TRUE(tree.complete);
-    // The box of the cells of side 2^cell_log2 that hold a voxel, clipped to the volume.
+    // The box of the cells of side 2^cell_log2 that hold a voxel, clipped to the volume, and
+    // the range of n . x over their corners for each diagonal direction n.
+    std::array<glm::ivec2, 10> slabs;
     auto expected = [&](int cell_log2) {
       glm::ivec3 lo = dims, hi(0);
+      slabs.fill(glm::ivec2(1 << 30, -(1 << 30)));
       for (int z = 0; z < dims.z; ++z)
         for (int y = 0; y < dims.y; ++y)
           for (int x = 0; x < dims.x; ++x) {
             if (!inside(x, y, z)) continue;
             const glm::ivec3 c = (glm::ivec3(x, y, z) >> cell_log2) << cell_log2;
+            const glm::ivec3 c_max = glm::min(c + (1 << cell_log2), dims);
             lo = glm::min(lo, c);
-            hi = glm::max(hi, glm::min(c + (1 << cell_log2), dims));
+            hi = glm::max(hi, c_max);
+            for (std::size_t i = 0; i < slabs.size(); ++i)
+              for (int corner = 0; corner < 8; ++corner) {
+                const glm::ivec3 p((corner & 1) ? c_max.x : c.x, (corner & 2) ? c_max.y : c.y,
+                                   (corner & 4) ? c_max.z : c.z);
+                const glm::ivec3 np = render::GpuOctree::kDiagonals[i] * p;
+                const int d = np.x + np.y + np.z;
+                slabs[i] = glm::ivec2(std::min(slabs[i].x, d), std::max(slabs[i].y, d));
+              }
           }
       return std::make_pair(lo, hi);
+    };
+    auto expect_slabs = [&](const render::GpuOctree& t, const std::string& what) {
+      for (std::size_t i = 0; i < slabs.size(); ++i)
+        EXPECT_EQ(t.diagonal_slabs()[i], slabs[i]) << what << ", diagonal " << i;
     };
     const render::GpuOctree complete(tree);
     const auto [lo, hi] = expected(1);
@@ -177,6 +198,11 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
     EXPECT_EQ(complete.occupied_level(), tree.max_level - 1) << name;
     EXPECT_EQ(complete.occupied_min(), lo) << name;
     EXPECT_EQ(complete.occupied_max(), hi) << name;
+    expect_slabs(complete, name);
+    // The slabs pay for their test where they cut corners off: the ball's and the two
+    // opposite voxels' box, not a cuboid's.
+    const std::string n(name);
+    EXPECT_EQ(complete.diagonal_slabs_pay(), n == "off-centre ball" || n == "two corner voxels") << name;
     // Published down to level k: cells of that level (the full tree's nodes stand for them).
     for (int k = 1; k < tree.max_level; ++k) {
       tree.complete = false;
@@ -186,6 +212,7 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
       EXPECT_EQ(partial.occupied_level(), k) << name << " level " << k;
       EXPECT_EQ(partial.occupied_min(), plo) << name << " level " << k;
       EXPECT_EQ(partial.occupied_max(), phi) << name << " level " << k;
+      expect_slabs(partial, n + " level " + std::to_string(k));
     }
     // A tree cut at depth d (no bricks below L-1): its leaves at level d are the cells.
     for (int d = 1; d < tree.max_level - 1; ++d) {
@@ -194,6 +221,7 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
       EXPECT_EQ(shallow.occupied_level(), d) << name << " depth " << d;
       EXPECT_EQ(shallow.occupied_min(), dlo) << name << " depth " << d;
       EXPECT_EQ(shallow.occupied_max(), dhi) << name << " depth " << d;
+      expect_slabs(shallow, n + " depth " + std::to_string(d));
     }
   }
   // A tree generated on the GPU has only its header on the CPU: the whole volume.
@@ -203,6 +231,7 @@ TEST(Upload, OccupiedBoxIsTheBoxOfTheDrawnCells) {
   EXPECT_EQ(generated.occupied_min(), glm::ivec3(0));
   EXPECT_EQ(generated.occupied_max(), dims);
   EXPECT_EQ(generated.occupied_level(), 0);
+  EXPECT_FALSE(generated.diagonal_slabs_pay());
 }
 
 TEST(Upload, ModeThatTheVolumeCannotShowIsAnError) {

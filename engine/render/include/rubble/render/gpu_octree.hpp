@@ -5,8 +5,12 @@
 // 64-bit bit bricks), so publishing a level uploads the changed node range and an in-place
 // edit only the ranges it wrote (update_ranges).
 
+#include <array>
 #include <cstdint>
 #include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "rubble/octree/octree.hpp"
 #include "rubble/render/gl_handle.hpp"
@@ -87,11 +91,25 @@ class GpuOctree {
   glm::ivec3 occupied_min() const { return occupied_min_; }
   glm::ivec3 occupied_max() const { return occupied_max_; }
   int occupied_level() const { return occupied_level_; }
+  // With the occupied box, the slabs lo <= n . x <= hi that the same cells lie in across the
+  // ten diagonal directions n (kDiagonals, the order shaders/include/ray_common.glsl's
+  // kDiagonals has): the box with its edges and corners cut off, 26 planes that follow a round
+  // object far closer than the box's 6. Rays outside them miss the object; others start where
+  // they enter them. The volume's whole box when occupied_level() is 0.
+  static constexpr std::array<glm::ivec3, 10> kDiagonals{
+      glm::ivec3(1, 1, 0), glm::ivec3(1, -1, 0), glm::ivec3(1, 0, 1), glm::ivec3(1, 0, -1), glm::ivec3(0, 1, 1),
+      glm::ivec3(0, 1, -1), glm::ivec3(1, 1, 1), glm::ivec3(1, 1, -1), glm::ivec3(1, -1, 1), glm::ivec3(-1, 1, 1)};
+  const std::array<glm::ivec2, 10>& diagonal_slabs() const { return diagonal_slabs_; }
+  // Whether the slabs cut enough off the occupied box to pay for testing them per pixel: on
+  // some diagonal, at least a tenth of the box's extent along it (a ball's cut 42 % along a
+  // body diagonal; walls, crates and the building, cuboids, nothing).
+  bool diagonal_slabs_pay() const { return diagonal_slabs_pay_; }
 
  private:
   void take_header(const octree::Octree& tree);
   void take_surface_boxes(const octree::Octree& tree);
   void take_occupied_box(const octree::Octree& tree);
+  void clear_diagonal_slabs();
   GlBuffer node_buffer_, brick_buffer_;
   GlTexture node_texture_, brick_texture_;
   std::size_t node_capacity_ = 0;   // bytes
@@ -107,6 +125,8 @@ class GpuOctree {
   int surface_level_ = 0;
   glm::ivec3 occupied_min_{0}, occupied_max_{0};
   int occupied_level_ = 0;
+  std::array<glm::ivec2, 10> diagonal_slabs_{};
+  bool diagonal_slabs_pay_ = false;
 };
 
 }  // namespace rubble::render

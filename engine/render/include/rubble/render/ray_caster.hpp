@@ -100,6 +100,7 @@ class RayCaster {
     RenderMode mode;
     Traversal traversal;
     bool surface_boxes;
+    bool diagonal_slabs;  // GpuOctree::diagonal_slabs_pay: the proxy-box casters clip rays to them
     bool count_steps;
     auto operator<=>(const ProgramKey&) const = default;
   };

@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -44,6 +46,7 @@ class ShaderProgram {
   void set(const char* name, glm::vec4 v);
   void set(const char* name, const glm::mat3& m);
   void set(const char* name, const glm::mat4& m);
+  void set(const char* name, std::span<const glm::vec2> v);  // a vec2 array from its first element
 
  private:
   // Links compiled stages (GL shader names; deleted either way); `failure` starts the error.
