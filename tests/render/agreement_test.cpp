@@ -186,6 +186,23 @@ voxel::Volume8 shell_field(int n) {
   return v;
 }
 
+// shell_field(n) as the volume and iso casters draw it: its volume and each mode's octree.
+struct Shell {
+  Shell(int n, float iso_value)
+      : field(shell_field(n)),
+        scalar(field),
+        volume(render::GpuVolume::from_scalar(scalar, tf)),
+        alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f)),
+        iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, iso_value)),
+        iso(iso_value) {}
+  voxel::TransferFunction tf = voxel::TransferFunction::ramp();
+  voxel::Volume8 field;
+  voxel::ScalarVolume scalar;
+  render::GpuVolume volume;
+  render::GpuOctree alpha_tree, iso_tree;
+  float iso;
+};
+
 TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
   gl();
   const auto field = shell_field(48);
@@ -211,28 +228,23 @@ TEST(Agreement, VolumeAndIsoOctreeMatchBruteForce) {
 // outside the occupied box, and inside both, the pictures are the marcher's.
 TEST(Agreement, ScalarCastersWithTheEyeBetweenTheVolumeAndTheOccupiedBox) {
   gl();
-  const auto field = shell_field(48);
-  const auto tf = voxel::TransferFunction::ramp();
-  const voxel::ScalarVolume scalar = field;
-  const auto vol = render::GpuVolume::from_scalar(scalar, tf);
-  const glm::mat4 model = render::object_model(field.dims(), glm::vec3(1));
-  const std::uint8_t iso = 120;
-  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
-  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
+  const Shell shell(48, 120.0f / 255.0f);
+  const glm::vec3 dims(shell.field.dims());
+  const glm::mat4 model = render::object_model(shell.field.dims(), glm::vec3(1));
   for (const float distance : {0.5f, 0.15f}) {
     for (const glm::vec2 view : {glm::vec2(0.0f, 0.0f), glm::vec2(30.0f, 20.0f)}) {
-      const auto camera = orbit_camera(field.dims(), view.x, view.y, distance);
+      const auto camera = orbit_camera(shell.field.dims(), view.x, view.y, distance);
       const glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(camera.eye, 1.0f));
       ASSERT_TRUE(glm::all(glm::greaterThan(eye, glm::vec3(0.0f))) &&
-                  glm::all(glm::lessThan(eye, glm::vec3(field.dims()))))
+                  glm::all(glm::lessThan(eye, dims)))
           << "the eye should be inside the volume's box";
-      for (const render::GpuOctree* tree : {&alpha_tree, &iso_tree}) {
+      for (const render::GpuOctree* tree : {&shell.alpha_tree, &shell.iso_tree}) {
         const bool in_occupied = glm::all(glm::greaterThanEqual(eye, glm::vec3(tree->occupied_min()))) &&
                                  glm::all(glm::lessThan(eye, glm::vec3(tree->occupied_max())));
         EXPECT_EQ(in_occupied, distance < 0.3f) << "distance " << distance << ": eye " << eye.x << ", " << eye.y << ", "
                                                 << eye.z << " against the occupied box";
       }
-      expect_scalar_agreement(vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f,
+      expect_scalar_agreement(shell.volume, shell.alpha_tree, shell.iso_tree, model, camera, shell.iso,
                               "eye " + std::to_string(distance) + " radii out");
     }
   }
@@ -247,14 +259,8 @@ TEST(Agreement, RaysClippedToTheDiagonalSlabsDrawWhatBruteForceDraws) {
   const auto ball = make_sphere(40, 16.0f);
   const auto vol = render::GpuVolume::from_material(ball);
   const render::GpuOctree tree(solid_octree(ball));
-  const auto field = shell_field(48);
-  const auto tf = voxel::TransferFunction::ramp();
-  const voxel::ScalarVolume scalar = field;
-  const auto scalar_vol = render::GpuVolume::from_scalar(scalar, tf);
-  const std::uint8_t iso = 120;
-  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
-  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, float(iso) / 255.0f));
-  for (const render::GpuOctree* t : {&tree, &alpha_tree, &iso_tree})
+  const Shell shell(48, 120.0f / 255.0f);
+  for (const render::GpuOctree* t : {&tree, &shell.alpha_tree, &shell.iso_tree})
     ASSERT_TRUE(t->diagonal_slabs_pay()) << "a ball and a shell should get the diagonal slabs";
   // Where the eye is against tree `t`: inside its occupied box, and outside one of its slabs.
   auto where = [](const render::GpuOctree& t, glm::vec3 eye) {
@@ -274,21 +280,21 @@ TEST(Agreement, RaysClippedToTheDiagonalSlabsDrawWhatBruteForceDraws) {
     return std::array<float, 2>{2.2f, 1.35f * half_side / (0.5f * glm::length(glm::vec3(dims)))};
   };
   for (const glm::vec2 view : {glm::vec2(45.0f, 35.0f), glm::vec2(-135.0f, -35.0f)}) {
-    for (const render::GpuOctree* t : {&tree, &alpha_tree, &iso_tree}) {
+    for (const render::GpuOctree* t : {&tree, &shell.alpha_tree, &shell.iso_tree}) {
       const bool solid = t == &tree;
-      const glm::ivec3 dims = solid ? ball.indices.dims() : field.dims();
+      const glm::ivec3 dims = solid ? ball.indices.dims() : shell.field.dims();
       const glm::mat4 model = render::object_model(dims, glm::vec3(1));
       for (const float distance : distances(*t, dims)) {
         const bool far = distance > 2.0f;
         const auto camera = orbit_camera(dims, view.x, view.y, distance);
         const glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(camera.eye, 1.0f));
-        const std::string what = std::string(solid ? "ball" : t == &alpha_tree ? "shell (volume)" : "shell (iso)") +
+        const std::string what = std::string(solid ? "ball" : t == &shell.alpha_tree ? "shell (volume)" : "shell (iso)") +
                                  ", eye " + std::to_string(distance) + " radii out, view " + std::to_string(view.x);
         const auto [in_box, off_slab] = where(*t, eye);
         ASSERT_TRUE(off_slab && in_box != far) << what << ": the eye should be " << (far ? "outside" : "inside")
                                                << " the occupied box and outside a slab";
         if (!solid) {
-          expect_scalar_agreement(scalar_vol, alpha_tree, iso_tree, model, camera, float(iso) / 255.0f, what);
+          expect_scalar_agreement(shell.volume, shell.alpha_tree, shell.iso_tree, model, camera, shell.iso, what);
           continue;
         }
         const auto brute = render_gpu(vol, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
@@ -311,18 +317,13 @@ TEST(Agreement, StepsAreCountedOnlyWhenAsked) {
   const auto ball = make_sphere(24, 10.0f);
   const auto vol = render::GpuVolume::from_material(ball);
   const render::GpuOctree tree(solid_octree(ball));
-  const auto field = shell_field(32);
-  const auto tf = voxel::TransferFunction::ramp();
-  const voxel::ScalarVolume scalar = field;
-  const auto scalar_vol = render::GpuVolume::from_scalar(scalar, tf);
-  const render::GpuOctree alpha_tree(render::build_scalar_octree(scalar, RenderMode::Volume, tf, 0.0f));
-  const render::GpuOctree iso_tree(render::build_scalar_octree(scalar, RenderMode::Isosurface, tf, 0.5f));
+  const Shell shell(32, 0.5f);
   for (RenderMode mode : {RenderMode::Solid, RenderMode::Volume, RenderMode::Isosurface}) {
     for (Traversal t : {Traversal::BruteForce, Traversal::Octree}) {
       const bool solid = mode == RenderMode::Solid;
-      const render::GpuVolume& v = solid ? vol : scalar_vol;
-      const render::GpuOctree* o = solid ? &tree : mode == RenderMode::Volume ? &alpha_tree : &iso_tree;
-      const glm::ivec3 dims = solid ? ball.indices.dims() : field.dims();
+      const render::GpuVolume& v = solid ? vol : shell.volume;
+      const render::GpuOctree* o = solid ? &tree : mode == RenderMode::Volume ? &shell.alpha_tree : &shell.iso_tree;
+      const glm::ivec3 dims = solid ? ball.indices.dims() : shell.field.dims();
       const render::RenderObject object{&v, o, render::object_model(dims, glm::vec3(1), {20.0f, 30.0f, 0.0f})};
       const auto camera = orbit_camera(dims, 35.0f, 20.0f);
       RenderSettings s = settings(mode, t);
