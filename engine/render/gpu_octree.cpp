@@ -63,14 +63,15 @@ glm::ivec2 box_extent(glm::ivec3 n, glm::ivec3 lo, glm::ivec3 hi) {
   return e;
 }
 
+constexpr int kNoExtent = std::numeric_limits<int>::min();
+
 // How far the drawn cells of `tree` reach in direction `n` (components -1, 0 or 1): the
 // largest n . x over the points x of any of them. Cells are the children of nodes down to
 // `mask_level` (leaves higher up), clipped to the volume; the result is an integer, as cell
 // corners are. Depth first with the child that reaches furthest taken first, and a subtree
 // skipped when its cell cannot reach past the best so far, so only the nodes along that side
-// are visited, not the tree. `none` when no cell is drawn.
-constexpr int kNoExtent = std::numeric_limits<int>::min();
-
+// are visited, not the tree. kNoExtent when no cell is drawn (never negated: the caller stops
+// at the first kNoExtent, and a tree with one drawn cell has an extent in every direction).
 int drawn_extent(const octree::Octree& tree, int mask_level, glm::ivec3 n) {
   struct Item {
     std::uint32_t node;

@@ -129,11 +129,15 @@ bool use_surface_boxes(const RenderObject& o, const Camera& camera, const Render
 }
 
 // The uniform u_diag_slabs (ray_common.glsl): each of the occupied cells' diagonal slabs as
-// (lo, hi) - n . eye, widened by an eighth of a voxel so that float error in the ray's t (about
-// 1e-6 of it) cannot cut a cell off; slabs that cut nothing without a tree.
+// (lo, hi) - n . eye, widened by 1/8 in n . x units (0.072-0.088 voxels of distance, n being of
+// length sqrt 2 or sqrt 3) so that float error cannot cut a cell off: the bounds and the ray's
+// t lose about 1e-7 to 1e-6 of the eye's distance from the object, which uses the margin up
+// only some 1e5 voxels away, where the object is far below a pixel. Slabs that cut nothing
+// (GLSL's kBig) without a tree.
 std::array<glm::vec2, GpuOctree::kDiagonals.size()> diagonal_slabs_from_eye(const GpuOctree* tree, glm::vec3 eye) {
   std::array<glm::vec2, GpuOctree::kDiagonals.size()> out;
-  out.fill(glm::vec2(-3.0e38f, 3.0e38f));
+  constexpr float kBig = 3.0e38f;
+  out.fill(glm::vec2(-kBig, kBig));
   if (tree == nullptr) return out;
   constexpr float kMargin = 0.125f;
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -303,23 +307,22 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   }
   glCullFace(GL_FRONT);  // back faces only: correct with the camera inside the box
   // Objects whose diagonal slabs pay for their test (round ones) get the variant that clips
-  // rays to them, drawn after the others.
-  const bool octree = settings.traversal == Traversal::Octree;
-  auto slabbed = [&](const RenderObject& o) {
-    return octree && casts_in_occupied_cells(o, settings) && o.octree->diagonal_slabs_pay();
-  };
-  for (bool slabs : {false, true}) {
+  // rays to them. In object order, as brute force draws them: with GL_LESS the first object
+  // drawn wins a depth tie.
+  const bool octree_caster = settings.traversal == Traversal::Octree;
+  ShaderProgram* current = nullptr;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (boxed[i]) continue;
+    const RenderObject& o = objects[i];
+    const bool slabs = octree_caster && casts_in_occupied_cells(o, settings) && o.octree->diagonal_slabs_pay();
     ShaderProgram* p = prog;
     if (slabs) {
-      if (std::none_of(objects.begin(), objects.end(), slabbed)) break;
       RUBBLE_TRY(p, program({settings.mode, settings.traversal, false, true, settings.count_steps}));
     }
-    use(p);
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      if (boxed[i] || slabbed(objects[i]) != slabs) continue;
-      set_object(p, objects[i], octree);
-      glDrawArrays(GL_TRIANGLES, 0, 36);
-    }
+    if (p != current) use(p);
+    current = p;
+    set_object(p, o, octree_caster);
+    glDrawArrays(GL_TRIANGLES, 0, 36);
   }
   // The step image is read back with glGetTextureImage after the draws.
   glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

@@ -44,7 +44,8 @@ float leave_cell(Ray r, RayWalk w, ivec3 cmin, ivec3 cmax, inout ivec3 v, out in
 // crossing point can be one voxel off for a ray that grazes a voxel edge; this cannot, so a
 // walk started at the occupied box is in the voxel that the brute-force marcher, started at
 // the volume's box, is in there (with floor() the courtyard's octree image had RMSE 0.034
-// against brute force, with this 0).
+// against brute force, with this 0). With axis 3 (a t that is on no boundary, as where a ray
+// enters the diagonal slabs) a tie on any axis counts as crossed.
 vec3 crossed_voxel(Ray r, RayWalk w, float te, int axis) {
   vec3 f = floor(r.o + r.d * te);
   vec3 dir = mix(vec3(-1.0), vec3(1.0), w.pos);

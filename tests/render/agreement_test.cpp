@@ -2,7 +2,9 @@
 // (within the golden tolerance), and the octree takes fewer steps where there is empty space.
 
 #include <algorithm>
+#include <array>
 #include <string>
+#include <utility>
 
 #include <glm/matrix.hpp>
 #include <glm/vector_relational.hpp>
@@ -253,15 +255,22 @@ TEST(Agreement, ScalarCastersWithTheEyeBetweenTheVolumeAndTheOccupiedBox) {
 // Round objects get the casters that clip rays to the occupied cells' diagonal slabs
 // (GpuOctree::diagonal_slabs): rays outside them are discarded and the others start where
 // they enter them. With the eye far out, and inside the occupied box but outside a slab (in a
-// corner the slabs cut off), the pictures are brute force's in every mode.
+// corner the slabs cut off), the pictures are brute force's in every mode. The ball of 2-voxel
+// blocks fills its drawn cells (2-voxel cells) to their corners, so its slabs touch voxels:
+// there a slab cut even a quarter voxel too tight loses pixels.
 TEST(Agreement, RaysClippedToTheDiagonalSlabsDrawWhatBruteForceDraws) {
   gl();
   const auto ball = make_sphere(40, 16.0f);
   const auto vol = render::GpuVolume::from_material(ball);
   const render::GpuOctree tree(solid_octree(ball));
+  const auto blocks = make_material(glm::ivec3(40), [](int x, int y, int z) {
+    return glm::length(glm::vec3((glm::ivec3(x, y, z) >> 1) * 2) + 1.0f - 20.0f) < 15.0f;
+  });
+  const auto block_vol = render::GpuVolume::from_material(blocks);
+  const render::GpuOctree block_tree(solid_octree(blocks));
   const Shell shell(48, 120.0f / 255.0f);
-  for (const render::GpuOctree* t : {&tree, &shell.alpha_tree, &shell.iso_tree})
-    ASSERT_TRUE(t->diagonal_slabs_pay()) << "a ball and a shell should get the diagonal slabs";
+  for (const render::GpuOctree* t : {&tree, &block_tree, &shell.alpha_tree, &shell.iso_tree})
+    ASSERT_TRUE(t->diagonal_slabs_pay()) << "balls and a shell should get the diagonal slabs";
   // Where the eye is against tree `t`: inside its occupied box, and outside one of its slabs.
   auto where = [](const render::GpuOctree& t, glm::vec3 eye) {
     const bool in_box = glm::all(glm::greaterThan(eye, glm::vec3(t.occupied_min()))) &&
@@ -280,15 +289,16 @@ TEST(Agreement, RaysClippedToTheDiagonalSlabsDrawWhatBruteForceDraws) {
     return std::array<float, 2>{2.2f, 1.35f * half_side / (0.5f * glm::length(glm::vec3(dims)))};
   };
   for (const glm::vec2 view : {glm::vec2(45.0f, 35.0f), glm::vec2(-135.0f, -35.0f)}) {
-    for (const render::GpuOctree* t : {&tree, &shell.alpha_tree, &shell.iso_tree}) {
-      const bool solid = t == &tree;
+    for (const render::GpuOctree* t : {&tree, &block_tree, &shell.alpha_tree, &shell.iso_tree}) {
+      const bool solid = t == &tree || t == &block_tree;
       const glm::ivec3 dims = solid ? ball.indices.dims() : shell.field.dims();
       const glm::mat4 model = render::object_model(dims, glm::vec3(1));
       for (const float distance : distances(*t, dims)) {
         const bool far = distance > 2.0f;
         const auto camera = orbit_camera(dims, view.x, view.y, distance);
         const glm::vec3 eye = glm::vec3(glm::inverse(model) * glm::vec4(camera.eye, 1.0f));
-        const std::string what = std::string(solid ? "ball" : t == &shell.alpha_tree ? "shell (volume)" : "shell (iso)") +
+        const std::string what = std::string(t == &tree ? "ball" : t == &block_tree ? "ball of blocks"
+                                             : t == &shell.alpha_tree ? "shell (volume)" : "shell (iso)") +
                                  ", eye " + std::to_string(distance) + " radii out, view " + std::to_string(view.x);
         const auto [in_box, off_slab] = where(*t, eye);
         ASSERT_TRUE(off_slab && in_box != far) << what << ": the eye should be " << (far ? "outside" : "inside")
@@ -297,8 +307,9 @@ TEST(Agreement, RaysClippedToTheDiagonalSlabsDrawWhatBruteForceDraws) {
           expect_scalar_agreement(shell.volume, shell.alpha_tree, shell.iso_tree, model, camera, shell.iso, what);
           continue;
         }
-        const auto brute = render_gpu(vol, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
-        const auto oct = render_gpu(vol, &tree, {model}, camera, settings(RenderMode::Solid, Traversal::Octree));
+        const render::GpuVolume& solid_vol = t == &tree ? vol : block_vol;
+        const auto brute = render_gpu(solid_vol, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
+        const auto oct = render_gpu(solid_vol, t, {model}, camera, settings(RenderMode::Solid, Traversal::Octree));
         EXPECT_GT(covered_pixels(oct.image, settings(RenderMode::Solid, Traversal::Octree)), 500u) << what;
         EXPECT_EQ(render::compare_images(brute.image, oct.image).rmse, 0.0) << what;
       }

@@ -121,7 +121,8 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     // The box follows the edits, step 2's sphere reaching outside the ball included.
     EXPECT_EQ(gpu_tree.occupied_min(), whole.occupied_min());
     EXPECT_EQ(gpu_tree.occupied_max(), whole.occupied_max());
-    EXPECT_TRUE(gpu_tree.diagonal_slabs() == whole.diagonal_slabs());
+    for (std::size_t i = 0; i < whole.diagonal_slabs().size(); ++i)
+      EXPECT_EQ(gpu_tree.diagonal_slabs()[i], whole.diagonal_slabs()[i]) << "diagonal " << i;
     EXPECT_EQ(gpu_tree.diagonal_slabs_pay(), whole.diagonal_slabs_pay());
   }
   EXPECT_FALSE(tree.breadth_first);
@@ -134,6 +135,20 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
   const auto ranged = render_gpu(vol, &gpu_tree, {model}, camera, s);
   const auto reference = render_gpu(vol, &whole, {model}, camera, s);
   EXPECT_EQ(render::compare_images(ranged.image, reference.image).rmse, 0.0);
+}
+
+// A tree with nothing drawn, or only on the GPU: the slabs of the volume's whole box, which cut
+// nothing off it and do not pay.
+void expect_volume_slabs(const render::GpuOctree& t, const std::string& what) {
+  EXPECT_FALSE(t.diagonal_slabs_pay()) << what;
+  for (std::size_t i = 0; i < t.diagonal_slabs().size(); ++i) {
+    glm::ivec2 expected(0);
+    for (int a = 0; a < 3; ++a) {
+      const int reach = render::GpuOctree::kDiagonals[i][a] * t.dims()[a];
+      expected += glm::ivec2(std::min(0, reach), std::max(0, reach));
+    }
+    EXPECT_EQ(t.diagonal_slabs()[i], expected) << what << ", diagonal " << i;
+  }
 }
 
 // The box the octree casters rasterise (GpuOctree::occupied_min/max) and the diagonal slabs
@@ -160,7 +175,7 @@ TEST(Upload, OccupiedBoxAndSlabsAreThoseOfTheDrawnCells) {
     ASSERT_TRUE(tree.complete);
     // The box of the cells of side 2^cell_log2 that hold a voxel, clipped to the volume, and
     // the range of n . x over their corners for each diagonal direction n.
-    std::array<glm::ivec2, 10> slabs;
+    std::array<glm::ivec2, render::GpuOctree::kDiagonals.size()> slabs;
     auto expected = [&](int cell_log2) {
       glm::ivec3 lo = dims, hi(0);
       slabs.fill(glm::ivec2(1 << 30, -(1 << 30)));
@@ -193,6 +208,7 @@ TEST(Upload, OccupiedBoxAndSlabsAreThoseOfTheDrawnCells) {
       EXPECT_EQ(complete.occupied_min(), glm::ivec3(0)) << name;
       EXPECT_EQ(complete.occupied_max(), dims) << name;
       EXPECT_EQ(complete.occupied_level(), 0) << name;
+      expect_volume_slabs(complete, name);
       continue;
     }
     EXPECT_EQ(complete.occupied_level(), tree.max_level - 1) << name;
@@ -231,7 +247,7 @@ TEST(Upload, OccupiedBoxAndSlabsAreThoseOfTheDrawnCells) {
   EXPECT_EQ(generated.occupied_min(), glm::ivec3(0));
   EXPECT_EQ(generated.occupied_max(), dims);
   EXPECT_EQ(generated.occupied_level(), 0);
-  EXPECT_FALSE(generated.diagonal_slabs_pay());
+  expect_volume_slabs(generated, "generated on the GPU");
 }
 
 TEST(Upload, ModeThatTheVolumeCannotShowIsAnError) {

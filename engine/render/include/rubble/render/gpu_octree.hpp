@@ -99,7 +99,7 @@ class GpuOctree {
   static constexpr std::array<glm::ivec3, 10> kDiagonals{
       glm::ivec3(1, 1, 0), glm::ivec3(1, -1, 0), glm::ivec3(1, 0, 1), glm::ivec3(1, 0, -1), glm::ivec3(0, 1, 1),
       glm::ivec3(0, 1, -1), glm::ivec3(1, 1, 1), glm::ivec3(1, 1, -1), glm::ivec3(1, -1, 1), glm::ivec3(-1, 1, 1)};
-  const std::array<glm::ivec2, 10>& diagonal_slabs() const { return diagonal_slabs_; }
+  const std::array<glm::ivec2, kDiagonals.size()>& diagonal_slabs() const { return diagonal_slabs_; }
   // Whether the slabs cut enough off the occupied box to pay for testing them per pixel: on
   // some diagonal, at least a tenth of the box's extent along it (a ball's cut 42 % along a
   // body diagonal; walls, crates and the building, cuboids, nothing).
@@ -125,7 +125,7 @@ class GpuOctree {
   int surface_level_ = 0;
   glm::ivec3 occupied_min_{0}, occupied_max_{0};
   int occupied_level_ = 0;
-  std::array<glm::ivec2, 10> diagonal_slabs_{};
+  std::array<glm::ivec2, kDiagonals.size()> diagonal_slabs_{};
   bool diagonal_slabs_pay_ = false;
 };
 
