@@ -52,7 +52,7 @@ void main() {
 #if defined(DIAGONAL_SLABS) && !defined(SURFACE_BOXES)
   // A ray outside the occupied cells' diagonal slabs misses them; one that enters them after
   // the box starts there, in the voxel the voxel walk is in at that t (empty: the slabs are
-  // widened by an eighth of a voxel).
+  // widened by 0.072-0.088 voxels).
   float slab_in = t_enter, slab_out = t_exit;
   clip_to_diagonal_slabs(r, slab_in, slab_out);
   if (slab_in > slab_out || slab_out < 0.0) discard;

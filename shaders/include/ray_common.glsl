@@ -57,8 +57,9 @@ bool slab_test(Ray r, vec3 bmin, vec3 bmax, bvec3 parallel, vec3 ta, vec3 tb, ou
 }
 
 // The occupied cells' diagonal slabs (GpuOctree::diagonal_slabs: lo <= n . p <= hi for each
-// direction n below, in the same order), per object as (lo, hi) - n . eye and widened by an
-// eighth of a voxel: with the box, a polytope that follows a round object far closer.
+// direction n below, in the same order), per object as (lo, hi) - n . eye and widened by 1/8
+// in n . x units (0.072-0.088 voxels): with the box, a polytope that follows a round object
+// far closer.
 uniform vec2 u_diag_slabs[10];
 const vec3 kDiagonals[10] = vec3[10](vec3(1, 1, 0), vec3(1, -1, 0), vec3(1, 0, 1), vec3(1, 0, -1), vec3(0, 1, 1),
                                      vec3(0, 1, -1), vec3(1, 1, 1), vec3(1, 1, -1), vec3(1, -1, 1), vec3(-1, 1, 1));
