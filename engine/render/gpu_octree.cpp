@@ -117,10 +117,7 @@ int drawn_extent(const octree::Octree& tree, int mask_level, glm::ivec3 n) {
 }  // namespace
 
 void GpuOctree::take_occupied_box(const octree::Octree& tree) {
-  occupied_min_ = glm::ivec3(0);
-  occupied_max_ = tree.dims;
-  occupied_level_ = 0;
-  clear_diagonal_slabs();
+  clear_occupied_cells();
   // The deepest level whose nodes are there with their child masks (a progressive build's
   // nodes of its ready level are drawn as blocks and have none); nodes at the depth are leaves.
   const int mask_level =
@@ -146,8 +143,11 @@ void GpuOctree::take_occupied_box(const octree::Octree& tree) {
   }
 }
 
-void GpuOctree::clear_diagonal_slabs() {
-  // The volume's box reaches this far: slabs that cut nothing off it.
+void GpuOctree::clear_occupied_cells() {
+  // The volume's box, and the slabs it reaches across: nothing cut off it.
+  occupied_min_ = glm::ivec3(0);
+  occupied_max_ = dims_;
+  occupied_level_ = 0;
   for (std::size_t i = 0; i < kDiagonals.size(); ++i) diagonal_slabs_[i] = box_extent(kDiagonals[i], glm::ivec3(0), dims_);
   diagonal_slabs_pay_ = false;
 }
@@ -236,10 +236,7 @@ void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool r
   root_filled_ = root_filled;
   surface_boxes_.clear();
   surface_level_ = 0;
-  occupied_min_ = glm::ivec3(0);
-  occupied_max_ = dims;
-  occupied_level_ = 0;
-  clear_diagonal_slabs();
+  clear_occupied_cells();
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {

@@ -311,14 +311,15 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   // drawn wins a depth tie.
   const bool octree_caster = settings.traversal == Traversal::Octree;
   ShaderProgram* current = nullptr;
+  ShaderProgram* slab_prog = nullptr;  // looked up at the first object that needs it
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (boxed[i]) continue;
     const RenderObject& o = objects[i];
     const bool slabs = octree_caster && casts_in_occupied_cells(o, settings) && o.octree->diagonal_slabs_pay();
-    ShaderProgram* p = prog;
-    if (slabs) {
-      RUBBLE_TRY(p, program({settings.mode, settings.traversal, false, true, settings.count_steps}));
+    if (slabs && slab_prog == nullptr) {
+      RUBBLE_TRY(slab_prog, program({settings.mode, settings.traversal, false, true, settings.count_steps}));
     }
+    ShaderProgram* p = slabs ? slab_prog : prog;
     if (p != current) use(p);
     current = p;
     set_object(p, o, octree_caster);

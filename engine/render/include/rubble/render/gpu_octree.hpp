@@ -109,7 +109,7 @@ class GpuOctree {
   void take_header(const octree::Octree& tree);
   void take_surface_boxes(const octree::Octree& tree);
   void take_occupied_box(const octree::Octree& tree);
-  void clear_diagonal_slabs();
+  void clear_occupied_cells();  // the volume's box and slabs (nothing to cut off)
   GlBuffer node_buffer_, brick_buffer_;
   GlTexture node_texture_, brick_texture_;
   std::size_t node_capacity_ = 0;   // bytes
