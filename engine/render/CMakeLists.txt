@@ -8,7 +8,7 @@ rubble_add_module(render
   SOURCES gl_context.cpp shader_program.cpp shader_source.cpp image.cpp camera.cpp
           gpu_volume.cpp gpu_octree.cpp render_target.cpp gpu_timer.cpp ray_caster.cpp
           octree_lookup.cpp cpu_ray_caster.cpp render_octree.cpp debug_lines.cpp stb_impl.cpp
-          gpu_octree_builder.cpp gl_handle.cpp
+          gpu_octree_builder.cpp gl_handle.cpp level_grid.cpp
   DEPENDS rubble::voxel rubble::octree glm::glm
   PRIVATE_DEPENDS PkgConfig::EPOXY SDL2::SDL2)
 

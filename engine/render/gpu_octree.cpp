@@ -9,6 +9,7 @@
 
 #include "gl.hpp"
 #include "rubble/core/assert.hpp"
+#include "rubble/render/level_grid.hpp"
 
 namespace rubble::render {
 namespace {
@@ -49,6 +50,25 @@ void GpuOctree::take_header(const octree::Octree& tree) {
   root_filled_ = tree.root_filled;
   take_surface_boxes(tree);
   take_occupied_box(tree);
+  take_level_grid(tree);
+}
+
+void GpuOctree::take_level_grid(const octree::Octree& tree) {
+  grid_level_ = level_grid_level(tree, kLevelGridCap);
+  if (grid_level_ == 0) return;
+  const std::vector<glm::uvec2> cells = level_grid(tree, grid_level_);
+  const int side = 1 << grid_level_;
+  if (grid_texture_level_ != grid_level_) {
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_3D, 1, &name);
+    glTextureStorage3D(name, 1, GL_RG32UI, side, side, side);
+    // An integer texture with the default (linear) filters is incomplete and reads 0.
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    grid_texture_.reset(name);
+    grid_texture_level_ = grid_level_;
+  }
+  glTextureSubImage3D(grid_texture_.get(), 0, 0, 0, 0, side, side, side, GL_RG_INTEGER, GL_UNSIGNED_INT, cells.data());
 }
 
 namespace {
@@ -237,6 +257,7 @@ void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool r
   surface_boxes_.clear();
   surface_level_ = 0;
   clear_occupied_cells();
+  grid_level_ = 0;
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {
@@ -265,6 +286,15 @@ std::vector<T> read_buffer(GLuint buffer, std::size_t capacity, std::size_t coun
 
 std::vector<octree::Node> GpuOctree::download_nodes(std::size_t nodes) const {
   return read_buffer<octree::Node>(node_buffer_.get(), node_capacity_, nodes);
+}
+
+std::vector<glm::uvec2> GpuOctree::download_grid() const {
+  if (grid_level_ == 0) return {};
+  const std::size_t side = std::size_t{1} << grid_level_;
+  std::vector<glm::uvec2> cells(side * side * side);
+  glGetTextureImage(grid_texture_.get(), 0, GL_RG_INTEGER, GL_UNSIGNED_INT,
+                    static_cast<GLsizei>(cells.size() * sizeof(glm::uvec2)), cells.data());
+  return cells;
 }
 
 std::vector<std::uint64_t> GpuOctree::download_bricks(std::size_t bricks) const {

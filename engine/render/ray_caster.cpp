@@ -285,8 +285,10 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       p->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
       p->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
       p->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
+      p->set("u_oct_grid_level", t.grid_level());
       glBindTextureUnit(2, t.node_texture());
       glBindTextureUnit(3, t.brick_texture());
+      glBindTextureUnit(4, t.grid_texture());
       if (settings.traversal == Traversal::OctreeV1) {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());

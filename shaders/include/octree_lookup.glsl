@@ -8,6 +8,10 @@
 //   dynamically indexed array, which llvmpipe turns into memory). The next voxel restarts from
 //   the deepest of them whose cell still contains it (found from the highest bit in which the
 //   two voxels differ), else from the root;
+// * the level grid (rubble/render/level_grid.hpp): where that node is above the grid's level
+//   G, one texel fetch gives the node of level G there (or the empty or whole cell above it),
+//   so a restart from the root, which every ray's first lookup is, reads one texel instead of
+//   descending G levels;
 // * the 4^3 brick of the last lookup as one 64-bit mask in registers, the level L-1 leaves
 //   expanded into it: a voxel inside it is answered without reading memory, and an empty 2^3
 //   octant of it is left in one step.
@@ -27,6 +31,10 @@ uniform int u_oct_draw_level;       // deepest published level to descend to (<=
 uniform bool u_oct_root_subdivided;
 uniform bool u_oct_uses_bricks;
 uniform bool u_oct_root_filled;     // a root drawn as one block holds content (Octree::root_filled)
+// The level grid (rubble/render/level_grid.hpp): per cell of level u_oct_grid_level (0: none)
+// the node there, or (level | kind << 8, 0) for the empty (kind 1) or whole (2) cell above it.
+layout(binding = 4) uniform usampler3D u_oct_grid;
+uniform int u_oct_grid_level;
 
 const int kNoLevel = 1 << 20;       // a stack entry that holds no node
 
@@ -92,6 +100,20 @@ bool octree_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
     w.l2 = kNoLevel;
   }
   w.last = v;
+  // A start above the grid's level: the grid's cell instead of the descent to it. llvmpipe
+  // runs both sides of a branch, so every lane pays the fetch anyway: it is taken whenever
+  // the grid's node is deeper than the stack's. Not at or below the draw level (blocks).
+  int grid_level = u_oct_grid_level;
+  if (grid_level > w.l0 && limit > grid_level) {
+    uvec2 g = texelFetch(u_oct_grid, v >> (L - grid_level), 0).xy;
+    if ((g.y & 0xffu) == 0u) {  // no node: a node there has children
+      size_log2 = L - int(g.x & 0xffu);
+      return (g.x >> 8) == 2u;
+    }
+    w.n2 = w.n1; w.l2 = w.l1;
+    w.n1 = w.n0; w.l1 = w.l0;
+    w.n0 = g; w.l0 = grid_level;
+  }
   // Descend to the cell of v; the bricks' level is handled after the loop, so that the loop
   // body (run for every lane of a SIMD group until the last is done) stays small.
   uvec2 n = w.n0;

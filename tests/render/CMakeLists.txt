@@ -3,7 +3,7 @@
 # RUBBLE_UPDATE_GOLDENS=1 rewrites tests/render/golden/*.png from the current renders.
 rubble_add_test(rubble_render_tests render
   SOURCES render_support.cpp shader_test.cpp golden_test.cpp edge_case_test.cpp agreement_test.cpp
-          upload_test.cpp symmetric_test.cpp gpu_octree_builder_test.cpp
+          upload_test.cpp symmetric_test.cpp gpu_octree_builder_test.cpp level_grid_test.cpp
   DEPENDS rubble::render rubble::octree)
 target_compile_definitions(rubble_render_tests PRIVATE
   RUBBLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

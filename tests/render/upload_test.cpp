@@ -16,6 +16,7 @@
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/octree_builder.hpp"
+#include "rubble/render/level_grid.hpp"
 #include "rubble/voxel/edits.hpp"
 
 namespace rubble::test {
@@ -124,6 +125,9 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     for (std::size_t i = 0; i < whole.diagonal_slabs().size(); ++i)
       EXPECT_EQ(gpu_tree.diagonal_slabs()[i], whole.diagonal_slabs()[i]) << "diagonal " << i;
     EXPECT_EQ(gpu_tree.diagonal_slabs_pay(), whole.diagonal_slabs_pay());
+    // And so does the level grid.
+    EXPECT_EQ(gpu_tree.grid_level(), whole.grid_level());
+    EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
   }
   EXPECT_FALSE(tree.breadth_first);
   const auto vol = render::GpuVolume::from_material(m);

@@ -104,12 +104,21 @@ class GpuOctree {
   // some diagonal, at least a tenth of the box's extent along it (a ball's cut 42 % along a
   // body diagonal; walls, crates and the building, cuboids, nothing).
   bool diagonal_slabs_pay() const { return diagonal_slabs_pay_; }
+  // The level grid (level_grid.hpp) as a 3D RG32UI texture of 2^grid_level() texels a side,
+  // taken at each upload or update; grid_level() 0: none (trees generated on the GPU, trees
+  // whose root is not subdivided).
+  static constexpr int kLevelGridCap = 5;
+  int grid_level() const { return grid_level_; }
+  std::uint32_t grid_texture() const { return grid_texture_.get(); }
+  // Reads the grid back, x fastest (tests: what the GPU holds); empty without a grid.
+  std::vector<glm::uvec2> download_grid() const;
 
  private:
   void take_header(const octree::Octree& tree);
   void take_surface_boxes(const octree::Octree& tree);
   void take_occupied_box(const octree::Octree& tree);
   void clear_occupied_cells();  // the volume's box and slabs (nothing to cut off)
+  void take_level_grid(const octree::Octree& tree);
   GlBuffer node_buffer_, brick_buffer_;
   GlTexture node_texture_, brick_texture_;
   std::size_t node_capacity_ = 0;   // bytes
@@ -127,6 +136,9 @@ class GpuOctree {
   int occupied_level_ = 0;
   std::array<glm::ivec2, kDiagonals.size()> diagonal_slabs_{};
   bool diagonal_slabs_pay_ = false;
+  GlTexture grid_texture_;
+  int grid_level_ = 0;
+  int grid_texture_level_ = 0;  // the side of grid_texture_ as log2 (0: none allocated)
 };
 
 }  // namespace rubble::render

@@ -1,0 +1,74 @@
+#include "rubble/render/level_grid.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "rubble/core/assert.hpp"
+
+namespace rubble::render {
+
+int level_grid_level(const octree::Octree& tree, int cap) {
+  if (!tree.root_subdivided || tree.nodes.empty()) return 0;
+  // As for the occupied box (gpu_octree.cpp): the deepest level whose nodes have child masks.
+  const int mask_level =
+      tree.complete ? std::min(tree.node_levels - 1, tree.depth - 1) : std::min(tree.node_levels - 1, tree.ready_level - 1);
+  int level = std::min(cap, mask_level);
+  if (tree.uses_bricks()) level = std::min(level, tree.max_level - 2);
+  return std::max(level, 0);
+}
+
+namespace {
+
+struct GridFill {
+  const octree::Octree& tree;
+  int level;  // G
+  int side;   // 2^G
+  std::vector<glm::uvec2>& cells;
+
+  void fill_box(glm::ivec3 min, int size, glm::uvec2 value) const {
+    for (int z = min.z; z < min.z + size; ++z)
+      for (int y = min.y; y < min.y + size; ++y)
+        for (int x = min.x; x < min.x + size; ++x)
+          cells[(static_cast<std::size_t>(z) * side + y) * side + x] = value;
+  }
+
+  // The children of `node`, of level node_level + 1, whose cells start at `min` (grid cells).
+  void visit(std::uint32_t node_index, int node_level, glm::ivec3 min) const {
+    const octree::Node& node = tree.nodes[node_index];
+    const int child_level = node_level + 1;
+    const int child_cells = 1 << (level - child_level);
+    int rank = 0;
+    for (int c = 0; c < 8; ++c) {
+      const glm::ivec3 cmin = min + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1) * child_cells;
+      const std::uint32_t bit = 1u << c;
+      if ((node.child_mask & bit) == 0) {
+        fill_box(cmin, child_cells, glm::uvec2(std::uint32_t(child_level) | std::uint32_t(LevelGridCell::Empty) << 8, 0u));
+        continue;
+      }
+      const std::uint32_t child = node.first_child + static_cast<std::uint32_t>(rank++);
+      if ((node.leaf_mask & bit) != 0) {
+        fill_box(cmin, child_cells, glm::uvec2(std::uint32_t(child_level) | std::uint32_t(LevelGridCell::Whole) << 8, 0u));
+      } else if (child_level == level) {
+        glm::uvec2 words;
+        static_assert(sizeof(words) == sizeof(octree::Node));
+        std::memcpy(&words, &tree.nodes[child], sizeof(words));
+        RUBBLE_ASSERT((words.y & 0xffu) != 0u, "level_grid: a node that is not a leaf has children");
+        cells[(static_cast<std::size_t>(cmin.z) * side + cmin.y) * side + cmin.x] = words;
+      } else {
+        visit(child, child_level, cmin);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level) {
+  RUBBLE_ASSERT(level >= 1 && level <= level_grid_level(tree, level), "level_grid: no grid at this level for this tree");
+  const int side = 1 << level;
+  std::vector<glm::uvec2> cells(static_cast<std::size_t>(side) * side * side);
+  GridFill{tree, level, side, cells}.visit(0u, 0, glm::ivec3(0));
+  return cells;
+}
+
+}  // namespace rubble::render

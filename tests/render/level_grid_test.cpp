@@ -1,0 +1,145 @@
+// The level grid (rubble/render/level_grid.hpp) against the CPU lookup: each cell holds the
+// node of its level there, or the empty or whole cell above it, for complete, progressive and
+// shallow trees; and the grid on the GPU is the one taken from the tree, after edits as well.
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "render_support.hpp"
+#include "rubble/octree/build.hpp"
+#include "rubble/render/level_grid.hpp"
+#include "rubble/render/octree_lookup.hpp"
+
+namespace rubble::test {
+namespace {
+
+// The node of `level` whose cell holds `voxel`, by a descent from the root; nullptr where a
+// missing child or a leaf above that level holds it.
+const octree::Node* node_at(const octree::Octree& tree, glm::ivec3 voxel, int level) {
+  const octree::Node* n = &tree.nodes[0];
+  for (int l = 0; l < level; ++l) {
+    const int cs = tree.max_level - l - 1;
+    const int bit = ((voxel.x >> cs) & 1) | ((voxel.y >> cs) & 1) << 1 | ((voxel.z >> cs) & 1) << 2;
+    if ((n->child_mask >> bit & 1) == 0 || (n->leaf_mask >> bit & 1) != 0) return nullptr;
+    n = &tree.nodes[n->first_child + static_cast<std::uint32_t>(std::popcount(n->child_mask & ((1u << bit) - 1u)))];
+  }
+  return n;
+}
+
+// Every cell of `tree`'s grid at every level it may have, against lookup_octree_cell for the
+// voxels of the cell that are in the volume (a cell with none must be empty).
+void expect_grid_matches_lookup(const octree::Octree& tree, const std::string& what) {
+  const int deepest = render::level_grid_level(tree, 16);
+  ASSERT_GE(deepest, 1) << what;
+  const int L = tree.max_level;
+  // Published down to a level (a progressive build), the lookup stops there, as the caster does.
+  const int draw_level = tree.complete ? 1 << 20 : tree.ready_level;
+  for (int g = 1; g <= deepest; ++g) {
+    SCOPED_TRACE(what + ", grid level " + std::to_string(g));
+    const std::vector<glm::uvec2> cells = render::level_grid(tree, g);
+    const int side = 1 << g, cell_log2 = L - g;
+    ASSERT_EQ(cells.size(), std::size_t(side) * side * side);
+    int nodes = 0, empty = 0, whole = 0, failures = 0;
+    for (int cz = 0; cz < side; ++cz)
+      for (int cy = 0; cy < side; ++cy)
+        for (int cx = 0; cx < side; ++cx) {
+          const glm::uvec2 cell = cells[(std::size_t(cz) * side + cy) * side + cx];
+          const glm::ivec3 min = glm::ivec3(cx, cy, cz) << cell_log2;
+          const bool is_node = (cell.y & 0xffu) != 0u;
+          const int level = int(cell.x & 0xffu);
+          const auto kind = static_cast<render::LevelGridCell>(cell.x >> 8);
+          if (is_node) {
+            ++nodes;
+            const octree::Node* n = node_at(tree, min, g);
+            ASSERT_NE(n, nullptr) << "cell " << cx << "," << cy << "," << cz;
+            glm::uvec2 words;
+            std::memcpy(&words, n, sizeof(words));
+            EXPECT_EQ(cell, words) << "cell " << cx << "," << cy << "," << cz;
+          } else {
+            ASSERT_TRUE(kind == render::LevelGridCell::Empty || kind == render::LevelGridCell::Whole);
+            ASSERT_TRUE(level >= 1 && level <= g) << "level " << level;
+            ++(kind == render::LevelGridCell::Empty ? empty : whole);
+          }
+          for (int z = min.z; z < std::min(min.z + (1 << cell_log2), tree.dims.z); ++z)
+            for (int y = min.y; y < std::min(min.y + (1 << cell_log2), tree.dims.y); ++y)
+              for (int x = min.x; x < std::min(min.x + (1 << cell_log2), tree.dims.x); ++x) {
+                const render::OctreeCell c = render::lookup_octree_cell(tree, {x, y, z}, draw_level);
+                const bool ok = is_node ? c.size_log2 < cell_log2
+                                        : c.filled == (kind == render::LevelGridCell::Whole) && c.size_log2 == L - level;
+                if (!ok && ++failures <= 5)
+                  ADD_FAILURE() << "voxel " << x << "," << y << "," << z << ": lookup filled " << c.filled << " size 2^"
+                                << c.size_log2 << ", grid " << (is_node ? "node" : "cell of level " + std::to_string(level));
+              }
+        }
+    EXPECT_EQ(failures, 0);
+    EXPECT_EQ(nodes + empty + whole, side * side * side);
+  }
+}
+
+TEST(LevelGrid, CellsAreWhatTheLookupFindsThere) {
+  const glm::ivec3 dims(50, 37, 61);
+  const std::vector<std::pair<const char*, std::function<bool(int, int, int)>>> shapes = {
+      {"off-centre ball", [](int x, int y, int z) { return glm::length(glm::vec3(x - 31, y - 12, z - 40)) < 9.5f; }},
+      // Whole cells above the grid's level, and empty ones beside them.
+      {"solid block", [](int x, int y, int z) { return x < 32 && y < 32 && z >= 32 && z < 64; }},
+      {"ball with a block", [](int x, int y, int z) {
+         return glm::length(glm::vec3(x - 12, y - 12, z - 12)) < 10.5f || (x >= 32 && y >= 16 && y < 32 && z >= 32);
+       }},
+      {"plate", [](int, int y, int z) { return y == 17 && z >= 3 && z < 58; }},
+      {"far corner voxel", [&](int x, int y, int z) { return glm::ivec3(x, y, z) == dims - 1; }},
+      {"full", [](int, int, int) { return true; }}};
+  for (const auto& [name, inside] : shapes) {
+    const voxel::MaterialVolume m = make_material(dims, inside);
+    octree::Octree tree = solid_octree(m);
+    ASSERT_TRUE(tree.complete);
+    expect_grid_matches_lookup(tree, name);
+    // The deepest grid is at the brick level L-2, or for a progressive build one above its
+    // ready level (whose nodes have no child masks yet).
+    EXPECT_EQ(render::level_grid_level(tree, 16), tree.max_level - 2) << name;
+    EXPECT_EQ(render::level_grid_level(tree, 3), 3) << name;
+    for (int k = 2; k < tree.max_level; ++k) {
+      tree.complete = false;
+      tree.ready_level = k;
+      EXPECT_EQ(render::level_grid_level(tree, 16), std::min(k - 1, tree.max_level - 2)) << name << " level " << k;
+      expect_grid_matches_lookup(tree, std::string(name) + " published to level " + std::to_string(k));
+    }
+    // A tree cut at depth d: its leaves at level d.
+    for (int d = 2; d < tree.max_level - 1; ++d) {
+      const octree::Octree shallow = octree::build_octree(m.indices, octree::AlphaLut::solid8(), {.depth = d});
+      EXPECT_EQ(render::level_grid_level(shallow, 16), d - 1) << name << " depth " << d;
+      expect_grid_matches_lookup(shallow, std::string(name) + " depth " + std::to_string(d));
+    }
+  }
+  // A root that is one leaf (or nothing) has no grid: the lookup answers from the header.
+  const octree::Octree empty = solid_octree(make_material(dims, [](int, int, int) { return false; }));
+  EXPECT_EQ(render::level_grid_level(empty, 16), 0);
+}
+
+// The grid on the GPU is the tree's (Upload.EditRangesReproduceAWholeUpload checks it after
+// in-place edits); a tree generated on the GPU has none.
+TEST(LevelGrid, GpuGridIsTheTrees) {
+  gl();
+  const glm::ivec3 dims(50, 37, 61);
+  const voxel::MaterialVolume m =
+      make_material(dims, [](int x, int y, int z) { return glm::length(glm::vec3(x - 25, y - 18, z - 30)) < 16.5f; });
+  const octree::Octree tree = solid_octree(m);
+  const render::GpuOctree gpu_tree(tree);
+  ASSERT_EQ(gpu_tree.grid_level(), std::min(render::GpuOctree::kLevelGridCap, tree.max_level - 2));
+  EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
+  render::GpuOctree generated;
+  generated.reserve(16, 16);
+  generated.set_gpu_header(dims, 6, 6, true, false);
+  EXPECT_EQ(generated.grid_level(), 0);
+  EXPECT_TRUE(generated.download_grid().empty());
+}
+
+}  // namespace
+}  // namespace rubble::test
