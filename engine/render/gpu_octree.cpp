@@ -56,9 +56,11 @@ void GpuOctree::take_header(const octree::Octree& tree) {
 void GpuOctree::take_level_grid(const octree::Octree& tree) {
   grid_level_ = level_grid_level(tree, kLevelGridCap);
   if (grid_level_ == 0) return;
-  const std::vector<glm::uvec2> cells = level_grid(tree, grid_level_);
+  std::vector<glm::uvec2> cells = level_grid(tree, grid_level_);
   const int side = 1 << grid_level_;
-  if (grid_texture_level_ != grid_level_) {
+  const bool fresh = !grid_texture_ || grid_texture_level_ != grid_level_ || grid_cells_.size() != cells.size();
+  if (fresh && grid_texture_level_ != grid_level_) grid_texture_.reset();
+  if (!grid_texture_) {
     GLuint name = 0;
     glCreateTextures(GL_TEXTURE_3D, 1, &name);
     glTextureStorage3D(name, 1, GL_RG32UI, side, side, side);
@@ -68,7 +70,37 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
     grid_texture_.reset(name);
     grid_texture_level_ = grid_level_;
   }
-  glTextureSubImage3D(grid_texture_.get(), 0, 0, 0, 0, side, side, side, GL_RG_INTEGER, GL_UNSIGNED_INT, cells.data());
+  // Only the box of the cells that changed: an edit changes the cells above it (their nodes'
+  // averages, and first_child where it moved a group), a few of the 32^3 for a crater.
+  glm::ivec3 lo(side), hi(-1);
+  if (fresh) {
+    lo = glm::ivec3(0);
+    hi = glm::ivec3(side - 1);
+  } else {
+    for (int z = 0, i = 0; z < side; ++z)
+      for (int y = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x, ++i)
+          if (cells[static_cast<std::size_t>(i)] != grid_cells_[static_cast<std::size_t>(i)]) {
+            lo = glm::min(lo, glm::ivec3(x, y, z));
+            hi = glm::max(hi, glm::ivec3(x, y, z));
+          }
+  }
+  if (hi.x >= 0) {
+    const glm::ivec3 size = hi - lo + 1;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, side);
+    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, side);
+    const glm::uvec2* first = cells.data() + (static_cast<std::size_t>(lo.z) * side + lo.y) * side + lo.x;
+    glTextureSubImage3D(grid_texture_.get(), 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RG_INTEGER,
+                        GL_UNSIGNED_INT, first);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    const std::uint64_t bytes = static_cast<std::uint64_t>(size.x) * size.y * size.z * sizeof(glm::uvec2);
+    uploaded_bytes_ += bytes;
+    grid_uploaded_bytes_ += bytes;
+  }
+  grid_cells_ = std::move(cells);
 }
 
 namespace {

@@ -123,16 +123,38 @@ TEST(LevelGrid, CellsAreWhatTheLookupFindsThere) {
   EXPECT_EQ(render::level_grid_level(empty, 16), 0);
 }
 
-// The grid on the GPU is the tree's (Upload.EditRangesReproduceAWholeUpload checks it after
-// in-place edits); a tree generated on the GPU has none.
+// The grid on the GPU is the tree's: after an upload, as a progressive build publishes level
+// after level (the grid's level, and with it the texture's size, changes), when an unchanged
+// tree is sent again (no grid bytes), and in a GpuOctree that was moved from and is uploaded
+// again. Upload.EditRangesReproduceAWholeUpload checks it after in-place edits. A tree
+// generated on the GPU has none.
 TEST(LevelGrid, GpuGridIsTheTrees) {
   gl();
   const glm::ivec3 dims(50, 37, 61);
   const voxel::MaterialVolume m =
       make_material(dims, [](int x, int y, int z) { return glm::length(glm::vec3(x - 25, y - 18, z - 30)) < 16.5f; });
-  const octree::Octree tree = solid_octree(m);
-  const render::GpuOctree gpu_tree(tree);
+  octree::Octree tree = solid_octree(m);
+  const octree::Octree complete = tree;
+  render::GpuOctree gpu_tree(tree);
   ASSERT_EQ(gpu_tree.grid_level(), std::min(render::GpuOctree::kLevelGridCap, tree.max_level - 2));
+  EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
+  const std::uint64_t full_bytes = gpu_tree.grid_uploaded_bytes();
+  EXPECT_EQ(full_bytes, gpu_tree.download_grid().size() * sizeof(glm::uvec2));
+  gpu_tree.upload(tree);
+  EXPECT_EQ(gpu_tree.grid_uploaded_bytes(), full_bytes) << "an unchanged grid is not sent again";
+  for (int k = 1; k <= tree.max_level; ++k) {
+    tree.complete = k == tree.max_level;
+    tree.ready_level = tree.complete ? complete.ready_level : k;
+    gpu_tree.update_range(tree, 0, 0);
+    const int expected_level = render::level_grid_level(tree, render::GpuOctree::kLevelGridCap);
+    EXPECT_EQ(gpu_tree.grid_level(), expected_level) << "published to level " << k;
+    if (expected_level > 0) {
+      EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, expected_level)) << "published to level " << k;
+    }
+  }
+  render::GpuOctree moved_to(std::move(gpu_tree));
+  EXPECT_TRUE(moved_to.download_grid() == render::level_grid(tree, moved_to.grid_level()));
+  gpu_tree.upload(tree);  // NOLINT(bugprone-use-after-move): a moved-from GpuOctree may be uploaded again
   EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
   render::GpuOctree generated;
   generated.reserve(16, 16);

@@ -111,9 +111,14 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     ASSERT_FALSE(edit.compacted);
     ASSERT_TRUE(gpu_tree.fits(tree));
     const std::uint64_t before = gpu_tree.uploaded_bytes();
+    const std::uint64_t grid_before = gpu_tree.grid_uploaded_bytes();
     gpu_tree.update_ranges(tree, edit.node_ranges, edit.brick_ranges);
     const std::uint64_t sent = gpu_tree.uploaded_bytes() - before;
-    EXPECT_EQ(sent, edit.upload_bytes());
+    // The edit's ranges, and the box of the level grid's cells that changed above the edit.
+    const std::uint64_t grid_sent = gpu_tree.grid_uploaded_bytes() - grid_before;
+    EXPECT_EQ(sent, edit.upload_bytes() + grid_sent);
+    EXPECT_GT(grid_sent, 0u);
+    EXPECT_LE(grid_sent, gpu_tree.download_grid().size() * sizeof(glm::uvec2) / 8);
     EXPECT_LT(sent, (tree.nodes.size() * sizeof(octree::Node) + tree.bricks.size() * 8) / 2);
     const render::GpuOctree whole(tree);
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == whole.download_nodes(tree.nodes.size()));

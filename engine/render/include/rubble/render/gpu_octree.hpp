@@ -105,11 +105,15 @@ class GpuOctree {
   // body diagonal; walls, crates and the building, cuboids, nothing).
   bool diagonal_slabs_pay() const { return diagonal_slabs_pay_; }
   // The level grid (level_grid.hpp) as a 3D RG32UI texture of 2^grid_level() texels a side,
-  // taken at each upload or update; grid_level() 0: none (trees generated on the GPU, trees
-  // whose root is not subdivided).
+  // at level level_grid_level(tree, kLevelGridCap) (32^3 texels, 256 KB, at most), taken at
+  // each upload or update; only the box of the cells that changed is sent (and counted in
+  // uploaded_bytes()). grid_level() 0: none (trees generated on the GPU, and trees with no
+  // level below the root that has child masks: a root that is one leaf, a progressive build
+  // published to level 1, a tree cut at depth 1).
   static constexpr int kLevelGridCap = 5;
   int grid_level() const { return grid_level_; }
   std::uint32_t grid_texture() const { return grid_texture_.get(); }
+  std::uint64_t grid_uploaded_bytes() const { return grid_uploaded_bytes_; }  // of uploaded_bytes()
   // Reads the grid back, x fastest (tests: what the GPU holds); empty without a grid.
   std::vector<glm::uvec2> download_grid() const;
 
@@ -138,7 +142,9 @@ class GpuOctree {
   bool diagonal_slabs_pay_ = false;
   GlTexture grid_texture_;
   int grid_level_ = 0;
-  int grid_texture_level_ = 0;  // the side of grid_texture_ as log2 (0: none allocated)
+  int grid_texture_level_ = 0;       // the side of grid_texture_ as log2
+  std::vector<glm::uvec2> grid_cells_;  // what grid_texture_ holds, to send only what changed
+  std::uint64_t grid_uploaded_bytes_ = 0;
 };
 
 }  // namespace rubble::render
