@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "render_support.hpp"
+#include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/build.hpp"
+#include "rubble/octree/octree_builder.hpp"
 #include "rubble/render/level_grid.hpp"
 #include "rubble/render/octree_lookup.hpp"
 
@@ -161,6 +163,50 @@ TEST(LevelGrid, GpuGridIsTheTrees) {
   generated.set_gpu_header(dims, 6, 6, true, false);
   EXPECT_EQ(generated.grid_level(), 0);
   EXPECT_TRUE(generated.download_grid().empty());
+}
+
+// A real progressive build, published level by level as the game publishes it (its nodes of
+// the ready level have no child masks yet, so its grid is at most one level above): each
+// snapshot's grid matches the lookup, and on the GPU it draws what the complete tree draws
+// at that level, where the complete tree's grid is not used (the draw level is not deeper than
+// its level).
+TEST(LevelGrid, ProgressiveBuildDrawsAsTheCompleteTreeAtItsLevel) {
+  gl();
+  const voxel::MaterialVolume m = make_material(glm::ivec3(50, 37, 61), [](int x, int y, int z) {
+    return glm::length(glm::vec3(x - 28, y - 17, z - 33)) < 15.5f || (x < 12 && y < 9 && z > 40);
+  });
+  const octree::AlphaLut lut = octree::AlphaLut::solid8();
+  octree::OctreeBuilder builder(m.indices.dims(), {});
+  const octree::VolumeAlphaReader<std::uint8_t> reader(m.indices, lut);
+  builder.compute_all(reader);
+  const octree::Octree complete = builder.emit(reader);
+  const render::GpuOctree complete_gpu(complete);
+  const auto vol = render::GpuVolume::from_material(m);
+  const glm::mat4 model = render::object_model(m.indices.dims(), glm::vec3(1), {20.0f, 30.0f, 0.0f});
+  const auto camera = orbit_camera(m.indices.dims(), 35.0f, 20.0f);
+  render::RenderSettings s;
+  s.traversal = render::Traversal::Octree;
+  octree::OctreeEmission emission;
+  builder.begin_emit(emission, 0);
+  render::GpuOctree published(emission.octree);
+  int grids = 0;
+  while (builder.emit_next_level(emission, reader)) {
+    const octree::Octree& tree = emission.octree;
+    const int k = tree.ready_level;
+    SCOPED_TRACE("published to level " + std::to_string(k));
+    published.upload(tree);
+    ASSERT_EQ(published.grid_level(), render::level_grid_level(tree, render::GpuOctree::kLevelGridCap));
+    if (published.grid_level() == 0) continue;
+    ++grids;
+    EXPECT_LE(published.grid_level(), k - 1);
+    expect_grid_matches_lookup(tree, "published to level " + std::to_string(k));
+    EXPECT_TRUE(published.download_grid() == render::level_grid(tree, published.grid_level()));
+    s.draw_level = k;
+    const auto drawn = render_gpu(vol, &published, {model}, camera, s);
+    const auto reference = render_gpu(vol, &complete_gpu, {model}, camera, s);
+    EXPECT_EQ(render::compare_images(drawn.image, reference.image).rmse, 0.0);
+  }
+  EXPECT_GE(grids, 2);
 }
 
 }  // namespace
