@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Fits a psychometric function to a perception session's trials.csv (rubble perceive).
 
 Per condition, over every counted trial (catch and excluded trials left out), a Weibull with
