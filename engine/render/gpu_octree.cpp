@@ -58,9 +58,9 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
   if (grid_level_ == 0) return;
   std::vector<glm::uvec2> cells = level_grid(tree, grid_level_);
   const int side = 1 << grid_level_;
-  const bool fresh = !grid_texture_ || grid_texture_level_ != grid_level_ || grid_cells_.size() != cells.size();
-  if (fresh && grid_texture_level_ != grid_level_) grid_texture_.reset();
-  if (!grid_texture_) {
+  // A new texture when the level (so the size) changed, or after a move took it.
+  const bool fresh = !grid_texture_ || grid_cells_.size() != cells.size();
+  if (fresh) {
     GLuint name = 0;
     glCreateTextures(GL_TEXTURE_3D, 1, &name);
     glTextureStorage3D(name, 1, GL_RG32UI, side, side, side);
@@ -68,15 +68,13 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
     glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     grid_texture_.reset(name);
-    grid_texture_level_ = grid_level_;
   }
   // Only the box of the cells that changed: an edit changes the cells above it (their nodes'
   // averages, and first_child where it moved a group), a few of the 32^3 for a crater.
-  glm::ivec3 lo(side), hi(-1);
-  if (fresh) {
-    lo = glm::ivec3(0);
-    hi = glm::ivec3(side - 1);
-  } else {
+  glm::ivec3 lo(0), hi(side - 1);
+  if (!fresh) {
+    lo = glm::ivec3(side);
+    hi = glm::ivec3(-1);
     for (int z = 0, i = 0; z < side; ++z)
       for (int y = 0; y < side; ++y)
         for (int x = 0; x < side; ++x, ++i)
@@ -87,15 +85,8 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
   }
   if (hi.x >= 0) {
     const glm::ivec3 size = hi - lo + 1;
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, side);
-    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, side);
     const glm::uvec2* first = cells.data() + (static_cast<std::size_t>(lo.z) * side + lo.y) * side + lo.x;
-    glTextureSubImage3D(grid_texture_.get(), 0, lo.x, lo.y, lo.z, size.x, size.y, size.z, GL_RG_INTEGER,
-                        GL_UNSIGNED_INT, first);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    texture_sub_box(grid_texture_.get(), glm::ivec3(side), lo, size, GL_RG_INTEGER, GL_UNSIGNED_INT, first);
     const std::uint64_t bytes = static_cast<std::uint64_t>(size.x) * size.y * size.z * sizeof(glm::uvec2);
     uploaded_bytes_ += bytes;
     grid_uploaded_bytes_ += bytes;
@@ -170,10 +161,7 @@ int drawn_extent(const octree::Octree& tree, int mask_level, glm::ivec3 n) {
 
 void GpuOctree::take_occupied_box(const octree::Octree& tree) {
   clear_occupied_cells();
-  // The deepest level whose nodes are there with their child masks (a progressive build's
-  // nodes of its ready level are drawn as blocks and have none); nodes at the depth are leaves.
-  const int mask_level =
-      tree.complete ? std::min(tree.node_levels - 1, tree.depth - 1) : std::min(tree.node_levels - 1, tree.ready_level - 1);
+  const int mask_level = deepest_masked_level(tree);
   if (!tree.root_subdivided || mask_level < 0 || tree.nodes.empty()) return;
   glm::ivec3 lo, hi;
   for (int axis = 0; axis < 3; ++axis) {

@@ -21,23 +21,14 @@ GLuint make_volume_texture(GLenum internal_format, glm::ivec3 dims) {
   return tex;
 }
 
-// Sends the voxels of `box` straight from the volume's x-fastest array: the unpack row length
-// and image height let GL pick the box out of the whole array without a staging copy.
+// Sends the voxels of `box` straight from the volume's x-fastest array.
 template <class T>
 std::size_t upload_box(GLuint tex, const voxel::DenseVolume<T>& volume, const voxel::DirtyBox& dirty,
                        GLenum format, GLenum type) {
   const voxel::DirtyBox box = dirty.clamped(volume.dims());
   if (box.empty()) return 0;
-  const glm::ivec3 dims = volume.dims();
-  const glm::ivec3 size = box.size();
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, dims.x);
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, dims.y);
   const T* first = volume.data().data() + volume.index(box.min.x, box.min.y, box.min.z);
-  glTextureSubImage3D(tex, 0, box.min.x, box.min.y, box.min.z, size.x, size.y, size.z, format, type, first);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  texture_sub_box(tex, volume.dims(), box.min, box.size(), format, type, first);
   return static_cast<std::size_t>(box.voxel_count()) * sizeof(T);
 }
 

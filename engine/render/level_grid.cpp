@@ -7,12 +7,13 @@
 
 namespace rubble::render {
 
+int deepest_masked_level(const octree::Octree& tree) {
+  return std::min(tree.node_levels - 1, (tree.complete ? tree.depth : tree.ready_level) - 1);
+}
+
 int level_grid_level(const octree::Octree& tree, int cap) {
   if (!tree.root_subdivided || tree.nodes.empty()) return 0;
-  // As for the occupied box (gpu_octree.cpp): the deepest level whose nodes have child masks.
-  const int mask_level =
-      tree.complete ? std::min(tree.node_levels - 1, tree.depth - 1) : std::min(tree.node_levels - 1, tree.ready_level - 1);
-  int level = std::min(cap, mask_level);
+  int level = std::min(cap, deepest_masked_level(tree));
   if (tree.uses_bricks()) level = std::min(level, tree.max_level - 2);
   return std::max(level, 0);
 }

@@ -142,7 +142,6 @@ class GpuOctree {
   bool diagonal_slabs_pay_ = false;
   GlTexture grid_texture_;
   int grid_level_ = 0;
-  int grid_texture_level_ = 0;       // the side of grid_texture_ as log2
   std::vector<glm::uvec2> grid_cells_;  // what grid_texture_ holds, to send only what changed
   std::uint64_t grid_uploaded_bytes_ = 0;
 };

@@ -20,6 +20,11 @@ enum class LevelGridCell : std::uint32_t {
   Whole = 2,  // a leaf of level `level` <= G holds them: filled
 };
 
+// The deepest level whose nodes are there with their child masks: a progressive build's nodes
+// of its ready level are drawn as blocks and have none, and nodes at the depth are leaves
+// (-1: none). The occupied box (GpuOctree) and the grid are taken from the levels down to it.
+int deepest_masked_level(const octree::Octree& tree);
+
 // The deepest level the grid may be taken at for `tree`: a level whose nodes exist with their
 // child masks (a progressive build's ready level has none), at most the brick level L-2 and at
 // most `cap`; 0 (no grid) for a tree whose root is not subdivided.
