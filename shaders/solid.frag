@@ -7,6 +7,8 @@
 // object's surface boxes (coarse cells that hold voxels, surface_boxes.vert): the walk starts
 // there, not at the object's box (unless the ray only grazes that cell); a cell that is a
 // whole leaf is a hit where it is entered.
+// BRICK_GRID (with USE_OCTREE): a tree drawn to its voxels reads its brick mask grid instead of
+// descending (brick_grid_lookup).
 // DIAGONAL_SLABS (with USE_OCTREE): rays are also clipped to the occupied cells' diagonal slabs
 // (GpuOctree::diagonal_slabs): a ray outside them is discarded, others start where they enter.
 
@@ -96,7 +98,11 @@ void main() {
     if (steps >= u_max_steps || !inside_box(v)) break;
     ++steps;
     int size_log2;
+#ifdef BRICK_GRID
+    bool filled = brick_grid_lookup(ow, v, size_log2);
+#else
     bool filled = octree_lookup(ow, v, size_log2);
+#endif
     ivec3 cmin = (v >> size_log2) << size_log2;
     ivec3 cmax = cmin + (1 << size_log2);
 #else

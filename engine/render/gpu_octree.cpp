@@ -51,26 +51,28 @@ void GpuOctree::take_header(const octree::Octree& tree) {
   take_surface_boxes(tree);
   take_occupied_box(tree);
   take_level_grid(tree);
+  take_brick_grid(tree);
 }
 
-void GpuOctree::take_level_grid(const octree::Octree& tree) {
-  grid_level_ = level_grid_level(tree, kLevelGridCap);
-  if (grid_level_ == 0) return;
-  std::vector<glm::uvec2> cells = level_grid(tree, grid_level_);
-  const int side = 1 << grid_level_;
-  // A new texture when the level (so the size) changed, or after a move took it.
-  const bool fresh = !grid_texture_ || grid_cells_.size() != cells.size();
+namespace {
+
+// Keeps `texture`, a 3D integer texture of side^3 texels, equal to `cells` (x fastest), `kept`
+// being what it holds: a new texture when there is none (a move took it) or the size changed,
+// else only the box of the cells that changed is sent (an edit changes a few of a grid's cells:
+// those above it). Returns the bytes sent.
+template <class Cell>
+std::uint64_t keep_grid_texture(GlTexture& texture, GLenum internal_format, GLenum format, GLenum type, int side,
+                                std::vector<Cell> cells, std::vector<Cell>& kept) {
+  const bool fresh = !texture || kept.size() != cells.size();
   if (fresh) {
     GLuint name = 0;
     glCreateTextures(GL_TEXTURE_3D, 1, &name);
-    glTextureStorage3D(name, 1, GL_RG32UI, side, side, side);
+    glTextureStorage3D(name, 1, internal_format, side, side, side);
     // An integer texture with the default (linear) filters is incomplete and reads 0.
     glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    grid_texture_.reset(name);
+    texture.reset(name);
   }
-  // Only the box of the cells that changed: an edit changes the cells above it (their nodes'
-  // averages, and first_child where it moved a group), a few of the 32^3 for a crater.
   glm::ivec3 lo(0), hi(side - 1);
   if (!fresh) {
     lo = glm::ivec3(side);
@@ -78,20 +80,40 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
     for (int z = 0, i = 0; z < side; ++z)
       for (int y = 0; y < side; ++y)
         for (int x = 0; x < side; ++x, ++i)
-          if (cells[static_cast<std::size_t>(i)] != grid_cells_[static_cast<std::size_t>(i)]) {
+          if (cells[static_cast<std::size_t>(i)] != kept[static_cast<std::size_t>(i)]) {
             lo = glm::min(lo, glm::ivec3(x, y, z));
             hi = glm::max(hi, glm::ivec3(x, y, z));
           }
   }
+  std::uint64_t bytes = 0;
   if (hi.x >= 0) {
     const glm::ivec3 size = hi - lo + 1;
-    const glm::uvec2* first = cells.data() + (static_cast<std::size_t>(lo.z) * side + lo.y) * side + lo.x;
-    texture_sub_box(grid_texture_.get(), glm::ivec3(side), lo, size, GL_RG_INTEGER, GL_UNSIGNED_INT, first);
-    const std::uint64_t bytes = static_cast<std::uint64_t>(size.x) * size.y * size.z * sizeof(glm::uvec2);
-    uploaded_bytes_ += bytes;
-    grid_uploaded_bytes_ += bytes;
+    const Cell* first = cells.data() + (static_cast<std::size_t>(lo.z) * side + lo.y) * side + lo.x;
+    texture_sub_box(texture.get(), glm::ivec3(side), lo, size, format, type, first);
+    bytes = static_cast<std::uint64_t>(size.x) * size.y * size.z * sizeof(Cell);
   }
-  grid_cells_ = std::move(cells);
+  kept = std::move(cells);
+  return bytes;
+}
+
+}  // namespace
+
+void GpuOctree::take_level_grid(const octree::Octree& tree) {
+  grid_level_ = level_grid_level(tree, kLevelGridCap);
+  if (grid_level_ == 0) return;
+  const std::uint64_t bytes = keep_grid_texture(grid_texture_, GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT,
+                                                1 << grid_level_, level_grid(tree, grid_level_), grid_cells_);
+  uploaded_bytes_ += bytes;
+  grid_uploaded_bytes_ += bytes;
+}
+
+void GpuOctree::take_brick_grid(const octree::Octree& tree) {
+  has_brick_grid_ = grid_level_ > 0 && has_brick_mask_grid(tree) && tree.max_level - 2 <= kBrickGridMaxLevel;
+  if (!has_brick_grid_) return;
+  const std::uint64_t bytes = keep_grid_texture(brick_grid_texture_, GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT,
+                                                1 << (tree.max_level - 2), brick_mask_grid(tree), brick_grid_cells_);
+  uploaded_bytes_ += bytes;
+  brick_grid_uploaded_bytes_ += bytes;
 }
 
 namespace {
@@ -278,6 +300,7 @@ void GpuOctree::set_gpu_header(glm::ivec3 dims, int max_level, int depth, bool r
   surface_level_ = 0;
   clear_occupied_cells();
   grid_level_ = 0;
+  has_brick_grid_ = false;
 }
 
 void GpuOctree::upload(const octree::Octree& tree) {
@@ -313,6 +336,15 @@ std::vector<glm::uvec2> GpuOctree::download_grid() const {
   const std::size_t side = std::size_t{1} << grid_level_;
   std::vector<glm::uvec2> cells(side * side * side);
   glGetTextureImage(grid_texture_.get(), 0, GL_RG_INTEGER, GL_UNSIGNED_INT,
+                    static_cast<GLsizei>(cells.size() * sizeof(glm::uvec2)), cells.data());
+  return cells;
+}
+
+std::vector<glm::uvec2> GpuOctree::download_brick_grid() const {
+  if (!has_brick_grid_) return {};
+  const std::size_t side = std::size_t{1} << (max_level_ - 2);
+  std::vector<glm::uvec2> cells(side * side * side);
+  glGetTextureImage(brick_grid_texture_.get(), 0, GL_RG_INTEGER, GL_UNSIGNED_INT,
                     static_cast<GLsizei>(cells.size() * sizeof(glm::uvec2)), cells.data());
   return cells;
 }

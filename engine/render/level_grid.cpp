@@ -72,4 +72,38 @@ std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level) {
   return cells;
 }
 
+bool has_brick_mask_grid(const octree::Octree& tree) {
+  return tree.complete && tree.uses_bricks() && tree.depth == tree.max_level && tree.root_subdivided &&
+         level_grid_level(tree, tree.max_level - 2) == tree.max_level - 2;
+}
+
+std::vector<glm::uvec2> brick_mask_grid(const octree::Octree& tree) {
+  RUBBLE_ASSERT(has_brick_mask_grid(tree), "brick_mask_grid: the tree is not complete to its voxels with bricks");
+  std::vector<glm::uvec2> cells = level_grid(tree, tree.max_level - 2);
+  // A 2^3 octant's 8 bits in a brick word (bit x | y << 2 | z << 4 of the 64).
+  auto octant_bits = [](int octant) {
+    std::uint64_t bits = 0;
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const int x = (octant & 1) * 2 + dx, y = ((octant >> 1) & 1) * 2 + dy, z = ((octant >> 2) & 1) * 2 + dz;
+          bits |= std::uint64_t{1} << (x | y << 2 | z << 4);
+        }
+    return bits;
+  };
+  for (glm::uvec2& cell : cells) {
+    std::uint64_t mask = 0;
+    if ((cell.y & 0xffu) != 0u) {  // the node of level L-2
+      const std::uint32_t child_mask = cell.y & 0xffu, leaves = (cell.y >> 8) & 0xffu;
+      if ((child_mask & ~leaves) != 0u) mask = tree.bricks[cell.x];
+      for (int c = 0; c < 8; ++c)
+        if ((leaves >> c) & 1u) mask |= octant_bits(c);
+    } else if ((cell.x >> 8) == static_cast<std::uint32_t>(LevelGridCell::Whole)) {
+      mask = ~std::uint64_t{0};
+    }
+    cell = glm::uvec2(static_cast<std::uint32_t>(mask), static_cast<std::uint32_t>(mask >> 32));
+  }
+  return cells;
+}
+
 }  // namespace rubble::render

@@ -88,6 +88,7 @@ Result<ShaderProgram*> RayCaster::program(const ProgramKey& key) {
   if (key.surface_boxes) defines.emplace_back("SURFACE_BOXES 1");
   if (key.diagonal_slabs) defines.emplace_back("DIAGONAL_SLABS 1");
   if (key.count_steps) defines.emplace_back("COUNT_STEPS 1");
+  if (key.brick_grid) defines.emplace_back("BRICK_GRID 1");
   RUBBLE_TRY(ShaderProgram built,
              ShaderProgram::build(key.surface_boxes ? "surface_boxes.vert" : "proxy_box.vert", fragment, defines));
   return &programs_.emplace(key, std::move(built)).first->second;
@@ -98,16 +99,18 @@ std::vector<std::string> RayCaster::program_names() const {
   for (const auto& [key, program] : programs_)
     names.push_back(std::string(render_mode_name(key.mode)) + "/" + traversal_name(key.traversal) +
                     (key.surface_boxes ? "+boxes" : "") + (key.diagonal_slabs ? "+slabs" : "") +
-                    (key.count_steps ? "+steps" : ""));
+                    (key.brick_grid ? "+brickgrid" : "") + (key.count_steps ? "+steps" : ""));
   return names;
 }
 
 Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
-  for (bool slabs : {false, true}) {
-    if (slabs && traversal != Traversal::Octree) break;
-    auto p = program({mode, traversal, false, slabs, false});
-    if (!p) return p.error();
-  }
+  for (bool slabs : {false, true})
+    for (bool brick_grid : {false, true}) {
+      if ((slabs || brick_grid) && traversal != Traversal::Octree) break;
+      if (brick_grid && mode != RenderMode::Solid) break;
+      auto p = program({mode, traversal, false, slabs, false, brick_grid});
+      if (!p) return p.error();
+    }
   return success();
 }
 
@@ -157,6 +160,13 @@ bool casts_in_occupied_cells(const RenderObject& o, const RenderSettings& settin
                                  std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level());
 }
 
+// Whether the solid octree caster draws `o` from its brick mask grid: a tree that has one,
+// drawn to its voxels (a coarser level draws nodes as blocks, which the masks do not hold).
+bool draws_from_brick_grid(const RenderObject& o, const RenderSettings& settings) {
+  return settings.mode == RenderMode::Solid && settings.traversal == Traversal::Octree && o.octree != nullptr &&
+         o.octree->has_brick_grid() && std::min(settings.draw_level, o.draw_level) >= o.octree->depth();
+}
+
 }  // namespace
 
 Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
@@ -173,7 +183,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   }
   if (settings.traversal == Traversal::OctreeV1 && (settings.mode != RenderMode::Solid || settings.surface_boxes))
     return make_error("the first octree caster (octree-v1) draws solid mode from the proxy box only");
-  RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, false, settings.count_steps}));
+  RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, false, settings.count_steps, false}));
 
   // Surface boxes: which objects get them, nearest object first and each object's boxes
   // nearest first (by centre), all in one buffer: (min, size_log2), (node, level, filled, 0).
@@ -211,7 +221,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       boxed[i] = true;
     }
     if (!box_draws.empty()) {
-      RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, false, settings.count_steps}));
+      RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, false, settings.count_steps, false}));
       std::sort(box_draws.begin(), box_draws.end(),
                 [](const BoxDraw& a, const BoxDraw& b) { return a.distance2 < b.distance2; });
       const std::size_t bytes = staging.size() * sizeof(glm::ivec4);
@@ -289,6 +299,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
       glBindTextureUnit(2, t.node_texture());
       glBindTextureUnit(3, t.brick_texture());
       glBindTextureUnit(4, t.grid_texture());
+      glBindTextureUnit(5, t.brick_grid_texture());
       if (settings.traversal == Traversal::OctreeV1) {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());
@@ -313,15 +324,17 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   // drawn wins a depth tie.
   const bool octree_caster = settings.traversal == Traversal::Octree;
   ShaderProgram* current = nullptr;
-  ShaderProgram* slab_prog = nullptr;  // looked up at the first object that needs it
+  // The variants by (slabs, brick grid), each looked up at the first object that needs it.
+  ShaderProgram* variants[2][2] = {{prog, nullptr}, {nullptr, nullptr}};
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (boxed[i]) continue;
     const RenderObject& o = objects[i];
     const bool slabs = octree_caster && casts_in_occupied_cells(o, settings) && o.octree->diagonal_slabs_pay();
-    if (slabs && slab_prog == nullptr) {
-      RUBBLE_TRY(slab_prog, program({settings.mode, settings.traversal, false, true, settings.count_steps}));
+    const bool brick_grid = draws_from_brick_grid(o, settings);
+    ShaderProgram*& p = variants[slabs ? 1 : 0][brick_grid ? 1 : 0];
+    if (p == nullptr) {
+      RUBBLE_TRY(p, program({settings.mode, settings.traversal, false, slabs, settings.count_steps, brick_grid}));
     }
-    ShaderProgram* p = slabs ? slab_prog : prog;
     if (p != current) use(p);
     current = p;
     set_object(p, o, octree_caster);

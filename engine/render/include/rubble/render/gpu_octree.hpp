@@ -116,6 +116,16 @@ class GpuOctree {
   std::uint64_t grid_uploaded_bytes() const { return grid_uploaded_bytes_; }  // of uploaded_bytes()
   // Reads the grid back, x fastest (tests: what the GPU holds); empty without a grid.
   std::vector<glm::uvec2> download_grid() const;
+  // With the grid, for a tree complete to its voxels with bricks (has_brick_mask_grid) of at most
+  // 2^kBrickGridMaxLevel cells a side, each 4^3 cell's voxels as a 64-bit mask
+  // (brick_mask_grid): a 3D RG32UI texture (2 MB for a 256^3 tree), sent as the grid is. The
+  // solid caster drawing such a tree to its voxels reads a cell's mask in one fetch, where the
+  // descent reads nodes and the brick (BRICK_GRID).
+  static constexpr int kBrickGridMaxLevel = 6;
+  bool has_brick_grid() const { return has_brick_grid_; }
+  std::uint32_t brick_grid_texture() const { return brick_grid_texture_.get(); }
+  std::uint64_t brick_grid_uploaded_bytes() const { return brick_grid_uploaded_bytes_; }  // of uploaded_bytes()
+  std::vector<glm::uvec2> download_brick_grid() const;  // x fastest; empty without one
 
  private:
   void take_header(const octree::Octree& tree);
@@ -123,6 +133,7 @@ class GpuOctree {
   void take_occupied_box(const octree::Octree& tree);
   void clear_occupied_cells();  // the volume's box and slabs (nothing to cut off)
   void take_level_grid(const octree::Octree& tree);
+  void take_brick_grid(const octree::Octree& tree);
   GlBuffer node_buffer_, brick_buffer_;
   GlTexture node_texture_, brick_texture_;
   std::size_t node_capacity_ = 0;   // bytes
@@ -144,6 +155,10 @@ class GpuOctree {
   int grid_level_ = 0;
   std::vector<glm::uvec2> grid_cells_;  // what grid_texture_ holds, to send only what changed
   std::uint64_t grid_uploaded_bytes_ = 0;
+  GlTexture brick_grid_texture_;
+  bool has_brick_grid_ = false;
+  std::vector<glm::uvec2> brick_grid_cells_;  // what brick_grid_texture_ holds
+  std::uint64_t brick_grid_uploaded_bytes_ = 0;
 };
 
 }  // namespace rubble::render

@@ -35,4 +35,14 @@ int level_grid_level(const octree::Octree& tree, int cap);
 // (level | kind << 8, 0) for the empty or whole cell of that level above it.
 std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level);
 
+// Whether `tree` has a brick mask grid: complete to the voxels, with bricks.
+bool has_brick_mask_grid(const octree::Octree& tree);
+
+// Per 4^3 cell of the tree's cube (2^(L-2) cells a side, x fastest) its voxels as the 64-bit
+// mask the bricks are stored as (bit x | y << 2 | z << 4, low word first): the brick of the
+// node of level L-2 there with its level L-1 leaves set, all set inside a larger leaf, 0 where
+// no node is. The solid caster reads it instead of descending to the brick (BRICK_GRID in
+// shaders/include/octree_lookup.glsl).
+std::vector<glm::uvec2> brick_mask_grid(const octree::Octree& tree);
+
 }  // namespace rubble::render
