@@ -110,7 +110,7 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
 void GpuOctree::take_brick_grid(const octree::Octree& tree) {
   has_brick_grid_ = grid_level_ > 0 && has_brick_mask_grid(tree) && tree.max_level - 2 <= kBrickGridMaxLevel;
   if (!has_brick_grid_) return;
-  const std::uint64_t bytes = keep_grid_texture(brick_grid_texture_, GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT,
+  const std::uint64_t bytes = keep_grid_texture(brick_grid_texture_, GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
                                                 1 << (tree.max_level - 2), brick_mask_grid(tree), brick_grid_cells_);
   uploaded_bytes_ += bytes;
   brick_grid_uploaded_bytes_ += bytes;
@@ -340,12 +340,12 @@ std::vector<glm::uvec2> GpuOctree::download_grid() const {
   return cells;
 }
 
-std::vector<glm::uvec2> GpuOctree::download_brick_grid() const {
+std::vector<glm::uvec4> GpuOctree::download_brick_grid() const {
   if (!has_brick_grid_) return {};
   const std::size_t side = std::size_t{1} << (max_level_ - 2);
-  std::vector<glm::uvec2> cells(side * side * side);
-  glGetTextureImage(brick_grid_texture_.get(), 0, GL_RG_INTEGER, GL_UNSIGNED_INT,
-                    static_cast<GLsizei>(cells.size() * sizeof(glm::uvec2)), cells.data());
+  std::vector<glm::uvec4> cells(side * side * side);
+  glGetTextureImage(brick_grid_texture_.get(), 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+                    static_cast<GLsizei>(cells.size() * sizeof(glm::uvec4)), cells.data());
   return cells;
 }
 

@@ -77,9 +77,9 @@ bool has_brick_mask_grid(const octree::Octree& tree) {
          level_grid_level(tree, tree.max_level - 2) == tree.max_level - 2;
 }
 
-std::vector<glm::uvec2> brick_mask_grid(const octree::Octree& tree) {
+std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree) {
   RUBBLE_ASSERT(has_brick_mask_grid(tree), "brick_mask_grid: the tree is not complete to its voxels with bricks");
-  std::vector<glm::uvec2> cells = level_grid(tree, tree.max_level - 2);
+  const std::vector<glm::uvec2> nodes = level_grid(tree, tree.max_level - 2);
   // A 2^3 octant's 8 bits in a brick word (bit x | y << 2 | z << 4 of the 64).
   auto octant_bits = [](int octant) {
     std::uint64_t bits = 0;
@@ -91,17 +91,18 @@ std::vector<glm::uvec2> brick_mask_grid(const octree::Octree& tree) {
         }
     return bits;
   };
-  for (glm::uvec2& cell : cells) {
-    std::uint64_t mask = 0;
-    if ((cell.y & 0xffu) != 0u) {  // the node of level L-2
-      const std::uint32_t child_mask = cell.y & 0xffu, leaves = (cell.y >> 8) & 0xffu;
-      if ((child_mask & ~leaves) != 0u) mask = tree.bricks[cell.x];
-      for (int c = 0; c < 8; ++c)
-        if ((leaves >> c) & 1u) mask |= octant_bits(c);
-    } else if ((cell.x >> 8) == static_cast<std::uint32_t>(LevelGridCell::Whole)) {
-      mask = ~std::uint64_t{0};
+  std::vector<glm::uvec4> cells(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const glm::uvec2 node = nodes[i];
+    if ((node.y & 0xffu) == 0u) {  // the empty or whole cell above: as the level grid says it
+      cells[i] = glm::uvec4(0u, 0u, node.x, 0u);
+      continue;
     }
-    cell = glm::uvec2(static_cast<std::uint32_t>(mask), static_cast<std::uint32_t>(mask >> 32));
+    const std::uint32_t child_mask = node.y & 0xffu, leaves = (node.y >> 8) & 0xffu;
+    std::uint64_t mask = (child_mask & ~leaves) != 0u ? tree.bricks[node.x] : 0u;
+    for (int c = 0; c < 8; ++c)
+      if ((leaves >> c) & 1u) mask |= octant_bits(c);
+    cells[i] = glm::uvec4(static_cast<std::uint32_t>(mask), static_cast<std::uint32_t>(mask >> 32), 0u, 0u);
   }
   return cells;
 }

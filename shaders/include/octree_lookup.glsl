@@ -157,25 +157,20 @@ bool octree_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
 
 #ifdef BRICK_GRID
 // A tree drawn to its voxels that has a brick mask grid (GpuOctree::brick_grid_texture): the
-// level grid's cell, and where that is a node the mask of the voxel's 4^3 cell, are the whole
-// lookup. Two texel fetches at most, no node read and no register stack: the descent's loop,
+// texel of the voxel's 4^3 cell is the whole lookup, its voxels as a mask or the empty or
+// whole cell above it. One texel fetch, no node read and no register stack: the descent's loop,
 // its stack and the brick's expansion, which every lane of a SIMD group pays, are gone.
 layout(binding = 5) uniform usampler3D u_oct_brick_grid;
 
 bool brick_grid_lookup(inout OctWalk w, ivec3 v, out int size_log2) {
   if (all(equal(v >> 2, w.brick_min >> 2))) return brick_cell(w, v, size_log2);
-  const int L = u_oct_max_level;
-  uvec2 g = texelFetch(u_oct_grid, v >> (L - u_oct_grid_level), 0).xy;
-  if ((g.y & 0xffu) == 0u) {  // no node: the empty or whole cell above
-    size_log2 = L - int(g.x & 0xffu);
-    return (g.x >> 8) == 2u;
+  uvec4 c = texelFetch(u_oct_brick_grid, v >> 2, 0);
+  if (c.z != 0u) {  // no node of level L-2: the empty or whole cell above
+    size_log2 = u_oct_max_level - int(c.z & 0xffu);
+    return (c.z >> 8) == 2u;
   }
-  w.brick = texelFetch(u_oct_brick_grid, v >> 2, 0).xy;
+  w.brick = c.xy;
   w.brick_min = (v >> 2) << 2;
-  if (all(equal(w.brick, uvec2(0u)))) {  // no node of level L-2 here: an empty 4^3 cell
-    size_log2 = 2;
-    return false;
-  }
   return brick_cell(w, v, size_log2);
 }
 #endif

@@ -11,6 +11,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "rubble/octree/octree.hpp"
 #include "rubble/render/gl_handle.hpp"
@@ -116,16 +117,17 @@ class GpuOctree {
   std::uint64_t grid_uploaded_bytes() const { return grid_uploaded_bytes_; }  // of uploaded_bytes()
   // Reads the grid back, x fastest (tests: what the GPU holds); empty without a grid.
   std::vector<glm::uvec2> download_grid() const;
-  // With the grid, for a tree complete to its voxels with bricks (has_brick_mask_grid) of at most
-  // 2^kBrickGridMaxLevel cells a side, each 4^3 cell's voxels as a 64-bit mask
-  // (brick_mask_grid): a 3D RG32UI texture (2 MB for a 256^3 tree), sent as the grid is. The
-  // solid caster drawing such a tree to its voxels reads a cell's mask in one fetch, where the
-  // descent reads nodes and the brick (BRICK_GRID).
+  // For a tree complete to its voxels with bricks (has_brick_mask_grid) of at most
+  // 2^kBrickGridMaxLevel cells a side, what a lookup finds in each 4^3 cell (brick_mask_grid:
+  // its voxels as a 64-bit mask, or the empty or whole cell above it) as a 3D RGBA32UI texture
+  // (4 MB for a 256^3 tree), sent as the level grid is. The solid caster drawing such a tree to
+  // its voxels reads one texel per lookup, where the descent reads the grid, nodes and the
+  // brick (BRICK_GRID).
   static constexpr int kBrickGridMaxLevel = 6;
   bool has_brick_grid() const { return has_brick_grid_; }
   std::uint32_t brick_grid_texture() const { return brick_grid_texture_.get(); }
   std::uint64_t brick_grid_uploaded_bytes() const { return brick_grid_uploaded_bytes_; }  // of uploaded_bytes()
-  std::vector<glm::uvec2> download_brick_grid() const;  // x fastest; empty without one
+  std::vector<glm::uvec4> download_brick_grid() const;  // x fastest; empty without one
 
  private:
   void take_header(const octree::Octree& tree);
@@ -157,7 +159,7 @@ class GpuOctree {
   std::uint64_t grid_uploaded_bytes_ = 0;
   GlTexture brick_grid_texture_;
   bool has_brick_grid_ = false;
-  std::vector<glm::uvec2> brick_grid_cells_;  // what brick_grid_texture_ holds
+  std::vector<glm::uvec4> brick_grid_cells_;  // what brick_grid_texture_ holds
   std::uint64_t brick_grid_uploaded_bytes_ = 0;
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include "rubble/octree/octree.hpp"
 
@@ -38,11 +39,12 @@ std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level);
 // Whether `tree` has a brick mask grid: complete to the voxels, with bricks.
 bool has_brick_mask_grid(const octree::Octree& tree);
 
-// Per 4^3 cell of the tree's cube (2^(L-2) cells a side, x fastest) its voxels as the 64-bit
-// mask the bricks are stored as (bit x | y << 2 | z << 4, low word first): the brick of the
-// node of level L-2 there with its level L-1 leaves set, all set inside a larger leaf, 0 where
-// no node is. The solid caster reads it instead of descending to the brick (BRICK_GRID in
+// Per 4^3 cell of the tree's cube (2^(L-2) cells a side, x fastest) what a lookup there finds:
+// (low, high, 0, 0) with the cell's voxels as the 64-bit mask the bricks are stored as (bit
+// x | y << 2 | z << 4): the brick of the node of level L-2 there with its level L-1 leaves set;
+// or (0, 0, level | kind << 8, 0) for the empty or whole cell (LevelGridCell) of that level
+// above it. The solid caster reads it in one fetch instead of descending (BRICK_GRID in
 // shaders/include/octree_lookup.glsl).
-std::vector<glm::uvec2> brick_mask_grid(const octree::Octree& tree);
+std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree);
 
 }  // namespace rubble::render
