@@ -1,6 +1,7 @@
 // The level grid (rubble/render/level_grid.hpp) against the CPU lookup: each cell holds the
 // node of its level there, or the empty or whole cell above it, for complete, progressive and
-// shallow trees; and the grid on the GPU is the one taken from the tree, after edits as well.
+// shallow trees; the brick mask grid holds the voxels of each 4^3 cell; and the grids on the GPU
+// are the ones taken from the tree, after edits as well.
 
 #include <algorithm>
 #include <bit>
@@ -125,6 +126,73 @@ TEST(LevelGrid, CellsAreWhatTheLookupFindsThere) {
   EXPECT_EQ(render::level_grid_level(empty, 16), 0);
 }
 
+// Each 4^3 cell of the brick mask grid holds the voxels there as a 64-bit mask, or the empty or
+// whole cell above that the lookup finds, for the shapes above; trees that do not reach their
+// voxels (published to a level, cut shallower) have none.
+TEST(LevelGrid, BrickMaskGridIsTheVoxels) {
+  const glm::ivec3 dims(50, 37, 61);
+  const std::vector<std::pair<const char*, std::function<bool(int, int, int)>>> shapes = {
+      {"off-centre ball", [](int x, int y, int z) { return glm::length(glm::vec3(x - 31, y - 12, z - 40)) < 9.5f; }},
+      {"solid block", [](int x, int y, int z) { return x < 32 && y < 32 && z >= 32 && z < 64; }},
+      {"checkerboard corner", [](int x, int y, int z) { return x < 20 && y < 20 && z < 20 && (x + y + z) % 2 == 0; }},
+      {"plate", [](int, int y, int z) { return y == 17 && z >= 3 && z < 58; }},
+      {"far corner voxel", [&](int x, int y, int z) { return glm::ivec3(x, y, z) == dims - 1; }},
+      {"full", [](int, int, int) { return true; }}};
+  for (const auto& [name, inside] : shapes) {
+    SCOPED_TRACE(name);
+    octree::Octree tree = solid_octree(make_material(dims, inside));
+    ASSERT_TRUE(render::has_brick_mask_grid(tree));
+    const int L = tree.max_level, side = 1 << (L - 2);
+    const std::vector<glm::uvec4> cells = render::brick_mask_grid(tree);
+    ASSERT_EQ(cells.size(), std::size_t(side) * side * side);
+    int masks = 0, above = 0, failures = 0;
+    for (int cz = 0; cz < side; ++cz)
+      for (int cy = 0; cy < side; ++cy)
+        for (int cx = 0; cx < side; ++cx) {
+          const glm::uvec4 c = cells[(std::size_t(cz) * side + cy) * side + cx];
+          const bool is_mask = c.z == 0u;
+          const int level = int(c.z & 0xffu);
+          const bool whole = (c.z >> 8) == static_cast<std::uint32_t>(render::LevelGridCell::Whole);
+          if (is_mask) {
+            ++masks;
+            EXPECT_NE(glm::uvec2(c.x, c.y), glm::uvec2(0u)) << "a node of level L-2 holds a voxel";
+          } else {
+            ++above;
+            ASSERT_TRUE(level >= 1 && level <= L - 2) << "level " << level;
+            ASSERT_EQ(glm::uvec2(c.x, c.y), glm::uvec2(0u));
+          }
+          const std::uint64_t mask = std::uint64_t{c.x} | std::uint64_t{c.y} << 32;
+          for (int z = 0; z < 4; ++z)
+            for (int y = 0; y < 4; ++y)
+              for (int x = 0; x < 4; ++x) {
+                const glm::ivec3 v = glm::ivec3(cx, cy, cz) * 4 + glm::ivec3(x, y, z);
+                const bool set = glm::all(glm::lessThan(v, dims)) && inside(v.x, v.y, v.z);
+                bool ok = true;
+                if (is_mask) {
+                  ok = ((mask >> (x | y << 2 | z << 4)) & 1u) == (set ? 1u : 0u);
+                } else if (glm::all(glm::lessThan(v, dims))) {
+                  const render::OctreeCell lc = render::lookup_octree_cell(tree, v, 1 << 20);
+                  ok = set == whole && lc.filled == whole && lc.size_log2 == L - level;
+                }
+                if (!ok && ++failures <= 5)
+                  ADD_FAILURE() << "voxel " << v.x << "," << v.y << "," << v.z << " set " << set << ", cell "
+                                << (is_mask ? "mask" : "of level " + std::to_string(level));
+              }
+        }
+    EXPECT_EQ(failures, 0);
+    EXPECT_EQ(masks + above, side * side * side);
+  }
+  octree::Octree ball = solid_octree(make_material(dims, [](int x, int y, int z) {
+    return glm::length(glm::vec3(x - 25, y - 18, z - 30)) < 16.5f;
+  }));
+  ball.complete = false;
+  ball.ready_level = ball.max_level - 1;
+  EXPECT_FALSE(render::has_brick_mask_grid(ball)) << "published above its voxels";
+  const octree::Octree shallow = octree::build_octree(
+      make_material(dims, [](int x, int, int) { return x < 20; }).indices, octree::AlphaLut::solid8(), {.depth = 3});
+  EXPECT_FALSE(render::has_brick_mask_grid(shallow)) << "cut at depth 3";
+}
+
 // The grid on the GPU is the tree's: after an upload, as a progressive build publishes level
 // after level (the grid's level, and with it the texture's size, changes), when an unchanged
 // tree is sent again (no grid bytes), and in a GpuOctree that was moved from and is uploaded
@@ -140,6 +208,8 @@ TEST(LevelGrid, GpuGridIsTheTrees) {
   render::GpuOctree gpu_tree(tree);
   ASSERT_EQ(gpu_tree.grid_level(), std::min(render::GpuOctree::kLevelGridCap, tree.max_level - 2));
   EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
+  ASSERT_TRUE(gpu_tree.has_brick_grid());
+  EXPECT_TRUE(gpu_tree.download_brick_grid() == render::brick_mask_grid(tree));
   const std::uint64_t full_bytes = gpu_tree.grid_uploaded_bytes();
   EXPECT_EQ(full_bytes, gpu_tree.download_grid().size() * sizeof(glm::uvec2));
   gpu_tree.upload(tree);
@@ -153,16 +223,21 @@ TEST(LevelGrid, GpuGridIsTheTrees) {
     if (expected_level > 0) {
       EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, expected_level)) << "published to level " << k;
     }
+    EXPECT_EQ(gpu_tree.has_brick_grid(), tree.complete) << "published to level " << k;
   }
+  EXPECT_TRUE(gpu_tree.download_brick_grid() == render::brick_mask_grid(tree));
   render::GpuOctree moved_to(std::move(gpu_tree));
   EXPECT_TRUE(moved_to.download_grid() == render::level_grid(tree, moved_to.grid_level()));
+  EXPECT_TRUE(moved_to.download_brick_grid() == render::brick_mask_grid(tree));
   gpu_tree.upload(tree);  // NOLINT(bugprone-use-after-move): a moved-from GpuOctree may be uploaded again
   EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
+  EXPECT_TRUE(gpu_tree.download_brick_grid() == render::brick_mask_grid(tree));
   render::GpuOctree generated;
   generated.reserve(16, 16);
   generated.set_gpu_header(dims, 6, 6, true, false);
   EXPECT_EQ(generated.grid_level(), 0);
   EXPECT_TRUE(generated.download_grid().empty());
+  EXPECT_FALSE(generated.has_brick_grid());
 }
 
 // A real progressive build, published level by level as the game publishes it (its nodes of

@@ -112,15 +112,20 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     ASSERT_TRUE(gpu_tree.fits(tree));
     const std::uint64_t before = gpu_tree.uploaded_bytes();
     const std::uint64_t grid_before = gpu_tree.grid_uploaded_bytes();
+    const std::uint64_t brick_grid_before = gpu_tree.brick_grid_uploaded_bytes();
     gpu_tree.update_ranges(tree, edit.node_ranges, edit.brick_ranges);
     const std::uint64_t sent = gpu_tree.uploaded_bytes() - before;
-    // The edit's ranges, and the box of the level grid's cells that changed above the edit.
+    // The edit's ranges, and the boxes of the level grid's and the brick mask grid's cells that
+    // changed with the edit.
     const std::uint64_t grid_sent = gpu_tree.grid_uploaded_bytes() - grid_before;
-    EXPECT_EQ(sent, edit.upload_bytes() + grid_sent);
+    const std::uint64_t brick_grid_sent = gpu_tree.brick_grid_uploaded_bytes() - brick_grid_before;
+    EXPECT_EQ(sent, edit.upload_bytes() + grid_sent + brick_grid_sent);
+    EXPECT_GT(brick_grid_sent, 0u);
+    EXPECT_LE(brick_grid_sent, gpu_tree.download_brick_grid().size() * sizeof(glm::uvec4) / 8);
     EXPECT_GT(grid_sent, 0u);
     EXPECT_LE(grid_sent, gpu_tree.download_grid().size() * sizeof(glm::uvec2) / 8);
-    EXPECT_LT(sent, (tree.nodes.size() * sizeof(octree::Node) + tree.bricks.size() * 8) / 2);
     const render::GpuOctree whole(tree);
+    EXPECT_LT(sent, whole.uploaded_bytes() / 2) << "an edit sends less than half of a whole upload (grids included)";
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == whole.download_nodes(tree.nodes.size()));
     EXPECT_TRUE(gpu_tree.download_bricks(tree.bricks.size()) == whole.download_bricks(tree.bricks.size()));
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == tree.nodes);
@@ -133,6 +138,7 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     // And so does the level grid.
     EXPECT_EQ(gpu_tree.grid_level(), whole.grid_level());
     EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
+    EXPECT_TRUE(gpu_tree.download_brick_grid() == render::brick_mask_grid(tree));
   }
   EXPECT_FALSE(tree.breadth_first);
   const auto vol = render::GpuVolume::from_material(m);
