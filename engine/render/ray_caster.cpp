@@ -107,7 +107,6 @@ Result<void> RayCaster::prepare(RenderMode mode, Traversal traversal) {
   for (bool slabs : {false, true})
     for (bool brick_grid : {false, true}) {
       if ((slabs || brick_grid) && traversal != Traversal::Octree) break;
-      if (brick_grid && mode != RenderMode::Solid) break;
       auto p = program({mode, traversal, false, slabs, false, brick_grid});
       if (!p) return p.error();
     }
@@ -160,10 +159,10 @@ bool casts_in_occupied_cells(const RenderObject& o, const RenderSettings& settin
                                  std::min(settings.draw_level, o.draw_level) >= o.octree->occupied_level());
 }
 
-// Whether the solid octree caster draws `o` from its brick mask grid: a tree that has one,
-// drawn to its voxels (a coarser level draws nodes as blocks, which the masks do not hold).
+// Whether the octree casters look `o` up in its brick mask grid: a tree that has one, drawn to
+// its voxels (a coarser solid level draws nodes as blocks, which the masks do not hold).
 bool draws_from_brick_grid(const RenderObject& o, const RenderSettings& settings) {
-  return settings.mode == RenderMode::Solid && settings.traversal == Traversal::Octree && o.octree != nullptr &&
+  return settings.traversal == Traversal::Octree && o.octree != nullptr &&
          o.octree->has_brick_grid() && std::min(settings.draw_level, o.draw_level) >= o.octree->depth();
 }
 

@@ -57,7 +57,11 @@ int skip_empty(Ray r, RayWalk rw, inout OctWalk w, float t_start, int k, inout i
   if (all(greaterThanEqual(v, known_min)) && all(lessThan(v, known_max))) return k;
   ++steps;
   int size_log2;
+#ifdef BRICK_GRID
+  bool filled = brick_grid_lookup(w, v, size_log2);
+#else
   bool filled = octree_lookup(w, v, size_log2);
+#endif
   ivec3 cmin = (v >> size_log2) << size_log2;
   ivec3 cmax = cmin + (1 << size_log2);
   if (filled) {

@@ -102,7 +102,7 @@ class RayCaster {
     bool surface_boxes;
     bool diagonal_slabs;  // GpuOctree::diagonal_slabs_pay: the proxy-box casters clip rays to them
     bool count_steps;
-    bool brick_grid;      // solid, to the voxels: lookups from the brick mask grid (BRICK_GRID)
+    bool brick_grid;      // drawn to the voxels: lookups from the brick mask grid (BRICK_GRID)
     auto operator<=>(const ProgramKey&) const = default;
   };
   Result<ShaderProgram*> program(const ProgramKey& key);
