@@ -78,7 +78,16 @@ void main() {
 #else
   while (steps < u_max_steps && inside_box(v)) {
 #endif
-#ifdef USE_OCTREE
+#if defined(USE_OCTREE) && defined(BRICK_GRID)
+    // A lookup is a bit test in the brick in registers or one texel of the brick mask grid,
+    // so one loop does both: a loop of its own for the brick, as below, would cost every
+    // iteration a pass through both loops' bodies (llvmpipe runs a loop body at least once).
+    ++steps;
+    int size_log2;
+    bool filled = brick_grid_lookup(ow, v, size_log2);
+    ivec3 cmin = (v >> size_log2) << size_log2;
+    ivec3 cmax = cmin + (1 << size_log2);
+#elif defined(USE_OCTREE)
     // The voxels of the brick in registers are bit tests, walked in a loop of their own so that
     // the lookup below (node reads, run for all lanes of a SIMD group) is paid once per brick.
     bool in_filled = false;
@@ -98,11 +107,7 @@ void main() {
     if (steps >= u_max_steps || !inside_box(v)) break;
     ++steps;
     int size_log2;
-#ifdef BRICK_GRID
-    bool filled = brick_grid_lookup(ow, v, size_log2);
-#else
     bool filled = octree_lookup(ow, v, size_log2);
-#endif
     ivec3 cmin = (v >> size_log2) << size_log2;
     ivec3 cmax = cmin + (1 << size_log2);
 #else
