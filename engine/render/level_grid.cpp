@@ -73,8 +73,9 @@ std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level) {
 }
 
 bool has_brick_mask_grid(const octree::Octree& tree) {
-  return tree.complete && tree.uses_bricks() && tree.depth == tree.max_level && tree.root_subdivided &&
-         level_grid_level(tree, tree.max_level - 2) == tree.max_level - 2;
+  // The grid's cells are the nodes of level L-2 >= 1 (a tree of 4^3 voxels has none below its root).
+  return tree.max_level >= 3 && tree.complete && tree.uses_bricks() && tree.depth == tree.max_level &&
+         tree.root_subdivided && level_grid_level(tree, tree.max_level - 2) == tree.max_level - 2;
 }
 
 std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree) {

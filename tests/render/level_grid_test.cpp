@@ -191,6 +191,8 @@ TEST(LevelGrid, BrickMaskGridIsTheVoxels) {
   const octree::Octree shallow = octree::build_octree(
       make_material(dims, [](int x, int, int) { return x < 20; }).indices, octree::AlphaLut::solid8(), {.depth = 3});
   EXPECT_FALSE(render::has_brick_mask_grid(shallow)) << "cut at depth 3";
+  const octree::Octree tiny = solid_octree(make_material(glm::ivec3(3, 4, 2), [](int x, int, int) { return x != 1; }));
+  EXPECT_FALSE(render::has_brick_mask_grid(tiny)) << "one 4^3 cell";
 }
 
 // The grid on the GPU is the tree's: after an upload, as a progressive build publishes level

@@ -36,7 +36,8 @@ int level_grid_level(const octree::Octree& tree, int cap);
 // (level | kind << 8, 0) for the empty or whole cell of that level above it.
 std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level);
 
-// Whether `tree` has a brick mask grid: complete to the voxels, with bricks.
+// Whether `tree` has a brick mask grid: complete to its voxels, with bricks, and larger than one
+// 4^3 cell (L >= 3).
 bool has_brick_mask_grid(const octree::Octree& tree);
 
 // Per 4^3 cell of the tree's cube (2^(L-2) cells a side, x fastest) what a lookup there finds:
