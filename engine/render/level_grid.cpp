@@ -100,6 +100,8 @@ std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree) {
       continue;
     }
     const std::uint32_t child_mask = node.y & 0xffu, leaves = (node.y >> 8) & 0xffu;
+    RUBBLE_ASSERT((child_mask & ~leaves) == 0u || node.x < tree.bricks.size(),
+                  "brick_mask_grid: a node of level L-2 indexes a brick the tree does not have");
     std::uint64_t mask = (child_mask & ~leaves) != 0u ? tree.bricks[node.x] : 0u;
     for (int c = 0; c < 8; ++c)
       if ((leaves >> c) & 1u) mask |= octant_bits(c);

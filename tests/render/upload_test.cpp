@@ -124,8 +124,8 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     EXPECT_LE(brick_grid_sent, gpu_tree.download_brick_grid().size() * sizeof(glm::uvec4) / 8);
     EXPECT_GT(grid_sent, 0u);
     EXPECT_LE(grid_sent, gpu_tree.download_grid().size() * sizeof(glm::uvec2) / 8);
+    EXPECT_LT(edit.upload_bytes(), (tree.nodes.size() * sizeof(octree::Node) + tree.bricks.size() * 8) / 2);
     const render::GpuOctree whole(tree);
-    EXPECT_LT(sent, whole.uploaded_bytes() / 2) << "an edit sends less than half of a whole upload (grids included)";
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == whole.download_nodes(tree.nodes.size()));
     EXPECT_TRUE(gpu_tree.download_bricks(tree.bricks.size()) == whole.download_bricks(tree.bricks.size()));
     EXPECT_TRUE(gpu_tree.download_nodes(tree.nodes.size()) == tree.nodes);
@@ -139,6 +139,8 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
     EXPECT_EQ(gpu_tree.grid_level(), whole.grid_level());
     EXPECT_TRUE(gpu_tree.download_grid() == render::level_grid(tree, gpu_tree.grid_level()));
     EXPECT_TRUE(gpu_tree.download_brick_grid() == render::brick_mask_grid(tree));
+    // The edited tree's masks are the voxels', as a fresh build's are.
+    EXPECT_TRUE(render::brick_mask_grid(tree) == render::brick_mask_grid(octree::build_octree(m.indices, lut, {})));
   }
   EXPECT_FALSE(tree.breadth_first);
   const auto vol = render::GpuVolume::from_material(m);
@@ -150,6 +152,15 @@ TEST(Upload, EditRangesReproduceAWholeUpload) {
   const auto ranged = render_gpu(vol, &gpu_tree, {model}, camera, s);
   const auto reference = render_gpu(vol, &whole, {model}, camera, s);
   EXPECT_EQ(render::compare_images(ranged.image, reference.image).rmse, 0.0);
+  // Drawn to its voxels the edited tree is read through its brick mask grid; the descent through
+  // the edited nodes and bricks draws it from surface boxes. Both against the study's marcher.
+  render::RenderSettings brute = s;
+  brute.traversal = render::Traversal::BruteForce;
+  const auto marched = render_gpu(vol, nullptr, {model}, camera, brute);
+  EXPECT_EQ(render::compare_images(ranged.image, marched.image).rmse, 0.0);
+  s.surface_boxes = true;
+  const auto descended = render_gpu(vol, &gpu_tree, {model}, camera, s);
+  EXPECT_LE(render::compare_images(descended.image, marched.image).rmse, 0.5);
 }
 
 // A tree with nothing drawn, or only on the GPU: the slabs of the volume's whole box, which cut

@@ -120,8 +120,8 @@ class GpuOctree {
   // For a tree complete to its voxels with bricks (has_brick_mask_grid) of at most
   // 2^kBrickGridMaxLevel cells a side, what a lookup finds in each 4^3 cell (brick_mask_grid:
   // its voxels as a 64-bit mask, or the empty or whole cell above it) as a 3D RGBA32UI texture
-  // (4 MB for a 256^3 tree), sent as the level grid is. The solid caster drawing such a tree to
-  // its voxels reads one texel per lookup, where the descent reads the grid, nodes and the
+  // (4 MB for a 256^3 tree), sent as the level grid is. The casters drawing such a tree to its
+  // voxels read one texel per lookup, where the descent reads the grid, nodes and the
   // brick (BRICK_GRID).
   static constexpr int kBrickGridMaxLevel = 6;
   bool has_brick_grid() const { return has_brick_grid_; }

@@ -44,7 +44,7 @@ bool has_brick_mask_grid(const octree::Octree& tree);
 // (low, high, 0, 0) with the cell's voxels as the 64-bit mask the bricks are stored as (bit
 // x | y << 2 | z << 4): the brick of the node of level L-2 there with its level L-1 leaves set;
 // or (0, 0, level | kind << 8, 0) for the empty or whole cell (LevelGridCell) of that level
-// above it. The solid caster reads it in one fetch instead of descending (BRICK_GRID in
+// above it. The casters read it in one fetch instead of descending (BRICK_GRID in
 // shaders/include/octree_lookup.glsl).
 std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree);
 
