@@ -44,7 +44,7 @@ struct OctWalk {
   ivec3 last;        // the voxel of the last lookup (every stack node contains it)
   uvec2 brick;       // the last brick, leaves included: bit x | y << 2 | z << 4
   ivec3 brick_min;   // its first voxel (far outside when there is none)
-  uvec2 root;        // read once per ray
+  uvec2 root;        // read once per ray (not under BRICK_GRID, whose lookup reads no node)
 };
 
 OctWalk oct_walk() {
