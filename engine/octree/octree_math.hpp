@@ -6,6 +6,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "rubble/octree/octree.hpp"  // sub_cells_mask
+
 namespace rubble::octree::detail {
 
 // Child i of a cell sits at offset (i & 1, i >> 1 & 1, i >> 2 & 1).
@@ -67,17 +69,6 @@ constexpr std::uint8_t sub_cells_any(std::uint64_t bits) {
   t = (t | (t >> 1)) & 0x0000030300000303ull;
   t = (t | (t >> 6)) & 0x0000000f0000000full;
   return static_cast<std::uint8_t>((t | (t >> 28)) & 0xffu);
-}
-
-// The voxel mask of the sub-cells in `cells` (bit i: sub-cell i): the OR of their
-// kSubCellMask, without a loop.
-constexpr std::uint64_t sub_cells_mask(std::uint8_t cells) {
-  const std::uint64_t c = cells;
-  std::uint64_t t = (c & 0x03u) | ((c & 0x0cu) << 6) | ((c & 0x30u) << 28) | ((c & 0xc0u) << 34);  // bits 0,1,8,9,32,33,40,41
-  t = (t & 0x0000010100000101ull) | ((t & 0x0000020200000202ull) << 1);  // bits 0,2,8,10,32,34,40,42
-  t |= t << 1;
-  t |= t << 4;
-  return t | (t << 16);
 }
 
 // Both checked against kSubCellMask at compile time: every voxel bit alone (sub_cells_any is

@@ -108,7 +108,7 @@ void GpuOctree::take_level_grid(const octree::Octree& tree) {
 }
 
 void GpuOctree::take_brick_grid(const octree::Octree& tree) {
-  has_brick_grid_ = grid_level_ > 0 && has_brick_mask_grid(tree) && tree.max_level - 2 <= kBrickGridMaxLevel;
+  has_brick_grid_ = has_brick_mask_grid(tree) && tree.max_level - 2 <= kBrickGridMaxLevel;
   if (!has_brick_grid_) return;
   const std::uint64_t bytes = keep_grid_texture(brick_grid_texture_, GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
                                                 1 << (tree.max_level - 2), brick_mask_grid(tree), brick_grid_cells_);

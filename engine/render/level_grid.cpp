@@ -73,25 +73,15 @@ std::vector<glm::uvec2> level_grid(const octree::Octree& tree, int level) {
 }
 
 bool has_brick_mask_grid(const octree::Octree& tree) {
-  // The grid's cells are the nodes of level L-2 >= 1 (a tree of 4^3 voxels has none below its root).
-  return tree.max_level >= 3 && tree.complete && tree.uses_bricks() && tree.depth == tree.max_level &&
-         tree.root_subdivided && level_grid_level(tree, tree.max_level - 2) == tree.max_level - 2;
+  // The grid's cells are the nodes of level L-2 >= 1 (a tree of 4^3 voxels has none below its
+  // root); a depth of L has bricks, and level_grid_level is 0 for a root that is not subdivided.
+  return tree.max_level >= 3 && tree.complete && tree.depth == tree.max_level &&
+         level_grid_level(tree, tree.max_level - 2) == tree.max_level - 2;
 }
 
 std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree) {
   RUBBLE_ASSERT(has_brick_mask_grid(tree), "brick_mask_grid: the tree is not complete to its voxels with bricks");
   const std::vector<glm::uvec2> nodes = level_grid(tree, tree.max_level - 2);
-  // A 2^3 octant's 8 bits in a brick word (bit x | y << 2 | z << 4 of the 64).
-  auto octant_bits = [](int octant) {
-    std::uint64_t bits = 0;
-    for (int dz = 0; dz < 2; ++dz)
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const int x = (octant & 1) * 2 + dx, y = ((octant >> 1) & 1) * 2 + dy, z = ((octant >> 2) & 1) * 2 + dz;
-          bits |= std::uint64_t{1} << (x | y << 2 | z << 4);
-        }
-    return bits;
-  };
   std::vector<glm::uvec4> cells(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const glm::uvec2 node = nodes[i];
@@ -102,9 +92,8 @@ std::vector<glm::uvec4> brick_mask_grid(const octree::Octree& tree) {
     const std::uint32_t child_mask = node.y & 0xffu, leaves = (node.y >> 8) & 0xffu;
     RUBBLE_ASSERT((child_mask & ~leaves) == 0u || node.x < tree.bricks.size(),
                   "brick_mask_grid: a node of level L-2 indexes a brick the tree does not have");
-    std::uint64_t mask = (child_mask & ~leaves) != 0u ? tree.bricks[node.x] : 0u;
-    for (int c = 0; c < 8; ++c)
-      if ((leaves >> c) & 1u) mask |= octant_bits(c);
+    const std::uint64_t mask = ((child_mask & ~leaves) != 0u ? tree.bricks[node.x] : 0u) |
+                               octree::sub_cells_mask(static_cast<std::uint8_t>(leaves));
     cells[i] = glm::uvec4(static_cast<std::uint32_t>(mask), static_cast<std::uint32_t>(mask >> 32), 0u, 0u);
   }
   return cells;

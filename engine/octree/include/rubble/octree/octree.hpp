@@ -139,6 +139,18 @@ const Octree& breadth_first_view(const Octree& tree, Octree& scratch);
 // A fresh value for Octree::layout_serial (never 0).
 std::uint64_t next_layout_serial();
 
+// The voxels of a brick's 2^3 sub-cells (octants) set in `cells` (bit i: sub-cell i), as a brick
+// word: the bits of a node of level L-2's leaves of level L-1. Without a loop; checked against
+// the loop over the sub-cells at compile time (octree_math.hpp).
+constexpr std::uint64_t sub_cells_mask(std::uint8_t cells) {
+  const std::uint64_t c = cells;
+  std::uint64_t t = (c & 0x03u) | ((c & 0x0cu) << 6) | ((c & 0x30u) << 28) | ((c & 0xc0u) << 34);  // bits 0,1,8,9,32,33,40,41
+  t = (t & 0x0000010100000101ull) | ((t & 0x0000020200000202ull) << 1);  // bits 0,2,8,10,32,34,40,42
+  t |= t << 1;
+  t |= t << 4;
+  return t | (t << 16);
+}
+
 // L for a volume: ceil(log2(largest dim)), 0 for 1x1x1.
 int max_level_for(glm::ivec3 dims);
 
