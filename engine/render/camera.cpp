@@ -46,15 +46,15 @@ WindowRays window_rays(const Camera& camera, int width, int height) {
 }
 
 Ray pixel_ray(const Camera& camera, int width, int height, int px, int py) {
-  const float aspect = float(width) / float(height);
-  const glm::mat4 inv = glm::inverse(camera.projection(aspect) * camera.view());
-  const float nx = (float(px) + 0.5f) / float(width) * 2.0f - 1.0f;
-  const float ny = 1.0f - (float(py) + 0.5f) / float(height) * 2.0f;
-  glm::vec4 far = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
-  far /= far.w;
+  // The GPU casters' ray (window_rays at the pixel's centre, GL's y up), so that the CPU caster
+  // and picking cast exactly the rays the GPU casts. Unprojecting the far plane through the
+  // inverse view-projection instead lost precision to a near plane of 1e-3 (an orbit camera
+  // at its scene's radius): the CPU picture drifted at the edges (RMSE 16.7 of 255).
+  const WindowRays w = window_rays(camera, width, height);
+  const glm::vec3 d = w.dx * (float(px) + 0.5f) + w.dy * (float(height - py) - 0.5f) + w.base;
   Ray r;
   r.origin = camera.eye;
-  r.direction = glm::normalize(glm::vec3(far) - camera.eye);
+  r.direction = glm::normalize(d);
   return r;
 }
 

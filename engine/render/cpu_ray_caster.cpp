@@ -1,6 +1,7 @@
 #include "rubble/render/cpu_ray_caster.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -95,7 +96,7 @@ Hit cast(const CpuRenderObject& obj, const glm::mat4& inv_model, const glm::mat3
   while (h.steps < s.max_steps && v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x < dims.x && v.y < dims.y &&
          v.z < dims.z) {
     ++h.steps;
-    const OctreeCell cell = lookup_octree_cell(*obj.tree, v, s.draw_level);
+    const OctreeCell cell = lookup_octree_cell(*obj.tree, v, std::min(s.draw_level, obj.draw_level));
     const glm::ivec3 cmin = (v >> cell.size_log2) << cell.size_log2;
     const glm::ivec3 cmax = cmin + (1 << cell.size_log2);
     if (cell.filled) {
@@ -199,11 +200,27 @@ glm::vec3 gradient(const voxel::DenseVolume<T>& v, glm::vec3 p) {
           sample_value(v, p + glm::vec3(0, 0, 1)) - sample_value(v, p - glm::vec3(0, 0, 1))};
 }
 
-// The table entry of a normalised value: 8-bit values index it, 16-bit ones go through the window.
-glm::vec4 classify(const voxel::TransferFunction& tf, float value, bool wide) {
-  if (!wide) return tf.table()[static_cast<std::size_t>(std::clamp(std::lround(value * 255.0f), 0L, 255L))];
-  return tf.table()[tf.index_of(static_cast<std::uint16_t>(std::clamp(std::lround(value * 65535.0f), 0L, 65535L)))];
-}
+// The table as the GPU reads it (GpuVolume::set_transfer_function): RGBA8 entries, read between
+// entries (linear filtering of a 256-texel 1D texture) at x * 255 for x = the value in the
+// intensity window (0..1 for 8-bit data).
+struct GpuTable {
+  std::array<glm::vec4, 256> entries;
+  float lo = 0.0f, hi = 1.0f;  // the window as fractions of the data's range
+  GpuTable(const voxel::TransferFunction& tf, bool wide) {
+    const auto rgba = tf.to_rgba8();
+    for (std::size_t i = 0; i < 256; ++i)
+      entries[i] = glm::vec4(rgba[i].r, rgba[i].g, rgba[i].b, rgba[i].a) / 255.0f;
+    if (wide) {
+      lo = tf.window().lo / 65535.0f;
+      hi = tf.window().hi / 65535.0f;
+    }
+  }
+  glm::vec4 classify(float value) const {
+    const float x = std::clamp((value - lo) / std::max(hi - lo, 1e-9f), 0.0f, 1.0f) * 255.0f;
+    const int i0 = std::min(static_cast<int>(x), 254);
+    return glm::mix(entries[static_cast<std::size_t>(i0)], entries[static_cast<std::size_t>(i0) + 1], x - float(i0));
+  }
+};
 
 glm::vec3 shade_two_sided(glm::vec3 albedo, glm::vec3 n_obj, const glm::mat3& normal_matrix, const RenderSettings& s) {
   const glm::vec3 n = glm::normalize(normal_matrix * n_obj);
@@ -218,8 +235,9 @@ struct ScalarHit {
 };
 
 template <class T>
-ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& obj, const glm::mat4& inv_model,
-                      const glm::mat3& normal_matrix, const Ray& world_ray, const RenderSettings& s) {
+ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& obj, const GpuTable& table,
+                      const glm::mat4& inv_model, const glm::mat3& normal_matrix, const Ray& world_ray,
+                      const RenderSettings& s) {
   ScalarHit h;
   const glm::ivec3 dims = vol.dims();
   const ObjectRay r = to_object(inv_model, world_ray);
@@ -227,27 +245,38 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
   int axis;
   if (!intersect_box(r, glm::vec3(dims), t_enter, t_exit, axis)) return h;
   const RayWalk w(r);
-  const bool wide = sizeof(T) == 2;
   const bool iso = s.mode == RenderMode::Isosurface;
-  float t = std::max(t_enter, 0.0f);
-  float prev_value = 0.0f, prev_t = t;
+  // Sample k is at t_start + (k + 1/2) step, as the GPU casters and the brute-force marcher
+  // take them (sample_t in shaders/include/scalar_sampling.glsl): skipping an empty cell moves
+  // to the first sample past it, never shifts the samples after it.
+  const float t_start = std::max(t_enter, 0.0f);
+  auto sample_t = [&](int k) { return t_start + (float(k) + 0.5f) * s.step; };
+  float prev_value = 0.0f, prev_t = 0.0f;
   bool have_prev = false;
   glm::vec4 acc(0.0f);
   auto world_distance = [&](float tt) {
     return glm::length(glm::vec3(obj.model * glm::vec4(r.o + r.d * tt, 1.0f)) - world_ray.origin);
   };
-  while (t < t_exit && h.steps < s.max_steps) {
+  for (int k = 0; h.steps < s.max_steps; ++k) {
+    const float t = sample_t(k);
+    if (t >= t_exit) break;
     ++h.steps;
     const glm::vec3 p = r.o + r.d * t;
     const glm::ivec3 v = glm::clamp(glm::ivec3(glm::floor(p)), glm::ivec3(0), dims - 1);
     const OctreeCell cell = lookup_octree_cell(*obj.tree, v, s.draw_level);
     if (!cell.filled) {
-      // An empty cell: nothing here can be visible or cross the iso value; jump past it.
+      // An empty cell: nothing here can be visible or cross the iso value; jump past it. The
+      // iso crossing compares with the sample before the next one, as brute force would.
       const glm::ivec3 cmin = (v >> cell.size_log2) << cell.size_log2;
-      glm::ivec3 next;
-      const float te = leave_cell(r, w, cmin, cmin + (1 << cell.size_log2), next, axis);
-      t = std::max(te, t) + 1e-4f;
-      have_prev = false;
+      glm::ivec3 next_cell;
+      const float te = leave_cell(r, w, cmin, cmin + (1 << cell.size_log2), next_cell, axis);
+      const int next = std::max(k + 1, static_cast<int>(std::ceil((te - t_start) / s.step - 0.5f)));
+      if (iso && next > k + 1) {
+        prev_t = sample_t(next - 1);
+        prev_value = sample_value(vol, r.o + r.d * prev_t);
+        have_prev = true;
+      }
+      k = next - 1;
       continue;
     }
     const float value = sample_value(vol, p);
@@ -265,7 +294,7 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
       prev_t = t;
       have_prev = true;
     } else {
-      const glm::vec4 c = classify(*obj.tf, value, wide);
+      const glm::vec4 c = table.classify(value);
       if (c.a > 0.0f) {
         // The table's alpha is per voxel of distance: a step of s.step voxels lets (1 - a)^step through.
         const float a = 1.0f - std::pow(1.0f - std::min(c.a, 0.9999f), s.step);
@@ -276,7 +305,6 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
         if (acc.a >= 0.95f) break;
       }
     }
-    t += s.step;
   }
   h.colour = acc;
   return h;
@@ -325,12 +353,15 @@ Image cpu_render_scalar(const Camera& camera, int width, int height, std::span<c
   const Placements place(objects);
   const auto& inverse = place.inverse;
   const auto& normal = place.normal;
+  std::vector<GpuTable> tables;
+  for (const CpuScalarObject& o : objects)
+    tables.emplace_back(*o.tf, std::holds_alternative<voxel::Volume16>(*o.volume));
   run_rows(width, height, threads, settings, steps, [&](int x, int y) {
     const Ray ray = pixel_ray(camera, width, height, x, y);
     std::vector<ScalarHit> hits;
     std::uint32_t total = 0;
     for (std::size_t i = 0; i < objects.size(); ++i) {
-      ScalarHit h = std::visit([&](const auto& vol) { return cast_scalar(vol, objects[i], inverse[i], normal[i], ray, settings); },
+      ScalarHit h = std::visit([&](const auto& vol) { return cast_scalar(vol, objects[i], tables[i], inverse[i], normal[i], ray, settings); },
                                *objects[i].volume);
       total += static_cast<std::uint32_t>(h.steps);
       if (h.colour.a > 0.0f) hits.push_back(h);

@@ -45,6 +45,23 @@ glm::mat4 object_model(glm::ivec3 dims, glm::vec3 spacing, glm::vec3 rotation_de
   return glm::translate(m, -0.5f * glm::vec3(dims));
 }
 
+Camera camera_reaching(const Camera& camera, std::span<const RenderObject> objects) {
+  Camera c = camera;
+  float farthest = 0.0f;
+  for (const RenderObject& o : objects) {
+    RUBBLE_ASSERT(o.volume != nullptr, "RenderObject without a volume");
+    const glm::vec3 dims(o.volume->dims());
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 corner(i & 1 ? dims.x : 0.0f, i & 2 ? dims.y : 0.0f, i & 4 ? dims.z : 0.0f);
+      farthest = std::max(farthest, glm::length(glm::vec3(o.model * glm::vec4(corner, 1.0f)) - camera.eye));
+    }
+  }
+  // A margin for the depth of a corner seen off-axis (its view depth is at most its distance)
+  // and for rounding.
+  c.far_plane = std::max(c.far_plane, 1.01f * farthest + 1.0f);
+  return c;
+}
+
 Result<RayCaster> RayCaster::create() {
   RayCaster rc;
   // The proxy box is generated from gl_VertexID; core profile still needs a bound VAO.

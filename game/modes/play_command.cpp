@@ -182,6 +182,7 @@ int run_play(const PlayOptions& o) {
     // A person playing shoots for themselves; the scene's script plays with --replay (and always
     // headless, where it is the run).
     gs.scripted_events = !window || o.replay;
+    gs.caster = caster_from_name(o.renderer).value_or(Caster::Octree);  // checked by the option
     return Game::create(std::move(s), gs, std::move(renderer));
   };
   auto start = [&](Scene s) { return create(std::move(s), nullptr); };
@@ -206,7 +207,9 @@ int run_play(const PlayOptions& o) {
     std::printf("%s\n", g.created().line().c_str());
     std::printf("rubble play: scene '%s' (%s), %s", g.scene().name.c_str(), g.scene().description.c_str(),
                 window ? "in a window" : o.no_render ? "no renderer" : "headless");
-    if (g.has_renderer()) std::printf(", %dx%d", g.renderer()->width(), g.renderer()->height());
+    if (g.has_renderer())
+      std::printf(", %dx%d, drawn by the %s caster", g.renderer()->width(), g.renderer()->height(),
+                  caster_name(g.renderer()->caster()));
     std::printf("\n");
   }
   GameStarter starter{[&](const std::string& name) { return make_scene(name, data); }, create};
@@ -259,6 +262,11 @@ void register_play_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   play->add_option("--octree-level", opt->octree_level, "Draw the nodes of this octree level (the 2011 study's view)")
       ->check(integer_in(0, 12));
+  play->add_option("--renderer", opt->renderer,
+                   "The caster that draws the game: octree (GPU, the default), bruteforce (GPU marcher) or cpu "
+                   "(CPU octree caster; debug lines drawn over it)")
+      ->check(CLI::IsMember({"octree", "bruteforce", "cpu"}))
+      ->capture_default_str();
   play->callback([opt] { exit_code() = run_play(*opt); });
 }
 

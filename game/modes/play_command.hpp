@@ -24,6 +24,7 @@ struct PlayOptions {
   bool quiet = false;         // no progress lines
   bool shapes = false;        // draw the collision shapes
   int octree_level = -1;      // draw this octree level's nodes (-1: none)
+  std::string renderer = "octree";  // the caster that draws: octree, bruteforce or cpu (Caster)
   std::string record;         // write the session as a replay (with checks) here
   bool replay = false;        // window: run the scene's scripted replay too (headless always does)
   std::string input_script;   // window: play this scripted input sequence (input_script.hpp)

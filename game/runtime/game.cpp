@@ -71,6 +71,7 @@ Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& sett
     gs.title = "Rubble: " + g->scene_.name;
     RUBBLE_TRY(g->renderer_, Renderer::create(gs));
   }
+  g->set_caster(settings.caster);
   if (auto ok = g->load(); !ok) return ok.error();
   return g;
 }
@@ -279,13 +280,22 @@ Result<void> Game::render_frame() {
   objects.clear();
   blend_objects_.clear();
   float blend_weight = 0.0f;
+  cpu_objects_.clear();
+  cpu_blend_objects_.clear();
+  const bool cpu = renderer_->caster() == Caster::Cpu;
   renderer_->objects().for_each([&](ObjectId id, const GpuObject& o) {
     const auto model = objects_.model(id);
     if (!model) return;
+    const voxel::MaterialVolume* volume = cpu ? objects_.volume(id) : nullptr;
+    if (cpu && (volume == nullptr || !o.uploaded || o.uploaded->dims != volume->indices.dims())) return;
     const int depth = o.uploaded ? o.uploaded->depth : o.draw_level;
     const DrawnLevels d = drawn_levels(id, depth);
     objects.push_back({&o.volume, &o.octree, *model, std::min(o.draw_level, d.level)});
     blend_objects_.push_back({&o.volume, &o.octree, *model, std::min(o.draw_level, d.next)});
+    if (cpu) {
+      cpu_objects_.push_back({volume, o.uploaded.get(), *model, std::min(o.draw_level, d.level)});
+      cpu_blend_objects_.push_back({volume, o.uploaded.get(), *model, std::min(o.draw_level, d.next)});
+    }
     // Objects edited in the same frame fade together; the stimuli edit one.
     blend_weight = std::max(blend_weight, d.weight_next);
   });
@@ -326,8 +336,18 @@ Result<void> Game::render_frame() {
       if (model && o.uploaded) render::add_octree_level(lines, *o.uploaded, debug_view.octree_level, *model);
     });
   }
-  if (blend_weight > 0.0f) return renderer_->draw_blended(camera, objects, blend_objects_, blend_weight);
-  return renderer_->draw(camera, objects);
+  if (blend_weight > 0.0f)
+    return renderer_->draw_blended(camera, objects, blend_objects_, blend_weight, cpu_objects_, cpu_blend_objects_);
+  return renderer_->draw(camera, objects, cpu_objects_);
+}
+
+Result<void> Game::redraw() {
+  if (!renderer_) return make_error("this run does not render (it was started without a renderer)");
+  return render_frame();
+}
+
+void Game::set_caster(Caster caster) {
+  if (renderer_) renderer_->set_caster(caster);
 }
 
 Result<void> Game::frame(double frame_seconds, const FrameHooks* hooks) {
@@ -478,6 +498,7 @@ nlohmann::json Game::report_json() const {
   j["dropped_seconds"] = simulation_.loop().total_dropped_seconds();
   j["physics"] = simulation_.has_world();
   j["renderer"] = renderer_ ? json(renderer_->context().renderer()) : json(nullptr);
+  j["caster"] = renderer_ ? json(caster_name(renderer_->caster())) : json(nullptr);
   j["gpu_timing_method"] = renderer_ ? json(render::timing_method_name(renderer_->timing_method())) : json(nullptr);
   if (renderer_) j["image"] = {renderer_->width(), renderer_->height()};
   j["octree_threads"] = octrees_.threads();

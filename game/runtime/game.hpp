@@ -20,6 +20,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "caster.hpp"
 #include "cost_report.hpp"
 #include "debris_particles.hpp"
 #include "object_octrees.hpp"
@@ -30,6 +31,7 @@
 #include "rubble/core/profile.hpp"
 #include "rubble/physics/simulation.hpp"
 #include "rubble/render/camera.hpp"
+#include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/image.hpp"
 #include "rubble/render/ray_caster.hpp"
 #include "scene.hpp"
@@ -64,6 +66,7 @@ struct GameSettings {
   // window turns it off (rubble play --replay turns it back on).
   bool scripted_events = true;
   bool resizable_window = false;  // the player may resize the window (play); stimuli keep theirs
+  Caster caster = Caster::Octree;  // which caster draws (play --renderer)
 };
 
 // A wire box the driver asks for this frame (a thrown grenade, the held prop, the brush).
@@ -174,6 +177,10 @@ class Game {
 
   // Window mode: copies the rendered image to the window (before the UI is drawn over it).
   void show_image();
+  // Draws the state as it is now again, without a step (tests: one state by every caster).
+  Result<void> redraw();
+  // The caster that draws from now on (no-op without a renderer).
+  void set_caster(Caster caster);
   // The last rendered image (the renderer's colour buffer).
   Result<render::Image> screenshot() const;
 
@@ -252,6 +259,7 @@ class Game {
   std::size_t drawn_objects_ = 0;
   std::vector<render::RenderObject> render_objects_;  // reused each frame
   std::vector<render::RenderObject> blend_objects_;   // the level faded into (refinement blend)
+  std::vector<render::CpuRenderObject> cpu_objects_, cpu_blend_objects_;  // the same, for the CPU caster
   std::unordered_map<std::uint64_t, std::uint64_t> refined_since_;  // object key -> frame its version showed
   bool refining_ = false;
   DebrisParticles debris_;

@@ -28,15 +28,24 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const render::GlContextSettin
   return r;
 }
 
-Result<void> Renderer::draw(const render::Camera& camera, std::span<const render::RenderObject> objects) {
+Result<void> Renderer::draw(const render::Camera& camera_in, std::span<const render::RenderObject> objects,
+                            std::span<const render::CpuRenderObject> cpu_objects) {
+  const render::Camera camera = render::camera_reaching(camera_in, objects);
   render::RenderSettings rs;
   rs.mode = render::RenderMode::Solid;
-  rs.traversal = render::Traversal::Octree;
+  rs.traversal = drawn_by_ == Caster::BruteForce ? render::Traversal::BruteForce : render::Traversal::Octree;
   rs.background = {0.55f, 0.66f, 0.78f, 1.0f};
   {
     RUBBLE_PROFILE_SCOPE("render.submit");
     timer_->begin();
-    if (auto ok = caster_->render(*target_, camera, objects, rs); !ok) return ok.error();
+    if (drawn_by_ == Caster::Cpu) {
+      RUBBLE_ASSERT(cpu_objects.size() == objects.size(), "the CPU caster needs every object's CPU volume and octree");
+      const render::Image image = render::cpu_render_solid(camera, target_->width(), target_->height(), cpu_objects, rs);
+      target_->bind_and_clear(rs.background);
+      target_->write_color(image);
+    } else if (auto ok = caster_->render(*target_, camera, objects, rs); !ok) {
+      return ok.error();
+    }
     if (lines_->line_count() > 0) lines_->draw(*target_, camera);
   }
   RUBBLE_PROFILE_SCOPE("render.gpu");
@@ -45,10 +54,12 @@ Result<void> Renderer::draw(const render::Camera& camera, std::span<const render
 }
 
 Result<void> Renderer::draw_blended(const render::Camera& camera, std::span<const render::RenderObject> from,
-                                   std::span<const render::RenderObject> to, float weight) {
-  RUBBLE_TRY_VOID(draw(camera, from));
+                                   std::span<const render::RenderObject> to, float weight,
+                                   std::span<const render::CpuRenderObject> cpu_from,
+                                   std::span<const render::CpuRenderObject> cpu_to) {
+  RUBBLE_TRY_VOID(draw(camera, from, cpu_from));
   const render::Image a = target_->read_color();
-  RUBBLE_TRY_VOID(draw(camera, to));
+  RUBBLE_TRY_VOID(draw(camera, to, cpu_to));
   render::Image b = target_->read_color();
   const float w = std::clamp(weight, 0.0f, 1.0f);
   for (std::size_t i = 0; i < b.rgba.size(); ++i)

@@ -7,7 +7,9 @@
 #include <optional>
 #include <span>
 
+#include "caster.hpp"
 #include "gpu_objects.hpp"
+#include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/debug_lines.hpp"
 #include "rubble/render/gl_context.hpp"
 #include "rubble/render/gpu_timer.hpp"
@@ -30,13 +32,21 @@ class Renderer {
   // The GL programs built so far: the ray caster's variants and the debug lines'.
   std::vector<std::string> program_names() const;
 
-  // Ray casts `objects` (octree traversal, solid mode) and the debug lines into the target.
-  // The GPU wait is its own profile scope (render.gpu).
-  Result<void> draw(const render::Camera& camera, std::span<const render::RenderObject> objects);
+  Caster caster() const { return drawn_by_; }
+  void set_caster(Caster caster) { drawn_by_ = caster; }
+  // Ray casts `objects` (solid mode, by the caster set) and the debug lines into the target,
+  // the camera's far plane moved out past every object (render::camera_reaching). The CPU
+  // caster draws `cpu_objects` (the same objects, as their CPU volumes and octrees) and writes
+  // no depth: the debug lines are drawn over it. The GPU wait is its own profile scope
+  // (render.gpu; the CPU caster's work is in render.submit).
+  Result<void> draw(const render::Camera& camera, std::span<const render::RenderObject> objects,
+                    std::span<const render::CpuRenderObject> cpu_objects = {});
   // A cross-fade: `from` and `to` drawn in turn and mixed, (1 - weight) * from + weight * to,
   // into the target (perception stimuli that blend one octree level into the next).
   Result<void> draw_blended(const render::Camera& camera, std::span<const render::RenderObject> from,
-                            std::span<const render::RenderObject> to, float weight);
+                            std::span<const render::RenderObject> to, float weight,
+                            std::span<const render::CpuRenderObject> cpu_from = {},
+                            std::span<const render::CpuRenderObject> cpu_to = {});
   // Window mode: copies the image to the window (the caller swaps after its UI).
   void blit_to_window();
   render::Image read_image() const { return target_->read_color(); }
@@ -51,6 +61,7 @@ class Renderer {
   std::optional<render::DebugLines> lines_;
   std::unique_ptr<render::GpuTimer> timer_;
   GpuObjects objects_;
+  Caster drawn_by_ = Caster::Octree;
 };
 
 }  // namespace rubble::game

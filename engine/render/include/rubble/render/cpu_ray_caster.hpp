@@ -20,6 +20,9 @@ struct CpuRenderObject {
   const voxel::MaterialVolume* material = nullptr;
   const octree::Octree* tree = nullptr;
   glm::mat4 model{1.0f};  // voxel coordinates -> world
+  // The deepest level drawn (a progressive build's ready level), as RenderObject::draw_level;
+  // the settings' draw_level still caps it.
+  int draw_level = 1 << 20;
 };
 
 // Solid mode (settings.mode must be Solid). threads <= 0: the hardware's thread count.

@@ -73,6 +73,13 @@ struct RenderObject {
 glm::mat4 object_model(glm::ivec3 dims, glm::vec3 spacing, glm::vec3 rotation_degrees = glm::vec3(0.0f),
                        glm::vec3 position = glm::vec3(0.0f));
 
+// `camera` with its far plane moved out, where needed, past the farthest corner of every
+// object's box: the casters rasterise the boxes' back faces, and a face beyond the far plane
+// is clipped, so the rays of the pixels it covered were never cast (a 12.8 m building under a
+// camera whose planes fit a 3 m scene radius lost a triangle of itself to the sky). The near
+// plane stays: it only has to be small enough for a camera inside a box.
+Camera camera_reaching(const Camera& camera, std::span<const RenderObject> objects);
+
 class RayCaster {
  public:
   static Result<RayCaster> create();
