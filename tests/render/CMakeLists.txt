@@ -45,6 +45,11 @@ set_tests_properties(render_cli_solid_vox render_cli_iso_raw render_cli_rejects_
 rubble_add_test(rubble_game_render_tests render
   SOURCES game_render_test.cpp
   DEPENDS rubble_runtime)
+# Every shipped scene to the end of its session, drawn by each caster: slow (about a minute).
+rubble_add_slow_test(render_game_pictures rubble_game_pictures_tests render
+  SOURCES game_pictures_test.cpp
+  DEPENDS rubble_runtime)
+set_tests_properties(render_game_pictures PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=offscreen")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/game_render_test_env.cmake
   "foreach(t IN LISTS rubble_game_render_tests_TESTS)\n"
   "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1\")\n"

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -15,6 +16,7 @@
 #include "rubble/octree/build.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/render_octree.hpp"
+#include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/vox_io.hpp"
 #include "test_support.hpp"
 
@@ -354,6 +356,80 @@ TEST(Agreement, StepsAreCountedOnlyWhenAsked) {
       EXPECT_EQ(target.step_stats(static_cast<std::uint32_t>(s.max_steps)).rays, 0u) << what << ": counted no steps";
       EXPECT_EQ(render::compare_images(counted, target.read_color()).rmse, 0.0) << what;
     }
+  }
+}
+
+// The CPU caster against brute force where its rays are hardest: the eye on the bounding sphere
+// (an orbit camera whose near plane is 1e-3), inside the box, and rays along the faces (eye level
+// with the box's middle, looking down an axis), in every mode. Before issue 30 the CPU caster
+// unprojected its rays through the inverse view-projection and drew the brain 16.7 RMSE off
+// at the bounding sphere; its samples after a skip were shifted from the marcher's.
+TEST(Agreement, CpuCasterMatchesBruteForceCloseInsideAndGrazing) {
+  gl();
+  const Shell shell(48, 120.0f / 255.0f);
+  const octree::Octree alpha_tree = render::build_scalar_octree(shell.scalar, RenderMode::Volume, shell.tf, 0.0f);
+  const octree::Octree iso_tree = render::build_scalar_octree(shell.scalar, RenderMode::Isosurface, shell.tf, shell.iso);
+  const voxel::MaterialVolume ball = make_sphere(40, 17.0f);
+  const auto ball_volume = render::GpuVolume::from_material(ball);
+  const octree::Octree ball_tree = solid_octree(ball);
+  const auto brain_path = testdata_dir() / "raw" / "mni152_gm_197x233x189_u8.raw.gz";
+  auto brain_format = voxel::resolve_raw_format(brain_path);
+  ASSERT_TRUE(brain_format.ok()) << brain_format.error().message;
+  auto brain = voxel::load_raw(brain_path, brain_format.value());
+  ASSERT_TRUE(brain.ok()) << brain.error().message;
+  const voxel::TransferFunction brain_tf = voxel::TransferFunction::ramp();
+  const auto brain_volume = render::GpuVolume::from_scalar(brain.value(), brain_tf);
+  const glm::ivec3 brain_dims = voxel::dims_of(brain.value());
+  const glm::mat4 brain_model = render::object_model(brain_dims, glm::vec3(1));
+  const octree::Octree brain_tree = render::build_scalar_octree(brain.value(), RenderMode::Volume, brain_tf, 0.0f);
+  const render::CpuScalarObject brain_object{&brain.value(), &brain_tf, &brain_tree, brain_model};
+  const RenderSettings brain_settings = settings(RenderMode::Volume, Traversal::BruteForce);
+  struct View {
+    float azimuth, elevation, distance;
+    const char* what;
+  };
+  for (const View& v : {View{30.0f, 20.0f, 2.2f, "far"}, View{10.0f, -5.0f, 1.0f, "on the bounding sphere"},
+                        View{30.0f, 20.0f, 0.5f, "inside the box"}, View{30.0f, 20.0f, 0.15f, "near the middle"},
+                        View{0.0f, 0.0f, 1.2f, "grazing the faces"}, View{90.0f, 0.0f, 0.8f, "grazing, inside"}}) {
+    const std::string what = v.what;
+    {
+      const glm::mat4 model = render::object_model(shell.field.dims(), glm::vec3(1));
+      const auto camera = orbit_camera(shell.field.dims(), v.azimuth, v.elevation, v.distance);
+      for (RenderMode mode : {RenderMode::Volume, RenderMode::Isosurface}) {
+        RenderSettings s = settings(mode, Traversal::BruteForce);
+        s.iso_value = shell.iso;
+        const auto brute = render_gpu(shell.volume, nullptr, {model}, camera, s);
+        const render::CpuScalarObject object{&shell.scalar, &shell.tf,
+                                             mode == RenderMode::Volume ? &alpha_tree : &iso_tree, model};
+        const auto cpu = render::cpu_render_scalar(camera, kWidth, kHeight, {&object, 1}, s);
+        const auto d = render::compare_images(brute.image, cpu);
+        std::printf("%-24s %-6s: CPU vs brute force RMSE %.3f, max %d, pixels off %.5f\n", v.what,
+                    render::render_mode_name(mode), d.rmse, d.max_channel_diff, d.differing_fraction);
+        // llvmpipe filters textures with coarse weights (its brute-force pictures are grainy where
+        // the CPU's are smooth): shading differs by a few levels, and an iso ray that grazes the
+        // surface may cross the value in one and not the other, on the silhouette only (seen:
+        // at most 0.65 % of the pixels, the inside view's whole rim).
+        if (mode == RenderMode::Volume) EXPECT_LE(d.rmse, 1.0) << what << " volume";
+        else EXPECT_LE(d.differing_fraction, 0.01) << what << " iso";
+      }
+    }
+    const glm::mat4 model = render::object_model(ball.indices.dims(), glm::vec3(1));
+    const auto camera = orbit_camera(ball.indices.dims(), v.azimuth, v.elevation, v.distance);
+    if (v.distance == 1.0f) {
+      // The case that was reported: the brain in volume mode from its bounding sphere.
+      const auto d = render::compare_images(
+          render_gpu(brain_volume, nullptr, {brain_model}, orbit_camera(brain_dims, v.azimuth, v.elevation, v.distance), brain_settings).image,
+          render::cpu_render_scalar(orbit_camera(brain_dims, v.azimuth, v.elevation, v.distance), kWidth, kHeight,
+                                    {&brain_object, 1}, brain_settings));
+      std::printf("%-24s brain volume: CPU vs brute force RMSE %.3f\n", v.what, d.rmse);
+      EXPECT_LE(d.rmse, 1.0) << what << " brain volume";
+    }
+    const auto brute = render_gpu(ball_volume, nullptr, {model}, camera, settings(RenderMode::Solid, Traversal::BruteForce));
+    const render::CpuRenderObject object{&ball, &ball_tree, model};
+    const auto cpu = render::cpu_render_solid(camera, kWidth, kHeight, {&object, 1}, settings(RenderMode::Solid, Traversal::BruteForce));
+    const auto d = render::compare_images(brute.image, cpu);
+    std::printf("%-24s solid : CPU vs brute force RMSE %.3f, pixels off %.5f\n", v.what, d.rmse, d.differing_fraction);
+    EXPECT_LE(d.differing_fraction, 0.0005) << what << " solid";
   }
 }
 

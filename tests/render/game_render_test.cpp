@@ -9,6 +9,7 @@
 
 #include "game.hpp"
 #include "gpu_objects.hpp"
+#include "scene_file.hpp"
 #include "test_support.hpp"
 
 namespace rubble::game {
@@ -97,6 +98,57 @@ TEST(GameRender, TheDemoIsDrawnFromItsOctreesAndEditsUploadDirtyBoxes) {
   ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
   EXPECT_GT(green_pixels(game.screenshot().value()), green_before + 50);
   ASSERT_NE(game.costs().series("render.gpu"), nullptr);
+}
+
+// A building of 12.8 m around the camera's target, under a camera whose planes fit the scene's
+// 3 m radius: its far corner lies beyond that far plane. The casters draw the boxes' back
+// faces, so a clipped face left a triangle of sky in the building (issue 30). Every caster
+// must draw it whole: brute force and the octree caster as the CPU caster (which has no far
+// plane) draws it, and the roof's middle is never sky.
+TEST(GameRender, AHollowBuildingAroundTheTargetIsDrawnWhole) {
+  constexpr const char* kHollow = R"({"name": "hollow", "description": "a hollow building around the target",
+    "duration_s": 3, "camera": {"target": [0, 1, 0], "azimuth_deg": 30, "elevation_deg": 30, "distance_m": 25},
+    "objects": [{"name": "b", "kind": "wall",
+      "source": {"generator": "building", "dims": [256, 128, 256], "wall": 3, "storey": 24},
+      "voxel_size_m": 0.05, "position_m": [-12.8, 0, -12.8], "yaw_deg": 0}]})";
+  auto scene = parse_scene(kHollow, "hollow", {test::testdata_dir(), test::testdata_dir()});
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  GameSettings settings;
+  settings.width = 160;
+  settings.height = 120;
+  settings.debug_lines = false;
+  auto created = Game::create(std::move(scene).value(), settings);
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  Game& game = *created.value();
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(game.frame(1.0 / 60.0).ok());
+  game.finish_octrees();
+  render::Image images[3];
+  const Caster casters[3] = {Caster::Cpu, Caster::BruteForce, Caster::Octree};
+  for (int i = 0; i < 3; ++i) {
+    game.set_caster(casters[i]);
+    ASSERT_TRUE(game.redraw().ok());
+    auto shot = game.screenshot();
+    ASSERT_TRUE(shot.ok());
+    images[i] = std::move(shot).value();
+  }
+  EXPECT_LE(render::compare_images(images[1], images[0]).differing_fraction, 0.0005) << "brute force vs CPU";
+  EXPECT_LE(render::compare_images(images[2], images[1]).rmse, 0.5) << "octree vs brute force";
+  // The roof's middle, where the sky showed: the centre of the box's top face on screen.
+  glm::vec4 roof(0.0f);
+  game.gpu_objects()->for_each([&](ObjectId id, const GpuObject& o) {
+    const glm::vec3 d(o.volume.dims());
+    roof = *game.objects().model(id) * glm::vec4(0.5f * d.x, d.y, 0.5f * d.z, 1.0f);
+  });
+  const render::Camera& c = game.camera;
+  const glm::vec4 clip = c.projection(160.0f / 120.0f) * c.view() * roof;
+  const int px = static_cast<int>((clip.x / clip.w * 0.5f + 0.5f) * 160.0f);
+  const int py = static_cast<int>((0.5f - clip.y / clip.w * 0.5f) * 120.0f);
+  ASSERT_TRUE(px >= 0 && px < 160 && py >= 0 && py < 120);
+  for (int i = 0; i < 3; ++i) {
+    const std::uint8_t* p = images[i].pixel(px, py);
+    EXPECT_GT(std::abs(p[0] - 140) + std::abs(p[1] - 168) + std::abs(p[2] - 199), 40)
+        << caster_name(casters[i]) << ": sky at the roof's middle (" << px << ", " << py << ")";
+  }
 }
 
 }  // namespace
