@@ -30,26 +30,62 @@ def p_correct(d, t, b, lapse):
     return 0.5 + (0.5 - lapse / 2.0) * (1.0 - np.exp2(-np.power(d / t, b)))
 
 
-def fit(delays, correct):
+# The fit's bounds: threshold T (frames), slope B, lapse rate.
+T_BOUNDS = (0.05, 600.0)
+B_BOUNDS = (0.3, 20.0)
+LAPSE_BOUNDS = (0.0, LAPSE_MAX)
+
+
+def levels(delays, correct):
+    """The trials as distinct delays with their trial and correct counts (the likelihood's data)."""
     delays = np.asarray(delays, dtype=float)
     correct = np.asarray(correct, dtype=float)
+    d, inverse = np.unique(delays, return_inverse=True)
+    return d, np.bincount(inverse).astype(float), np.bincount(inverse, weights=correct)
 
-    def nll(x):
-        t, b, lapse = math.exp(x[0]), math.exp(x[1]), x[2]
-        p = np.clip(p_correct(delays, t, b, lapse), 1e-9, 1 - 1e-9)
-        return -np.sum(correct * np.log(p) + (1 - correct) * np.log(1 - p))
 
-    best = None
-    positive = delays[delays > 0]
-    guess = float(np.median(positive)) if positive.size else 5.0
-    for t0 in (guess * 0.5, guess, guess * 2.0):
-        for b0 in (1.5, 3.0):
-            r = minimize(nll, [math.log(max(t0, 0.5)), math.log(b0), 0.02], method="L-BFGS-B",
-                         bounds=[(math.log(0.05), math.log(600.0)), (math.log(0.3), math.log(20.0)), (0.0, LAPSE_MAX)])
-            if best is None or r.fun < best.fun:
-                best = r
-    t, b, lapse = math.exp(best.x[0]), math.exp(best.x[1]), best.x[2]
-    return t, b, lapse
+def nll(data, t, b, lapse):
+    """The negative log-likelihood of (t, b, lapse), each a number or an array (broadcast)."""
+    d, n, k = data
+    t, b, lapse = (np.asarray(x, dtype=float)[..., None] for x in (t, b, lapse))
+    p = np.clip(p_correct(d, t, b, lapse), 1e-9, 1 - 1e-9)
+    return -np.sum(k * np.log(p) + (n - k) * np.log(1 - p), axis=-1)
+
+
+def fit(delays, correct):
+    """The maximum-likelihood (T, B, lapse) within the bounds.
+
+    The likelihood has more than one basin (a steep curve with lapses against a shallow one
+    without), so a local search from one start can stop short. A grid over the whole box (41 T
+    and 21 B on log scales, 7 lapses from bound to bound) finds the basins; L-BFGS-B then polishes
+    the best grid point and, for the lapse at each bound and midway, the best (T, B) there.
+    """
+    data = levels(delays, correct)
+    tt, bb, ll = np.meshgrid(np.geomspace(*T_BOUNDS, 41), np.geomspace(*B_BOUNDS, 21), np.linspace(*LAPSE_BOUNDS, 7),
+                             indexing="ij")
+    grid = nll(data, tt, bb, ll)
+    # Starts: the best grid point, and the best (T, B) with the lapse at each bound and midway.
+    best = np.unravel_index(np.argmin(grid), grid.shape)
+    starts = [best]
+    for j in (0, grid.shape[2] // 2, grid.shape[2] - 1):
+        i = np.unravel_index(np.argmin(grid[:, :, j]), grid.shape[:2])
+        starts.append((i[0], i[1], j))
+    starts = [(tt[i], bb[i], ll[i]) for i in dict.fromkeys(tuple(int(v) for v in i) for i in starts)]
+    t0, b0, l0 = starts[0]
+
+    def objective(x):
+        return float(nll(data, math.exp(x[0]), math.exp(x[1]), x[2]))
+
+    bounds = [tuple(math.log(v) for v in T_BOUNDS), tuple(math.log(v) for v in B_BOUNDS), LAPSE_BOUNDS]
+    best_x, best_f = np.array([math.log(t0), math.log(b0), l0]), float(grid[best])
+    for t, b, lapse in starts:
+        r = minimize(objective, [math.log(t), math.log(b), lapse], method="L-BFGS-B", bounds=bounds,
+                     options={"ftol": 1e-12, "gtol": 1e-9, "maxiter": 2000})
+        if r.fun < best_f:
+            best_x, best_f = r.x, float(r.fun)
+    t, b = math.exp(best_x[0]), math.exp(best_x[1])
+    lapse = float(np.clip(best_x[2], *LAPSE_BOUNDS))
+    return min(max(t, T_BOUNDS[0]), T_BOUNDS[1]), min(max(b, B_BOUNDS[0]), B_BOUNDS[1]), lapse
 
 
 def threshold_75(t, b, lapse):

@@ -59,6 +59,24 @@ Result<ReplayPlay> play_once(const ReplayOptions& o, RebuildStrategy strategy, s
   return play;
 }
 
+// One play's figures on the console, named by its strategy: the report's own (the frames after
+// the warm-up, summarise_replay), so the two never disagree.
+void print_play_summary(const ReplayPlay& play, const ReplayRun& run) {
+  const ReplaySummary s = summarise_replay(run);
+  const FrameTimeStats& f = s.frame_ms;
+  std::printf("%s: %zu frames measured (after %zu warm-up): frame median %.2f ms, p99 %.2f ms, max %.2f ms, %zu over "
+              "16.67 ms; average %.1f FPS, 1%% low %.1f FPS\n",
+              s.strategy.c_str(), s.frames, s.warmup_frames, f.p50, f.p99, f.max, s.over_budget_frames, s.average_fps,
+              s.low_fps_1pct);
+  const OctreeSyncStats& os = play.game->octrees().stats();
+  if (os.work_units > 0)  // work over the whole play, warm-up included: the octrees' total
+    std::printf("%s: octree work over all %zu ticks: %llu units in %.1f ms of worker time (%.1f us a unit, %.2f ms a "
+                "tick)\n",
+                s.strategy.c_str(), play.frame_ms.size(), static_cast<unsigned long long>(os.work_units), os.work_ms,
+                1000.0 * os.work_ms / static_cast<double>(os.work_units),
+                os.work_ms / static_cast<double>(std::max<std::size_t>(1, play.frame_ms.size())));
+}
+
 int run_replay(const ReplayOptions& o) {
   if (o.paced && o.timedemo) return fail("replay", "--paced and --timedemo exclude each other");
   Scene header_only;
@@ -79,10 +97,11 @@ int run_replay(const ReplayOptions& o) {
     strategies = {RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
   else
     strategies = {o.strategy.empty() ? recorded : strategy_from_name(o.strategy).value()};
-  std::printf("rubble replay: %s (scene '%s', %lld ticks), %s, octree budget %u units a tick, strategy %s%s\n",
-              o.file.c_str(), h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo",
-              budget, o.strategy.empty() ? std::string(strategy_name(recorded)).c_str() : o.strategy.c_str(),
-              o.no_render ? ", no renderer" : "");
+  std::string names;
+  for (RebuildStrategy s : strategies) names += (names.empty() ? "" : ", ") + std::string(strategy_name(s));
+  std::printf("rubble replay: %s (scene '%s', %lld ticks), %s, octree budget %u units a tick, %s %s%s\n", o.file.c_str(),
+              h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo", budget,
+              strategies.size() > 1 ? "strategies" : "strategy", names.c_str(), o.no_render ? ", no renderer" : "");
   // Ctrl-C / SIGTERM end the play at the next tick; what it has is reported, marked
   // interrupted. Installed before the game starts SDL, which then leaves them alone.
   install_interrupt_handlers();
@@ -99,17 +118,11 @@ int run_replay(const ReplayOptions& o) {
   if (main.interrupted)
     std::printf("rubble replay: interrupted by signal %d after %zu of %lld ticks; reporting what it has\n",
                 interrupt_signal(), main.frame_ms.size(), static_cast<long long>(main.ticks));
-  const auto& costs = main.game->costs();
-  const SeriesSummary f = summarise(costs.frame_ms());
-  std::printf("frames %zu: frame median %.2f ms, p99 %.2f ms, max %.2f ms, %zu over 16.67 ms\n", costs.frames(), f.median,
-              f.p99, f.max, f.over_budget);
-  const OctreeSyncStats& os = main.game->octrees().stats();
-  if (os.work_units > 0)
-    std::printf("octree work: %llu units in %.1f ms of worker time (%.1f us a unit, %.2f ms a tick)\n",
-                static_cast<unsigned long long>(os.work_units), os.work_ms, 1000.0 * os.work_ms / static_cast<double>(os.work_units),
-                os.work_ms / static_cast<double>(std::max<std::size_t>(1, costs.frames())));
-  std::printf("checks: %d of %d matched; final state hash %s\n", main.checks_ok, main.checks_compared,
-              main.checks.empty() ? "-" : hash_hex(main.checks.back().state).c_str());
+  const Pacing pacing = o.paced ? Pacing::Paced : Pacing::Timedemo;
+  const std::size_t warmup = static_cast<std::size_t>(std::max(0, o.warmup));
+  for (const ReplayPlay& p : plays) print_play_summary(p, replay_run_of(p, o.file, pacing, warmup));
+  std::printf("checks (%s): %d of %d matched; final state hash %s\n", std::string(strategy_name(strategies.front())).c_str(),
+              main.checks_ok, main.checks_compared, main.checks.empty() ? "-" : hash_hex(main.checks.back().state).c_str());
   int status = 0;
   if (main.first_mismatch) {
     const ReplayMismatch& m = *main.first_mismatch;
@@ -127,8 +140,7 @@ int run_replay(const ReplayOptions& o) {
     std::printf("verify: every check matched\n");
   }
   if (!o.report_dir.empty()) {
-    ReplayRun run = replay_run_of(main, o.file, o.paced ? Pacing::Paced : Pacing::Timedemo,
-                                  static_cast<std::size_t>(std::max(0, o.warmup)));
+    ReplayRun run = replay_run_of(main, o.file, pacing, warmup);
     run.error_vs_time.clear();
     for (const ReplayPlay& p : plays)
       if (o.measure_error) run.error_vs_time.push_back(p.error);

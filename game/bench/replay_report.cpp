@@ -19,16 +19,20 @@ namespace rubble::game {
 
 // ---- Statistics -------------------------------------------------------------------------------
 
-double low_fps_average(const std::vector<double>& frame_ms, double percent) {
+double capframex_low_average_fps(const std::vector<double>& frame_ms, double fraction) {
+  RUBBLE_ASSERT(fraction > 0.0 && fraction < 1.0, "capframex_low_average_fps: fraction must be in (0, 1)");
   if (frame_ms.empty()) return 0.0;
-  // CapFrameX (FrametimeStatisticProvider.GetPercentageHighAverageSequence): the mean of the
-  // frame times at or above the quantile; the quantile here is the project's one percentile.
-  const double threshold = percentile(frame_ms, 100.0 - percent);
+  // CapFrameX (FrametimeStatisticProvider.GetFpsMetricValue, OnePercentLowAverage):
+  // 1000 / GetPercentageHighAverageSequence(frametimes, 1 - 0.01), which is the LINQ Average of
+  // the frame times >= Quantile(frametimes, 1 - 0.01), Math.NET's R-8 quantile. The same
+  // operations in the same order: the threshold, the sum in frame order, sum / count, 1000 / mean.
+  const double threshold = quantile_r8(frame_ms, 1.0 - fraction);
   double sum = 0.0;
   std::size_t n = 0;
   for (const double v : frame_ms)
     if (v >= threshold) sum += v, ++n;
-  return sum > 0.0 ? 1000.0 * static_cast<double>(n) / sum : 0.0;
+  const double mean = sum / static_cast<double>(n);  // n >= 1: the largest frame is >= the threshold
+  return mean > 0.0 ? 1000.0 / mean : 0.0;
 }
 
 std::size_t count_stutters(const std::vector<double>& frame_ms) {
@@ -116,8 +120,8 @@ ReplaySummary summarise_replay(const ReplayRun& run) {
     const SeriesSummary f = summarise(ms);
     s.frame_ms = {f.mean, f.median, percentile(ms, 95.0), f.p99, percentile(ms, 99.9), f.max};
     s.average_fps = 1000.0 * static_cast<double>(ms.size()) / std::accumulate(ms.begin(), ms.end(), 0.0);
-    s.low_fps_1pct = low_fps_average(ms, 1.0);
-    s.low_fps_01pct = low_fps_average(ms, 0.1);
+    s.low_fps_1pct = capframex_low_average_fps(ms, 0.01);
+    s.low_fps_01pct = capframex_low_average_fps(ms, 0.001);
     s.over_budget_frames = f.over_budget;
     s.over_budget_percent = 100.0 * static_cast<double>(f.over_budget) / static_cast<double>(ms.size());
     s.over_budget_longest_streak = longest_streak_over(ms, kFrameBudgetMs);
@@ -149,8 +153,9 @@ ReplaySummary summarise_replay(const ReplayRun& run) {
 namespace {
 
 const char* const kLowFpsDefinition =
-    "CapFrameX '1% / 0.1% low average': 1000 / mean of the frame times at or above the 99th / 99.9th "
-    "percentile frame time (percentiles interpolated, rubble::percentile)";
+    "CapFrameX's '1% / 0.1% low average' (FrametimeStatisticProvider): 1000 / the mean of the frame times at or "
+    "above the 0.99 / 0.999 quantile of the frame times, that quantile by Hyndman-Fan definition 8 (R-8, Math.NET "
+    "Numerics' Quantile, as CapFrameX takes it), not the report's other percentiles' definition";
 
 nlohmann::json latency_json(const LatencyStats& l) {
   return {{"count", l.count}, {"median", l.median}, {"p95", l.p95}, {"max", l.max}};
@@ -191,7 +196,7 @@ nlohmann::json to_json(const ReplaySummary& s) {
           {"budget_ms", kFrameBudgetMs},
           {"frame_ms", {{"mean", f.mean}, {"p50", f.p50}, {"p95", f.p95}, {"p99", f.p99}, {"p999", f.p999}, {"max", f.max}}},
           {"average_fps", s.average_fps},
-          {"low_fps", {{"1pct", s.low_fps_1pct}, {"0.1pct", s.low_fps_01pct}, {"definition", kLowFpsDefinition}}},
+          {"low_fps", {{"1pct", s.low_fps_1pct}, {"0.1pct", s.low_fps_01pct}, {"quantile", "R-8"}, {"definition", kLowFpsDefinition}}},
           {"over_budget_frames", s.over_budget_frames},
           {"over_budget_percent", s.over_budget_percent},
           {"over_budget_longest_streak", s.over_budget_longest_streak},
@@ -368,8 +373,10 @@ std::string report_markdown(const ReplaySummary& s) {
   md += "\n## Definitions\n\n"
         "- Percentiles interpolate linearly between the closest ranks (rank p/100 x (n - 1) of the sorted values, "
         "NumPy's default).\n"
-        "- 1% / 0.1% low: CapFrameX's \"1% / 0.1% low average\", 1000 / the mean of the frame times at or above the "
-        "99th / 99.9th percentile frame time.\n"
+        "- 1% / 0.1% low: CapFrameX's \"1% / 0.1% low average\", computed as CapFrameX computes it: 1000 / the mean "
+        "of the frame times at or above the 0.99 / 0.999 quantile of the frame times, that quantile (only that one) by "
+        "Hyndman and Fan's definition 8 (R-8, Math.NET Numerics' Quantile, which CapFrameX uses): rank "
+        "(n + 1/3) q + 1/3 of the sorted values, interpolated, clamped to the smallest and largest.\n"
         "- Over budget: a frame longer than 16.67 ms (60 Hz); the streak is the longest run of such frames in a row.\n"
         "- Stutter: a frame longer than " + fixed(kStutterFactor, 1) + "x the mean of the previous " +
         std::to_string(kStutterWindow) + " measured frames (fewer at the start; the first frame never counts).\n"

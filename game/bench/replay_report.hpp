@@ -107,9 +107,11 @@ struct ReplaySummary {
   std::string final_hash;
 };
 
-// CapFrameX's "x% low average": 1000 / the mean of the frame times at or above the (100 - x)th
-// percentile frame time. 0 for no frames.
-double low_fps_average(const std::vector<double>& frame_ms, double percent);
+// CapFrameX's "x% low average" exactly as CapFrameX computes it (fraction 0.01 for the 1 % low,
+// 0.001 for the 0.1 % low): 1000 / the mean of the frame times at or above their (1 - fraction)
+// quantile, that quantile by rubble::quantile_r8 (Math.NET's, which CapFrameX calls), not by the
+// project's percentile. 0 for no frames.
+double capframex_low_average_fps(const std::vector<double>& frame_ms, double fraction);
 // Frames over kStutterFactor times the mean of up to kStutterWindow frames before them (the first
 // frame, with none before it, is never one).
 std::size_t count_stutters(const std::vector<double>& frame_ms);

@@ -99,14 +99,16 @@ int run_render(const RenderOptions& o) {
   const double range = bits == 16 ? 65535.0 : 255.0;
   if (o.iso > range) return fail(str("--iso ", o.iso, " is above the largest ", bits, "-bit value ", range));
   settings.iso_value = static_cast<float>((o.iso >= 0.0 ? o.iso : scan ? defaults.iso : 0.5 * range) / range);
-  if (settings.mode == render::RenderMode::Isosurface && o.iso >= 0.0) {
+  if (scan && o.iso >= 0.0) {
     // An iso value outside the data's values draws nothing (or the whole box): say so instead
-    // of writing a blank image that looks like a renderer bug.
+    // of writing a blank image that looks like a renderer bug. The same in every mode and at
+    // both bit depths (as `view`, where the iso value can be switched to), not only where the
+    // value also passes the bit depth's largest.
     const voxel::VolumeStats s = voxel::compute_stats(*volume.scalar);
     if (o.iso > static_cast<double>(s.max))
-      return fail(str("--iso ", o.iso, " is above every value in ", o.file, " (", s.min, "..", s.max,
-                      "): the isosurface would be empty"));
-    if (o.iso <= static_cast<double>(s.min))
+      return fail(str("--iso ", o.iso, " is above every value in ", o.file, " (", s.min, "..", s.max, ")",
+                      settings.mode == render::RenderMode::Isosurface ? ": the isosurface would be empty" : ""));
+    if (settings.mode == render::RenderMode::Isosurface && o.iso <= static_cast<double>(s.min))
       std::fprintf(stderr, "rubble render: warning: --iso %g is at or below every value in %s (%u..%u): the whole box is inside the surface\n",
                    o.iso, o.file.c_str(), static_cast<unsigned>(s.min), static_cast<unsigned>(s.max));
   }

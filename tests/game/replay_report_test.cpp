@@ -1,5 +1,5 @@
 // The replay report from a hand-built run whose numbers are worked out by hand below: the
-// statistics (interpolated percentiles, CapFrameX low FPS, stutters, over-budget streaks,
+// statistics (interpolated percentiles, CapFrameX's low averages with its own quantile, stutters, over-budget streaks,
 // trapezoid areas, warm-up left out) and the files written from them.
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include "line_plot.hpp"
 #include "replay_report.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/stats.hpp"
 #include "rubble/render/image.hpp"
 #include "test_support.hpp"
 
@@ -91,7 +92,8 @@ TEST(ReplayReport, FrameStatisticsLeaveTheWarmupOut) {
   EXPECT_NEAR(s.frame_ms.p999, 39.61, 1e-9); // rank 38.961
   EXPECT_NEAR(s.frame_ms.max, 40.0, 1e-9);   // not the warm-up's 100
   EXPECT_NEAR(s.average_fps, 1000.0 * 40.0 / 489.0, 1e-9);
-  // Only the 40 ms frame is at or above the p99 of 36.1 (and of 39.61).
+  // Only the 40 ms frame is at or above CapFrameX's 0.99 (and 0.999) quantile: with 40 frames,
+  // Math.NET's h = (40 + 1/3) 0.99 + 1/3 = 40.26 >= n, so the threshold is the slowest frame.
   EXPECT_NEAR(s.low_fps_1pct, 25.0, 1e-9);
   EXPECT_NEAR(s.low_fps_01pct, 25.0, 1e-9);
   EXPECT_EQ(s.over_budget_frames, 6u);
@@ -166,15 +168,79 @@ TEST(ReplayReport, StuttersUseThePrevious30FramesOnly) {
   EXPECT_EQ(count_stutters({50.0}), 0u);  // the first frame has nothing before it
 }
 
-TEST(ReplayReport, LowFpsIsTheMeanOfTheSlowFrames) {
-  // 1..300 ms shuffled: p99 = 297.01 (rank 296.01), so the frames at or above it are 298, 299
-  // and 300 (mean 299); 1000 / p99 would give 3.367 instead of 3.344.
+// Math.NET's Quantile, worked by hand from h = (n + 1/3) tau + 1/3 (1-based rank into
+// the sorted values, interpolated; the smallest below rank 1, the largest from rank n on).
+TEST(ReplayReport, QuantileR8IsMathNetsQuantile) {
+  const std::vector<double> ten = {7, 3, 10, 1, 5, 9, 2, 8, 4, 6};  // 1..10 shuffled
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 0.5), 5.5);            // h = 5.5
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 0.25), 35.0 / 12.0);   // h = 31/12 + 1/3 = 35/12: 2 + 11/12
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 0.9), 289.0 / 30.0);   // h = 9.3 + 1/3 = 9.6333
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 0.95), 10.0);          // h = 10.15 >= n: the largest
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 0.05), 1.0);           // h = 0.85 < 1: the smallest
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile_r8(ten, 1.0), 10.0);
+  EXPECT_DOUBLE_EQ(quantile_r8({1, 2, 2, 2, 3}, 0.5), 2.0);  // h = 3 exactly: x_3
+  EXPECT_DOUBLE_EQ(quantile_r8({7}, 0.99), 7.0);
+  EXPECT_EQ(quantile_r8({}, 0.5), 0.0);
+  // Not the project's percentile (R-7: rank p (n - 1), 0-based): 5.5, 3.25 and 9.1 here.
+  EXPECT_DOUBLE_EQ(percentile(ten, 25.0), 3.25);
+}
+
+// CapFrameX's 1 % / 0.1 % low average, 1000 / mean(frame times >= Quantile(frame times, 1 - x)),
+// worked by hand for each case (h as above).
+TEST(ReplayReport, LowFpsIsCapFrameXsFormula) {
+  EXPECT_EQ(capframex_low_average_fps({}, 0.01), 0.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps({25.0}, 0.01), 40.0);  // one frame: h = 1.65 >= n
+
+  // 1..151 ms shuffled. 1 %: h = (151 + 1/3) 0.99 + 1/3 = 150.1533, threshold 150.1533: only
+  // 151. (R-7's threshold, 149.5, would take in 150 too: 1000 / 150.5.) 0.1 %: h = 151.515 >= n.
   std::vector<double> v;
-  for (int i = 300; i >= 1; i -= 2) v.push_back(i);
-  for (int i = 1; i <= 300; i += 2) v.push_back(i);
-  EXPECT_NEAR(low_fps_average(v, 1.0), 1000.0 / 299.0, 1e-9);
-  EXPECT_NEAR(low_fps_average(v, 0.1), 1000.0 / 300.0, 1e-9);  // p99.9 = 299.701
-  EXPECT_EQ(low_fps_average({}, 1.0), 0.0);
+  for (int i = 151; i >= 1; i -= 2) v.push_back(i);
+  for (int i = 2; i <= 151; i += 2) v.push_back(i);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(v, 0.01), 1000.0 / 151.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(v, 0.001), 1000.0 / 151.0);
+
+  // A long tail, as in a rendered replay: 149 x 20 ms, then 40 and 200. h = 150.1533, threshold
+  // 40 + 0.1533 x 160 = 64.53: only the 200 ms frame, 5 FPS (R-7's threshold 30 gives 8.33).
+  std::vector<double> tail(149, 20.0);
+  tail.insert(tail.begin() + 70, 200.0);
+  tail.insert(tail.begin() + 30, 40.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(tail, 0.01), 5.0);
+
+  // 1..300: h = 297.6633, threshold 297.6633: 298, 299, 300 (mean 299). 0.1 %: h = 300.37 >= n.
+  std::vector<double> w;
+  for (int i = 300; i >= 1; i -= 2) w.push_back(i);
+  for (int i = 1; i <= 300; i += 2) w.push_back(i);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(w, 0.01), 1000.0 / 299.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(w, 0.001), 1000.0 / 300.0);
+
+  // 1..2000: 1 %: h = 1980.6633, frames 1981..2000 (mean 1990.5); 0.1 %: h = 1998.6663, frames
+  // 1999 and 2000.
+  std::vector<double> big;
+  for (int i = 1; i <= 2000; ++i) big.push_back(i);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(big, 0.01), 1000.0 / 1990.5);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(big, 0.001), 1000.0 / 1999.5);
+
+  // Ties. 197 x 10, 20, 50, 50 ms: 1 %: h = 198.6633, threshold 20 + 0.6633 x 30 = 39.9: both
+  // 50s. 0.1 %: h = 200.47 >= n, threshold 50: both 50s again (at or above, so ties count; a
+  // strict "above" would leave no frame).
+  std::vector<double> ties(197, 10.0);
+  ties.insert(ties.begin() + 5, 50.0);
+  ties.insert(ties.begin() + 100, 20.0);
+  ties.push_back(50.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(ties, 0.01), 20.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(ties, 0.001), 20.0);
+
+  // Fewer than 67 frames: h >= n at 0.99, so the 1 % low is the slowest frame alone. 48 x 10 ms,
+  // 30, 50: 20 FPS.
+  std::vector<double> few(48, 10.0);
+  few.push_back(50.0);
+  few.insert(few.begin() + 10, 30.0);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(few, 0.01), 20.0);
+  // 80 frames, 76 x 10 ms then 30, 40, 40, 40: h = 79.8633 between two 40s: the three 40s.
+  std::vector<double> eighty(76, 10.0);
+  for (double x : {40.0, 30.0, 40.0, 40.0}) eighty.insert(eighty.begin() + 20, x);
+  EXPECT_DOUBLE_EQ(capframex_low_average_fps(eighty, 0.01), 25.0);
 }
 
 TEST(ReplayReport, StreaksAndTrapezoids) {

@@ -1,10 +1,13 @@
 #pragma once
-// The project's one percentile, and medians of repeated timings, for benchmarks and reports.
+// The project's one percentile, and medians of repeated timings, for benchmarks and reports;
+// and, apart, the quantile CapFrameX's figures are defined with.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
+#include "rubble/core/assert.hpp"
 #include "rubble/core/clock.hpp"
 
 namespace rubble {
@@ -21,6 +24,25 @@ inline double percentile(std::vector<double> v, double p) {
   return v[lo] + (v[hi] - v[lo]) * (rank - static_cast<double>(lo));
 }
 inline double median(const std::vector<double>& v) { return percentile(v, 50.0); }
+
+// A second definition, used ONLY where a figure must equal another tool's: the tau-quantile
+// (0..1) of Hyndman and Fan's definition 8 (R's type 8, NumPy's "median_unbiased"), as Math.NET
+// Numerics computes it (Statistics.Quantile, ArrayStatistics.QuantileInplace), which CapFrameX
+// takes its "x% low average" thresholds with. h = (n + 1/3) tau + 1/3 is a 1-based rank into the
+// sorted values x_1..x_n: x_1 where h < 1 or tau = 0, x_n where h >= n or tau = 1, else
+// x_floor(h) + (h - floor(h)) (x_floor(h)+1 - x_floor(h)). Same arithmetic, same order as
+// Math.NET's, so the result is the same double. 0 for no values (Math.NET: NaN).
+inline double quantile_r8(std::vector<double> v, double tau) {
+  RUBBLE_ASSERT(tau >= 0.0 && tau <= 1.0, "quantile_r8: tau must be in [0, 1]");
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double h = (static_cast<double>(v.size()) + 1.0 / 3.0) * tau + 1.0 / 3.0;
+  const std::int64_t hf = static_cast<std::int64_t>(h);  // C#'s (int)h: truncation, h > 0
+  if (hf <= 0 || tau == 0.0) return v.front();
+  if (hf >= static_cast<std::int64_t>(v.size()) || tau == 1.0) return v.back();
+  const double a = v[static_cast<std::size_t>(hf - 1)], b = v[static_cast<std::size_t>(hf)];
+  return a + (h - static_cast<double>(hf)) * (b - a);
+}
 
 // Runs f() `repeats` times and returns the median wall time in milliseconds.
 template <class F>
