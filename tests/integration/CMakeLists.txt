@@ -1,5 +1,5 @@
 rubble_add_test(rubble_cli_tests integration
-  SOURCES cli_test.cpp replay_test.cpp hostile_input_test.cpp
+  SOURCES cli_test.cpp replay_test.cpp hostile_input_test.cpp replay_console_test.cpp iso_range_test.cpp
   DEPENDS rubble::core nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_cli_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_cli_tests rubble)
@@ -35,3 +35,9 @@ rubble_add_test(rubble_view_tests integration
   DEPENDS rubble::render nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_view_tests rubble)
+
+# tools/fit_psychometric.py reaches the maximum likelihood within its bounds: 20 simulated
+# sessions, each fit checked against a dense grid (Python; about a minute here, so `slow`).
+add_test(NAME FitPsychometric.ReachesTheDenseGridsMaximum
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_psychometric_test.py $<TARGET_FILE:rubble> ${PROJECT_SOURCE_DIR})
+set_tests_properties(FitPsychometric.ReachesTheDenseGridsMaximum PROPERTIES LABELS "integration;slow")
