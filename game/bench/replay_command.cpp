@@ -121,8 +121,9 @@ int run_replay(const ReplayOptions& o) {
   const Pacing pacing = o.paced ? Pacing::Paced : Pacing::Timedemo;
   const std::size_t warmup = static_cast<std::size_t>(std::max(0, o.warmup));
   for (const ReplayPlay& p : plays) print_play_summary(p, replay_run_of(p, o.file, pacing, warmup));
-  std::printf("checks (%s): %d of %d matched; final state hash %s\n", std::string(strategy_name(strategies.front())).c_str(),
-              main.checks_ok, main.checks_compared, main.checks.empty() ? "-" : hash_hex(main.checks.back().state).c_str());
+  std::printf("checks: %d of %d matched (%s); final state hash %s\n", main.checks_ok, main.checks_compared,
+              std::string(strategy_name(strategies.front())).c_str(),
+              main.checks.empty() ? "-" : hash_hex(main.checks.back().state).c_str());
   int status = 0;
   if (main.first_mismatch) {
     const ReplayMismatch& m = *main.first_mismatch;

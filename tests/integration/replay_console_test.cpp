@@ -54,7 +54,7 @@ TEST(ReplayConsole, TheSummaryIsTheReportsFiguresForEachStrategyNamed) {
                            two_decimals(j["frame_ms"]["max"].get<double>()) + " ms, " +
                            std::to_string(j["over_budget_frames"].get<int>()) + " over 16.67 ms";
   EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
-  EXPECT_NE(r.output.find("checks (keep-complete): "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("matched (keep-complete); final state hash"), std::string::npos) << r.output;
   std::filesystem::remove_all(dir);
 }
 
