@@ -64,7 +64,7 @@ def main(argv):
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
     # One entry per scenario (its colour and marker) and one per iteration count (its line style).
-    handles = [Line2D([], [], color=c, marker=m, linestyle="none", label=SCENARIOS.get(s, s))
+    handles = [Line2D([], [], color=c, marker=m, linestyle="none", label=SCENARIOS.get(s, str(s)))
                for s, (c, m) in style.items()]
     handles += [Line2D([], [], color="black", linestyle=d, label=f"{it} solver iterations") for it, d in dashes.items()]
     fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 4), fontsize=8)
