@@ -8,6 +8,8 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "rubble/core/file.hpp"
+
 namespace rubble::render {
 
 void Image::flip_rows() {
@@ -39,10 +41,15 @@ Result<void> write_png(const std::filesystem::path& path, const Image& image) {
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
   }
-  if (stbi_write_png(path.string().c_str(), image.width, image.height, 4, image.rgba.data(),
-                     image.width * 4) == 0)
-    return make_error(path.string(), ": cannot write the PNG");
-  return success();
+  // Encoded in memory, then written by the one checked writer (never stb's own fopen).
+  std::vector<std::uint8_t> png;
+  const auto append = [](void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+    out->insert(out->end(), static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + size);
+  };
+  if (stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4) == 0)
+    return make_error(path.string(), ": cannot encode the PNG");
+  return write_file_bytes(path, png);
 }
 
 Result<Image> read_png(const std::filesystem::path& path) {

@@ -41,6 +41,12 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// The folder under DIR/replays of one run's report.
+std::string run_name(const std::filesystem::path& replay, Pacing pacing, RebuildStrategy strategy) {
+  return replay.stem().string() + "-" + (pacing == Pacing::Paced ? "paced" : "timedemo") + "-" +
+         std::string(strategy_name(strategy));
+}
+
 // How a benchmark run by the suite ended.
 enum class BenchEnd { Passed, Failed, Interrupted };
 
@@ -79,6 +85,32 @@ int run_suite(const SuiteOptions& o) {
   const std::vector<Pacing> pacings = o.quick ? std::vector<Pacing>{Pacing::Timedemo} : std::vector<Pacing>{Pacing::Paced, Pacing::Timedemo};
   const std::vector<RebuildStrategy> strategies{RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
   const std::size_t total = replays.size() * pacings.size() * strategies.size() + 3;
+  // One suite at a time in DIR; the earlier suite's set (report.md, its marker, first; the
+  // benchmarks' tables and JSON; the reports of the runs this suite makes) is cleared before
+  // anything runs, so a suite killed midway leaves no report.md and none of the last one's files.
+  auto lock = FolderLock::acquire(dir, "a benchmark suite");
+  if (!lock) {
+    std::fprintf(stderr, "rubble bench suite: %s\n", lock.error().message.c_str());
+    return 1;
+  }
+  {
+    std::vector<std::string> names{"report.md"};
+    for (const char* b : {"octree", "render", "physics"})
+      for (const char* ext : {".json", ".txt"}) names.push_back(b + std::string(ext));
+    for (const std::string& name : names)
+      if (std::filesystem::remove(dir / name, ec); ec) {
+        std::fprintf(stderr, "rubble bench suite: cannot remove the earlier suite's %s: %s\n", (dir / name).string().c_str(),
+                     ec.message().c_str());
+        return 1;
+      }
+    for (const auto& replay : replays)
+      for (const Pacing pacing : pacings)
+        for (const RebuildStrategy strategy : strategies)
+          if (auto ok = clear_replay_report(dir / "replays" / run_name(replay, pacing, strategy)); !ok) {
+            std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
+            return 1;
+          }
+  }
   std::size_t step = 0;
   std::vector<SuiteRow> rows;
   // Ctrl-C / SIGTERM: the run in progress stops at its next tick, the rest are skipped, and the
@@ -90,7 +122,7 @@ int run_suite(const SuiteOptions& o) {
       for (const RebuildStrategy strategy : strategies) {
         if (interrupted()) break;
         const std::string pace = pacing == Pacing::Paced ? "paced" : "timedemo";
-        const std::string name = replay.stem().string() + "-" + pace + "-" + std::string(strategy_name(strategy));
+        const std::string name = run_name(replay, pacing, strategy);
         std::printf("[%zu/%zu] replay %s, %s, %s\n", ++step, total, replay.stem().string().c_str(), pace.c_str(),
                     std::string(strategy_name(strategy)).c_str());
         std::fflush(stdout);

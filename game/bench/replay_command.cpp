@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,23 @@ Result<ReplayPlay> play_once(const ReplayOptions& o, RebuildStrategy strategy, s
 
 int run_replay(const ReplayOptions& o) {
   if (o.paced && o.timedemo) return fail("replay", "--paced and --timedemo exclude each other");
+  // The report's folder: checked against the replay it reads, locked against a second run, and
+  // its earlier set cleared before the play, so a run killed while playing leaves no report that
+  // looks complete.
+  std::optional<FolderLock> report_lock;
+  if (!o.report_dir.empty()) {
+    std::vector<NamedPath> outputs;
+    for (const std::string& name : replay_report_files())
+      outputs.push_back({"the report's " + name, std::filesystem::path(o.report_dir) / name});
+    if (auto ok = check_outputs_distinct(outputs, {{"the replay", o.file}}); !ok) return fail("replay", ok.error().message);
+    std::error_code ec;
+    std::filesystem::create_directories(o.report_dir, ec);
+    if (ec) return fail("replay", o.report_dir + ": cannot make the report folder (" + ec.message() + ")");
+    auto lock = FolderLock::acquire(o.report_dir, "a replay report");
+    if (!lock) return fail("replay", lock.error().message);
+    report_lock.emplace(std::move(lock).value());
+    if (auto ok = clear_replay_report(o.report_dir); !ok) return fail("replay", ok.error().message);
+  }
   Scene header_only;
   {
     auto probe = load_replay_scene(o.file, data_dir_from(o.data_dir));

@@ -314,6 +314,9 @@ Result<void> write_plots(const ReplayRun& run, const ReplaySummary& s, const std
 std::string report_markdown(const ReplaySummary& s) {
   const FrameTimeStats& f = s.frame_ms;
   std::string md = "# Replay report: " + s.replay + "\n\n";
+  if (s.interrupted)
+    md += "**Interrupted** (Ctrl-C or SIGTERM) after " + std::to_string(s.warmup_frames + s.frames) +
+          " frames: every figure below covers only the frames that ran.\n\n";
   md += "Scene **" + s.scene + "**, strategy **" + s.strategy + "**, " + s.pacing + ", " + std::to_string(s.threads) +
         " pool threads. GPU timing: " + (s.timing_method.empty() ? "not given" : s.timing_method) + ".\n";
   md += std::to_string(s.frames) + " frames measured, after " + std::to_string(s.warmup_frames) +
@@ -382,16 +385,32 @@ std::string report_markdown(const ReplaySummary& s) {
 
 }  // namespace
 
+const std::vector<std::string>& replay_report_files() {
+  static const std::vector<std::string> files{"summary.json", "report.md", "frames.csv", "frame_time.png",
+                                              "error_vs_ms.png", "error_vs_frames.png"};
+  return files;
+}
+
+Result<void> clear_replay_report(const std::filesystem::path& dir) {
+  for (const std::string& name : replay_report_files()) {  // summary.json, the marker, first
+    std::error_code ec;
+    std::filesystem::remove(dir / name, ec);
+    if (ec) return make_error((dir / name).string(), ": cannot remove the earlier report's file (", ec.message(), ")");
+  }
+  return success();
+}
+
 Result<void> write_replay_report(const ReplayRun& run, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     return make_error(dir.string(), ": cannot make the report folder (", ec ? ec.message() : "not a folder", ")");
+  RUBBLE_TRY_VOID(clear_replay_report(dir));
   const ReplaySummary s = summarise_replay(run);
-  RUBBLE_TRY_VOID(write_json_file(dir / "summary.json", to_json(s)));
   RUBBLE_TRY_VOID(write_frames_csv(run, dir / "frames.csv"));
   RUBBLE_TRY_VOID(write_plots(run, s, dir));
-  return write_file_text(dir / "report.md", report_markdown(s));
+  RUBBLE_TRY_VOID(write_file_text(dir / "report.md", report_markdown(s)));
+  return write_json_file(dir / "summary.json", to_json(s));  // the marker: last
 }
 
 }  // namespace rubble::game

@@ -121,9 +121,16 @@ double trapezoid_area(const std::vector<double>& x, const std::vector<double>& y
 ReplaySummary summarise_replay(const ReplayRun& run);
 nlohmann::json to_json(const ReplaySummary& s);
 
-// Writes DIR/summary.json, DIR/frames.csv, DIR/frame_time.png, DIR/error_vs_ms.png and
-// DIR/error_vs_frames.png (when error curves were measured) and DIR/report.md, making DIR if
-// missing.
+// The files a replay report is (and only those: a user's other files in DIR are never touched).
+// summary.json is the set's completion marker: removed first by clear_replay_report, written
+// last by write_replay_report, so a report folder holding summary.json holds that run's whole
+// set, and a killed run never looks complete nor keeps an earlier run's plots beside its own.
+const std::vector<std::string>& replay_report_files();
+Result<void> clear_replay_report(const std::filesystem::path& dir);
+
+// Clears DIR's report set, then writes DIR/frames.csv, DIR/frame_time.png, DIR/error_vs_ms.png
+// and DIR/error_vs_frames.png (when error curves were measured), DIR/report.md (saying
+// "Interrupted" when the run was) and last DIR/summary.json, making DIR if missing.
 Result<void> write_replay_report(const ReplayRun& run, const std::filesystem::path& dir);
 
 }  // namespace rubble::game

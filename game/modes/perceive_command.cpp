@@ -84,16 +84,28 @@ std::string observer_label(const std::optional<ObserverParams>& o) {
   return buf;
 }
 
-// session.json: one entry per run of the session (a resumed session adds one).
-Result<void> write_session_json(const std::filesystem::path& path, const nlohmann::json& run) {
+// session.json: one entry per run of the session (a resumed session adds one). Read and
+// checked once, before any file of the session is made; the run's entry is then written into
+// this document (the folder lock keeps every other rubble process out meanwhile).
+Result<nlohmann::json> read_session_json(const std::filesystem::path& path) {
   nlohmann::json doc = {{"rubble_perception_sessions", 1}, {"runs", nlohmann::json::array()}};
-  if (std::filesystem::is_regular_file(path)) {
-    RUBBLE_TRY(const std::string text, read_file_text(path, 16u << 20));
-    auto parsed = voxel::parse_json_text(text, path.string());
-    if (!parsed || !parsed.value().is_object() || !parsed.value().contains("runs") || !parsed.value()["runs"].is_array())
-      return make_error(path.string(), ": exists but is not a Rubble session file; move it away (nothing was overwritten)");
-    doc = std::move(parsed.value());
-  }
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return doc;
+  const auto refuse = [&] {
+    return make_error(path.string(), ": exists but is not a Rubble session file; move it away (nothing was written)");
+  };
+  if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec))) return refuse();
+  auto text = read_file_text(path, 16u << 20);
+  if (!text) return refuse();
+  auto parsed = voxel::parse_json_text(text.value(), path.string());
+  if (!parsed || !parsed.value().is_object() || !parsed.value().contains("runs") || !parsed.value()["runs"].is_array())
+    return refuse();
+  for (const auto& r : parsed.value()["runs"])
+    if (!r.is_object()) return refuse();
+  return std::move(parsed).value();
+}
+
+Result<void> write_session_json(const std::filesystem::path& path, nlohmann::json& doc, const nlohmann::json& run) {
   nlohmann::json& runs = doc["runs"];
   bool replaced = false;
   for (auto& r : runs)
@@ -135,20 +147,33 @@ int run_perceive(const PerceiveOptions& o) {
   auto player = StimulusPlayer::create(e, data_dir_from(o.data_dir), o.threads);
   if (!player) return fail(player.error().message);
 
+  // Everything is checked before any file of the session is made or touched: the folder (one
+  // process at a time), trials.csv (Rubble's, and this session's rows when resuming) and
+  // session.json. A refusal leaves every file as it was.
   const std::filesystem::path dir(o.out);
   std::error_code ec;
+  if (o.resume && !std::filesystem::is_directory(dir, ec))
+    return fail("--resume: " + dir.string() + " does not exist, so there is no session to resume; leave --resume "
+                "out to start it, or check --out");
   std::filesystem::create_directories(dir, ec);
   if (ec) return fail("cannot make " + dir.string() + ": " + ec.message());
+  auto lock = FolderLock::acquire(dir, "a perception session");
+  if (!lock) return fail(lock.error().message);
   const std::filesystem::path csv = dir / "trials.csv";
+  const std::filesystem::path session_json = dir / "session.json";
+  if (std::filesystem::is_symlink(csv, ec) || std::filesystem::is_symlink(session_json, ec))
+    return fail(dir.string() + ": trials.csv or session.json is a symbolic link; a session writes only its own files "
+                "(nothing was written)");
+  auto sessions = read_session_json(session_json);
+  if (!sessions) return fail(sessions.error().message);
 
   SessionPlan plan(e, o.participant, o.session, seed);
   std::optional<std::uint64_t> cut;
-  int restored = 0;
-  if (std::filesystem::exists(csv)) {
+  int restored = 0, mine = 0, others = 0;
+  if (std::filesystem::exists(csv, ec)) {
     auto file = read_trial_file(csv);
     if (!file) return fail(file.error().message);
-    int mine = 0;
-    for (const TrialRow& r : file->rows) mine += r.participant_id == o.participant && r.session_id == o.session;
+    for (const TrialRow& r : file->rows) (r.participant_id == o.participant && r.session_id == o.session ? mine : others)++;
     if (mine > 0 && !o.resume)
       return fail(csv.string() + " already holds " + std::to_string(mine) + " trials of participant " + o.participant +
                   " session " + std::to_string(o.session) + ": pass --resume to continue it, or another --session");
@@ -160,14 +185,20 @@ int run_perceive(const PerceiveOptions& o) {
     if (!applied) return fail(applied.error().message);
     restored = applied.value();
   }
+  if (o.resume && !std::filesystem::exists(csv, ec))
+    return fail("--resume: " + dir.string() + " holds no trials.csv, so there is nothing to resume; check --out, or "
+                "leave --resume out to start the session (nothing was written)");
+  if (o.resume && mine == 0)
+    return fail("--resume: " + csv.string() + " holds no trials of participant " + o.participant + " session " +
+                std::to_string(o.session) + (others > 0 ? " (only " + std::to_string(others) + " of other participants or sessions)" : "") +
+                ", so there is nothing to resume; check --participant, --session and --out, or leave --resume out "
+                "to start it (nothing was written)");
   if (o.resume) std::printf("perceive: resumed after %d trials (%d completed)\n", restored, plan.completed());
   if (plan.finished()) {
     std::printf("perceive: participant %s session %d is already complete (%d trials)\n", o.participant.c_str(), o.session,
                 plan.trials_shown());
     return 0;
   }
-  auto log = TrialLog::open(csv, cut);
-  if (!log) return fail(log.error().message);
 
   std::deque<std::string> keys;
   {
@@ -194,7 +225,12 @@ int run_perceive(const PerceiveOptions& o) {
   // runs stop at the next trial on SIGINT or SIGTERM.
   if (!screens.windowed()) install_interrupt_handlers();
 
-  nlohmann::json run = {{"run_id", utc_now() + " session " + std::to_string(o.session) + (o.resume ? " resume" : "")},
+  // The first file the session makes, once everything above was checked.
+  auto log = TrialLog::open(csv, cut);
+  if (!log) return fail(log.error().message);
+
+  nlohmann::json run = {{"run_id", unique_run_id()},
+                        {"resumed", o.resume},
                         {"participant_id", o.participant},
                         {"session_id", o.session},
                         {"build", "rubble 0.1.0 (" __DATE__ ")"},
@@ -214,8 +250,7 @@ int run_perceive(const PerceiveOptions& o) {
                         {"ended_utc", nullptr},
                         {"end", "running"}};
   for (const int c : plan.condition_order()) run["condition_order"].push_back(e.conditions[static_cast<std::size_t>(c)].id);
-  const std::filesystem::path session_json = dir / "session.json";
-  if (auto ok = write_session_json(session_json, run); !ok) return fail(ok.error().message);
+  if (auto ok = write_session_json(session_json, sessions.value(), run); !ok) return fail(ok.error().message);
 
   const auto finish = [&](const std::string& end, int code) {
     run["ended_utc"] = utc_now();
@@ -223,7 +258,7 @@ int run_perceive(const PerceiveOptions& o) {
     run["trials_shown"] = plan.trials_shown();
     run["trials_completed"] = plan.completed();
     run["interrupted"] = interrupted();
-    const Result<void> written = write_session_json(session_json, run);
+    const Result<void> written = write_session_json(session_json, sessions.value(), run);
     if (!written) return fail(written.error().message);
     std::printf("perceive: %s; %d trials in %s, session in %s\n", end.c_str(), plan.trials_shown(), csv.c_str(),
                 session_json.c_str());

@@ -1,9 +1,7 @@
 #include "play_command.hpp"
 
 #include <SDL_hints.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -67,15 +65,22 @@ void print_summary(const Game& game) {
 void remove_previous_run(const std::filesystem::path& out) {
   std::error_code ec;
   // cost.json first: without it, what is left is no longer claimed as a set.
-  for (const char* name : {"cost.json", "cost.txt", "screenshot.png"}) {
-    std::filesystem::remove(out / name, ec);
-    std::filesystem::remove(out / (std::string(name) + ".partial"), ec);
-  }
+  for (const char* name : {"cost.json", "cost.txt", "screenshot.png"}) std::filesystem::remove(out / name, ec);
 }
 
-std::string make_run_id() {
-  return str(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count(),
-             "-", ::getpid());
+// What a run writes and reads, for the one overlap check: --record onto the run's own
+// cost.json or screenshot (or onto its scene file) is refused before anything is written.
+Result<void> check_play_outputs(const PlayOptions& o) {
+  const std::filesystem::path out(o.out);
+  std::vector<NamedPath> outputs;
+  for (const char* name : {"cost.json", "cost.txt", "screenshot.png", "window.png"})
+    outputs.push_back({std::string("the run's ") + name, out / name});
+  if (!o.record.empty()) outputs.push_back({"--record", o.record});
+  std::vector<NamedPath> inputs;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(o.scene, ec)) inputs.push_back({"the scene file", o.scene});
+  if (!o.input_script.empty()) inputs.push_back({"--input-script", o.input_script});
+  return check_outputs_distinct(outputs, inputs);
 }
 
 int run_headless(Game& game, const PlayOptions& o, int frames) {
@@ -83,8 +88,11 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return fail("cannot create " + out.string() + ": " + ec.message());
+  // Two runs into one --out would mix their sets: the second is refused.
+  auto lock = FolderLock::acquire(out, "a headless play run's files");
+  if (!lock) return fail(lock.error().message);
   remove_previous_run(out);
-  const std::string run_id = make_run_id();
+  const std::string run_id = unique_run_id();
   install_interrupt_handlers();
   const int every = std::max(1, frames / 8);
   int done = 0;
@@ -120,7 +128,10 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
     if (auto ok = write_png_file(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
     written.push_back("screenshot.png");
   }
-  const std::string table = game.costs().table();
+  const std::string table = (stopped ? str("interrupted by signal ", interrupt_signal(), " after ", done, " of ", frames,
+                                           " frames: the figures are those frames'\n")
+                                     : std::string()) +
+                            game.costs().table();
   if (auto ok = write_text_file(out / "cost.txt", table); !ok) return fail(ok.error().message);
   written.push_back("cost.txt");
   for (const std::string& name : written) files[name] = std::filesystem::file_size(out / name, ec);
@@ -150,6 +161,7 @@ int run_play(const PlayOptions& o) {
   if (o.window && !display_available())
     return fail("--window: no display to open a window on ($DISPLAY and $WAYLAND_DISPLAY are unset, or "
                 "SDL_VIDEODRIVER=offscreen); leave --window out for a headless run");
+  if (auto ok = check_play_outputs(o); !ok) return fail(ok.error().message);
   const std::filesystem::path data = data_dir_from(o.data_dir);
   auto scene = make_scene(o.scene, data);
   if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");

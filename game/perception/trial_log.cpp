@@ -5,7 +5,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cctype>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "rubble/core/file.hpp"
@@ -35,14 +37,27 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-Result<long long> whole(const std::string& s, const char* column, int line) {
+// A whole number in [lo, hi] (every column is an int in memory: a value past 2^31 would wrap).
+Result<int> whole(const std::string& s, const char* column, int line, long long lo = std::numeric_limits<int>::min(),
+                  long long hi = std::numeric_limits<int>::max()) {
   try {
     std::size_t used = 0;
     const long long v = std::stoll(s, &used);
-    if (used == s.size()) return v;
+    if (used == s.size() && !s.empty() && !std::isspace(static_cast<unsigned char>(s[0]))) {
+      if (v < lo || v > hi)
+        return make_error("trials.csv line ", line, ": ", column, " must lie in [", lo, ", ", hi, "], got ", s);
+      return static_cast<int>(v);
+    }
+  } catch (const std::out_of_range&) {
+    return make_error("trials.csv line ", line, ": ", column, " must lie in [", lo, ", ", hi, "], got ", s);
   } catch (const std::exception&) {
   }
   return make_error("trials.csv line ", line, ": ", column, " must be a whole number, got '", s, "'");
+}
+
+Result<bool> flag(const std::string& s, const char* column, int line) {
+  if (s == "0" || s == "1") return s == "1";
+  return make_error("trials.csv line ", line, ": ", column, " must be 0 or 1, got '", s, "'");
 }
 
 Result<double> real(const std::string& s, const char* column, int line) {
@@ -106,41 +121,33 @@ Result<TrialRow> parse_csv_line(const std::string& line, int n) {
     return make_error("trials.csv line ", n, ": expected ", kColumnCount, " columns, got ", c.size());
   TrialRow r;
   r.participant_id = c[0];
-  RUBBLE_TRY(const long long session, whole(c[1], "session_id", n));
-  RUBBLE_TRY(const long long index, whole(c[2], "trial_index", n));
-  r.session_id = static_cast<int>(session);
-  r.trial_index = static_cast<int>(index);
+  RUBBLE_TRY(r.session_id, whole(c[1], "session_id", n, 1));
+  RUBBLE_TRY(r.trial_index, whole(c[2], "trial_index", n, 0));
   r.condition_id = c[3];
   r.staircase_id = c[4];
-  r.is_catch = c[5] == "1";
-  try {
-    std::size_t used = 0;
-    r.seed = std::stoull(c[6], &used);
-    if (used != c[6].size()) throw std::invalid_argument("seed");
-  } catch (const std::exception&) {
+  RUBBLE_TRY(r.is_catch, flag(c[5], "is_catch", n));
+  if (c[6].empty() || c[6].find_first_not_of("0123456789") != std::string::npos)  // stoull takes "-1" as 2^64 - 1
     return make_error("trials.csv line ", n, ": seed must be a whole number, got '", c[6], "'");
+  try {
+    r.seed = std::stoull(c[6]);
+  } catch (const std::exception&) {
+    return make_error("trials.csv line ", n, ": seed must lie in [0, 2^64 - 1], got ", c[6]);
   }
   r.scene = c[7];
-  RUBBLE_TRY(const long long requested, whole(c[8], "delay_frames_requested", n));
-  RUBBLE_TRY(const long long shown, whole(c[9], "delay_frames_shown", n));
-  RUBBLE_TRY(const long long target, whole(c[10], "target_interval", n));
-  RUBBLE_TRY(const long long response, whole(c[11], "response", n));
-  r.delay_frames_requested = static_cast<int>(requested);
-  r.delay_frames_shown = static_cast<int>(shown);
-  r.target_interval = static_cast<int>(target);
-  r.response = static_cast<int>(response);
-  r.correct = c[12] == "1";
+  RUBBLE_TRY(r.delay_frames_requested, whole(c[8], "delay_frames_requested", n, 0));
+  RUBBLE_TRY(r.delay_frames_shown, whole(c[9], "delay_frames_shown", n, 0));
+  RUBBLE_TRY(r.target_interval, whole(c[10], "target_interval", n, 1, 2));
+  RUBBLE_TRY(r.response, whole(c[11], "response", n, 0, 2));
+  RUBBLE_TRY(r.correct, flag(c[12], "correct", n));
   RUBBLE_TRY(r.rt_ms, real(c[13], "rt_ms", n));
   RUBBLE_TRY(r.max_frame_ms_in_stimulus, real(c[14], "max_frame_ms_in_stimulus", n));
   r.excluded_reason = c[15];
-  r.reversal = c[16] == "1";
+  RUBBLE_TRY(r.reversal, flag(c[16], "reversal", n));
   RUBBLE_TRY(r.step_frames, real(c[17], "step_frames", n));
   RUBBLE_TRY(r.staircase_value, real(c[18], "staircase_value", n));
-  RUBBLE_TRY(const long long block, whole(c[19], "block", n));
-  r.block = static_cast<int>(block);
+  RUBBLE_TRY(r.block, whole(c[19], "block", n, 0));
   r.presentation = c[20];
-  RUBBLE_TRY(const long long levels, whole(c[21], "levels", n));
-  r.levels = static_cast<int>(levels);
+  RUBBLE_TRY(r.levels, whole(c[21], "levels", n, 0));
   r.observer = c[22];
   r.time_utc = c[23];
   return r;
@@ -154,7 +161,12 @@ Result<TrialFile> read_trial_file(const std::filesystem::path& path) {
   while (at < text.size()) {
     const std::size_t nl = text.find('\n', at);
     if (nl == std::string::npos) {
-      f.dropped_partial = true;  // cut off by a kill mid-write
+      // Cut off by a kill mid-write: a row after the header, or the header itself (a prefix of
+      // it). Anything else has no Rubble header and is not ours to cut.
+      if (n == 0 && trial_csv_header().compare(0, text.size() - at, text, at, std::string::npos) != 0)
+        return make_error(path.string(), ": not a Rubble trials.csv (its first line is not the expected header); "
+                          "it is left as it is: move it away or use another --out");
+      f.dropped_partial = true;
       break;
     }
     const std::string line = text.substr(at, nl - at);
@@ -163,7 +175,8 @@ Result<TrialFile> read_trial_file(const std::filesystem::path& path) {
     f.complete_bytes = at;
     if (n == 1) {
       if (line != trial_csv_header())
-        return make_error(path.string(), ": not a Rubble trials.csv (its first line is not the expected header)");
+        return make_error(path.string(), ": not a Rubble trials.csv (its first line is not the expected header); "
+                          "it is left as it is: move it away or use another --out");
       continue;
     }
     RUBBLE_TRY(TrialRow row, parse_csv_line(line, n));
@@ -175,7 +188,8 @@ Result<TrialFile> read_trial_file(const std::filesystem::path& path) {
 Result<TrialLog> TrialLog::open(const std::filesystem::path& path, std::optional<std::uint64_t> truncate_to) {
   TrialLog log;
   log.path_ = path;
-  log.fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  // O_NOFOLLOW: a symbolic link planted as trials.csv is never appended to nor cut.
+  log.fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (log.fd_ < 0) return os_error("open", path);
   if (truncate_to && ::ftruncate(log.fd_, static_cast<off_t>(*truncate_to)) != 0) return os_error("truncate", path);
   const off_t size = ::lseek(log.fd_, 0, SEEK_END);

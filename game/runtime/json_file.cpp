@@ -3,8 +3,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <stb_image_write.h>  // the implementation is compiled once, in rubble::render
-
 #include "rubble/core/file.hpp"
 
 namespace rubble::game {
@@ -17,12 +15,6 @@ Result<void> make_parent(const std::filesystem::path& path) {
     if (ec) return make_error(path.string(), ": cannot make its folder (", ec.message(), ")");
   }
   return success();
-}
-
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-  const auto* bytes = static_cast<const std::uint8_t*>(data);
-  out->insert(out->end(), bytes, bytes + size);
 }
 
 }  // namespace
@@ -40,11 +32,8 @@ Result<void> write_png_file(const std::filesystem::path& path, const render::Ima
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     return make_error(path.string(), ": no image to write (", image.width, "x", image.height, ")");
-  std::vector<std::uint8_t> png;
-  if (stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4) == 0)
-    return make_error(path.string(), ": cannot encode the PNG");
   RUBBLE_TRY_VOID(make_parent(path));
-  return write_file_bytes(path, png);
+  return render::write_png(path, image);  // encoded in memory, written by the checked writer
 }
 
 }  // namespace rubble::game

@@ -29,3 +29,8 @@ rubble_add_test(rubble_perception_tests unit
 rubble_add_test(rubble_play_tests unit
   SOURCES play_test.cpp
   DEPENDS rubble_runtime rubble_options)
+
+# The trial log against files it did not write and values past their column's range (issue 30).
+rubble_add_test(rubble_session_guard_tests unit
+  SOURCES session_guard_test.cpp
+  DEPENDS rubble_perception)

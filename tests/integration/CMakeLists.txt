@@ -35,3 +35,11 @@ rubble_add_test(rubble_view_tests integration
   DEPENDS rubble::render nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_view_tests rubble)
+
+# Hostile output folders and session folders (issue 30): overlapping outputs, folders in use,
+# report sets cleared and marked last, interrupted runs, sessions that cannot be trusted.
+rubble_add_test(rubble_hostile_output_tests integration
+  SOURCES hostile_outputs_test.cpp session_guard_cli_test.cpp
+  DEPENDS rubble::core nlohmann_json::nlohmann_json)
+target_compile_definitions(rubble_hostile_output_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_hostile_output_tests rubble)

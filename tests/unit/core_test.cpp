@@ -147,7 +147,7 @@ TEST(File, TheCheckedWriterReportsEveryFailure) {
   ASSERT_TRUE(write_file_text(dir / "a.txt", "old"));
   ASSERT_TRUE(write_file_text(dir / "a.txt", "new and longer"));
   EXPECT_EQ(read_file_text(dir / "a.txt", 100).value(), "new and longer");
-  EXPECT_FALSE(std::filesystem::exists(dir / "a.txt.partial"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "no temporary left";
   std::filesystem::remove_all(dir);
 }
 
