@@ -212,6 +212,7 @@ std::filesystem::path resolved(const std::filesystem::path& p) {
 }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  if (a.empty() || b.empty()) return false;  // an option not given
   if (resolved(a) == resolved(b)) return true;
   std::error_code ec;
   return std::filesystem::equivalent(a, b, ec) && !ec;  // hard links to one file

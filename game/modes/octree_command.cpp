@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/file.hpp"
 #include "rubble/octree/build.hpp"
 #include "view_octree.hpp"
 #include "volume_files.hpp"
@@ -30,6 +31,8 @@ int run_octree_build(const OctreeBuildOptions& o) {
     std::fprintf(stderr, "rubble octree build: %s\n", message.c_str());
     return 1;
   };
+  if (auto ok = check_outputs_distinct({{"--out", o.out}}, {{"the volume", o.file}, {"--tf", o.tf_file}}); !ok)
+    return fail(ok.error().message);
   auto loaded = load_volume_file(o.file, o.raw.overrides(), o.model);
   if (!loaded) return fail(loaded.error().message);
   const LoadedVolume& volume = loaded.value();

@@ -10,6 +10,7 @@
 #include "json_file.hpp"
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/file.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/gl_context.hpp"
@@ -57,6 +58,8 @@ int run_render(const RenderOptions& o) {
     std::fprintf(stderr, "rubble render: %s\n", message.c_str());
     return 1;
   };
+  if (auto ok = check_outputs_distinct({{"--out", o.out}}, {{"the volume", o.file}, {"--tf", o.tf_file}}); !ok)
+    return fail(ok.error().message);
   const RawOverrides raw = o.raw.overrides();
   auto camera_args = parse_number_list(o.camera, "--camera", kCameraFields);
   if (!camera_args) return fail(camera_args.error().message);

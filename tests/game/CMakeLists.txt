@@ -34,3 +34,8 @@ rubble_add_test(rubble_play_tests unit
 rubble_add_test(rubble_session_guard_tests unit
   SOURCES session_guard_test.cpp
   DEPENDS rubble_perception)
+
+# A replay report as a set: cleared before, marked last, interrupted said (issue 30).
+rubble_add_test(rubble_report_set_tests unit
+  SOURCES report_set_test.cpp
+  DEPENDS rubble_bench rubble_runtime)

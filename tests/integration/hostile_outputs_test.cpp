@@ -136,7 +136,9 @@ TEST(HostileOutputs, AKilledReportRunNeverLooksComplete) {
   plant_earlier_report(dir);
   // Paced: 480 ticks at 60 Hz, 8 s, so the kill lands mid-play.
   const pid_t pid = start("replay assets/replays/demo.jsonl --paced --no-render --quiet --report '" + dir.string() + "'");
-  ASSERT_TRUE(wait_for([&] { return !fs::exists(dir / "summary.json"); })) << "the earlier marker is removed first";
+  // The earlier marker goes first, then the rest of the set; the kill comes once it is all gone.
+  ASSERT_TRUE(wait_for([&] { return !fs::exists(dir / "error_vs_frames.png"); }));
+  EXPECT_FALSE(fs::exists(dir / "summary.json")) << "the marker goes first";
   ::kill(pid, SIGKILL);
   bool signalled = false;
   wait_exit(pid, &signalled);

@@ -38,7 +38,7 @@ struct NamedPath {
 
 // The one check of every mode that writes several files: fails, naming both, when an output is
 // the same file as another output or as an input (the same path, through symbolic links or
-// "..", or a hard link), before anything is written.
+// "..", or a hard link), before anything is written. Empty paths (options not given) are skipped.
 Result<void> check_outputs_distinct(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs = {});
 
 // An exclusive lock on a folder (flock on the folder itself, so it adds no file to it), held
