@@ -37,7 +37,7 @@ std::string session(const std::string& participant, const fs::path& out, const s
          "' --headless --simulate-observer threshold=7,slope=3,lapse=0 " + more;
 }
 
-TEST(SessionGuard, ResumeWithNothingToResumeIsRefused) {
+TEST(PerceiveSessionGuard, ResumeWithNothingToResumeIsRefused) {
   const fs::path dir = scratch("nothing");
   CommandRun r = run_rubble(session("P01", dir / "missing", "--resume"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -69,7 +69,7 @@ TEST(SessionGuard, ResumeWithNothingToResumeIsRefused) {
   fs::remove_all(dir);
 }
 
-TEST(SessionGuard, AForeignTrialsCsvIsRefusedAndNeverTouched) {
+TEST(PerceiveSessionGuard, AForeignTrialsCsvIsRefusedAndNeverTouched) {
   const fs::path dir = scratch("foreign");
   for (const std::string& text : {std::string("my thesis data, one line, no newline"), std::string("a,b\n1,2\n")}) {
     ASSERT_TRUE(write_file_text(dir / "trials.csv", text));
@@ -84,7 +84,7 @@ TEST(SessionGuard, AForeignTrialsCsvIsRefusedAndNeverTouched) {
   fs::remove_all(dir);
 }
 
-TEST(SessionGuard, ATrialIndexPast2To31IsRefusedNotWrapped) {
+TEST(PerceiveSessionGuard, ATrialIndexPast2To31IsRefusedNotWrapped) {
   const fs::path dir = scratch("index");
   CommandRun r = run_rubble(session("P01", dir, "--max-trials 2"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -103,7 +103,7 @@ TEST(SessionGuard, ATrialIndexPast2To31IsRefusedNotWrapped) {
   fs::remove_all(dir);
 }
 
-TEST(SessionGuard, ABrokenSessionJsonIsRefusedBeforeAnyFileIsMade) {
+TEST(PerceiveSessionGuard, ABrokenSessionJsonIsRefusedBeforeAnyFileIsMade) {
   const fs::path dir = scratch("broken");
   for (const std::string& text : {std::string("{\"runs\": [1, 2"), std::string("{\"runs\": [17]}"), std::string("[]")}) {
     ASSERT_TRUE(write_file_text(dir / "session.json", text));
@@ -116,7 +116,7 @@ TEST(SessionGuard, ABrokenSessionJsonIsRefusedBeforeAnyFileIsMade) {
   fs::remove_all(dir);
 }
 
-TEST(SessionGuard, ASecondProcessOnOneSessionFolderIsRefused) {
+TEST(PerceiveSessionGuard, ASecondProcessOnOneSessionFolderIsRefused) {
   const fs::path dir = scratch("lock");
   auto lock = FolderLock::acquire(dir, "a test");  // stands for a session in progress
   ASSERT_TRUE(lock);
@@ -128,7 +128,7 @@ TEST(SessionGuard, ASecondProcessOnOneSessionFolderIsRefused) {
   fs::remove_all(dir);
 }
 
-TEST(SessionGuard, RunsInQuickSuccessionKeepAnEntryAndARunIdEach) {
+TEST(PerceiveSessionGuard, RunsInQuickSuccessionKeepAnEntryAndARunIdEach) {
   const fs::path dir = scratch("runs");
   CommandRun r = run_rubble(session("P01", dir, "--max-trials 1"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
