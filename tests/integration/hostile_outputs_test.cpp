@@ -149,6 +149,27 @@ TEST(HostileOutputs, AKilledReportRunNeverLooksComplete) {
   fs::remove_all(dir);
 }
 
+TEST(HostileOutputs, ASuiteClearsTheEarlierSuitesSetBeforeItRuns) {
+  const fs::path dir = scratch("suite");
+  const fs::path run = dir / "replays" / "demo-timedemo-keep-complete";
+  fs::create_directories(run);
+  plant_earlier_report(run);
+  for (const char* name : {"report.md", "octree.txt", "octree.json", "render.txt", "physics.json"})
+    ASSERT_TRUE(write_file_text(dir / name, std::string("earlier suite's ") + name));
+  ASSERT_TRUE(write_file_text(dir / "my_notes.md", "the user's"));
+  const pid_t pid = start("bench suite --quick --report '" + dir.string() + "'");
+  ASSERT_TRUE(wait_for([&] { return !fs::exists(run / "error_vs_frames.png"); }));
+  ::kill(pid, SIGKILL);
+  wait_exit(pid);
+  for (const char* name : {"report.md", "octree.txt", "octree.json", "render.txt", "physics.json"})
+    EXPECT_FALSE(fs::exists(dir / name)) << name << " of the earlier suite is still there";
+  EXPECT_FALSE(fs::exists(run / "summary.json"));
+  EXPECT_FALSE(fs::exists(run / "error_vs_ms.png"));
+  EXPECT_EQ(text_of(dir / "my_notes.md"), "the user's");
+  EXPECT_EQ(text_of(run / "notes.txt"), "the user's own notes");
+  fs::remove_all(dir);
+}
+
 TEST(HostileOutputs, AnInterruptedRunSaysSoInEveryFileItWrites) {
   const fs::path dir = scratch("interrupted");
   const fs::path report = dir / "report", out = dir / "play";
