@@ -41,3 +41,11 @@ add_dependencies(rubble_view_tests rubble)
 add_test(NAME FitPsychometric.ReachesTheDenseGridsMaximum
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_psychometric_test.py $<TARGET_FILE:rubble> ${PROJECT_SOURCE_DIR})
 set_tests_properties(FitPsychometric.ReachesTheDenseGridsMaximum PROPERTIES LABELS "integration;slow")
+
+# Hostile output folders and session folders (issue 30): overlapping outputs, folders in use,
+# report sets cleared and marked last, interrupted runs, sessions that cannot be trusted.
+rubble_add_test(rubble_hostile_output_tests integration
+  SOURCES hostile_outputs_test.cpp session_guard_cli_test.cpp
+  DEPENDS rubble::core nlohmann_json::nlohmann_json)
+target_compile_definitions(rubble_hostile_output_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_hostile_output_tests rubble)
