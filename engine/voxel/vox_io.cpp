@@ -1,8 +1,10 @@
 #include "rubble/voxel/vox_io.hpp"
 
+#include <charconv>
 #include <cstring>
 
 #include "rubble/core/file.hpp"
+#include "vox_scene_walk.hpp"
 
 namespace rubble::voxel {
 namespace {
@@ -142,12 +144,15 @@ Result<VoxModel> parse_model(glm::ivec3 size, const Chunk& xyzi, std::string_vie
       return make_error(source, ": voxel ", i, " of the XYZI chunk at byte ", xyzi.offset,
                         " uses palette index 0, which .vox reserves for empty");
     const int ox = x, oy = z, oz = size.y - 1 - y;  // .vox z-up to our y-up (header comment)
-    data[(static_cast<std::size_t>(oz) * dims.y + oy) * dims.x + ox] = static_cast<std::uint8_t>(colour);
+    std::uint8_t& cell = data[(static_cast<std::size_t>(oz) * dims.y + oy) * dims.x + ox];
+    if (cell != 0) ++m.duplicate_voxels;  // the last colour wins, as in ogt_vox (header comment)
+    cell = static_cast<std::uint8_t>(colour);
   }
+  m.voxel_count -= m.duplicate_voxels;
   return m;
 }
 
-Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view source) {
+Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view source, const VoxLimits& limits) {
   ByteReader r(c.content, c.offset + 12);
   VoxSceneNode node;
   node.id = r.i32();
@@ -166,13 +171,32 @@ Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view s
       auto frame = r.dict();
       if (f != 0) continue;
       if (auto rot = frame.find("_r"); rot != frame.end()) {
-        const int packed = std::atoi(rot->second.c_str());
-        if (packed >= 0 && packed < 128) node.rotation = static_cast<std::uint8_t>(packed);
+        int packed = -1;
+        const std::string& v = rot->second;
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), packed);
+        const int i0 = packed & 3, i1 = (packed >> 2) & 3;
+        if (ec != std::errc() || end != v.data() + v.size() || packed < 0 || packed > 127 || i0 == 3 || i1 == 3 ||
+            i0 == i1)
+          return make_error(source, ": nTRN node ", node.id, " at byte ", c.offset, " has rotation _r \"", v,
+                            "\", which names no rotation (MagicaVoxel's packed signed permutations)");
+        node.rotation = static_cast<std::uint8_t>(packed);
       }
       if (auto t = frame.find("_t"); t != frame.end()) {
-        int tx = 0, ty = 0, tz = 0;
-        if (std::sscanf(t->second.c_str(), "%d %d %d", &tx, &ty, &tz) == 3)
-          node.translation = {tx, ty, tz};
+        const std::string& v = t->second;
+        const char* p = v.data();
+        const char* const last = v.data() + v.size();
+        bool ok = true;
+        for (int axis = 0; axis < 3 && ok; ++axis) {
+          while (p < last && *p == ' ') ++p;
+          const auto [end, ec] = std::from_chars(p, last, node.translation[axis]);
+          ok = ec == std::errc() && node.translation[axis] >= -limits.max_translation &&
+               node.translation[axis] <= limits.max_translation;
+          p = end;
+        }
+        while (p < last && *p == ' ') ++p;
+        if (!ok || p != last)
+          return make_error(source, ": nTRN node ", node.id, " at byte ", c.offset, " has translation _t \"", v,
+                            "\"; expected three whole numbers within +-", limits.max_translation, " (the import limit)");
       }
     }
   } else if (c.id == "nGRP") {
@@ -279,7 +303,7 @@ Result<VoxFile> parse_vox(std::span<const std::uint8_t> bytes, std::string_view 
       file.palette.colours[0] = Rgba8{};
       file.has_palette = true;
     } else if (c.id == "nTRN" || c.id == "nGRP" || c.id == "nSHP") {
-      if (auto ok = parse_scene_chunk(c, file, source); !ok) return ok.error();
+      if (auto ok = parse_scene_chunk(c, file, source, limits); !ok) return ok.error();
     } else if (c.id == "LAYR") {
       ++file.layer_count;
       ByteReader r(c.content, c.offset + 12);
@@ -302,6 +326,7 @@ Result<VoxFile> parse_vox(std::span<const std::uint8_t> bytes, std::string_view 
         return make_error(source, ": scene shape node ", n.id, " refers to model ", id,
                           " but the file holds ", file.models.size());
   if (!file.has_palette) file.palette = Palette::magicavoxel_default();
+  RUBBLE_TRY_VOID(walk_vox_scene(file, source, limits));
   return file;
 }
 

@@ -1,14 +1,14 @@
-// The MagicaVoxel scene graph (nTRN/nGRP/nSHP, version 200) flattened into placed models, and a
-// placed model turned into a volume of our axes.
+// The MagicaVoxel scene graph (nTRN/nGRP/nSHP, version 200) walked into instances, and an
+// instance turned into a volume of our axes.
 
 #include <algorithm>
 #include <limits>
 #include <unordered_map>
 
 #include <glm/common.hpp>
-#include <glm/vector_relational.hpp>
 
 #include "rubble/voxel/vox_io.hpp"
+#include "vox_scene_walk.hpp"
 
 namespace rubble::voxel {
 namespace {
@@ -16,7 +16,6 @@ namespace {
 using Rows = std::array<glm::ivec3, 3>;
 
 constexpr Rows kIdentity{glm::ivec3(1, 0, 0), glm::ivec3(0, 1, 0), glm::ivec3(0, 0, 1)};
-
 
 glm::ivec3 mul(const Rows& r, glm::ivec3 v) {
   return {r[0].x * v.x + r[0].y * v.y + r[0].z * v.z, r[1].x * v.x + r[1].y * v.y + r[1].z * v.z,
@@ -34,44 +33,92 @@ Rows mul(const Rows& a, const Rows& b) {
   return out;
 }
 
-struct Walker {
+std::uint64_t model_cells(const VoxModel& m) {
+  return static_cast<std::uint64_t>(m.vox_size.x) * static_cast<std::uint64_t>(m.vox_size.y) *
+         static_cast<std::uint64_t>(m.vox_size.z);
+}
+
+// What a node's subtree places, saturated just above the limits so that no sum overflows.
+struct Tally {
+  std::uint64_t instances = 0;
+  std::uint64_t voxels = 0;
+  int height = 0;  // nodes on the longest path down from this node, itself included
+};
+
+struct Graph {
   const VoxFile& file;
+  std::string_view source;
+  const VoxLimits& limits;
   std::unordered_map<int, std::size_t> index;  // node id -> position in file.scene
+  std::vector<int> state;                      // 0 not seen, 1 on the current path, 2 tallied
+  std::vector<Tally> tally;
   std::vector<VoxPlacedModel> out;
-  int visits = 0;
 
   bool layer_hidden(int layer) const {
     return std::find(file.hidden_layers.begin(), file.hidden_layers.end(), layer) != file.hidden_layers.end();
   }
 
-  void visit(int id, const Rows& rot, glm::ivec3 t, const std::string& name, int depth) {
-    // A malformed graph may loop or nest without end: stop where no real scene goes.
-    if (depth > 64 || ++visits > 1 << 20) return;
+  Result<std::size_t> find(int id, int parent) const {
     const auto it = index.find(id);
-    if (it == index.end()) return;
-    const VoxSceneNode& n = file.scene[it->second];
-    const std::string here = n.name.empty() ? name : n.name;
+    if (it == index.end())
+      return make_error(source, ": scene node ", parent, " names child node ", id, ", which the file does not hold");
+    return it->second;
+  }
+
+  Error too_deep() const {
+    return make_error(source, ": the scene graph nests more than ", limits.max_scene_depth,
+                      " nodes deep (the import limit)");
+  }
+
+  // Depth first, each node once (a shared node's tally is reused): linear in the file's size.
+  Result<Tally> count(std::size_t at, int depth) {
+    if (depth > limits.max_scene_depth) return too_deep();
+    if (state[at] == 1)
+      return make_error(source, ": scene node ", file.scene[at].id, " contains itself (the scene graph has a cycle)");
+    if (state[at] == 2) {
+      if (depth - 1 + tally[at].height > limits.max_scene_depth) return too_deep();
+      return tally[at];
+    }
+    state[at] = 1;
+    const VoxSceneNode& n = file.scene[at];
+    Tally t;
+    if (n.kind == VoxSceneNode::Kind::Shape) {
+      if (!n.model_ids.empty()) {
+        const VoxModel& m = file.models[static_cast<std::size_t>(n.model_ids.front())];
+        if (m.voxel_count > 0) t = {1, model_cells(m), 0};
+      }
+    } else {
+      for (int c : n.children) {
+        RUBBLE_TRY(const std::size_t child, find(c, n.id));
+        RUBBLE_TRY(const Tally below, count(child, depth + 1));
+        t.instances = std::min(t.instances + below.instances, limits.max_instances + 1);
+        t.voxels = std::min(t.voxels + below.voxels, limits.max_placed_voxels + 1);
+        t.height = std::max(t.height, below.height);
+      }
+    }
+    t.height += 1;
+    state[at] = 2;
+    tally[at] = t;
+    return t;
+  }
+
+  // The expansion itself, once count() has bounded it.
+  void visit(std::size_t at, const Rows& rot, glm::ivec3 t, const std::string& name, int layer, bool hidden) {
+    const VoxSceneNode& n = file.scene[at];
     switch (n.kind) {
       case VoxSceneNode::Kind::Transform: {
-        if (n.hidden || layer_hidden(n.layer)) return;
-        // Offsets beyond any real scene (MagicaVoxel's world is +-1024) would overflow below:
-        // such a subtree is left out.
-        constexpr int kFar = 1 << 24;
-        const auto far = [](glm::ivec3 v) {  // no abs(): INT_MIN has none
-          return glm::any(glm::greaterThan(v, glm::ivec3(kFar))) || glm::any(glm::lessThan(v, glm::ivec3(-kFar)));
-        };
-        if (far(n.translation) || far(t)) return;
         const Rows r = mul(rot, vox_rotation_rows(n.rotation));
         const glm::ivec3 moved = mul(rot, n.translation) + t;
-        for (int c : n.children) visit(c, r, moved, here, depth + 1);
+        const bool h = hidden || n.hidden || layer_hidden(n.layer);
+        for (int c : n.children) visit(index.at(c), r, moved, n.name, n.layer, h);
         break;
       }
       case VoxSceneNode::Kind::Group:
-        if (n.hidden) return;
-        for (int c : n.children) visit(c, rot, t, here, depth + 1);
+        for (int c : n.children) visit(index.at(c), rot, t, name, layer, hidden || n.hidden);
         break;
       case VoxSceneNode::Kind::Shape:
-        if (!n.model_ids.empty()) out.push_back({n.model_ids.front(), rot, t, here});
+        if (!n.model_ids.empty() && file.models[static_cast<std::size_t>(n.model_ids.front())].voxel_count > 0)
+          out.push_back({n.model_ids.front(), rot, t, name, layer, hidden});
         break;
     }
   }
@@ -90,31 +137,80 @@ std::array<glm::ivec3, 3> vox_rotation_rows(std::uint8_t packed) {
   return r;
 }
 
-std::vector<VoxPlacedModel> VoxFile::placed_models() const {
-  if (scene.empty()) {
-    std::vector<VoxPlacedModel> all;
-    for (std::size_t i = 0; i < models.size(); ++i) all.push_back({static_cast<int>(i), kIdentity, glm::ivec3(0), ""});
-    return all;
+glm::ivec3 vox_world_cell(const VoxPlacedModel& p, glm::ivec3 size, glm::ivec3 v) {
+  // R (v + 1/2 - pivot) = R (v - pivot) + (R 1) / 2, and each row of a signed permutation sums
+  // to +1 or -1: floor(k + 1/2) = k, floor(k - 1/2) = k - 1. Integer arithmetic, exactly.
+  const glm::ivec3 turned = mul(p.rotation, v - size / 2) + p.translation;
+  const glm::ivec3 row_sums = mul(p.rotation, glm::ivec3(1));
+  return turned + glm::ivec3(row_sums.x < 0 ? -1 : 0, row_sums.y < 0 ? -1 : 0, row_sums.z < 0 ? -1 : 0);
+}
+
+Result<void> walk_vox_scene(VoxFile& file, std::string_view source, const VoxLimits& limits) {
+  file.instances.clear();
+  if (file.scene.empty()) {
+    for (std::size_t i = 0; i < file.models.size(); ++i)
+      if (file.models[i].voxel_count > 0) {
+        file.instances.push_back({static_cast<int>(i), kIdentity, glm::ivec3(0), "", -1, false});
+        break;
+      }
+    return success();
   }
-  Walker w{*this, {}, {}, 0};
-  for (std::size_t i = 0; i < scene.size(); ++i) w.index.emplace(scene[i].id, i);
-  w.visit(0, kIdentity, glm::ivec3(0), "", 0);
-  return std::move(w.out);
+  Graph g{file, source, limits, {}, std::vector<int>(file.scene.size(), 0), std::vector<Tally>(file.scene.size()), {}};
+  for (std::size_t i = 0; i < file.scene.size(); ++i)
+    if (!g.index.emplace(file.scene[i].id, i).second)
+      return make_error(source, ": two scene nodes have the id ", file.scene[i].id);
+  const auto root = g.index.find(0);
+  if (root == g.index.end()) return make_error(source, ": the scene graph has no root (node 0)");
+  RUBBLE_TRY(const Tally all, g.count(root->second, 1));
+  if (all.instances > limits.max_instances)
+    return make_error(source, ": the scene graph places more than ", limits.max_instances,
+                      " instances (the import limit; a node shared by several parents is placed once for each)");
+  if (all.voxels > limits.max_placed_voxels)
+    return make_error(source, ": the scene graph's instances hold more than ", limits.max_placed_voxels,
+                      " voxels in all (the import limit; each instance is a volume of its model's size)");
+  g.out.reserve(all.instances);
+  g.visit(root->second, kIdentity, glm::ivec3(0), "", -1, false);
+  file.instances = std::move(g.out);
+  return success();
+}
+
+std::vector<VoxPlacedModel> VoxFile::placed_models() const {
+  std::vector<VoxPlacedModel> shown;
+  for (const VoxPlacedModel& p : instances)
+    if (!p.hidden) shown.push_back(p);
+  return shown;
+}
+
+void VoxFile::placed_cells(const VoxPlacedModel& p, glm::ivec3& cells_min, glm::ivec3& cells_max) const {
+  RUBBLE_ASSERT(p.model >= 0 && static_cast<std::size_t>(p.model) < models.size(), "placed_cells: no such model");
+  const VoxModel& m = models[static_cast<std::size_t>(p.model)];
+  RUBBLE_ASSERT(m.voxel_count > 0, "placed_cells: an empty model has no cells");
+  const glm::ivec3 s = m.vox_size;
+  const glm::ivec3 d = m.indices.dims();
+  cells_min = glm::ivec3(std::numeric_limits<int>::max());
+  cells_max = glm::ivec3(std::numeric_limits<int>::min());
+  for (int z = 0; z < d.z; ++z)
+    for (int y = 0; y < d.y; ++y)
+      for (int x = 0; x < d.x; ++x) {
+        if (m.indices.get(x, y, z) == 0) continue;
+        const glm::ivec3 w = vox_world_cell(p, s, glm::ivec3(x, s.y - 1 - z, y));  // ours -> .vox axes
+        cells_min = glm::min(cells_min, w);
+        cells_max = glm::max(cells_max, w);
+      }
 }
 
 MaterialVolume VoxFile::placed_material(const VoxPlacedModel& p, glm::ivec3& low_corner) const {
   RUBBLE_ASSERT(p.model >= 0 && static_cast<std::size_t>(p.model) < models.size(), "placed_material: no such model");
   const VoxModel& m = models[static_cast<std::size_t>(p.model)];
   const glm::ivec3 s = m.vox_size;
-  const glm::ivec3 pivot = s / 2;  // MagicaVoxel turns and places a model about floor(size / 2)
   // Where each voxel lands, in our axes: .vox (x, y, z) -> ours (x, z, -1 - y) (z-up to y-up).
   const auto land = [&](glm::ivec3 ours_local) {
-    const glm::ivec3 vox(ours_local.x, s.y - 1 - ours_local.z, ours_local.y);
-    const glm::ivec3 w = mul(p.rotation, vox - pivot) + p.translation;
+    const glm::ivec3 w = vox_world_cell(p, s, glm::ivec3(ours_local.x, s.y - 1 - ours_local.z, ours_local.y));
     return glm::ivec3(w.x, w.z, -1 - w.y);
   };
   const glm::ivec3 d = m.indices.dims();
   glm::ivec3 lo(std::numeric_limits<int>::max()), hi(std::numeric_limits<int>::min());
+  // land() is affine on each axis, so the box's corners bound every voxel.
   for (glm::ivec3 corner : {glm::ivec3(0), d - 1, glm::ivec3(d.x - 1, 0, 0), glm::ivec3(0, d.y - 1, 0),
                             glm::ivec3(0, 0, d.z - 1), glm::ivec3(d.x - 1, d.y - 1, 0), glm::ivec3(d.x - 1, 0, d.z - 1),
                             glm::ivec3(0, d.y - 1, d.z - 1)}) {

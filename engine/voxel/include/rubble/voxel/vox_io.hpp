@@ -32,6 +32,14 @@ struct VoxLimits {
   // model's dense voxels plus kVoxModelOverheadBytes a model and kVoxNodeOverheadBytes a scene
   // node, so a small file of very many tiny models (200,000 in 9 MB) is refused up front.
   std::uint64_t max_memory_bytes = 1ull << 28;
+  // The scene graph, counted before it is expanded (a node may be shared by several parents, so
+  // a 2.7 KB graph can name 2^18 instances): instances it places, the dense voxels of the models
+  // they place (each instance becomes its own volume), nodes on the longest path from the root,
+  // and how far one transform may move its contents (MagicaVoxel's world is +-1024 voxels).
+  std::uint64_t max_instances = 1ull << 14;
+  std::uint64_t max_placed_voxels = 1ull << 28;
+  int max_scene_depth = 64;
+  int max_translation = 1 << 20;
 };
 inline constexpr std::uint64_t kVoxModelOverheadBytes = 2048;  // measured: 491 MB for 200,000 1x1x1 models in `rubble info`
 inline constexpr std::uint64_t kVoxNodeOverheadBytes = 512;
@@ -39,7 +47,11 @@ inline constexpr std::uint64_t kVoxNodeOverheadBytes = 512;
 struct VoxModel {
   Volume8 indices;              // our axes (see above)
   glm::ivec3 vox_size{0};       // the SIZE chunk, in .vox axes
-  std::uint64_t voxel_count = 0;  // XYZI entries
+  // Distinct cells the XYZI chunk fills. An XYZI entry for a cell an earlier entry filled
+  // replaces it (the last colour wins, as in ogt_vox and vengi) and is counted in
+  // duplicate_voxels, not here.
+  std::uint64_t voxel_count = 0;
+  std::uint64_t duplicate_voxels = 0;
 };
 
 // One node of the version-200 scene graph.
@@ -62,14 +74,25 @@ struct VoxSceneNode {
 // a byte that names no rotation.
 std::array<glm::ivec3, 3> vox_rotation_rows(std::uint8_t packed);
 
-// A model of the scene graph where it stands: the model, the rotation and translation (of the
-// model's centre, .vox axes) accumulated from the root, and the name of its nearest named node.
+// One instance of the scene graph (a shape node reached from the root, as ogt_vox lists them):
+// the model (its index in the file) of the shape's first frame, the rotation and translation
+// accumulated from the root (.vox axes; MagicaVoxel's nTRN order: a child's transform first,
+// then its parents'), the name of its own transform node ("_name", may be empty), its layer,
+// and whether it is hidden: its node, its layer, or a group or transform above it.
 struct VoxPlacedModel {
   int model = 0;
   std::array<glm::ivec3, 3> rotation{glm::ivec3(1, 0, 0), glm::ivec3(0, 1, 0), glm::ivec3(0, 0, 1)};
   glm::ivec3 translation{0};
   std::string name;
+  int layer = -1;
+  bool hidden = false;
 };
+
+// Where voxel `v` (.vox axes, 0..size-1) of a model of `size` lands in MagicaVoxel's world
+// (.vox axes, z up, integer cells), as MagicaVoxel, ogt_vox and vengi place it: the voxel's cell
+// [v - pivot, v - pivot + 1] turned and moved, pivot = floor(size / 2), i.e. the cell
+// floor(R (v + 1/2 - pivot) + t).
+glm::ivec3 vox_world_cell(const VoxPlacedModel& p, glm::ivec3 size, glm::ivec3 v);
 
 struct VoxFile {
   int version = 0;
@@ -81,12 +104,19 @@ struct VoxFile {
   std::vector<VoxSceneNode> scene;
   int layer_count = 0;
   std::vector<int> hidden_layers;  // ids of LAYR chunks whose "_hidden" is 1
+  // Every instance, in the scene graph's walk order (depth first from node 0, children in file
+  // order), hidden ones included; instances of empty models (0 voxels) are dropped, as ogt_vox
+  // drops them. Without a scene graph: one instance of the first model that holds voxels (a PACK
+  // animation's frame 0), never its frames stacked.
+  std::vector<VoxPlacedModel> instances;
 
   // Model i as a material volume with the file's palette.
   MaterialVolume material(std::size_t i, std::string_view name) const;
-  // Every model the scene graph shows, walked from the root (node 0), leaving out hidden nodes
-  // and hidden layers; without a scene graph, every model at the origin.
+  // The instances that are not hidden, in walk order: what the scene shows.
   std::vector<VoxPlacedModel> placed_models() const;
+  // The world cells (vox_world_cell) the voxels of instance `p` occupy: their low and high
+  // corners, inclusive. The model must hold voxels.
+  void placed_cells(const VoxPlacedModel& p, glm::ivec3& cells_min, glm::ivec3& cells_max) const;
   // Model `p.model` turned and moved as placed, in our axes: the volume, and the voxel (our
   // axes, may be negative) where its low corner lands.
   MaterialVolume placed_material(const VoxPlacedModel& p, glm::ivec3& low_corner) const;
