@@ -34,7 +34,10 @@ std::string percent(std::uint64_t part, std::uint64_t whole) {
   return out.str();
 }
 
-Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json) {
+json cell_json(glm::ivec3 c) { return json::array({c.x, c.y, c.z}); }
+
+// A .vox file as JSON and as text, its instances as the import places them.
+Result<Description> describe_vox(const std::filesystem::path& path) {
   RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
   json j;
   j["file"] = path.string();
@@ -53,7 +56,8 @@ Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json
   for (const auto& [id, n] : file.chunk_counts) text << " " << id << " x" << n;
   text << "\npalette:    " << (file.has_palette ? "own (RGBA chunk)" : "MagicaVoxel default (no RGBA chunk)")
        << "\nmodels:     " << file.models.size();
-  if (file.pack_models > 0) text << " (PACK: animation frames)";
+  if (file.pack_models > 0)
+    text << " (PACK: animation frames)" << (file.scene.empty() ? ", played as frame 0 (`view --animate` plays them all)" : "");
   text << "\n";
   for (std::size_t i = 0; i < file.models.size(); ++i) {
     const voxel::VoxModel& m = file.models[i];
@@ -61,13 +65,17 @@ Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json
     models.push_back({{"size", {m.vox_size.x, m.vox_size.y, m.vox_size.z}},
                       {"dims", {m.indices.dims().x, m.indices.dims().y, m.indices.dims().z}},
                       {"voxels", m.voxel_count},
+                      {"duplicate_voxels", m.duplicate_voxels},
                       {"nonempty", s.nonzero},
                       {"distinct_colour_indices", s.distinct_nonzero},
                       {"index_range", {s.nonzero ? s.min : 0, s.max}}});
     text << "  model " << i << ":  " << voxel::dims_string(m.vox_size) << " (.vox x,y,z) = "
          << voxel::dims_string(m.indices.dims()) << " (ours, y up), 8-bit palette indices, "
          << m.voxel_count << " voxels (" << percent(s.nonzero, s.voxels) << " of the box), "
-         << s.distinct_nonzero << " palette indices in use\n";
+         << s.distinct_nonzero << " palette indices in use";
+    if (m.duplicate_voxels > 0) text << ", " << m.duplicate_voxels << " XYZI entries repeat a filled cell (last colour kept)";
+    if (m.voxel_count == 0) text << " (empty: dropped)";
+    text << "\n";
   }
   j["models"] = models;
 
@@ -102,18 +110,37 @@ Result<std::string> describe_vox(const std::filesystem::path& path, bool as_json
     text << "scene:      " << transforms << " transforms, " << groups << " groups, " << shapes
          << " shapes, " << file.layer_count << " layers (models kept separate)\n";
   }
-  if (as_json) return json_text(j);
-  return text.str();
+  // The instances in the scene walk's order, in MagicaVoxel's own cells (z up).
+  json instances = json::array();
+  std::size_t hidden = 0;
+  constexpr std::size_t kListed = 24;  // in the text; --json lists every one
+  for (std::size_t i = 0; i < file.instances.size(); ++i) {
+    const voxel::VoxPlacedModel& p = file.instances[i];
+    glm::ivec3 lo, hi;
+    file.placed_cells(p, lo, hi);
+    const std::uint64_t voxels = file.models[static_cast<std::size_t>(p.model)].voxel_count;
+    instances.push_back({{"name", p.name}, {"model", p.model}, {"hidden", p.hidden}, {"voxels", voxels},
+                         {"cells_min", cell_json(lo)}, {"cells_max", cell_json(hi)}});
+    hidden += p.hidden ? 1 : 0;
+    if (i < kListed)
+      text << "  instance " << i << ": model " << p.model << (p.name.empty() ? "" : " \"" + p.name + "\"")
+           << (p.hidden ? " (hidden)" : "") << ", " << voxels << " voxels in cells (" << lo.x << "," << lo.y << ","
+           << lo.z << ")..(" << hi.x << "," << hi.y << "," << hi.z << ")\n";
+  }
+  if (file.instances.size() > kListed) text << "  ... " << file.instances.size() - kListed << " more (--json lists all)\n";
+  text << "instances:  " << file.instances.size() << " (" << hidden
+       << " hidden), cells in MagicaVoxel's axes (z up), before Rubble's axis change and centring\n";
+  j["instances"] = instances;
+  return Description{std::move(j), text.str()};
 }
 
-Result<std::string> describe_raw(const std::filesystem::path& path, const RawOverrides& raw, bool as_json) {
+Result<Description> describe_raw(const std::filesystem::path& path, const RawOverrides& raw) {
   RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
   RUBBLE_TRY(const voxel::ScalarVolume volume, voxel::load_raw(path, format));
   const voxel::VolumeStats s = voxel::compute_stats(volume);
   const glm::ivec3 d = voxel::dims_of(volume);
   const bool gz = format.compression == voxel::Compression::Gzip || has_extension(path, ".gz");
-  if (as_json) {
-    json j{{"file", path.string()},
+  json j{{"file", path.string()},
            {"format", "raw"},
            {"bits", format.bits},
            {"endian", format.endian == voxel::Endian::Little ? "little" : "big"},
@@ -124,8 +151,6 @@ Result<std::string> describe_raw(const std::filesystem::path& path, const RawOve
            {"nonzero", s.nonzero},
            {"value_range", {s.min, s.max}},
            {"distinct_nonzero_values", s.distinct_nonzero}};
-    return json_text(j);
-  }
   std::ostringstream text;
   text << "file:       " << path.string() << "\n"
        << "format:     raw, " << format.bits << "-bit unsigned"
@@ -135,27 +160,34 @@ Result<std::string> describe_raw(const std::filesystem::path& path, const RawOve
        << format.spacing.y << " x " << format.spacing.z << "\n"
        << "voxels:     " << s.voxels << ", non-zero " << s.nonzero << " (" << percent(s.nonzero, s.voxels) << ")\n"
        << "values:     " << s.min << ".." << s.max << ", " << s.distinct_nonzero << " distinct non-zero\n";
-  return text.str();
+  return Description{std::move(j), text.str()};
 }
 
 }  // namespace
 
-Result<std::string> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw, bool json) {
-  if (is_vox_path(path)) return describe_vox(path, json);
-  return describe_raw(path, raw, json);
+Result<Description> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw) {
+  if (is_vox_path(path)) return describe_vox(path);
+  return describe_raw(path, raw);
 }
 
-int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json) {
+int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json_out) {
   int failures = 0;
+  json all = json::array();  // --json on several files: one array, in the order given
   for (const std::string& f : files) {
-    auto text = describe_volume_file(f, raw, json);
-    if (!text) {
-      std::fprintf(stderr, "rubble info: %s\n", text.error().message.c_str());
+    auto d = describe_volume_file(f, raw);
+    if (!d) {
+      std::fprintf(stderr, "rubble info: %s\n", d.error().message.c_str());
       ++failures;
       continue;
     }
-    std::cout << text.value() << (files.size() > 1 && !json ? "\n" : "");
+    if (!json_out)
+      std::cout << d.value().text << (files.size() > 1 ? "\n" : "");
+    else if (files.size() == 1)
+      std::cout << json_text(d.value().data);
+    else
+      all.push_back(std::move(d).value().data);
   }
+  if (json_out && files.size() > 1) std::cout << json_text(all);
   return failures == 0 ? 0 : 1;
 }
 

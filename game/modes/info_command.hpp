@@ -2,6 +2,7 @@
 // `rubble info FILE`: what a volume file holds, so a user can check an asset before using it.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,12 +12,17 @@
 
 namespace rubble::game {
 
-// Picks the format from the extension (.vox, else .raw) and describes the file as text, or
-// as JSON when `json` is set.
-Result<std::string> describe_volume_file(const std::filesystem::path& path,
-                                         const RawOverrides& raw, bool json);
+// What `info` says about one file: as JSON and as text.
+struct Description {
+  nlohmann::json data;
+  std::string text;
+};
 
-// Describes each file to stdout (errors to stderr); 0 if all could be read, else 1.
+// Picks the format from the extension (.vox, else .raw) and describes the file.
+Result<Description> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw);
+
+// Describes each file to stdout (errors to stderr); 0 if all could be read, else 1. With `json`,
+// one object for one file, one array of them for several.
 int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json);
 
 

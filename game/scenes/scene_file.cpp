@@ -411,6 +411,9 @@ Result<Scene> load_vox_scene(const std::filesystem::path& path, float voxel_size
   like.voxel_size = voxel_size;
   s.objects = vox_scene_objects(vox, s.name, "auto", like);
   if (s.objects.empty()) return make_error(path.string(), ": the scene graph shows no model (all hidden?)");
+  if (const int cap = SceneLimits{}.max_objects; s.objects.size() > static_cast<std::size_t>(cap))
+    return make_error(path.string(), ": the scene graph shows ", s.objects.size(), " instances, more than the ", cap,
+                      " objects a scene may hold");
   // On the ground, centred on the origin in x and z, the camera on the middle of it all.
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
   for (const SceneObject& o : s.objects) {

@@ -2,6 +2,7 @@
 # frame loop, object octrees, cost report), driven through the libraries the program runs.
 rubble_add_test(rubble_game_tests integration
   SOURCES runtime_test.cpp scenes_test.cpp
+          vox_scene_import_test.cpp  # .vox files played as scenes (issue 30)
   DEPENDS rubble_runtime)
 
 # The replay report's statistics and files, from hand-built runs (no scene, no GPU).

@@ -1,5 +1,6 @@
 rubble_add_test(rubble_cli_tests integration
   SOURCES cli_test.cpp replay_test.cpp hostile_input_test.cpp
+          vox_info_test.cpp  # info --json on .vox scenes, hostile scene graphs
   DEPENDS rubble::core nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_cli_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_cli_tests rubble)
