@@ -64,6 +64,13 @@ class ByteReader {
   bool failed_ = false;
 };
 
+// An attribute's value as an error message shows it: at most 32 characters, printable ASCII.
+std::string shown_value(const std::string& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size() && i < 32; ++i) s += (v[i] >= 32 && v[i] < 127) ? v[i] : '?';
+  return v.size() > 32 ? s + "..." : s;
+}
+
 struct Chunk {
   std::string id;
   std::size_t offset = 0;  // of the chunk header in the file
@@ -177,7 +184,7 @@ Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view s
         const int i0 = packed & 3, i1 = (packed >> 2) & 3;
         if (ec != std::errc() || end != v.data() + v.size() || packed < 0 || packed > 127 || i0 == 3 || i1 == 3 ||
             i0 == i1)
-          return make_error(source, ": nTRN node ", node.id, " at byte ", c.offset, " has rotation _r \"", v,
+          return make_error(source, ": nTRN node ", node.id, " at byte ", c.offset, " has rotation _r \"", shown_value(v),
                             "\", which names no rotation (MagicaVoxel's packed signed permutations)");
         node.rotation = static_cast<std::uint8_t>(packed);
       }
@@ -195,7 +202,7 @@ Result<void> parse_scene_chunk(const Chunk& c, VoxFile& file, std::string_view s
         }
         while (p < last && *p == ' ') ++p;
         if (!ok || p != last)
-          return make_error(source, ": nTRN node ", node.id, " at byte ", c.offset, " has translation _t \"", v,
+          return make_error(source, ": nTRN node ", node.id, " at byte ", c.offset, " has translation _t \"", shown_value(v),
                             "\"; expected three whole numbers within +-", limits.max_translation, " (the import limit)");
       }
     }

@@ -428,6 +428,10 @@ TEST(VoxSceneLimits, CyclesDepthMissingAndRepeatedNodesAreRefused) {
             std::string::npos);
   EXPECT_NE(error_of(base().chunk("nTRN", trn(0, 1, 0, "1 2")).chunk("nSHP", shp(1, 0)).build(200)).find("translation _t"),
             std::string::npos);
+  // A hostile value is shown cut short, never echoed whole.
+  const std::string long_t = error_of(base().chunk("nTRN", trn(0, 1, 0, std::string(100000, '7'))).chunk("nSHP", shp(1, 0)).build(200));
+  EXPECT_NE(long_t.find("_t \"" + std::string(32, '7') + "...\""), std::string::npos) << long_t.substr(0, 200);
+  EXPECT_LT(long_t.size(), 300u);
 }
 
 TEST(VoxScene, DuplicateVoxelsInAnXyziChunkAreCountedOnceTheLastColourKept) {
