@@ -287,7 +287,7 @@ Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, co
     auto vox = voxel::load_vox(file);
     if (!vox) return at_path(r, Reader::child(spath, "vox_scene"), vox.error());
     std::vector<SceneObject> objects = vox_scene_objects(vox.value(), name, kind, obj);
-    if (objects.empty()) return r.fail(Reader::child(spath, "vox_scene"), "the scene graph shows no model (all hidden?)");
+    if (objects.empty()) return r.fail(Reader::child(spath, "vox_scene"), "the scene graph shows no model (every instance hidden or of an empty model)");
     return objects;
   }
   RUBBLE_TRY(obj.volume, load_source(r, *source, spath, paths, name, limits));
@@ -410,7 +410,7 @@ Result<Scene> load_vox_scene(const std::filesystem::path& path, float voxel_size
   SceneObject like;
   like.voxel_size = voxel_size;
   s.objects = vox_scene_objects(vox, s.name, "auto", like);
-  if (s.objects.empty()) return make_error(path.string(), ": the scene graph shows no model (all hidden?)");
+  if (s.objects.empty()) return make_error(path.string(), ": the scene graph shows no model (every instance hidden or of an empty model)");
   if (const int cap = SceneLimits{}.max_objects; s.objects.size() > static_cast<std::size_t>(cap))
     return make_error(path.string(), ": the scene graph shows ", s.objects.size(), " instances, more than the ", cap,
                       " objects a scene may hold");

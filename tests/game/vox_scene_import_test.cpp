@@ -59,6 +59,20 @@ TEST(VoxSceneImport, AnEmptyModelSetsNoBoundsOrCentring) {
   EXPECT_NEAR(o.position.x + 0.5 * o.voxel_size, 0.0, 1e-9);
   EXPECT_NEAR(o.position.z + 0.5 * o.voxel_size, 0.0, 1e-9);
   EXPECT_NEAR(o.position.y, 0.0, 1e-9);
+  // A graph that shows only the empty model shows nothing, and says so.
+  const auto nothing = VoxBuilder()
+                           .size(1, 1, 1).xyzi({{0, 0, 0, 1}})
+                           .size(64, 64, 64).xyzi({})
+                           .chunk("nTRN", trn(0, 1, "0 0 0"))
+                           .chunk("nGRP", VoxBuilder::ints({1, 0, 1, 4}))
+                           .chunk("nTRN", trn(4, 5, "500 500 500"))
+                           .chunk("nSHP", VoxBuilder::ints({5, 0, 1, 1, 0}))
+                           .build(200);
+  ASSERT_TRUE(write_file_bytes(dir / "n.vox", nothing).ok());
+  auto none = make_scene((dir / "n.vox").string(), test::testdata_dir());
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().message.find("shows no model (every instance hidden or of an empty model)"), std::string::npos)
+      << none.error().message;
   std::filesystem::remove_all(dir);
 }
 
