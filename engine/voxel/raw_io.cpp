@@ -86,13 +86,6 @@ Result<RawFormat> parse_sidecar_json(const json& root, std::string_view source) 
   return f;
 }
 
-bool starts_with_gzip_magic(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[2] = {0, 0};
-  in.read(reinterpret_cast<char*>(magic), 2);
-  return in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
-}
-
 // Reads exactly `expected` bytes of decompressed data; one byte more is an oversized file.
 // Reading in chunks into a buffer of the expected size never lets a gzip bomb allocate more.
 Result<void> read_gzip_exact(const std::filesystem::path& path, std::span<std::uint8_t> out) {
@@ -112,11 +105,20 @@ Result<void> read_gzip_exact(const std::filesystem::path& path, std::span<std::u
     if (n == 0) break;
     got += static_cast<std::size_t>(n);
   }
+  // One byte more must find the end: past the deflate data zlib reads the 8-byte trailer and
+  // checks the CRC-32 and length there (a bad one is an error; a missing one is Z_BUF_ERROR,
+  // which gzread reports as a plain end of file, so it is looked for by name).
   std::uint8_t extra = 0;
   const int more = got == out.size() ? gzread(gz, &extra, 1) : 0;
   int errnum = 0;
   const std::string msg = gzerror(gz, &errnum);
   gzclose(gz);
+  if (got == out.size() && more <= 0 && errnum != Z_OK && errnum != Z_STREAM_END) {
+    if (errnum == Z_BUF_ERROR)
+      return make_error(path.string(), ": gzip data ends early: the stream stops before its 8-byte trailer "
+                        "(CRC-32 and length), so the file is truncated and its data cannot be checked");
+    return make_error(path.string(), ": gzip data is corrupt (", msg, ")");
+  }
   if (got < out.size()) {
     if (errnum != Z_OK && errnum != Z_STREAM_END && !msg.empty())
       return make_error(path.string(), ": gzip data ends early (", msg, "): ", got,
@@ -151,6 +153,13 @@ bool host_is(Endian e) {
 }
 
 }  // namespace
+
+bool has_gzip_magic(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(magic), 2);
+  return in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+}
 
 Result<RawFormat> parse_raw_sidecar(std::string_view json_text, std::string_view source) {
   RUBBLE_TRY(const json root, parse_json_text(json_text, source));
@@ -241,8 +250,14 @@ Result<ScalarVolume> load_raw(const std::filesystem::path& path, const RawFormat
   if (!std::filesystem::is_regular_file(path, ec))
     return make_error(path.string(), std::filesystem::exists(path, ec) ? ": not a regular file"
                                                                        : ": no such file");
-  const bool gzip = format.compression == Compression::Gzip ||
-                    (format.compression == Compression::Auto && starts_with_gzip_magic(path));
+  // A format that names the compression must be right about it: zlib would read a plain file
+  // as gzip "transparently", and a gzip file read as plain data is noise.
+  const bool magic = has_gzip_magic(path);
+  if (format.compression == Compression::Gzip && !magic)
+    return make_error(path.string(), ": its format (sidecar ", raw_sidecar_path(path).filename().string(),
+                      ") says \"compression\": \"gzip\", but the file is not gzip data (it does not start with "
+                      "1f 8b); nothing was read");
+  const bool gzip = format.compression == Compression::Gzip || (format.compression == Compression::Auto && magic);
 
   // The file's size against what the dimensions need, before any buffer is made: a plain file
   // must match exactly; a gzip file cannot expand more than zlib's ~1032:1, so one too small to
@@ -251,6 +266,10 @@ Result<ScalarVolume> load_raw(const std::filesystem::path& path, const RawFormat
                                static_cast<std::uint64_t>(format.dims.z) * bytes_per_voxel;
   const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
   if (ec) return make_error(path.string(), ": cannot read its size (", ec.message(), ")");
+  if (format.compression == Compression::None && magic && file_bytes != needed)
+    return make_error(path.string(), ": its format (sidecar ", raw_sidecar_path(path).filename().string(),
+                      ") says \"compression\": \"none\", but the file is gzip data (it starts with 1f 8b, and its ",
+                      file_bytes, " bytes are not the ", needed, " of plain data); nothing was read");
   if (!gzip && file_bytes != needed)
     return make_error(path.string(), file_bytes < needed ? ": file is truncated: " : ": file is oversized: ", file_bytes,
                       " bytes, ", needed, " expected for ", dims_string(format.dims), " at ", format.bits,

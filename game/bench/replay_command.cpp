@@ -152,7 +152,7 @@ int run_record(const RecordOptions& o) {
   auto scene = o.from.empty() ? make_scene(o.scene, data) : load_replay_scene(o.from, data);
   if (!scene) return fail("record", scene.error().message);
   ReplayHeader h;
-  h.scene = o.from.empty() ? o.scene : scene.value().replay.scene;
+  h.scene = o.from.empty() ? o.scene : replay_scene_as_opened(scene.value().replay.scene, o.from);
   h.seed = scene.value().replay.seed;
   h.tick_hz = 60.0;
   h.build = "rubble 0.1.0 (" __DATE__ ")";

@@ -82,8 +82,10 @@ Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& o) {
   return play;
 }
 
-Result<Scene> write_recording(const ReplayHeader& header, const Scene& played, const std::filesystem::path& data_dir,
+Result<Scene> write_recording(const ReplayHeader& named, const Scene& played, const std::filesystem::path& data_dir,
                               const ReplayPlayOptions& how, const std::filesystem::path& out) {
+  ReplayHeader header = named;
+  header.scene = replay_scene_as_written(named.scene, out);
   RUBBLE_TRY_VOID(write_file_text(out, replay_text(header, played)));
   RUBBLE_TRY(Scene again, load_replay_scene(out, data_dir));
   ReplayPlayOptions p = how;

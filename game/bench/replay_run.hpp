@@ -65,7 +65,9 @@ Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& options);
 // Writes a session's events (`played`, as Game::played() holds them) as a replay of `header`'s
 // scene to `out`, with the checks a replay of it sees: the written file is played back headless
 // exactly as `rubble replay` will (`how`: budget, strategy, threads), and its hashes are written
-// as check lines. Returns the events and checks written.
+// as check lines. `header.scene` is the scene as this process opens it; the file holds it as
+// replay_scene_as_written gives it (a scene file relative to `out`'s folder). Returns the events
+// and checks written.
 Result<Scene> write_recording(const ReplayHeader& header, const Scene& played, const std::filesystem::path& data_dir,
                               const ReplayPlayOptions& how, const std::filesystem::path& out);
 

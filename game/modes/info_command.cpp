@@ -22,12 +22,6 @@ namespace {
 
 using nlohmann::json;
 
-bool has_extension(const std::filesystem::path& p, std::string_view ext) {
-  std::string name = p.filename().string();
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
-  return name.size() >= ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0;
-}
-
 std::string percent(std::uint64_t part, std::uint64_t whole) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(2) << (whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0) << " %";
@@ -111,7 +105,8 @@ Result<std::string> describe_raw(const std::filesystem::path& path, const RawOve
   RUBBLE_TRY(const voxel::ScalarVolume volume, voxel::load_raw(path, format));
   const voxel::VolumeStats s = voxel::compute_stats(volume);
   const glm::ivec3 d = voxel::dims_of(volume);
-  const bool gz = format.compression == voxel::Compression::Gzip || has_extension(path, ".gz");
+  // As load_raw read it (it refused a format wrong about the compression), not by the name.
+  const bool gz = format.compression != voxel::Compression::None && voxel::has_gzip_magic(path);
   if (as_json) {
     json j{{"file", path.string()},
            {"format", "raw"},
@@ -170,7 +165,12 @@ void register_info_command(CLI::App& app) {
   info->add_option("files", opt->files, "Volume files")->required()->check(CLI::ExistingFile);
   add_raw_options(info, opt->raw);
   info->add_flag("--json", opt->json, "Print JSON instead of text");
-  info->callback([opt] {
+  info->callback([opt, info] {
+    if (auto ok = check_options_apply(*info, opt->files); !ok) {
+      std::fprintf(stderr, "rubble info: %s\n", ok.error().message.c_str());
+      exit_code() = 1;
+      return;
+    }
     exit_code() = run_info(opt->files, opt->raw.overrides(), opt->json);
   });
 }

@@ -69,7 +69,14 @@ void register_octree_command(CLI::App& app) {
   cmd->add_option("--threshold", opt->threshold, "alpha threshold, 0..1")->check(finite_in(0.0, 1.0))->capture_default_str();
   add_rule_option(cmd, opt->rule);
   cmd->add_option("--out", opt->out, "octree file to write (.rbo)")->required();
-  cmd->callback([opt] { exit_code() = run_octree_build(*opt); });
+  cmd->callback([opt, cmd] {
+    if (auto ok = check_options_apply(*cmd, {opt->file}); !ok) {
+      std::fprintf(stderr, "rubble octree build: %s\n", ok.error().message.c_str());
+      exit_code() = 1;
+      return;
+    }
+    exit_code() = run_octree_build(*opt);
+  });
 }
 
 }  // namespace rubble::game

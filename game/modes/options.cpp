@@ -158,6 +158,33 @@ void add_raw_options(CLI::App* cmd, RawOptions& raw) {
   cmd->add_option("--endian", raw.endian, ".raw: byte order of 16-bit data")->check(CLI::IsMember({"little", "big"}));
 }
 
+Result<void> check_options_apply(const CLI::App& cmd, const std::vector<std::string>& files) {
+  static constexpr const char* kScalarOnly[] = {"--dims", "--spacing", "--bits", "--endian", "--iso", "--tf"};
+  static constexpr const char* kVoxOnly[] = {"--model"};
+  const auto given = [&](const char* name) {
+    const CLI::Option* o = cmd.get_option_no_throw(name);
+    return o != nullptr && o->count() > 0;
+  };
+  const auto first = [&](bool vox) -> const std::string* {
+    for (const std::string& f : files)
+      if (is_vox_path(f) == vox) return &f;
+    return nullptr;
+  };
+  const std::string* a_vox = first(true);
+  const std::string* a_raw = first(false);
+  if (a_raw == nullptr && a_vox != nullptr)
+    for (const char* name : kScalarOnly)
+      if (given(name))
+        return make_error(name, " applies to .raw volumes (scalar data); ", *a_vox,
+                          " is a MagicaVoxel file (.vox: palette-indexed models)");
+  if (a_vox == nullptr && a_raw != nullptr)
+    for (const char* name : kVoxOnly)
+      if (given(name))
+        return make_error(name, " applies to MagicaVoxel files (.vox); ", *a_raw,
+                          " is read as a .raw volume (a name not ending in .vox)");
+  return success();
+}
+
 RawOverrides RawOptions::overrides() const {
   RawOverrides raw;
   if (dims.size() == 3) raw.dims = glm::ivec3(dims[0], dims[1], dims[2]);

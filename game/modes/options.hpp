@@ -103,4 +103,11 @@ struct RawOptions {
 };
 void add_raw_options(CLI::App* cmd, RawOptions& raw);
 
+// Options that apply to one kind of volume file are refused, never ignored, for the files of
+// the other kind (is_vox_path decides which): the .raw options above, --iso and --tf act on
+// scalar data; --model picks a .vox model. With several files an option is refused only when
+// no file of its kind is given. Looks at the options of `cmd` given on the command line:
+// `--iso applies to .raw volumes (scalar data); teapot.vox is a MagicaVoxel file`.
+Result<void> check_options_apply(const CLI::App& cmd, const std::vector<std::string>& files);
+
 }  // namespace rubble::game

@@ -70,12 +70,6 @@ bool pseudonymous(const std::string& id) {
   return true;
 }
 
-std::filesystem::path experiment_path(const std::string& name) {
-  const std::filesystem::path p(name);
-  if (std::filesystem::is_regular_file(p)) return p;
-  return default_assets_dir() / "experiments" / (name + ".json");
-}
-
 std::string observer_label(const std::optional<ObserverParams>& o) {
   if (!o) return "person";
   char buf[128];
@@ -124,7 +118,9 @@ int run_perceive(const PerceiveOptions& o) {
   if (!o.headless && !display_available())
     return fail("no display to open the session's window on (set DISPLAY, use xvfb-run, or run a simulated observer "
                 "with --headless)");
-  auto experiment = load_experiment(experiment_path(o.experiment));
+  auto experiment_file = find_experiment(o.experiment);
+  if (!experiment_file) return fail(experiment_file.error().message);
+  auto experiment = load_experiment(experiment_file.value());
   if (!experiment) return fail(experiment.error().message);
   const Experiment& e = experiment.value();
   // --seed was checked by its validator.
@@ -323,8 +319,12 @@ int run_perceive(const PerceiveOptions& o) {
     ++shown_this_run;
     if (!excluded.empty()) std::printf("perceive: trial %d excluded (%s); it is shown again\n", t.trial_index, excluded.c_str());
     if (plan.consecutive_exclusions() >= e.max_consecutive_exclusions)
-      return finish("stopped: " + std::to_string(plan.consecutive_exclusions()) +
-                        " trials in a row went over the frame budget; this display cannot show the stimulus in time",
+      // Named by what excluded them: a frame over budget is this display; a delay not shown is
+      // the stimulus (the game did not refine as asked).
+      return finish("stopped: " + std::to_string(plan.consecutive_exclusions()) + " trials in a row were excluded (" +
+                        excluded + "); " +
+                        (excluded.starts_with("over budget") ? "this display cannot show the stimulus in time"
+                                                             : "the stimulus does not show the delays asked for"),
                     1);
     if (t.trial_index % 20 == 19)
       std::printf("perceive: %d trials, block %d of %zu (%s)\n", t.trial_index + 1, t.block + 1,

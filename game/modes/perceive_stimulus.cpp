@@ -15,19 +15,14 @@ Result<StimulusPlayer> StimulusPlayer::create(const perception::Experiment& e, c
   const std::filesystem::path beside = e.source.parent_path() / named;
   if (!named.is_absolute() && !e.source.empty() && std::filesystem::is_regular_file(beside)) named = beside;
   RUBBLE_TRY(Scene scene, make_scene(named.string(), data_dir));
-  std::string names;
-  bool found = false;
-  for (const SceneObject& o : scene.objects) {
-    names += (names.empty() ? "" : ", ") + o.volume.name;
-    found = found || o.volume.name == e.event.object;
-  }
-  if (!found)
-    return make_error(e.source.string(), ": event.clip.object: '", e.event.object, "' is not an object of scene '",
-                      scene.name, "' (its objects: ", names, ")");
   scene.shots.clear();
   scene.blasts.clear();
   scene.carves.clear();
   scene.camera_moves.clear();
+  // The game applies a clip to static objects only: one of a prop would never be shown, and
+  // every trial would be excluded (its delay never appears) until the session stopped.
+  if (const std::string problem = scene.clip_problem(e.event.object, scene.needs_physics()); !problem.empty())
+    return make_error(e.source.string(), ": event.clip.object: ", problem);
   scene.clips = {ScriptedClip{e.lead_frames / kTickHz, e.event.object, e.event.axis, e.event.percent}};
   scene.duration_s = e.interval_frames() / kTickHz;
   StimulusPlayer p;

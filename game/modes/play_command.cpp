@@ -152,7 +152,7 @@ int run_play(const PlayOptions& o) {
                 "SDL_VIDEODRIVER=offscreen); leave --window out for a headless run");
   const std::filesystem::path data = data_dir_from(o.data_dir);
   auto scene = make_scene(o.scene, data);
-  if (!scene) return fail(scene.error().message + " (test data looked for in " + data.string() + "; set --data or $RUBBLE_DATA)");
+  if (!scene) return fail(scene.error().message);
 
   bool window = !o.no_render && !o.headless && (o.window || display_available());
   // A headless run stops cleanly on Ctrl-C / SIGTERM (interrupt.hpp), so SDL must leave the
@@ -204,7 +204,8 @@ int run_play(const PlayOptions& o) {
     // The first line says what the scene made the game create (and so what the run pays for).
     const Game& g = *game.value();
     std::printf("%s\n", g.created().line().c_str());
-    std::printf("rubble play: scene '%s' (%s), %s", g.scene().name.c_str(), g.scene().description.c_str(),
+    std::printf("rubble play: scene '%s'%s%s%s, %s", g.scene().name.c_str(), g.scene().description.empty() ? "" : " (",
+                g.scene().description.c_str(), g.scene().description.empty() ? "" : ")",
                 window ? "in a window" : o.no_render ? "no renderer" : "headless");
     if (g.has_renderer()) std::printf(", %dx%d", g.renderer()->width(), g.renderer()->height());
     std::printf("\n");

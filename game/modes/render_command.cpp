@@ -201,7 +201,14 @@ void register_render_command(CLI::App& app) {
       ->check(integer_in(0, 16));
   cmd->add_option("--max-steps", opt->max_steps, "step cap per ray")->check(CLI::Range(1, 1 << 20))->capture_default_str();
   cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(finite_in(0.05, 8.0))->capture_default_str();
-  cmd->callback([opt] { exit_code() = run_render(*opt); });
+  cmd->callback([opt, cmd] {
+    if (auto ok = check_options_apply(*cmd, {opt->file}); !ok) {
+      std::fprintf(stderr, "rubble render: %s\n", ok.error().message.c_str());
+      exit_code() = 1;
+      return;
+    }
+    exit_code() = run_render(*opt);
+  });
 }
 
 }  // namespace rubble::game

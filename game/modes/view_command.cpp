@@ -149,7 +149,19 @@ void register_view_command(CLI::App& app) {
   cmd->add_option("--frames", opt->frames, "stop after this many frames (default: when the window closes)")
       ->check(integer_in(1, 1 << 30));
   cmd->add_option("--out", opt->out, "folder for the script's screenshots and view_state.json")->capture_default_str();
-  cmd->callback([opt] { exit_code() = run_view(*opt); });
+  cmd->callback([opt, cmd] {
+    // With no FILE (a saved octree on its own) no option has a file to apply to.
+    Result<void> ok = opt->file.empty() ? success() : check_options_apply(*cmd, {opt->file});
+    // --animate plays every model of a .vox: one --model would be ignored.
+    if (ok && opt->animate && cmd->count("--model") > 0)
+      ok = make_error("--model picks one model to view; --animate plays every model of the file");
+    if (!ok) {
+      std::fprintf(stderr, "rubble view: %s\n", ok.error().message.c_str());
+      exit_code() = 1;
+      return;
+    }
+    exit_code() = run_view(*opt);
+  });
 }
 
 }  // namespace rubble::game

@@ -2,7 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "json_reader.hpp"
+#include "scene.hpp"
 #include "rubble/core/file.hpp"
 
 namespace rubble::perception {
@@ -64,6 +67,10 @@ std::string_view presentation_name(Presentation p) { return p == Presentation::P
 Result<Experiment> parse_experiment(std::string_view text, std::string_view source) {
   RUBBLE_TRY(const json doc, game::json_read::parse_json(text, source));
   const JsonReader r(source);
+  // A scene file (the stimulus an experiment names) is the likeliest wrong file: say so.
+  if (doc.is_object() && doc.contains("objects") && !doc.contains("event"))
+    return r.fail("(top level)", "this is a scene file, not an experiment (an experiment names its scene in \"scene\" "
+                  "and holds \"event\" and \"conditions\"; docs/formats.md)");
   RUBBLE_TRY_VOID(r.only_keys(doc, "", {"name", "description", "instructions", "seed", "scene", "event", "lead_frames",
                                         "tail_frames", "fixation_ms", "rest_every", "catch_rate", "max_frame_ms",
                                         "max_consecutive_exclusions", "staircase", "conditions"}));
@@ -114,6 +121,27 @@ Result<Experiment> parse_experiment(std::string_view text, std::string_view sour
     e.conditions.push_back(std::move(c));
   }
   return e;
+}
+
+std::vector<std::string> experiment_names() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(game::default_assets_dir() / "experiments", ec))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Result<std::filesystem::path> find_experiment(const std::string& name) {
+  const std::filesystem::path file(name);
+  if (std::filesystem::is_regular_file(file)) return file;
+  const std::filesystem::path shipped = game::default_assets_dir() / "experiments" / (name + ".json");
+  if (!name.empty() && name.find('/') == std::string::npos && std::filesystem::is_regular_file(shipped)) return shipped;
+  std::string known;
+  for (const std::string& n : experiment_names()) known += (known.empty() ? "" : ", ") + n;
+  return make_error("--experiment: '", name, "' is neither an experiment file nor a shipped experiment (experiments: ",
+                    known.empty() ? "none found" : known, ", in ", (game::default_assets_dir() / "experiments").string(),
+                    "; set $RUBBLE_ASSETS to move them)");
 }
 
 Result<Experiment> load_experiment(const std::filesystem::path& path) {

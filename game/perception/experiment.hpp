@@ -53,7 +53,14 @@ struct Experiment {
   int interval_frames() const { return lead_frames + static_cast<int>(high.max_frames) + tail_frames; }
 };
 
+// A scene file given as an experiment is refused as such.
 Result<Experiment> parse_experiment(std::string_view json_text, std::string_view source);
 Result<Experiment> load_experiment(const std::filesystem::path& path);
+
+// The shipped experiments (assets/experiments/*.json, every one an experiment), by name.
+std::vector<std::string> experiment_names();
+// `--experiment NAME|FILE`: an existing file, else a shipped experiment's name; anything else
+// is refused, naming the shipped experiments.
+Result<std::filesystem::path> find_experiment(const std::string& name_or_file);
 
 }  // namespace rubble::perception

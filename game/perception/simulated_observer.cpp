@@ -27,7 +27,7 @@ Result<double> finite_value(std::string_view key, std::string_view text) {
 
 Result<ObserverParams> parse_observer(std::string_view text) {
   ObserverParams p;
-  bool have_threshold = false, have_slope = false, have_lapse = false;
+  bool have_threshold = false, have_slope = false, have_lapse = false, have_seed = false;
   std::size_t at = 0;
   while (at <= text.size()) {
     const std::size_t end = std::min(text.find(',', at), text.size());
@@ -37,6 +37,15 @@ Result<ObserverParams> parse_observer(std::string_view text) {
       return make_error("--simulate-observer: expected key=value items (threshold=T,slope=B,lapse=L[,seed=S]), got '",
                         std::string(item), "'");
     const std::string_view key = item.substr(0, eq), value = item.substr(eq + 1);
+    // A key given twice is refused: which of the two would the session's log claim?
+    const bool* seen = key == "threshold" ? &have_threshold
+                       : key == "slope"   ? &have_slope
+                       : key == "lapse"   ? &have_lapse
+                       : key == "seed"    ? &have_seed
+                                          : nullptr;
+    if (seen != nullptr && *seen)
+      return make_error("--simulate-observer: '", std::string(key), "' is given twice (each of threshold, slope, lapse "
+                        "and seed at most once)");
     if (key == "threshold") {
       RUBBLE_TRY(p.threshold, finite_value(key, value));
       if (p.threshold <= 0.0) return make_error("--simulate-observer: threshold must be above 0 frames");
@@ -54,6 +63,7 @@ Result<ObserverParams> parse_observer(std::string_view text) {
       const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), p.seed);
       if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
         return make_error("--simulate-observer: seed must be a whole number in [0, 2^64), got '", s, "'");
+      have_seed = true;
     } else {
       return make_error("--simulate-observer: unknown key '", std::string(key), "' (known: threshold, slope, lapse, seed)");
     }

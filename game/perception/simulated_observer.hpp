@@ -20,7 +20,7 @@ struct ObserverParams {
 };
 
 // "threshold=T,slope=B,lapse=L[,seed=S]": every number finite, threshold > 0, slope > 0,
-// lapse in [0, 1].
+// lapse in [0, 1]; each key at most once.
 Result<ObserverParams> parse_observer(std::string_view text);
 
 double p_correct(const ObserverParams& p, double delay_frames);

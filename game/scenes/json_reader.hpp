@@ -165,8 +165,11 @@ class JsonReader {
     }
     for (const std::filesystem::path& dir : {paths.scene_dir, paths.data_dir})
       if (!dir.empty() && std::filesystem::is_regular_file(dir / f)) return dir / f;
+    // The one error where the test data's folder matters, so the hint to move it is here.
+    const bool no_data = !paths.data_dir.empty() && !std::filesystem::is_directory(paths.data_dir);
     return fail(child(path, key), "'", name, "' not found (looked in ", paths.scene_dir.string(), " and ",
-                paths.data_dir.string(), ")");
+                paths.data_dir.string(), no_data ? ", which does not exist" : "",
+                "; the test data's folder is set with --data or $RUBBLE_DATA)");
   }
 
  private:

@@ -46,12 +46,29 @@ Result<Scene> load_replay_scene(const std::filesystem::path& replay, const std::
   RUBBLE_TRY_VOID(parse_replay(text.substr(0, first_end), replay.string(), probe));
   std::string name = probe.replay.scene;
   if (name.empty()) return make_error(replay.string(), ":1: scene: missing: the header must name the scene it plays");
-  const bool is_file = name.find('/') != std::string::npos || name.ends_with(".json") || name.ends_with(".vox");
-  if (is_file && std::filesystem::path(name).is_relative()) name = (replay.parent_path() / name).string();
+  name = replay_scene_as_opened(name, replay);
   auto scene = make_scene(name, data_dir);
   if (!scene) return make_error(replay.string(), ": its scene: ", scene.error().message);
   RUBBLE_TRY_VOID(parse_replay(text, replay.string(), scene.value()));
   return scene;
+}
+
+std::string replay_scene_as_opened(const std::string& scene, const std::filesystem::path& replay) {
+  if (!names_scene_file(scene) || std::filesystem::path(scene).is_absolute()) return scene;
+  return (replay.parent_path() / scene).lexically_normal().string();
+}
+
+std::string replay_scene_as_written(const std::string& scene, const std::filesystem::path& replay) {
+  if (!names_scene_file(scene) || std::filesystem::path(scene).is_absolute()) return scene;
+  std::error_code ec;
+  const std::filesystem::path file = std::filesystem::weakly_canonical(std::filesystem::absolute(scene, ec), ec);
+  const std::filesystem::path dir =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(replay, ec).parent_path(), ec);
+  std::string relative = file.lexically_relative(dir).string();
+  if (ec || relative.empty()) return file.string();
+  // "scenes/x" (a file without an extension) seen from scenes/ must stay a path, not a name.
+  if (!names_scene_file(relative)) relative = "./" + relative;
+  return relative;
 }
 
 std::string replay_text(const ReplayHeader& h, const Scene& e) {

@@ -16,6 +16,14 @@ namespace rubble::game {
 // replay's folder), with the replay's events and checks instead of its own.
 Result<Scene> load_replay_scene(const std::filesystem::path& replay, const std::filesystem::path& data_dir);
 
+// The one rule for the scene path in a replay's header: a scene file's relative path is
+// relative to the replay's folder (a shipped scene's name and an absolute path are kept), so a
+// replay finds its scene from any working folder. As_opened turns the header's name into one
+// this process opens; as_written turns a path this process opens (relative to the working
+// folder) into the header's, for a replay written at `replay`.
+std::string replay_scene_as_opened(const std::string& header_scene, const std::filesystem::path& replay);
+std::string replay_scene_as_written(const std::string& scene, const std::filesystem::path& replay);
+
 // A replay's text: `header` as the first line, then every event and check of `events` merged
 // in tick order (ticks = time_s * tick_hz, rounded). Checks come last in their tick.
 std::string replay_text(const ReplayHeader& header, const Scene& events);

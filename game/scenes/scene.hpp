@@ -136,10 +136,15 @@ struct Scene {
 
   // True when something can move or break: the scene needs physics.
   bool needs_physics() const;
+  // Why a clip (the study's deformation) of `object` cannot be played in this scene, or "" when
+  // it can: it names no object, or a physics object (clips edit static objects; every object
+  // is static when the scene plays without physics: `physics` is needs_physics() of the scene
+  // with the events it will play). The one rule for replays and experiments.
+  std::string clip_problem(std::string_view object, bool physics) const;
 };
 
-// The shipped scenes (assets/scenes/*.json), by name, with their descriptions; a file that
-// cannot be read is listed with its error as the description.
+// The shipped scenes (assets/scenes/*.json), by name, with their descriptions; a scene without
+// one is listed as "(no description)", a file that cannot be read with its error instead.
 struct SceneInfo {
   std::string name;
   std::string description;
@@ -147,9 +152,14 @@ struct SceneInfo {
 };
 std::vector<SceneInfo> scene_list();
 
-// Loads a scene: a shipped one by name ("demo", the default), or any scene file (a name that
-// ends in .json or holds a '/'). `data_dir` holds the shared test data that scene files name;
-// a missing or bad file is an error that names the file and the place in it.
+// Whether a scene name is a file's path rather than a shipped scene's name: it holds a '/',
+// ends in .json, or is a MagicaVoxel file (is_vox_path: .vox in any case).
+bool names_scene_file(std::string_view name);
+
+// Loads a scene: a shipped one by name ("demo", the default), or any scene file
+// (names_scene_file): a .vox (any case) as the file places its models, else a JSON scene file.
+// `data_dir` holds the shared test data that scene files name; a missing or bad file is an
+// error that names the file and the place in it.
 Result<Scene> make_scene(std::string_view name_or_file, const std::filesystem::path& data_dir);
 
 // Where the shared test data is: $RUBBLE_DATA, else the checkout's ../shared/testdata.

@@ -551,16 +551,9 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
   events.objects.swap(scene.objects);
   const bool physics = events.needs_physics();
   events.objects.swap(scene.objects);
-  for (const ScriptedClip& c : events.clips) {
-    const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
-                                 [&](const SceneObject& o) { return o.volume.name == c.object; });
-    if (it == scene.objects.end())
-      return make_error(source, ": clip at ", c.time_s * tick_hz, ": no object named \"", c.object, "\" in scene '",
-                        scene.name, "'");
-    if (it->kind != ObjectKind::Static && physics)
-      return make_error(source, ": clip at ", c.time_s * tick_hz, ": \"", c.object,
-                        "\" is a physics object; clips edit static objects (break walls and props with carve)");
-  }
+  for (const ScriptedClip& c : events.clips)
+    if (const std::string problem = scene.clip_problem(c.object, physics); !problem.empty())
+      return make_error(source, ": clip at ", c.time_s * tick_hz, ": ", problem);
   scene.shots = std::move(events.shots);
   scene.blasts = std::move(events.blasts);
   scene.carves = std::move(events.carves);

@@ -35,3 +35,12 @@ rubble_add_test(rubble_view_tests integration
   DEPENDS rubble::render nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_view_tests rubble)
+
+# Input that used to be silently ignored or misreported (issue 30): options of the other file
+# type, sidecars wrong about the compression, gzip without its trailer, scene and experiment
+# names, recorded scene paths.
+rubble_add_test(rubble_hostile_ignored_tests integration
+  SOURCES hostile_ignored_test.cpp
+  DEPENDS rubble::core rubble::voxel)
+target_compile_definitions(rubble_hostile_ignored_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_hostile_ignored_tests rubble)

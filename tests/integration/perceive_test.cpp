@@ -36,7 +36,7 @@ fs::path scratch(const std::string& name) {
 fs::path one_condition_experiment(const fs::path& dir) {
   std::ifstream in(fs::path(RUBBLE_SOURCE_DIR) / "assets/experiments/refinement.json");
   nlohmann::json e = nlohmann::json::parse(in);
-  e["scene"] = (fs::path(RUBBLE_SOURCE_DIR) / "assets/experiments/teapot.json").string();
+  e["scene"] = (fs::path(RUBBLE_SOURCE_DIR) / "assets/scenes/teapot.json").string();
   e["conditions"] = nlohmann::json::array({e["conditions"][0]});
   const fs::path p = dir / "one.json";
   std::ofstream(p) << e.dump(2);

@@ -38,8 +38,14 @@ std::optional<RawFormat> raw_format_from_name(std::string_view file_name);
 // Fills what the user did not give: the sidecar if one exists, else the file name.
 Result<RawFormat> resolve_raw_format(const std::filesystem::path& raw_path);
 
+// Whether the file starts with gzip's magic bytes 1f 8b (what Compression::Auto goes by).
+bool has_gzip_magic(const std::filesystem::path& path);
+
 // Loads a .raw file; the byte count must match the format exactly (a truncated or oversized
-// file is an error naming both sizes). The limits are checked before any allocation.
+// file is an error naming both sizes). The limits are checked before any allocation. A gzip
+// stream must be whole: its 8-byte trailer present and its CRC-32 and length right. A format
+// that names the compression must match the file: "gzip" for a file without the gzip magic,
+// or "none" for gzip data (1f 8b and not the plain size), is refused.
 Result<ScalarVolume> load_raw(const std::filesystem::path& path, const RawFormat& format,
                               const VolumeLimits& limits = {});
 
