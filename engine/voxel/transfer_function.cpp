@@ -39,9 +39,15 @@ std::vector<float> monotone_tangents(const std::vector<ControlPoint>& p, int cha
   return m;
 }
 
+// More points than this cannot shape a table of 256 entries; counted before any is read.
+constexpr std::size_t kMaxControlPoints = 1024;
+
 Result<std::vector<ControlPoint>> read_points(const json& j, std::string_view source) {
   if (!j.is_array() || j.empty())
     return make_error(source, ": \"points\" must be a non-empty array of {\"x\", \"rgba\"}");
+  if (j.size() > kMaxControlPoints)
+    return make_error(source, ": ", j.size(), " control points, more than the limit of ", kMaxControlPoints,
+                      " (the table holds 256 entries)");
   std::vector<ControlPoint> pts;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const json& e = j[i];

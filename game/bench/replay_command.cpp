@@ -120,6 +120,10 @@ int run_replay(const ReplayOptions& o) {
                    static_cast<long long>(m.tick));
       status = 3;
     }
+  } else if (o.verify && main.checks_unreached > 0 && !main.interrupted) {
+    std::fprintf(stderr, "rubble replay: verify failed: %d check line(s) lie after the %lld ticks played\n",
+                 main.checks_unreached, static_cast<long long>(main.ticks));
+    status = 3;
   } else if (o.verify && main.checks_compared == 0) {
     std::fprintf(stderr, "rubble replay: --verify: the replay has no check lines (record writes them)\n");
     status = 3;
@@ -210,7 +214,7 @@ void register_replay_commands(CLI::App& app) {
   record->add_option("--scene", c->scene, "The scene (its own replay is the session)")->capture_default_str();
   record->add_option("--from", c->from, "Re-record another replay's events (and its scene) instead")->check(CLI::ExistingFile);
   record->add_option("--out", c->out, "The replay to write (.jsonl)")->required();
-  record->add_option("--ticks", c->ticks, "Length (default: the scene's or the replay's)")->check(integer_in(1, 10000000));
+  record->add_option("--ticks", c->ticks, "Length (default: the scene's or the replay's)")->check(integer_in(1, kMaxReplayTicks));
   record->add_option("--octree-budget", c->budget, "Octree work units per tick the checks hold for")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

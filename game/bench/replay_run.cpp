@@ -79,6 +79,12 @@ Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& o) {
     }
   }
   if (o.measure_error) play.error = tracker.curve(std::string(strategy_name(o.strategy)));
+  play.checks_unreached = static_cast<int>(expected.size() - next_check);
+  // The parser refuses events after the last tick; one that still did not run (its time
+  // rounds past the last step) is refused here rather than dropped.
+  if (!play.interrupted && o.ticks < 0 && game.script_left() > 0)
+    return make_error("the replay's last ", game.script_left(), " event(s) did not run by its last tick, ", play.ticks,
+                      " (an event at tick T runs at the start of tick T + 1): end the replay later");
   return play;
 }
 

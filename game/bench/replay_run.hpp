@@ -53,6 +53,7 @@ struct ReplayPlay {
   std::int64_t ticks = 0;
   std::vector<ReplayCheck> checks;      // what this run saw: every 60 ticks and at the end
   int checks_compared = 0, checks_ok = 0;
+  int checks_unreached = 0;             // check lines after the ticks played (a shorter --ticks)
   std::optional<ReplayMismatch> first_mismatch;
   ErrorCurve error;                     // with measure_error
   std::vector<double> frame_ms;         // of game.frame() alone

@@ -4,6 +4,7 @@
 // the render octree, which the ray caster traverses, is Rubble's exact tree of what the mode
 // shows, rebuilt progressively so that coarse levels are drawn while the next is built.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -60,6 +61,8 @@ struct OctreeOnly {
   LoadedVolume volume;
   PanelOctree panel;
 };
+// At most kMaxOctreeOnlyVoxels voxels (dims x * y * z): the volume drawn from it is dense.
+inline constexpr std::uint64_t kMaxOctreeOnlyVoxels = std::uint64_t{1} << 28;
 Result<OctreeOnly> load_octree_only(const std::string& path);
 
 // Wire-frames of the nodes of `level`, placed by `model`; returns the boxes added.

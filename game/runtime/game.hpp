@@ -203,6 +203,11 @@ class Game {
   // or the player's, at the scene time it ran (what `record` writes); only the event lists are
   // filled.
   const Scene& played() const { return played_; }
+  // The scene's scripted events (shots, blasts, carves, clips, camera moves) not run yet.
+  std::size_t script_left() const {
+    return scene_.shots.size() - next_shot_ + scene_.blasts.size() - next_blast_ + scene_.carves.size() - next_carve_ +
+           scene_.clips.size() - next_clip_ + scene_.camera_moves.size() - next_camera_;
+  }
   // The player moved the camera (window mode): noted in played() at this scene time.
   void note_camera(const SceneCamera& c) { played_.camera_moves.push_back({scene_time(), c}); }
   // The object events of the last frame (creations, edits, removals), in order.

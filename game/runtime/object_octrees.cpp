@@ -6,21 +6,18 @@
 #include "rubble/core/clock.hpp"
 #include "rubble/core/profile.hpp"
 #include "rubble/octree/alpha_reader.hpp"
+#include "scene.hpp"
 
 namespace rubble::game {
 
 std::string_view strategy_name(RebuildStrategy s) {
-  switch (s) {
-    case RebuildStrategy::KeepComplete: return "keep-complete";
-    case RebuildStrategy::Incremental: return "incremental";
-    case RebuildStrategy::Study: return "study";
-  }
-  return "keep-complete";
+  const auto i = static_cast<std::size_t>(s);
+  return i < kRebuildStrategyNames.size() ? kRebuildStrategyNames[i] : kRebuildStrategyNames[0];
 }
 
 std::optional<RebuildStrategy> strategy_from_name(std::string_view name) {
-  for (RebuildStrategy s : {RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study})
-    if (name == strategy_name(s)) return s;
+  for (std::size_t i = 0; i < kRebuildStrategyNames.size(); ++i)
+    if (name == kRebuildStrategyNames[i]) return static_cast<RebuildStrategy>(i);
   return std::nullopt;
 }
 

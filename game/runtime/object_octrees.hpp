@@ -43,7 +43,7 @@ enum class RebuildStrategy : std::uint8_t {
   Study,         // the 2011 study's: a rebuild from scratch, each level shown as it completes, and a
                  // new edit restarts it
 };
-std::string_view strategy_name(RebuildStrategy s);  // "keep-complete", "incremental", "study"
+std::string_view strategy_name(RebuildStrategy s);  // kRebuildStrategyNames (scene.hpp): "keep-complete", ...
 std::optional<RebuildStrategy> strategy_from_name(std::string_view name);
 
 struct ObjectOctreesSettings {

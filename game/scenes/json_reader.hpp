@@ -86,17 +86,35 @@ class JsonReader {
     return number(*v, child(path, key), lo, hi);
   }
 
-  Result<int> integer(const json& obj, const std::string& path, std::string_view key, int lo, int hi,
-                      std::optional<int> fallback = std::nullopt) const {
+  // A whole number in [lo, hi]: 1.7, 1.0 and 1e3 are not integers, and a number past the
+  // 64-bit range (2^64-1 read as unsigned) is out of range, never wrapped.
+  Result<std::int64_t> integer64(const json& obj, const std::string& path, std::string_view key, std::int64_t lo,
+                                 std::int64_t hi, std::optional<std::int64_t> fallback = std::nullopt) const {
     const json* v = find(obj, key);
     const std::string p = child(path, key);
     if (!v) {
       if (fallback) return *fallback;
       return fail(p, "missing (required): an integer in [", lo, ", ", hi, "]");
     }
-    if (!v->is_number_integer() || v->get<std::int64_t>() < lo || v->get<std::int64_t>() > hi)
+    const bool fits = v->is_number_integer() &&
+                      (!v->is_number_unsigned() || (hi >= 0 && v->get<std::uint64_t>() <= static_cast<std::uint64_t>(hi)));
+    if (!fits || v->get<std::int64_t>() < lo || v->get<std::int64_t>() > hi)
       return fail(p, "expected an integer in [", lo, ", ", hi, "], got ", shown(*v));
-    return static_cast<int>(v->get<std::int64_t>());
+    return v->get<std::int64_t>();
+  }
+  Result<int> integer(const json& obj, const std::string& path, std::string_view key, int lo, int hi,
+                      std::optional<int> fallback = std::nullopt) const {
+    RUBBLE_TRY(const std::int64_t v, integer64(obj, path, key, lo, hi, fallback));
+    return static_cast<int>(v);
+  }
+  // A whole number in [0, 2^64-1] (a seed).
+  Result<std::uint64_t> unsigned64(const json& obj, const std::string& path, std::string_view key,
+                                   std::uint64_t fallback) const {
+    const json* v = find(obj, key);
+    if (!v) return fallback;
+    if (!v->is_number_integer() || (!v->is_number_unsigned() && v->get<std::int64_t>() < 0))
+      return fail(child(path, key), "expected an integer in [0, 18446744073709551615], got ", shown(*v));
+    return v->get<std::uint64_t>();
   }
 
   Result<std::string> string(const json& obj, const std::string& path, std::string_view key,

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/file.hpp"
+#include "rubble/voxel/json_parse.hpp"
 #include "scene_file.hpp"
 
 namespace rubble::game {
@@ -25,7 +26,11 @@ std::vector<SceneInfo> scene_list() {
     if (entry.path().extension() != ".json") continue;
     SceneInfo info{entry.path().stem().string(), "", entry.path()};
     auto bytes = read_file_bytes(entry.path(), 16u << 20);
-    const auto doc = bytes ? nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false) : nlohmann::json();
+    nlohmann::json doc;  // the one JSON reader (depth and keys checked); null when unreadable
+    if (bytes) {
+      const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+      if (auto parsed = voxel::parse_json_text(text, entry.path().string())) doc = std::move(parsed).value();
+    }
     if (doc.is_object() && doc.contains("description") && doc["description"].is_string())
       info.description = doc["description"].get<std::string>();
     else

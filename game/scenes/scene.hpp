@@ -5,6 +5,7 @@
 // the game then never creates a physics world. Scenes are data: assets/scenes/NAME.json, read by
 // scene_file.hpp.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -78,6 +79,14 @@ struct ReplayCheck {
 };
 
 // A replay file's header.
+// A replay's length at most: an hour at the 60 Hz step, as a scene's duration_s (checked
+// before a tick is played; `record --ticks` takes the same bound).
+inline constexpr std::int64_t kMaxReplayTicks = 3600 * 60;
+
+// The octree rebuild strategies by name, in the order of runtime's RebuildStrategy: a
+// replay's header is checked against them where it is read.
+inline constexpr std::array<std::string_view, 3> kRebuildStrategyNames{"keep-complete", "incremental", "study"};
+
 struct ReplayHeader {
   std::string scene;         // the scene it plays: a shipped scene's name or a scene file
   std::uint64_t seed = 0;

@@ -448,7 +448,8 @@ static Result<std::uint64_t> parse_hash(const Reader& r, const json& obj, const 
 Result<void> parse_replay(std::string_view text, std::string_view source, Scene& scene) {
   Scene events;  // only its event lists; moved into `scene` once the whole file is good
   double tick_hz = 0.0;
-  std::int64_t last_tick = -1;
+  std::int64_t last_tick = -1, last_tick_played = 0;
+  std::vector<std::size_t> clip_lines;  // the line of each clip, for the checks after the last line
   std::size_t line_no = 0, begin = 0;
   bool header = false;
   while (begin < text.size()) {
@@ -473,22 +474,31 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
       ReplayHeader& h = events.replay;
       h.tick_hz = tick_hz;
       RUBBLE_TRY(h.scene, r.string(j, "", "scene", std::string()));
-      RUBBLE_TRY(const double seed, r.number(j, "", "seed", 0.0, 9.007199254740992e15, 0.0));
-      h.seed = static_cast<std::uint64_t>(seed);
-      RUBBLE_TRY(const int ticks, r.integer(j, "", "ticks", 0, 1 << 30, 0));
-      h.ticks = ticks;
+      RUBBLE_TRY(h.seed, r.unsigned64(j, "", "seed", 0));
+      RUBBLE_TRY(h.ticks, r.integer64(j, "", "ticks", 0, kMaxReplayTicks, 0));
       RUBBLE_TRY(h.build, r.string(j, "", "build", std::string()));
       RUBBLE_TRY(h.scene_hash, r.string(j, "", "scene_hash", std::string()));
       RUBBLE_TRY(h.strategy, r.string(j, "", "strategy", std::string()));
+      const std::vector<std::string_view> strategies(kRebuildStrategyNames.begin(), kRebuildStrategyNames.end());
+      if (!h.strategy.empty() && std::find(strategies.begin(), strategies.end(), h.strategy) == strategies.end())
+        return r.fail("strategy", "\"", h.strategy, "\" is not a rebuild strategy (known: ", join(strategies), ")");
+      // The replay's last tick: events and checks after it would be dropped unread.
+      last_tick_played = h.ticks > 0 ? h.ticks : std::llround(scene.duration_s * tick_hz);
       RUBBLE_TRY(const int budget, r.integer(j, "", "octree_budget", 0, 1 << 24, 0));
       h.octree_budget = static_cast<std::uint32_t>(budget);
       header = true;
       continue;
     }
-    RUBBLE_TRY(const int tick, r.integer(j, "", "tick", 0, 1 << 30));
+    RUBBLE_TRY(const std::int64_t tick, r.integer64(j, "", "tick", 0, kMaxReplayTicks));
     if (tick < last_tick) return r.fail("tick", "events must be in tick order: ", tick, " after ", last_tick);
+    // A check is taken at the end of its tick; an event at tick T runs at the start of tick T + 1.
+    const bool check_line = j.is_object() && j.contains("check");
+    if (check_line ? tick > last_tick_played : tick >= last_tick_played)
+      return r.fail("tick", check_line ? "a check at tick " : "an event at tick ", tick, " lies after the replay's last tick, ",
+                    last_tick_played, events.replay.ticks > 0 ? " (the header's ticks)" : " (the scene's duration_s; the header has no ticks)",
+                    check_line ? ": it would never be compared" : ": it would never run (an event runs in the tick after its own)");
     last_tick = tick;
-    const double t = tick / tick_hz;
+    const double t = static_cast<double>(tick) / tick_hz;
     if (!j.is_object() || j.size() != 2)
       return r.fail("(event)", "expected {\"tick\": N, KIND: {...}} with one of fire, blast, carve, clip, camera, check; got ",
                     shown(j));
@@ -529,6 +539,7 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
       RUBBLE_TRY(const double percent, r.number(*clip, "clip", "percent", 0.0, 100.0));
       c.percent = static_cast<float>(percent);
       events.clips.push_back(c);
+      clip_lines.push_back(line_no);
     } else if (const json* camera = r.find(j, "camera")) {
       RUBBLE_TRY(const SceneCamera cam, parse_camera(r, *camera, "camera"));
       events.camera_moves.push_back({t, cam});
@@ -551,14 +562,15 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
   events.objects.swap(scene.objects);
   const bool physics = events.needs_physics();
   events.objects.swap(scene.objects);
-  for (const ScriptedClip& c : events.clips) {
+  for (std::size_t i = 0; i < events.clips.size(); ++i) {
+    const ScriptedClip& c = events.clips[i];
     const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
                                  [&](const SceneObject& o) { return o.volume.name == c.object; });
     if (it == scene.objects.end())
-      return make_error(source, ": clip at ", c.time_s * tick_hz, ": no object named \"", c.object, "\" in scene '",
-                        scene.name, "'");
+      return make_error(source, ":", clip_lines[i], ": clip at tick ", c.time_s * tick_hz, ": no object named \"", c.object,
+                        "\" in scene '", scene.name, "'");
     if (it->kind != ObjectKind::Static && physics)
-      return make_error(source, ": clip at ", c.time_s * tick_hz, ": \"", c.object,
+      return make_error(source, ":", clip_lines[i], ": clip at tick ", c.time_s * tick_hz, ": \"", c.object,
                         "\" is a physics object; clips edit static objects (break walls and props with carve)");
   }
   scene.shots = std::move(events.shots);

@@ -35,3 +35,11 @@ rubble_add_test(rubble_view_tests integration
   DEPENDS rubble::render nlohmann_json::nlohmann_json)
 target_compile_definitions(rubble_view_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_view_tests rubble)
+
+# Issue 30's limits: nesting depth in every JSON file, counts checked before the work they imply,
+# replays that hold what they do not play (the real binary; every refusal exit 1).
+rubble_add_test(rubble_hostile_limits_tests integration
+  SOURCES hostile_limits_test.cpp
+  DEPENDS rubble::core)
+target_compile_definitions(rubble_hostile_limits_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_hostile_limits_tests rubble)

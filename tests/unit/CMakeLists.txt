@@ -4,5 +4,5 @@ rubble_add_test(rubble_core_tests unit
 
 rubble_add_test(rubble_voxel_tests unit
   SOURCES volume_test.cpp edits_test.cpp raw_io_test.cpp vox_io_test.cpp
-          transfer_function_test.cpp animation_test.cpp
+          transfer_function_test.cpp animation_test.cpp json_parse_test.cpp
   DEPENDS rubble::voxel nlohmann_json::nlohmann_json)
