@@ -25,11 +25,13 @@ Result<glm::ivec3> read_dims(const json& j, std::string_view source) {
     return make_error(source, ": \"dims\" must be an array of three integers, e.g. [256, 256, 113]");
   glm::ivec3 d;
   for (int i = 0; i < 3; ++i) {
-    if (!j[static_cast<std::size_t>(i)].is_number_integer())
-      return make_error(source, ": \"dims\" must hold integers");
-    const auto v = j[static_cast<std::size_t>(i)].get<std::int64_t>();
-    if (v < 1 || v > (1 << 30)) return make_error(source, ": \"dims\" value ", v, " is out of range");
-    d[i] = static_cast<int>(v);
+    const json& e = j[static_cast<std::size_t>(i)];
+    if (!e.is_number_integer()) return make_error(source, ": \"dims\" must hold integers");
+    // Compared as read: 2^64-1 taken as a signed integer would be -1.
+    const bool in_range = e.is_number_unsigned() ? e.get<std::uint64_t>() >= 1 && e.get<std::uint64_t>() <= (1u << 30)
+                                                 : e.get<std::int64_t>() >= 1 && e.get<std::int64_t>() <= (1 << 30);
+    if (!in_range) return make_error(source, ": \"dims\" value ", e.dump(), " is out of range (1..1073741824)");
+    d[i] = static_cast<int>(e.get<std::int64_t>());
   }
   return d;
 }

@@ -498,7 +498,9 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
                     last_tick_played, events.replay.ticks > 0 ? " (the header's ticks)" : " (the scene's duration_s; the header has no ticks)",
                     check_line ? ": it would never be compared" : ": it would never run (an event runs in the tick after its own)");
     last_tick = tick;
-    const double t = static_cast<double>(tick) / tick_hz;
+    // tick * step, as the game counts its time (steps * step): tick / tick_hz is one ulp later
+    // for 9 % of ticks (23, 31, 46, ...), which ran such an event a tick late, or never at the end.
+    const double t = static_cast<double>(tick) * (1.0 / tick_hz);
     if (!j.is_object() || j.size() != 2)
       return r.fail("(event)", "expected {\"tick\": N, KIND: {...}} with one of fire, blast, carve, clip, camera, check; got ",
                     shown(j));

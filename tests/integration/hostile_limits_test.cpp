@@ -169,7 +169,8 @@ TEST(HostileLimits, ATransferFunctionsPointsAreCountedFirst) {
 
 // A 112-byte octree file claiming 1024^3 voxels: one root node, depth 0, a right checksum.
 std::vector<std::uint8_t> claimed_octree(std::int32_t axis) {
-  std::vector<std::uint8_t> f(88, 0);
+  // Filled in place (GCC 12 warns falsely, array-bounds, on vector::insert here).
+  std::vector<std::uint8_t> f(112, 0);
   std::memcpy(f.data(), "RBLOCTRE", 8);
   const std::uint32_t version = 2;
   std::memcpy(f.data() + 8, &version, 4);
@@ -184,11 +185,10 @@ std::vector<std::uint8_t> claimed_octree(std::int32_t axis) {
   const std::uint64_t node_count = 1;
   std::memcpy(f.data() + 72, &node_count, 8);
   const std::uint32_t level_begin[2] = {0, 1};
-  const std::uint8_t root[8] = {0, 0, 0, 0, 0, 0, 0xff, 0xff};
-  f.insert(f.end(), reinterpret_cast<const std::uint8_t*>(level_begin), reinterpret_cast<const std::uint8_t*>(level_begin) + 8);
-  f.insert(f.end(), root, root + 8);
-  const std::uint64_t checksum = hash_bytes(f.data(), f.size());
-  f.insert(f.end(), reinterpret_cast<const std::uint8_t*>(&checksum), reinterpret_cast<const std::uint8_t*>(&checksum) + 8);
+  std::memcpy(f.data() + 88, level_begin, 8);
+  f[102] = f[103] = 0xff;  // the root: no children, average alpha 1
+  const std::uint64_t checksum = hash_bytes(f.data(), 104);
+  std::memcpy(f.data() + 104, &checksum, 8);
   return f;
 }
 
@@ -209,6 +209,25 @@ TEST(HostileLimits, AnOctreeFilesDimsAreCheckedBeforeItIsDrawn) {
   const CommandRun small = run_headless("view --octree " + q(dir / "small.rbo") + " --frames 1 --size 32x24 --out " +
                                         q(dir / "view"));
   EXPECT_EQ(small.exit_code, 0) << small.output;
+  std::filesystem::remove_all(dir);
+}
+
+// 2^64 - 1 read as a signed integer was -1 (a scene's max_depth: full depth): out of range,
+// never wrapped, in a scene and in a sidecar.
+TEST(HostileLimits, IntegersAreWholeAndNeverWrap) {
+  const auto dir = test::scratch_dir("limits-integers");
+  std::string deep_scene = kYard;
+  deep_scene.insert(deep_scene.size() - 1, R"(, "settings": {"octree": {"max_depth": 18446744073709551615}})");
+  write(dir / "max_depth.json", deep_scene);
+  const CommandRun max_depth = run_rubble("play --scene " + q(dir / "max_depth.json") + " --no-render --frames 1");
+  EXPECT_EQ(max_depth.exit_code, 1) << max_depth.output;
+  EXPECT_TRUE(has(max_depth, "settings.octree.max_depth: expected an integer in [-1, 16], got 18446744073709551615"))
+      << max_depth.output;
+  const auto raw = tiny_raw(dir);
+  write(dir / "tiny.raw.json", R"({"dims": [8, 18446744073709551615, 8]})");
+  const CommandRun dims = run_rubble("info " + q(raw));
+  EXPECT_EQ(dims.exit_code, 1) << dims.output;
+  EXPECT_TRUE(has(dims, "\"dims\" value 18446744073709551615 is out of range (1..1073741824)")) << dims.output;
   std::filesystem::remove_all(dir);
 }
 
@@ -237,6 +256,13 @@ TEST(HostileLimits, AReplayHoldsNothingItDoesNotPlay) {
   EXPECT_EQ(late_event.exit_code, 1) << late_event.output;
   EXPECT_TRUE(has(late_event, "late_event.jsonl:2: tick: an event at tick 60 lies after the replay's last tick, 60"))
       << late_event.output;
+  // An event at tick 23 (23 / 60.0 is one ulp above 23 steps of 1 / 60.0) in a 24-tick replay
+  // runs in its tick, not one late or never.
+  const CommandRun last = replay("last.jsonl", R"({"rubble_replay": 1, "scene": "yard.json", "tick_hz": 60, "ticks": 24})"
+                                               "\n" R"({"tick": 23, "carve": {"at": [0, 0.2, 0], "radius": 0.1}})" "\n");
+  EXPECT_EQ(last.exit_code, 3) << last.output;  // played whole; --verify fails only for want of check lines
+  EXPECT_TRUE(has(last, "the replay has no check lines")) << last.output;
+  EXPECT_FALSE(has(last, "did not run")) << last.output;
   // Without ticks in the header the scene's duration_s (2 s: 120 ticks) ends it.
   const CommandRun by_duration = replay("by_duration.jsonl", R"({"rubble_replay": 1, "scene": "yard.json", "tick_hz": 60})"
                                                              "\n{\"tick\": 500, " + check + "}\n");
@@ -264,14 +290,6 @@ TEST(HostileLimits, AReplayHoldsNothingItDoesNotPlay) {
                                                  "\n");
   EXPECT_EQ(ticks.exit_code, 1) << ticks.output;
   EXPECT_TRUE(has(ticks, "ticks.jsonl:1: ticks: expected an integer in [0, 216000], got 1073741824")) << ticks.output;
-  // 2^64 - 1 read as a signed integer was -1 (full depth): out of range, not wrapped.
-  std::string deep_scene = kYard;
-  deep_scene.insert(deep_scene.size() - 1, R"(, "settings": {"octree": {"max_depth": 18446744073709551615}})");
-  write(dir / "max_depth.json", deep_scene);
-  const CommandRun max_depth = run_rubble("play --scene " + q(dir / "max_depth.json") + " --no-render --frames 1");
-  EXPECT_EQ(max_depth.exit_code, 1) << max_depth.output;
-  EXPECT_TRUE(has(max_depth, "settings.octree.max_depth: expected an integer in [-1, 16], got 18446744073709551615"))
-      << max_depth.output;
   // What is in range still plays and verifies nothing it did not see.
   const CommandRun fine = replay("fine.jsonl", header(R"(, "seed": 18446744073709551615, "strategy": "study")"));
   EXPECT_EQ(fine.exit_code, 3) << fine.output;  // no check lines: --verify fails, saying so
