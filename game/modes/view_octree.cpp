@@ -109,8 +109,9 @@ Result<OctreeOnly> load_octree_only(const std::string& path) {
   const std::uint64_t voxels = static_cast<std::uint64_t>(tree.dims.x) * static_cast<std::uint64_t>(tree.dims.y) *
                                static_cast<std::uint64_t>(tree.dims.z);
   if (voxels > kMaxOctreeOnlyVoxels)
-    return make_error(path, ": an octree of ", voxel::dims_string(tree.dims), " is drawn on its own from a volume of as many voxels (",
-                      voxels, "), over the limit of ", kMaxOctreeOnlyVoxels, " (2^28); view it with its volume FILE");
+    return make_error(path, ": an octree of ", voxel::dims_string(tree.dims),
+                      " is drawn on its own from a volume of as many voxels (", voxels, "), over the limit of ",
+                      kMaxOctreeOnlyVoxels, " (2^28); view it with its volume FILE");
   if (!tree.complete) return make_error(path, ": holds a partial octree (levels 0..", tree.ready_level, " only)");
   OctreeOnly out;
   RUBBLE_TRY(voxel::Volume8 indices, voxel::Volume8::create(tree.dims));

@@ -449,7 +449,7 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
   Scene events;  // only its event lists; moved into `scene` once the whole file is good
   double tick_hz = 0.0;
   std::int64_t last_tick = -1, last_tick_played = 0;
-  std::vector<std::size_t> clip_lines;  // the line of each clip, for the checks after the last line
+  std::vector<std::size_t> clip_lines;  // the line of each clip, for the checks once all are read
   std::size_t line_no = 0, begin = 0;
   bool header = false;
   while (begin < text.size()) {
@@ -494,9 +494,11 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
     // A check is taken at the end of its tick; an event at tick T runs at the start of tick T + 1.
     const bool check_line = j.is_object() && j.contains("check");
     if (check_line ? tick > last_tick_played : tick >= last_tick_played)
-      return r.fail("tick", check_line ? "a check at tick " : "an event at tick ", tick, " lies after the replay's last tick, ",
-                    last_tick_played, events.replay.ticks > 0 ? " (the header's ticks)" : " (the scene's duration_s; the header has no ticks)",
-                    check_line ? ": it would never be compared" : ": it would never run (an event runs in the tick after its own)");
+      return r.fail("tick", check_line ? "a check at tick " : "an event at tick ", tick,
+                    check_line ? " lies after" : " lies at or after", " the replay's last tick, ", last_tick_played,
+                    events.replay.ticks > 0 ? " (the header's ticks)" : " (the scene's duration_s; the header has no ticks)",
+                    check_line ? ": it would never be compared"
+                               : ": it would never run (an event at tick T runs at the start of tick T + 1)");
     last_tick = tick;
     // tick * step, as the game counts its time (steps * step): tick / tick_hz is one ulp later
     // for 9 % of ticks (23, 31, 46, ...), which ran such an event a tick late, or never at the end.

@@ -254,7 +254,8 @@ TEST(HostileLimits, AReplayHoldsNothingItDoesNotPlay) {
   const CommandRun late_event =
       replay("late_event.jsonl", header("") + R"({"tick": 60, "carve": {"at": [0, 0, 0], "radius": 0.1}})" + "\n");
   EXPECT_EQ(late_event.exit_code, 1) << late_event.output;
-  EXPECT_TRUE(has(late_event, "late_event.jsonl:2: tick: an event at tick 60 lies after the replay's last tick, 60"))
+  EXPECT_TRUE(has(late_event, "late_event.jsonl:2: tick: an event at tick 60 lies at or after the replay's last tick, 60 "
+                              "(the header's ticks): it would never run"))
       << late_event.output;
   // An event at tick 23 (23 / 60.0 is one ulp above 23 steps of 1 / 60.0) in a 24-tick replay
   // runs in its tick, not one late or never.
