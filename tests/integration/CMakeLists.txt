@@ -59,3 +59,11 @@ rubble_add_test(rubble_hostile_ignored_tests integration
   DEPENDS rubble::core rubble::voxel)
 target_compile_definitions(rubble_hostile_ignored_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
 add_dependencies(rubble_hostile_ignored_tests rubble)
+
+# Issue 30's limits: nesting depth in every JSON file, counts checked before the work they imply,
+# replays that hold what they do not play (the real binary; every refusal exit 1).
+rubble_add_test(rubble_hostile_limits_tests integration
+  SOURCES hostile_limits_test.cpp
+  DEPENDS rubble::core)
+target_compile_definitions(rubble_hostile_limits_tests PRIVATE RUBBLE_BINARY="$<TARGET_FILE:rubble>")
+add_dependencies(rubble_hostile_limits_tests rubble)
