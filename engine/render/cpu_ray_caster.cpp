@@ -270,7 +270,9 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
       const glm::ivec3 cmin = (v >> cell.size_log2) << cell.size_log2;
       glm::ivec3 next_cell;
       const float te = leave_cell(r, w, cmin, cmin + (1 << cell.size_log2), next_cell, axis);
-      const int next = std::max(k + 1, static_cast<int>(std::ceil((te - t_start) / s.step - 0.5f)));
+      // Clamped before the cast: a long thin volume at a small step can count past int.
+      const float next_f = std::min(std::ceil((te - t_start) / s.step - 0.5f), float(k + 1 + s.max_steps));
+      const int next = std::max(k + 1, static_cast<int>(next_f));
       if (iso && next > k + 1) {
         prev_t = sample_t(next - 1);
         prev_value = sample_value(vol, r.o + r.d * prev_t);

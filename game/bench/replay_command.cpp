@@ -95,7 +95,6 @@ int run_replay(const ReplayOptions& o) {
     auto lock = FolderLock::acquire(o.report_dir, "a replay report");
     if (!lock) return fail("replay", lock.error().message);
     report_lock.emplace(std::move(lock).value());
-    if (auto ok = clear_replay_report(o.report_dir); !ok) return fail("replay", ok.error().message);
   }
   Scene header_only;
   {
@@ -106,6 +105,10 @@ int run_replay(const ReplayOptions& o) {
       std::printf("rubble replay: warning: the scene's content changed since this replay was recorded; its checks "
                   "may not match\n");
   }
+  // The earlier report goes only once this replay is known to play: a replay refused above
+  // leaves it as it was.
+  if (!o.report_dir.empty())
+    if (auto ok = clear_replay_report(o.report_dir); !ok) return fail("replay", ok.error().message);
   const ReplayHeader& h = header_only.replay;
   // The checks hold for the strategy and budget they were recorded with.
   const RebuildStrategy recorded = strategy_from_name(h.strategy).value_or(RebuildStrategy::KeepComplete);

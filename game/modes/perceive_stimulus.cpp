@@ -23,8 +23,8 @@ Result<StimulusPlayer> StimulusPlayer::create(const perception::Experiment& e, c
   // every trial would be excluded (its delay never appears) until the session stopped.
   if (const std::string problem = scene.clip_problem(e.event.object, scene.needs_physics()); !problem.empty())
     return make_error(e.source.string(), ": event.clip.object: ", problem);
-  scene.clips = {ScriptedClip{e.lead_frames / kTickHz, e.event.object, e.event.axis, e.event.percent}};
-  scene.duration_s = e.interval_frames() / kTickHz;
+  scene.clips = {ScriptedClip{e.lead_frames * (1.0 / kTickHz), e.event.object, e.event.axis, e.event.percent}};
+  scene.duration_s = e.interval_frames() * (1.0 / kTickHz);
   StimulusPlayer p;
   p.experiment_ = &e;
   p.scene_ = std::move(scene);

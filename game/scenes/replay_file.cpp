@@ -55,7 +55,9 @@ Result<Scene> load_replay_scene(const std::filesystem::path& replay, const std::
 
 std::string replay_scene_as_opened(const std::string& scene, const std::filesystem::path& replay) {
   if (!names_scene_file(scene) || std::filesystem::path(scene).is_absolute()) return scene;
-  return (replay.parent_path() / scene).lexically_normal().string();
+  // Not normalised by hand: "link/.." must go where the kernel takes it (through the link), as
+  // replay_scene_as_written measured it between the real folders.
+  return (replay.parent_path() / scene).string();
 }
 
 std::string replay_scene_as_written(const std::string& scene, const std::filesystem::path& replay) {

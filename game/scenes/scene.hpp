@@ -78,7 +78,6 @@ struct ReplayCheck {
   std::uint64_t state = 0, physics = 0, volumes = 0, octrees = 0;
 };
 
-// A replay file's header.
 // A replay's length at most: an hour at the 60 Hz step, as a scene's duration_s (checked
 // before a tick is played; `record --ticks` takes the same bound).
 inline constexpr std::int64_t kMaxReplayTicks = 3600 * 60;
@@ -87,6 +86,7 @@ inline constexpr std::int64_t kMaxReplayTicks = 3600 * 60;
 // replay's header is checked against them where it is read.
 inline constexpr std::array<std::string_view, 3> kRebuildStrategyNames{"keep-complete", "incremental", "study"};
 
+// A replay file's header.
 struct ReplayHeader {
   std::string scene;         // the scene it plays: a shipped scene's name or a scene file
   std::uint64_t seed = 0;

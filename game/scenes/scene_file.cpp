@@ -193,6 +193,24 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
 // [SECTION] Scenes
 //-----------------------------------------------------------------------------
 
+// Whether the objects of a MagicaVoxel scene graph fit a scene, counted before any is made: at
+// most `max_objects` instances, of at most `max_voxels` voxel cells in all (each instance gets
+// its model's whole box).
+Result<void> check_vox_scene_fits(const voxel::VoxFile& vox, std::size_t max_objects, std::uint64_t max_voxels) {
+  const std::vector<voxel::VoxPlacedModel> placed = vox.placed_models();
+  if (placed.size() > max_objects)
+    return make_error("the scene graph shows ", placed.size(), " instances, more than the ", max_objects,
+                      " objects a scene may hold");
+  std::uint64_t cells = 0;
+  for (const voxel::VoxPlacedModel& p : placed) {
+    const glm::ivec3 d = vox.models[static_cast<std::size_t>(p.model)].vox_size;
+    cells += static_cast<std::uint64_t>(d.x) * static_cast<std::uint64_t>(d.y) * static_cast<std::uint64_t>(d.z);
+    if (cells > max_voxels)
+      return make_error("its instances hold more than ", max_voxels, " voxel cells, the limit of a scene");
+  }
+  return success();
+}
+
 // One object per model of a MagicaVoxel scene graph, placed as the file places them, the low
 // corner of them all at `at`. kind "auto": walls for the models that reach the lowest level
 // (they stand on the ground), props for the rest.
@@ -286,6 +304,8 @@ Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, co
     RUBBLE_TRY(const auto file, r.file(*source, spath, "vox_scene", paths));
     auto vox = voxel::load_vox(file);
     if (!vox) return at_path(r, Reader::child(spath, "vox_scene"), vox.error());
+    if (auto fits = check_vox_scene_fits(vox.value(), static_cast<std::size_t>(limits.max_objects), limits.max_voxels); !fits)
+      return r.fail(Reader::child(spath, "vox_scene"), fits.error().message);
     std::vector<SceneObject> objects = vox_scene_objects(vox.value(), name, kind, obj);
     if (objects.empty()) return r.fail(Reader::child(spath, "vox_scene"), "the scene graph shows no model (every instance hidden or of an empty model)");
     return objects;
@@ -409,11 +429,11 @@ Result<Scene> load_vox_scene(const std::filesystem::path& path, float voxel_size
   s.description = "every model of " + path.filename().string() + " as the file places it";
   SceneObject like;
   like.voxel_size = voxel_size;
+  const SceneLimits limits;
+  if (auto fits = check_vox_scene_fits(vox, static_cast<std::size_t>(limits.max_objects), limits.max_voxels); !fits)
+    return make_error(path.string(), ": ", fits.error().message);
   s.objects = vox_scene_objects(vox, s.name, "auto", like);
   if (s.objects.empty()) return make_error(path.string(), ": the scene graph shows no model (every instance hidden or of an empty model)");
-  if (const int cap = SceneLimits{}.max_objects; s.objects.size() > static_cast<std::size_t>(cap))
-    return make_error(path.string(), ": the scene graph shows ", s.objects.size(), " instances, more than the ", cap,
-                      " objects a scene may hold");
   // On the ground, centred on the origin in x and z, the camera on the middle of it all.
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
   for (const SceneObject& o : s.objects) {

@@ -53,7 +53,7 @@ def main(argv):
     with tempfile.TemporaryDirectory(prefix="rubble-fit-test-") as tmp:
         with open(os.path.join(source, "assets", "experiments", "refinement.json")) as f:
             experiment = json.load(f)
-        experiment["scene"] = os.path.join(source, "assets", "experiments", "teapot.json")
+        experiment["scene"] = os.path.join(source, "assets", "scenes", "teapot.json")
         experiment["conditions"] = experiment["conditions"][:1]
         experiment_path = os.path.join(tmp, "one.json")
         with open(experiment_path, "w") as f:

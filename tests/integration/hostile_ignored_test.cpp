@@ -304,7 +304,7 @@ TEST(HostileIgnored, AnExperimentClippingAPhysicsObjectIsRefused) {
                             "{\"tick\": 3, \"clip\": {\"object\": \"crate\", \"axis\": \"x\", \"percent\": 30}}\n");
   const CommandRun replay = run_rubble("replay --no-render " + q(dir / "clip.jsonl"));
   EXPECT_EQ(replay.exit_code, 1) << replay.output;
-  EXPECT_TRUE(has(replay, "clip at 3: \"crate\" is a physics object")) << replay.output;
+  EXPECT_TRUE(has(replay, "clip.jsonl:2: clip at tick 3: \"crate\" is a physics object")) << replay.output;
   std::filesystem::remove_all(dir);
 }
 

@@ -18,29 +18,23 @@
 
 #include "rubble/core/file.hpp"
 #include "run_rubble.hpp"
+#include "test_support.hpp"
 
 namespace rubble {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rubble_outputs_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("outputs-" + name); }
 
-std::string text_of(const fs::path& p) {
-  auto t = read_file_text(p, 64u << 20);
-  return t ? t.value() : std::string("(missing)");
-}
+std::string text_of(const fs::path& p) { return test::text_or_missing(p); }
 
-// Starts `args` for the binary in the background (output to /dev/null).
-pid_t start(const std::string& args) {
+// Starts `args` for the binary in the background (output to `log`, else /dev/null).
+pid_t start(const std::string& args, const fs::path& log = "/dev/null") {
   ::setenv("SDL_VIDEODRIVER", "offscreen", 1);
   ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
-  const std::string cmd = "cd '" RUBBLE_SOURCE_DIR "' && exec '" RUBBLE_BINARY "' " + args + " > /dev/null 2>&1";
+  const std::string cmd =
+      "cd '" RUBBLE_SOURCE_DIR "' && exec '" RUBBLE_BINARY "' " + args + " > '" + log.string() + "' 2>&1";
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
@@ -174,17 +168,21 @@ TEST(HostileOutputs, AnInterruptedRunSaysSoInEveryFileItWrites) {
   const fs::path dir = scratch("interrupted");
   const fs::path report = dir / "report", out = dir / "play";
   fs::create_directories(report);
-  pid_t pid = start("replay assets/replays/demo.jsonl --paced --no-render --quiet --report '" + report.string() + "'");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // SIGINT once the run is past installing its handlers (its progress line: ticks played),
+  // however long it took to start (a sanitizer build on a loaded machine).
+  pid_t pid = start("replay assets/replays/demo.jsonl --paced --no-render --report '" + report.string() + "'",
+                    dir / "replay.log");
+  ASSERT_TRUE(wait_for([&] { return text_of(dir / "replay.log").find("tick 60/") != std::string::npos; }))
+      << text_of(dir / "replay.log");
   ::kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130);
   const nlohmann::json s = nlohmann::json::parse(text_of(report / "summary.json"));
   EXPECT_TRUE(s["interrupted"].get<bool>());
   EXPECT_NE(text_of(report / "report.md").find("**Interrupted**"), std::string::npos) << text_of(report / "report.md");
 
-  pid = start("play --headless --no-render --frames 1000000 --quiet --out '" + out.string() + "'");
-  ASSERT_TRUE(wait_for([&] { return fs::exists(out); }));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  pid = start("play --headless --no-render --frames 1000000 --out '" + out.string() + "'", dir / "play.log");
+  ASSERT_TRUE(wait_for([&] { return text_of(dir / "play.log").find("CPU frame") != std::string::npos; }))
+      << text_of(dir / "play.log");
   ::kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130);
   const nlohmann::json cost = nlohmann::json::parse(text_of(out / "cost.json"));

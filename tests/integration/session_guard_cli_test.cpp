@@ -14,23 +14,16 @@
 
 #include "rubble/core/file.hpp"
 #include "run_rubble.hpp"
+#include "test_support.hpp"
 
 namespace rubble {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rubble_session_guard_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("session-guard-" + name); }
 
-std::string text_of(const fs::path& p) {
-  auto t = read_file_text(p, 64u << 20);
-  return t ? t.value() : std::string("(missing)");
-}
+std::string text_of(const fs::path& p) { return test::text_or_missing(p); }
 
 std::string session(const std::string& participant, const fs::path& out, const std::string& more = "") {
   return "perceive --participant " + participant + " --out '" + out.string() +
