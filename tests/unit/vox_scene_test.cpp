@@ -12,7 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <cstdio>
 #include <set>
 #include <sstream>
 
@@ -306,14 +306,14 @@ std::vector<std::set<Cell>> golden_volumes(const std::filesystem::path& gz) {
   if (in != nullptr) gzclose(in);
   std::vector<std::set<Cell>> volumes;
   std::istringstream lines(text);
-  const std::regex voxel(R"(setVoxel\((-?\d+), (-?\d+), (-?\d+),)");
+  // sscanf, not std::regex: GCC 12 under ASan warns (-Wmaybe-uninitialized) inside <regex>.
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("struct ", 0) == 0) volumes.emplace_back();
-    std::smatch m;
-    if (std::regex_search(line, m, voxel) && !volumes.empty()) {
-      const int gx = std::stoi(m[1]), gy = std::stoi(m[2]), gz_ = std::stoi(m[3]);
+    const std::size_t at = line.find("setVoxel(");
+    int gx = 0, gy = 0, gz_ = 0;
+    if (at != std::string::npos && !volumes.empty() &&
+        std::sscanf(line.c_str() + at, "setVoxel(%d, %d, %d,", &gx, &gy, &gz_) == 3)
       volumes.back().insert({-gx - 1, gz_, gy});
-    }
   }
   return volumes;
 }
