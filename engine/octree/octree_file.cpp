@@ -181,7 +181,8 @@ Result<Octree> parse_octree(std::span<const std::uint8_t> bytes, std::string_vie
   std::memcpy(t.nodes.data(), p, h.node_count * sizeof(Node));
   p += h.node_count * sizeof(Node);
   t.bricks.resize(h.brick_count);
-  std::memcpy(t.bricks.data(), p, h.brick_count * 8);
+  // A tree without bricks has no array to copy into (memcpy of a null pointer is undefined).
+  if (h.brick_count > 0) std::memcpy(t.bricks.data(), p, h.brick_count * 8);
   if (auto ok = validate_structure(t, name); !ok) return ok.error();
   if (expected) {
     if (expected->volume_hash != h.volume_hash)
