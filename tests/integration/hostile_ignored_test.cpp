@@ -18,15 +18,8 @@
 namespace rubble {
 namespace {
 
-bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
 
-// The path quoted for the shell (built by appends: GCC 12's -Wrestrict misfires on "'" + s + "'").
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
 std::filesystem::path teapot() { return test::testdata_dir() / "vox" / "teapot.vox"; }
 

@@ -26,15 +26,8 @@ extern char** environ;
 namespace rubble {
 namespace {
 
-bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
 
-// The path quoted for the shell (built by appends: GCC 12's -Wrestrict misfires on "'" + s + "'").
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
 const std::filesystem::path& teapot() {
   static const std::filesystem::path p = test::testdata_dir() / "vox" / "teapot.vox";

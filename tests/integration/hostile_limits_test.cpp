@@ -18,14 +18,8 @@
 namespace rubble {
 namespace {
 
-bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
 
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
 void write(const std::filesystem::path& p, const std::string& text) { ASSERT_TRUE(write_file_text(p, text)); }
 

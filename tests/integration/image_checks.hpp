@@ -7,17 +7,9 @@
 #include <string>
 
 #include "rubble/render/image.hpp"
+#include "run_rubble.hpp"  // test::shell_quoted
 
 namespace rubble::test {
-
-// A path in single quotes for a shell command (built by append: GCC 12 -O3 takes
-// "'" + s + "'" for an overlapping memcpy, -Wrestrict).
-inline std::string shell_quoted(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
 
 inline double drawn_fraction(const render::Image& image) {
   if (image.width == 0 || image.height == 0) return 0.0;

@@ -15,13 +15,7 @@
 namespace rubble {
 namespace {
 
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
-bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
 // 8^3 voxels of values 0..max at `bits` (little-endian at 16).
 std::filesystem::path write_ramp(const std::filesystem::path& dir, int bits, unsigned max) {

@@ -16,7 +16,6 @@ namespace rubble {
 namespace {
 
 std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
-bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
 
 
 TEST(RenderDefaults, A16BitScanSpanning0To4000ShowsWithTheDefaults) {

@@ -17,12 +17,7 @@ namespace {
 const std::filesystem::path kReplays = std::filesystem::path(RUBBLE_SOURCE_DIR) / "assets" / "replays";
 
 // A path in single quotes for the shell (by append: see image_checks.hpp on GCC 12's -Wrestrict).
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
 std::string two_decimals(double v) {
   char buf[48];

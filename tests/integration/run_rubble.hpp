@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace rubble {
@@ -13,6 +14,20 @@ struct CommandRun {
   int exit_code = -1;
   std::string output;  // stdout and stderr together
 };
+
+// Whether the run printed `text` (anywhere in stdout or stderr).
+inline bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
+
+namespace test {
+// A path in single quotes for a shell command (built by append: GCC 12 -O3 takes
+// "'" + s + "'" for an overlapping memcpy, -Wrestrict).
+inline std::string shell_quoted(const std::filesystem::path& p) {
+  std::string quoted(1, '\'');
+  quoted.append(p.string());
+  quoted.push_back('\'');
+  return quoted;
+}
+}  // namespace test
 
 // Runs a shell command line, its output collected and its exit status kept.
 inline CommandRun run_shell(const std::string& cmd) {

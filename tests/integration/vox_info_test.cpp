@@ -13,13 +13,7 @@
 namespace rubble {
 namespace {
 
-std::string q(const std::filesystem::path& p) {
-  std::string quoted(1, '\'');
-  quoted.append(p.string());
-  quoted.push_back('\'');
-  return quoted;
-}
-bool has(const CommandRun& r, const std::string& text) { return r.output.find(text) != std::string::npos; }
+std::string q(const std::filesystem::path& p) { return test::shell_quoted(p); }
 
 std::filesystem::path source(const std::string& rel) { return std::filesystem::path(RUBBLE_SOURCE_DIR) / rel; }
 
