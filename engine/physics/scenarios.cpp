@@ -32,6 +32,31 @@ BodyHandle add_crate(PhysicsWorld& world, glm::ivec3 voxels, float voxel_size, f
   return h.value();
 }
 
+// One layer of n x n boxes of half extent 1 and `mass`, box (i, j) at position(i, j): the grid
+// of both pyramids and of the 3008-box scene.
+template <class PositionFn>
+void add_box_layer(PhysicsWorld& world, SceneBodies& scene, int n, float mass, PositionFn position) {
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      BoxDesc b;
+      b.half_extents = glm::vec3(1.0f);
+      b.mass = mass;
+      b.position = position(i, j);
+      remember(world, scene, world.add_box(b));
+    }
+}
+
+// Calls place(i, j, k, side) for the first `count` points of a cubic lattice of side
+// ceil(cbrt(count)), x fastest: where the blast's pieces and the crate field's crates go.
+template <class PlaceFn>
+void fill_lattice(int count, PlaceFn place) {
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count))));
+  int made = 0;
+  for (int k = 0; k < side && made < count; ++k)
+    for (int j = 0; j < side && made < count; ++j)
+      for (int i = 0; i < side && made < count; ++i, ++made) place(i, j, k, side);
+}
+
 }  // namespace
 
 voxel::MaterialVolume solid_volume(glm::ivec3 dims, std::uint8_t index) {
@@ -64,16 +89,10 @@ SceneBodies build_box_pyramid(PhysicsWorld& world, int layers, Rng& rng) {
   for (int layer = 0; layer < layers; ++layer) {
     const int n = layers - layer;
     const double offset = -0.5 * (n - 1) * (size + gap);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        BoxDesc b;
-        b.half_extents = glm::vec3(1.0f);
-        b.mass = 1.0f;
-        b.position = glm::dvec3(offset + i * (size + gap) + rng.uniform(-0.001f, 0.001f),
-                                size * (layer + 0.5),
-                                offset + j * (size + gap) + rng.uniform(-0.001f, 0.001f));
-        remember(world, scene, world.add_box(b));
-      }
+    add_box_layer(world, scene, n, 1.0f, [&](int i, int j) {
+      return glm::dvec3(offset + i * (size + gap) + rng.uniform(-0.001f, 0.001f), size * (layer + 0.5),
+                        offset + j * (size + gap) + rng.uniform(-0.001f, 0.001f));
+    });
   }
   return scene;
 }
@@ -84,15 +103,9 @@ SceneBodies build_bullet_pyramid(PhysicsWorld& world, int layers) {
   double offset_x = -layers * (diff * 2.0 + space) * 0.5, offset_z = offset_x;
   double y = 1.0;
   for (int n = layers; n > 0; --n) {
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        BoxDesc b;
-        b.half_extents = glm::vec3(1.0f);
-        b.mass = 1.0f;
-        b.position = glm::dvec3(offset_x + i * (diff * 2.0 + space), y,
-                                offset_z + j * (diff * 2.0 + space));
-        remember(world, scene, world.add_box(b));
-      }
+    add_box_layer(world, scene, n, 1.0f, [&](int i, int j) {
+      return glm::dvec3(offset_x + i * (diff * 2.0 + space), y, offset_z + j * (diff * 2.0 + space));
+    });
     offset_x += diff;
     offset_z += diff;
     y += diff * 2.0 + space;
@@ -107,15 +120,9 @@ SceneBodies build_bullet_3008(PhysicsWorld& world) {
   double offset = -size * (cube * 2.0 + spacing) * 0.5;
   double y = cube * 2.0;
   for (int k = 0; k < 47; ++k) {
-    for (int j = 0; j < size; ++j)
-      for (int i = 0; i < size; ++i) {
-        BoxDesc b;
-        b.half_extents = glm::vec3(1.0f);
-        b.mass = 2.0f;
-        b.position = glm::dvec3(offset + i * (cube * 2.0 + spacing), y,
-                                offset + j * (cube * 2.0 + spacing));
-        remember(world, scene, world.add_box(b));
-      }
+    add_box_layer(world, scene, size, 2.0f, [&](int i, int j) {
+      return glm::dvec3(offset + i * (cube * 2.0 + spacing), y, offset + j * (cube * 2.0 + spacing));
+    });
     offset -= 0.05 * spacing * (size - 1);
     y += cube * 2.0 + spacing;
   }
@@ -138,47 +145,38 @@ SceneBodies build_blast(PhysicsWorld& world, int count, Rng& rng) {
   SceneBodies scene;
   const glm::dvec3 centre(0.0, 1.5, 0.0);
   // Pieces on a loose cubic lattice around the centre so none overlap at the start.
-  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count))));
   const double pitch = 0.25;
-  int made = 0;
-  for (int k = 0; k < side && made < count; ++k)
-    for (int j = 0; j < side && made < count; ++j)
-      for (int i = 0; i < side && made < count; ++i, ++made) {
-        const glm::dvec3 p = centre + (glm::dvec3(i, j, k) - 0.5 * (side - 1)) * pitch;
-        const glm::ivec3 dims(static_cast<int>(rng.uniform_int(1, 4)),
-                              static_cast<int>(rng.uniform_int(1, 4)),
-                              static_cast<int>(rng.uniform_int(1, 4)));
-        glm::dvec3 dir = p - centre + glm::dvec3(rng.uniform(-0.1f, 0.1f), rng.uniform(-0.1f, 0.1f),
-                                                 rng.uniform(-0.1f, 0.1f));
-        if (glm::length(dir) < 1e-6) dir = glm::dvec3(0, 1, 0);
-        dir = glm::normalize(dir);
-        VoxelBodyDesc d;
-        d.volume = solid_volume(dims);
-        d.volume.name = "debris";
-        d.voxel_size = 0.05f;
-        d.density = 800.0f;
-        d.position = p - glm::dvec3(dims) * 0.025;
-        d.linear_velocity = glm::vec3(dir * static_cast<double>(rng.uniform(10.0f, 30.0f)));
-        auto h = world.add_voxel_body(std::move(d));
-        RUBBLE_ASSERT(h.ok(), "scenario debris refused");
-        remember(world, scene, h.value());
-      }
+  fill_lattice(count, [&](int i, int j, int k, int side) {
+    const glm::dvec3 p = centre + (glm::dvec3(i, j, k) - 0.5 * (side - 1)) * pitch;
+    const glm::ivec3 dims(static_cast<int>(rng.uniform_int(1, 4)),
+                          static_cast<int>(rng.uniform_int(1, 4)),
+                          static_cast<int>(rng.uniform_int(1, 4)));
+    glm::dvec3 dir = p - centre + glm::dvec3(rng.uniform(-0.1f, 0.1f), rng.uniform(-0.1f, 0.1f),
+                                             rng.uniform(-0.1f, 0.1f));
+    if (glm::length(dir) < 1e-6) dir = glm::dvec3(0, 1, 0);
+    dir = glm::normalize(dir);
+    VoxelBodyDesc d;
+    d.volume = solid_volume(dims);
+    d.volume.name = "debris";
+    d.voxel_size = 0.05f;
+    d.density = 800.0f;
+    d.position = p - glm::dvec3(dims) * 0.025;
+    d.linear_velocity = glm::vec3(dir * static_cast<double>(rng.uniform(10.0f, 30.0f)));
+    auto h = world.add_voxel_body(std::move(d));
+    RUBBLE_ASSERT(h.ok(), "scenario debris refused");
+    remember(world, scene, h.value());
+  });
   return scene;
 }
 
 SceneBodies build_crate_field(PhysicsWorld& world, int count, Rng& rng) {
   SceneBodies scene;
-  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count))));
-  int made = 0;
-  for (int k = 0; k < side && made < count; ++k)
-    for (int j = 0; j < side && made < count; ++j)
-      for (int i = 0; i < side && made < count; ++i, ++made) {
-        const glm::dvec3 c((i - 0.5 * (side - 1)) * 1.2, 0.45 + k * 0.85 + rng.uniform(0.0f, 0.03f),
-                           (j - 0.5 * (side - 1)) * 1.2);
-        remember(world, scene,
-                 add_crate(world, glm::ivec3(8), 0.1f, 500.0f, c,
-                           yaw(rng.uniform(-2.0f, 2.0f) * 3.14159265 / 180.0)));
-      }
+  fill_lattice(count, [&](int i, int j, int k, int side) {
+    const glm::dvec3 c((i - 0.5 * (side - 1)) * 1.2, 0.45 + k * 0.85 + rng.uniform(0.0f, 0.03f),
+                       (j - 0.5 * (side - 1)) * 1.2);
+    remember(world, scene,
+             add_crate(world, glm::ivec3(8), 0.1f, 500.0f, c, yaw(rng.uniform(-2.0f, 2.0f) * 3.14159265 / 180.0)));
+  });
   return scene;
 }
 

@@ -29,25 +29,36 @@ ObjectRay to_object(const glm::mat4& inv_model, const Ray& world_ray) {
           glm::normalize(glm::vec3(inv_model * glm::vec4(world_ray.direction, 0.0f)))};
 }
 
-bool intersect_box(const ObjectRay& r, glm::vec3 bmax, float& t_enter, float& t_exit, int& axis) {
-  t_enter = -kBig;
-  t_exit = kBig;
-  axis = 0;
+// The world ray in an object's voxel coordinates and where it enters and leaves the object's
+// box [0, dims] (axis: the face it enters by): what both casts start from.
+struct BoxEntry {
+  ObjectRay r;
+  float t_enter = -kBig, t_exit = kBig;
+  int axis = 0;
+  bool hit = false;
+};
+
+BoxEntry enter_box(const glm::mat4& inv_model, const Ray& world_ray, glm::ivec3 dims) {
+  BoxEntry e;
+  e.r = to_object(inv_model, world_ray);
+  const ObjectRay& r = e.r;
+  const glm::vec3 bmax(dims);
   for (int i = 0; i < 3; ++i) {
     if (r.d[i] == 0.0f) {
-      if (r.o[i] < 0.0f || r.o[i] > bmax[i]) return false;
+      if (r.o[i] < 0.0f || r.o[i] > bmax[i]) return e;
       continue;
     }
     const float ta = (0.0f - r.o[i]) / r.d[i];
     const float tb = (bmax[i] - r.o[i]) / r.d[i];
     const float tn = std::min(ta, tb);
-    if (tn > t_enter) {
-      t_enter = tn;
-      axis = i;
+    if (tn > e.t_enter) {
+      e.t_enter = tn;
+      e.axis = i;
     }
-    t_exit = std::min(t_exit, std::max(ta, tb));
+    e.t_exit = std::min(e.t_exit, std::max(ta, tb));
   }
-  return t_exit >= std::max(t_enter, 0.0f);
+  e.hit = e.t_exit >= std::max(e.t_enter, 0.0f);
+  return e;
 }
 
 // As RayWalk in shaders/include/cell_walk.glsl: the inverse direction taken once per ray.
@@ -85,12 +96,12 @@ Hit cast(const CpuRenderObject& obj, const glm::mat4& inv_model, const glm::mat3
          const Ray& world_ray, const RenderSettings& s) {
   Hit h;
   const glm::ivec3 dims = obj.material->indices.dims();
-  const ObjectRay r = to_object(inv_model, world_ray);
-  float t_enter, t_exit;
-  int axis;
-  if (!intersect_box(r, glm::vec3(dims), t_enter, t_exit, axis)) return h;
-  bool started_inside = t_enter < 0.0f;
-  float t = std::max(t_enter, 0.0f);
+  const BoxEntry e = enter_box(inv_model, world_ray, dims);
+  if (!e.hit) return h;
+  const ObjectRay& r = e.r;
+  int axis = e.axis;
+  bool started_inside = e.t_enter < 0.0f;
+  float t = std::max(e.t_enter, 0.0f);
   glm::ivec3 v = glm::clamp(glm::ivec3(glm::floor(r.o + r.d * t)), glm::ivec3(0), dims - 1);
   const RayWalk w(r);
   while (h.steps < s.max_steps && v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x < dims.x && v.y < dims.y &&
@@ -130,6 +141,13 @@ std::uint8_t to_unorm8(float x) {
 
 Image background_image(int width, int height, const RenderSettings& s) {
   return Image::filled(width, height, to_unorm8(s.background.r), to_unorm8(s.background.g), to_unorm8(s.background.b), 255);
+}
+
+void store_rgb(Image& image, int x, int y, glm::vec3 c) {
+  std::uint8_t* p = image.pixel(x, y);
+  p[0] = to_unorm8(c.r);
+  p[1] = to_unorm8(c.g);
+  p[2] = to_unorm8(c.b);
 }
 
 // Each object's world -> voxel matrix and normal matrix, taken once per image.
@@ -240,16 +258,16 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
                       const RenderSettings& s) {
   ScalarHit h;
   const glm::ivec3 dims = vol.dims();
-  const ObjectRay r = to_object(inv_model, world_ray);
-  float t_enter, t_exit;
-  int axis;
-  if (!intersect_box(r, glm::vec3(dims), t_enter, t_exit, axis)) return h;
+  const BoxEntry e = enter_box(inv_model, world_ray, dims);
+  if (!e.hit) return h;
+  const ObjectRay& r = e.r;
+  int axis = e.axis;
   const RayWalk w(r);
   const bool iso = s.mode == RenderMode::Isosurface;
   // Sample k is at t_start + (k + 1/2) step, as the GPU casters and the brute-force marcher
   // take them (sample_t in shaders/include/scalar_sampling.glsl): skipping an empty cell moves
   // to the first sample past it, never shifts the samples after it.
-  const float t_start = std::max(t_enter, 0.0f);
+  const float t_start = std::max(e.t_enter, 0.0f);
   auto sample_t = [&](int k) { return t_start + (float(k) + 0.5f) * s.step; };
   float prev_value = 0.0f, prev_t = 0.0f;
   bool have_prev = false;
@@ -259,7 +277,7 @@ ScalarHit cast_scalar(const voxel::DenseVolume<T>& vol, const CpuScalarObject& o
   };
   for (int k = 0; h.steps < s.max_steps; ++k) {
     const float t = sample_t(k);
-    if (t >= t_exit) break;
+    if (t >= e.t_exit) break;
     ++h.steps;
     const glm::vec3 p = r.o + r.d * t;
     const glm::ivec3 v = glm::clamp(glm::ivec3(glm::floor(p)), glm::ivec3(0), dims - 1);
@@ -322,23 +340,16 @@ Image cpu_render_solid(const Camera& camera, int width, int height, std::span<co
                   "CpuRenderObject needs its volume and a matching octree");
   Image image = background_image(width, height, settings);
   const Placements place(objects);
-  const auto& inverse = place.inverse;
-  const auto& normal = place.normal;
   run_rows(width, height, threads, settings, steps, [&](int x, int y) {
     const Ray ray = pixel_ray(camera, width, height, x, y);
     Hit best;
     std::uint32_t total = 0;
     for (std::size_t i = 0; i < objects.size(); ++i) {
-      const Hit h = cast(objects[i], inverse[i], normal[i], ray, settings);
+      const Hit h = cast(objects[i], place.inverse[i], place.normal[i], ray, settings);
       total += static_cast<std::uint32_t>(h.steps);
       if (h.hit && h.distance < best.distance) best = h;
     }
-    if (best.hit) {
-      std::uint8_t* p = image.pixel(x, y);
-      p[0] = to_unorm8(best.colour.r);
-      p[1] = to_unorm8(best.colour.g);
-      p[2] = to_unorm8(best.colour.b);
-    }
+    if (best.hit) store_rgb(image, x, y, best.colour);
     return total;
   });
   return image;
@@ -353,8 +364,6 @@ Image cpu_render_scalar(const Camera& camera, int width, int height, std::span<c
   const glm::vec3 bg(settings.background);
   Image image = background_image(width, height, settings);
   const Placements place(objects);
-  const auto& inverse = place.inverse;
-  const auto& normal = place.normal;
   std::vector<GpuTable> tables;
   for (const CpuScalarObject& o : objects)
     tables.emplace_back(*o.tf, std::holds_alternative<voxel::Volume16>(*o.volume));
@@ -363,7 +372,7 @@ Image cpu_render_scalar(const Camera& camera, int width, int height, std::span<c
     std::vector<ScalarHit> hits;
     std::uint32_t total = 0;
     for (std::size_t i = 0; i < objects.size(); ++i) {
-      ScalarHit h = std::visit([&](const auto& vol) { return cast_scalar(vol, objects[i], tables[i], inverse[i], normal[i], ray, settings); },
+      ScalarHit h = std::visit([&](const auto& vol) { return cast_scalar(vol, objects[i], tables[i], place.inverse[i], place.normal[i], ray, settings); },
                                *objects[i].volume);
       total += static_cast<std::uint32_t>(h.steps);
       if (h.colour.a > 0.0f) hits.push_back(h);
@@ -373,11 +382,7 @@ Image cpu_render_scalar(const Camera& camera, int width, int height, std::span<c
     std::sort(hits.begin(), hits.end(), [](const ScalarHit& a, const ScalarHit& b) { return a.distance < b.distance; });
     glm::vec4 acc(0.0f);
     for (const ScalarHit& h : hits) acc += (1.0f - acc.a) * h.colour;
-    const glm::vec3 c = glm::vec3(acc) + (1.0f - acc.a) * bg;
-    std::uint8_t* p = image.pixel(x, y);
-    p[0] = to_unorm8(c.r);
-    p[1] = to_unorm8(c.g);
-    p[2] = to_unorm8(c.b);
+    store_rgb(image, x, y, glm::vec3(acc) + (1.0f - acc.a) * bg);
     return total;
   });
   return image;

@@ -41,6 +41,12 @@ std::uint32_t read_uint(GLuint buffer, std::size_t index) {
 
 glm::ivec3 ceil_div(glm::ivec3 a, int b) { return (a + (b - 1)) / b; }
 
+// The scan's buffer keeps each of its arrays at a multiple of 64 entries.
+template <class N>
+N align64(N n) { return (n + 63) / 64 * 64; }
+
+std::size_t cell_count(glm::ivec3 count) { return static_cast<std::size_t>(count.x) * count.y * count.z; }
+
 }  // namespace
 
 Result<GpuOctreeBuilder> GpuOctreeBuilder::create() {
@@ -84,31 +90,29 @@ void GpuOctreeBuilder::allocate(glm::ivec3 dims, int max_level, int depth) {
     grids_[static_cast<std::size_t>(lv)] = g;
     offsets_[static_cast<std::size_t>(lv)] = total;
     info[static_cast<std::size_t>(lv)] = {static_cast<std::int32_t>(total), 0, 0, 0, {g.x, g.y, g.z, 0}};
-    total += static_cast<std::size_t>(g.x) * g.y * g.z;
+    total += cell_count(g);
   }
   // Nodes of a level are cells of it that overlap the volume; the level below the pyramid (a
   // volume of side 2) has at most 8.
   max_level_nodes_ = 1;
   node_bound_ = 0;
   for (int lv = 0; lv < node_levels_; ++lv) {
-    const std::size_t n = lv <= base_level_ ? static_cast<std::size_t>(grids_[static_cast<std::size_t>(lv)].x) *
-                                                  grids_[static_cast<std::size_t>(lv)].y * grids_[static_cast<std::size_t>(lv)].z
-                                            : 8u;
+    const std::size_t n = lv <= base_level_ ? cell_count(grids_[static_cast<std::size_t>(lv)]) : 8u;
     max_level_nodes_ = std::max(max_level_nodes_, n);
     node_bound_ += n;
   }
   const glm::ivec3 bg = grids_.back();
-  brick_bound_ = bricks ? static_cast<std::size_t>(bg.x) * bg.y * bg.z : 0;
+  brick_bound_ = bricks ? cell_count(bg) : 0;
   glNamedBufferSubData(levels_ubo_.get(), 0, static_cast<GLsizeiptr>(sizeof(LevelInfoStd140) * info.size()), info.data());
   if (same) return;
   pyramid_buffer_ = create_storage_buffer(total * 4 * sizeof(std::uint32_t));
-  base_bits_ = create_storage_buffer(static_cast<std::size_t>(bg.x) * bg.y * bg.z * 2 * sizeof(std::uint32_t));
+  base_bits_ = create_storage_buffer(cell_count(bg) * 2 * sizeof(std::uint32_t));
   cells_[0] = create_storage_buffer(max_level_nodes_ * sizeof(std::uint32_t));
   cells_[1] = create_storage_buffer(max_level_nodes_ * sizeof(std::uint32_t));
   // The counts (N + 1) and the block totals of each recursion of the scan, each aligned.
   std::size_t scan_entries = 0;
   for (std::size_t n = max_level_nodes_ + 1; ; n = (n + kScanBlock - 1) / kScanBlock) {
-    scan_entries += (n + 63) / 64 * 64;
+    scan_entries += align64(n);
     if (n <= 1) break;
   }
   scan_buffer_ = create_storage_buffer((scan_entries + 64) * sizeof(std::uint32_t));
@@ -122,10 +126,17 @@ void GpuOctreeBuilder::bind_common(const GpuVolume& volume) {
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, levels_ubo_.get());
 }
 
+// One pass over `items` (threads of `local` a group), counted, and the barrier before the next.
+void GpuOctreeBuilder::dispatch(std::size_t items, int local) {
+  glDispatchCompute(static_cast<GLuint>(groups(items, local)), 1, 1);
+  ++dispatches_;
+  barrier();
+}
+
 void GpuOctreeBuilder::run_bricks(const GpuVolume& volume, glm::ivec3 box_min, glm::ivec3 box_max) {
   Programs* p = programs_[static_cast<std::size_t>(volume.kind())].get();
   const glm::ivec3 count = box_max - box_min;
-  const std::size_t n = static_cast<std::size_t>(count.x) * count.y * count.z;
+  const std::size_t n = cell_count(count);
   if (n == 0) return;
   ShaderProgram& prog = p->bricks;
   prog.use();
@@ -135,45 +146,38 @@ void GpuOctreeBuilder::run_bricks(const GpuVolume& volume, glm::ivec3 box_min, g
   prog.set("base_size", base_size_);
   prog.set("box_min", box_min);
   prog.set("box_count", count);
-  glDispatchCompute(static_cast<GLuint>(groups(n, kLocal)), 1, 1);
-  ++dispatches_;
-  barrier();
+  dispatch(n, kLocal);
 }
 
 void GpuOctreeBuilder::run_pyramid(int level, glm::ivec3 box_min, glm::ivec3 box_max) {
   const glm::ivec3 count = box_max - box_min;
-  const std::size_t n = static_cast<std::size_t>(count.x) * count.y * count.z;
+  const std::size_t n = cell_count(count);
   if (n == 0) return;
   pyramid_.use();
   pyramid_.set("dims", dims_);
   pyramid_.set("level", level);
   pyramid_.set("box_min", box_min);
   pyramid_.set("box_count", count);
-  glDispatchCompute(static_cast<GLuint>(groups(n, kLocal)), 1, 1);
-  ++dispatches_;
-  barrier();
+  dispatch(n, kLocal);
+}
+
+// One of the scan's two passes (block scans, then adding the scanned block totals back) over
+// scan[offset .. offset + count), one group a block, the block totals at sums_offset.
+void GpuOctreeBuilder::run_scan_pass(ShaderProgram& pass, int offset, int count, int sums_offset) {
+  pass.use();
+  pass.set("data_offset", offset);
+  pass.set("sums_offset", sums_offset);
+  pass.set("count", count);
+  dispatch(static_cast<std::size_t>(count), kScanBlock);
 }
 
 // Exclusive scan of scan[offset .. offset + count) in place; block totals from free_offset.
 void GpuOctreeBuilder::scan(int offset, int count, int free_offset) {
   const int blocks = groups(static_cast<std::size_t>(count), kScanBlock);
-  scan_blocks_.use();
-  scan_blocks_.set("data_offset", offset);
-  scan_blocks_.set("sums_offset", free_offset);
-  scan_blocks_.set("count", count);
-  glDispatchCompute(static_cast<GLuint>(blocks), 1, 1);
-  ++dispatches_;
-  barrier();
+  run_scan_pass(scan_blocks_, offset, count, free_offset);
   if (blocks == 1) return;
-  const int next_free = free_offset + (blocks + 63) / 64 * 64;
-  scan(free_offset, blocks, next_free);
-  scan_add_.use();
-  scan_add_.set("data_offset", offset);
-  scan_add_.set("sums_offset", free_offset);
-  scan_add_.set("count", count);
-  glDispatchCompute(static_cast<GLuint>(blocks), 1, 1);
-  ++dispatches_;
-  barrier();
+  scan(free_offset, blocks, free_offset + align64(blocks));
+  run_scan_pass(scan_add_, offset, count, free_offset);
 }
 
 Result<GpuBuildInfo> GpuOctreeBuilder::build(const GpuVolume& volume, const octree::AlphaLut& alpha,
@@ -272,15 +276,11 @@ Result<GpuBuildInfo> GpuOctreeBuilder::emit(const GpuVolume& volume, GpuOctree& 
       prog->set("next_begin", static_cast<int>(info.level_begin[static_cast<std::size_t>(d)] + n));
     }
     p->emit_count.use();
-    glDispatchCompute(static_cast<GLuint>(groups(n + 1, kLocal)), 1, 1);
-    ++dispatches_;
-    barrier();
-    scan(0, static_cast<int>(n + 1), static_cast<int>((n + 1 + 63) / 64 * 64));
+    dispatch(n + 1, kLocal);
+    scan(0, static_cast<int>(n + 1), static_cast<int>(align64(n + 1)));
     const std::size_t total = read_uint(scan_buffer_.get(), n);  // the one value per level that comes back
     p->emit_write.use();
-    glDispatchCompute(static_cast<GLuint>(groups(n, kLocal)), 1, 1);
-    ++dispatches_;
-    barrier();
+    dispatch(n, kLocal);
     if (last) {
       if (brick_level) info.brick_count = total;
       break;

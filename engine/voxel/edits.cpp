@@ -17,16 +17,16 @@ void include_voxel(DirtyBox& changed, int x, int y, int z) {
   }
 }
 
-}  // namespace
-
-template <class T>
-DirtyBox set_box(DenseVolume<T>& volume, const DirtyBox& box, T value) {
-  const DirtyBox b = box.clamped(volume.dims());
+// Sets every voxel of [lo, hi) for which inside(x, y, z) holds to `value`; returns the box of
+// those that changed. The one loop of set_box and set_sphere.
+template <class T, class InsideFn>
+DirtyBox set_where(DenseVolume<T>& volume, glm::ivec3 lo, glm::ivec3 hi, T value, InsideFn inside) {
   DirtyBox changed;
   auto data = volume.mutable_data();  // bumps the version
-  for (int z = b.min.z; z < b.max.z; ++z)
-    for (int y = b.min.y; y < b.max.y; ++y)
-      for (int x = b.min.x; x < b.max.x; ++x) {
+  for (int z = lo.z; z < hi.z; ++z)
+    for (int y = lo.y; y < hi.y; ++y)
+      for (int x = lo.x; x < hi.x; ++x) {
+        if (!inside(x, y, z)) continue;
         T& v = data[volume.index(x, y, z)];
         if (v == value) continue;
         v = value;
@@ -35,14 +35,23 @@ DirtyBox set_box(DenseVolume<T>& volume, const DirtyBox& box, T value) {
   return changed;
 }
 
+}  // namespace
+
+template <class T>
+DirtyBox set_box(DenseVolume<T>& volume, const DirtyBox& box, T value) {
+  const DirtyBox b = box.clamped(volume.dims());
+  return set_where(volume, b.min, b.max, value, [](int, int, int) { return true; });
+}
+
 template <class T>
 DirtyBox set_sphere(DenseVolume<T>& volume, glm::vec3 centre, float radius, T value) {
   RUBBLE_ASSERT(std::isfinite(radius) && std::isfinite(centre.x) && std::isfinite(centre.y) &&
                     std::isfinite(centre.z),
                 "set_sphere needs a finite centre and radius");
-  DirtyBox changed;
-  auto data = volume.mutable_data();  // bumps the version
-  if (radius <= 0.0f) return changed;
+  if (radius <= 0.0f) {
+    (void)volume.mutable_data();  // bumps the version, as every edit does
+    return {};
+  }
   const glm::ivec3 dims = volume.dims();
   // Voxels whose centre can be inside: floor(c - r - 0.5) .. ceil(c + r - 0.5), clamped.
   const glm::vec3 lo_f = glm::floor(centre - radius - 0.5f);
@@ -51,21 +60,12 @@ DirtyBox set_sphere(DenseVolume<T>& volume, glm::vec3 centre, float radius, T va
   const glm::ivec3 lo(glm::clamp(lo_f, glm::vec3(0.0f), dims_f));
   const glm::ivec3 hi(glm::clamp(hi_f, glm::vec3(0.0f), dims_f));
   const float r2 = radius * radius;
-  for (int z = lo.z; z < hi.z; ++z) {
+  return set_where(volume, lo, hi, value, [&](int x, int y, int z) {
+    const float dx = static_cast<float>(x) + 0.5f - centre.x;
+    const float dy = static_cast<float>(y) + 0.5f - centre.y;
     const float dz = static_cast<float>(z) + 0.5f - centre.z;
-    for (int y = lo.y; y < hi.y; ++y) {
-      const float dy = static_cast<float>(y) + 0.5f - centre.y;
-      for (int x = lo.x; x < hi.x; ++x) {
-        const float dx = static_cast<float>(x) + 0.5f - centre.x;
-        if (dx * dx + dy * dy + dz * dz > r2) continue;
-        T& v = data[volume.index(x, y, z)];
-        if (v == value) continue;
-        v = value;
-        include_voxel(changed, x, y, z);
-      }
-    }
-  }
-  return changed;
+    return dx * dx + dy * dy + dz * dz <= r2;
+  });
 }
 
 template <class T>

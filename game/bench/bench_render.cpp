@@ -55,6 +55,42 @@ struct BenchOptions {
   std::string data_dir;  // empty: default_data_dir()
 };
 
+// The shape both rock generators draw, from one seed: a lumpy ball of side n (the lumps
+// separable, one table per axis: the generation is part of the CI smoke run) with 12 craters.
+struct RockShape {
+  struct Crater { glm::vec3 c; float r; };
+  int n;
+  float centre;
+  std::vector<Crater> craters;
+  std::vector<float> sx, sy, sz;
+  RockShape(int side, std::uint64_t seed) : n(side), centre(0.5f * float(side)) {
+    Rng rng(seed);
+    for (int i = 0; i < 12; ++i) {
+      const glm::vec3 dir = glm::normalize(glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3f);
+      craters.push_back({glm::vec3(0.5f * float(n)) + dir * (0.42f * float(n)), rng.uniform(0.06f, 0.16f) * float(n)});
+    }
+    const float phase = rng.uniform(0.0f, 6.28f);
+    sx.resize(std::size_t(n));
+    sy.resize(std::size_t(n));
+    sz.resize(std::size_t(n));
+    for (int i = 0; i < n; ++i) {
+      const float q = (float(i) + 0.5f - centre) / float(n);
+      sx[std::size_t(i)] = std::sin(11.0f * q + phase);
+      sy[std::size_t(i)] = std::sin(9.0f * q + 1.3f);
+      sz[std::size_t(i)] = 0.03f * std::sin(13.0f * q + 2.0f * phase);
+    }
+  }
+  // The centre of voxel (x, y, z).
+  static glm::vec3 voxel_centre(int x, int y, int z) { return glm::vec3(x, y, z) + 0.5f; }
+  // How far inside the lumpy ball the voxel's centre p lies, in units of the side (negative
+  // outside), craters not counted.
+  float ball_depth(int x, int y, int z, glm::vec3 p) const {
+    const glm::vec3 q = (p - centre) / float(n);
+    const float lumps = 0.035f * sx[std::size_t(x)] * sy[std::size_t(y)] + sz[std::size_t(z)];
+    return 0.4f + lumps - glm::length(q);
+  }
+};
+
 // A lumpy rock with craters: a deterministic solid object of side n with empty space around and
 // inside its box, coloured in bands by height.
 voxel::MaterialVolume make_rock(int n, std::uint64_t seed) {
@@ -64,26 +100,15 @@ voxel::MaterialVolume make_rock(int n, std::uint64_t seed) {
   m.palette.colours[2] = {150, 135, 115, 255};
   m.palette.colours[3] = {175, 160, 130, 255};
   m.palette.colours[4] = {200, 190, 160, 255};
-  Rng rng(seed);
-  struct Crater { glm::vec3 c; float r; };
-  std::vector<Crater> craters;
-  for (int i = 0; i < 12; ++i) {
-    const glm::vec3 dir = glm::normalize(glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3f);
-    craters.push_back({glm::vec3(0.5f * float(n)) + dir * (0.42f * float(n)), rng.uniform(0.06f, 0.16f) * float(n)});
-  }
-  const float phase = rng.uniform(0.0f, 6.28f);
+  const RockShape rock(n, seed);
   auto data = m.indices.mutable_data();
-  const float c = 0.5f * float(n);
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
-        const glm::vec3 p = glm::vec3(x, y, z) + 0.5f;
-        const glm::vec3 q = (p - c) / float(n);
-        const float lumps = 0.035f * std::sin(11.0f * q.x + phase) * std::sin(9.0f * q.y + 1.3f) +
-                            0.03f * std::sin(13.0f * q.z + 2.0f * phase);
-        if (glm::length(q) > 0.4f + lumps) continue;
+        const glm::vec3 p = RockShape::voxel_centre(x, y, z);
+        if (rock.ball_depth(x, y, z, p) < 0.0f) continue;
         bool carved = false;
-        for (const Crater& k : craters) carved = carved || glm::length(p - k.c) < k.r;
+        for (const RockShape::Crater& k : rock.craters) carved = carved || glm::length(p - k.c) < k.r;
         if (carved) continue;
         data[m.indices.index(x, y, z)] = static_cast<std::uint8_t>(1 + std::min(3, int(4.0f * float(y) / float(n))));
       }
@@ -95,36 +120,18 @@ voxel::MaterialVolume make_rock(int n, std::uint64_t seed) {
 // and inside the box, a soft shell and a solid interior.
 voxel::ScalarVolume make_rock_field(int n, std::uint64_t seed) {
   auto v = voxel::Volume8::create(glm::ivec3(n)).value();
-  Rng rng(seed);
-  struct Crater { glm::vec3 c; float r; };
-  std::vector<Crater> craters;
-  for (int i = 0; i < 12; ++i) {
-    const glm::vec3 dir = glm::normalize(glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3f);
-    craters.push_back({glm::vec3(0.5f * float(n)) + dir * (0.42f * float(n)), rng.uniform(0.06f, 0.16f) * float(n)});
-  }
-  const float phase = rng.uniform(0.0f, 6.28f);
+  const RockShape rock(n, seed);
   auto data = v.mutable_data();
-  const float c = 0.5f * float(n);
-  // The lumps are separable: one table per axis (the generation is part of the CI smoke run).
-  std::vector<float> sx(n), sy(n), sz(n);
-  for (int i = 0; i < n; ++i) {
-    const float q = (float(i) + 0.5f - c) / float(n);
-    sx[i] = std::sin(11.0f * q + phase);
-    sy[i] = std::sin(9.0f * q + 1.3f);
-    sz[i] = 0.03f * std::sin(13.0f * q + 2.0f * phase);
-  }
   constexpr float kShell = 0.03f;  // |d| beyond which the value is clamped to 0 or 255
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
-        const glm::vec3 p = glm::vec3(x, y, z) + 0.5f;
-        const glm::vec3 q = (p - c) / float(n);
-        const float lumps = 0.035f * sx[x] * sy[y] + sz[z];
+        const glm::vec3 p = RockShape::voxel_centre(x, y, z);
         // Signed distance inside the lumpy ball and outside every crater, in units of the side;
         // craters only lower it, so they are not looked at where it is already clamped to 0.
-        float d = 0.4f + lumps - glm::length(q);
+        float d = rock.ball_depth(x, y, z, p);
         if (d > -kShell * (128.0f / 127.0f))
-          for (const Crater& k : craters) d = std::min(d, (glm::length(p - k.c) - k.r) / float(n));
+          for (const RockShape::Crater& k : rock.craters) d = std::min(d, (glm::length(p - k.c) - k.r) / float(n));
         const float value = 128.0f + d * (127.0f / kShell);
         data[v.index(x, y, z)] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
       }

@@ -79,6 +79,8 @@ class GpuOctreeBuilder {
   void run_pyramid(int level, glm::ivec3 box_min, glm::ivec3 box_max);
   Result<GpuBuildInfo> emit(const GpuVolume& volume, GpuOctree& out);
   void scan(int offset, int count, int free_offset);
+  void run_scan_pass(ShaderProgram& pass, int offset, int count, int sums_offset);
+  void dispatch(std::size_t items, int local);
   void bind_common(const GpuVolume& volume);
 
   std::array<std::unique_ptr<Programs>, 3> programs_;
