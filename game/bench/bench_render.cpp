@@ -323,6 +323,24 @@ BenchCase solid_case(const std::string& name, voxel::MaterialVolume m) {
   return bc;
 }
 
+// The volume and iso cases of one 8-bit scalar volume: STEM_volume and STEM_iso, iso 128.
+void add_scalar_cases(std::vector<BenchCase>& cases, const std::string& stem,
+                      const std::shared_ptr<const voxel::ScalarVolume>& volume) {
+  const glm::ivec3 dims = voxel::dims_of(*volume);
+  for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
+    BenchCase bc;
+    bc.name = stem + (mode == render::RenderMode::Volume ? "_volume" : "_iso");
+    bc.mode = mode;
+    bc.scalar = volume;
+    bc.tf = default_scan_transfer_function(8);
+    bc.iso = 128.0f / 255.0f;
+    bc.scene_radius = 0.5f * glm::length(glm::vec3(dims));
+    bc.object_volume = {0};
+    bc.models = {render::object_model(dims, glm::vec3(1.0f))};
+    cases.push_back(std::move(bc));
+  }
+}
+
 Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
   std::vector<BenchCase> cases;
   cases.push_back(solid_case("solid_64", make_rock(64, 64)));
@@ -330,35 +348,10 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
 
   const std::filesystem::path data = data_dir_from(o.data_dir);
   RUBBLE_TRY(LoadedVolume brain, load_volume_file(data / "raw" / "mni152_gm_197x233x189_u8.raw.gz", {}));
-  const glm::ivec3 brain_dims = brain.dims();
-  const auto brain_volume = std::make_shared<const voxel::ScalarVolume>(std::move(*brain.scalar));
-  for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
-    BenchCase bc;
-    bc.name = mode == render::RenderMode::Volume ? "brain_volume" : "brain_iso";
-    bc.mode = mode;
-    bc.scalar = brain_volume;
-    bc.tf = default_scan_transfer_function(8);
-    bc.iso = 128.0f / 255.0f;
-    bc.scene_radius = 0.5f * glm::length(glm::vec3(brain_dims));
-    bc.object_volume = {0};
-    bc.models = {render::object_model(brain_dims, glm::vec3(1.0f))};
-    cases.push_back(std::move(bc));
-  }
+  add_scalar_cases(cases, "brain", std::make_shared<const voxel::ScalarVolume>(std::move(*brain.scalar)));
 
   // A 256^3 scalar volume: the rock as a smooth field, iso 128 on its surface.
-  const auto field = std::make_shared<const voxel::ScalarVolume>(make_rock_field(256, 256));
-  for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
-    BenchCase bc;
-    bc.name = mode == render::RenderMode::Volume ? "field256_volume" : "field256_iso";
-    bc.mode = mode;
-    bc.scalar = field;
-    bc.tf = default_scan_transfer_function(8);
-    bc.iso = 128.0f / 255.0f;
-    bc.scene_radius = 0.5f * glm::length(glm::vec3(256.0f));
-    bc.object_volume = {0};
-    bc.models = {render::object_model(glm::ivec3(256), glm::vec3(1.0f))};
-    cases.push_back(std::move(bc));
-  }
+  add_scalar_cases(cases, "field256", std::make_shared<const voxel::ScalarVolume>(make_rock_field(256, 256)));
 
   // 100 props on a 10 x 10 grid, the testdata models turned every which way.
   BenchCase props;
