@@ -281,6 +281,205 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
 }
 #endif
 
+constexpr int kMaxBricks = 256;  // bricks one row_summaries call takes
+
+// One brick row of a volume: its (up to) 16 x rows, row r = y + ny * z, and how its alphas
+// are read.
+template <class T>
+struct BrickRow {
+  std::array<const T*, 16> rows{};
+  int nrows = 0;
+  int ny = 0;              // rows a slice
+  int w = 0;               // voxels along x
+  int nb = 0;              // bricks
+  int y_end = 0;           // the first y past the row
+  bool partial_rows = false;  // rows or slices past the volume's edge: padding, alpha 0
+  const std::uint8_t* lut = nullptr;
+  bool two_valued = false;   // 8-bit values under a two-valued table
+  bool from_values = false;  // 8-bit values whose alphas follow from the values themselves
+  int fused = 0;  // bricks [0, fused) read 16 at a time, with their group's alpha range
+};
+
+template <class T>
+BrickRow<T> brick_row(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, int bx0, int bx1, int by, int bz) {
+  const glm::ivec3 d = volume.dims();
+  BrickRow<T> r;
+  r.lut = alpha.table().data();
+  r.two_valued = sizeof(T) == 1 && !alpha.identity() && alpha.two_valued();
+  r.from_values = sizeof(T) == 1 && (alpha.identity() || r.two_valued);
+  const int x0 = bx0 * 4, x1 = std::min(bx1 * 4, d.x);
+  r.w = x1 - x0;
+  const int y0 = by * 4, z0 = bz * 4, z1 = std::min(z0 + 4, d.z);
+  r.y_end = std::min(y0 + 4, d.y);
+  r.ny = r.y_end - y0;
+  r.partial_rows = r.ny < 4 || z1 - z0 < 4;
+  for (int z = z0; z < z1; ++z)
+    for (int y = y0; y < r.y_end; ++y) r.rows[static_cast<std::size_t>(r.nrows++)] = volume.data().data() + volume.index(x0, y, z);
+  r.nb = bx1 - bx0;
+  return r;
+}
+
+// The next brick row's rows (y + 4), which the pass reads after this one: asked for now so
+// that they arrive while this row is summarised.
+template <class T>
+void prefetch_next_brick_row(const BrickRow<T>& r, glm::ivec3 d) {
+  constexpr int kAheadY = 4;  // one brick row; 8 measured no different
+  if (r.y_end + kAheadY > d.y) return;
+  for (int i = 0; i < r.nrows; ++i)
+    for (int x = 0; x < r.w * static_cast<int>(sizeof(T)); x += 64)
+      __builtin_prefetch(reinterpret_cast<const char*>(r.rows[static_cast<std::size_t>(i)] + kAheadY * d.x) + x);
+}
+
+// The value ranges of bricks [r.fused, r.nb): the element-wise min/max over the rows, then each
+// brick's of its 4 entries (padding past the row's end is left out).
+template <class T>
+void tail_value_ranges(const voxel::DenseVolume<T>& volume, const BrickRow<T>& r, T* blo, T* bhi) {
+  const int xs = 4 * r.fused, wr = r.w - xs;
+  std::array<T, 4 * kMaxBricks> mn, mx;
+  bool done = false;
+#if defined(__SSE2__)
+  if constexpr (sizeof(T) == 1) {
+    // A tail of at most 32 values (the x edge of a row of full bricks, e.g. brain's last 5,
+    // menger's 17): one or two 16-byte loads a row instead of a call each. The bytes past w
+    // belong to the next row or slice and are left out by brick_min_max; the last row's
+    // loads must stay inside the volume.
+    // (Compared as offsets: a pointer past the end of the array would be undefined.)
+    const std::size_t last_row = static_cast<std::size_t>(r.rows[static_cast<std::size_t>(r.nrows - 1)] - volume.data().data());
+    const int chunks = (wr + 15) / 16;
+    if (chunks <= 2 && last_row + static_cast<std::size_t>(xs + 16 * chunks) <= volume.data().size()) {
+      for (int c = 0; c < chunks; ++c) {
+        const int o = xs + 16 * c;
+        __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r.rows[0] + o)), hi = lo;
+        for (int i = 1; i < r.nrows; ++i) {
+          const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r.rows[static_cast<std::size_t>(i)] + o));
+          lo = _mm_min_epu8(lo, v);
+          hi = _mm_max_epu8(hi, v);
+        }
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(mn.data() + 16 * c), lo);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(mx.data() + 16 * c), hi);
+      }
+      done = true;
+    }
+  }
+#endif
+  if (!done) {
+    std::copy(r.rows[0] + xs, r.rows[0] + r.w, mn.data());
+    std::copy(r.rows[0] + xs, r.rows[0] + r.w, mx.data());
+    for (int i = 1; i < r.nrows; ++i) min_max_into(mn.data(), mx.data(), r.rows[static_cast<std::size_t>(i)] + xs, wr);
+  }
+  brick_min_max(mn.data(), mx.data(), wr, r.nb - r.fused, blo + r.fused, bhi + r.fused);
+}
+
+// Pass 1: each brick's value range into blo/bhi. Full rows of 8-bit data go 16 bricks at a time
+// (each brick row read once, in registers): bricks [0, r.fused) come with the alpha range of
+// their group of 16 in group_range, which decides a group of empty space or solid interior at
+// once.
+template <class T>
+void brick_value_ranges(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, BrickRow<T>& r, T* blo, T* bhi,
+                        std::uint16_t* group_range) {
+  r.fused = 0;
+#if defined(__SSE2__)
+  if constexpr (sizeof(T) == 1) {
+    if (!r.partial_rows)
+      for (; 4 * r.fused + 64 <= r.w; r.fused += 16) {
+        unsigned glo, ghi;
+        brick_ranges16(r.rows, 4 * r.fused, blo + r.fused, bhi + r.fused, glo, ghi);
+        group_range[r.fused / 16] = alpha.alpha_range(glo, ghi);
+      }
+  }
+#else
+  (void)alpha;
+  (void)group_range;
+#endif
+  if (r.fused < r.nb) tail_value_ranges(volume, r, blo, bhi);
+}
+
+#if defined(__SSE2__)
+// The slices of the block of 4 bricks last transposed (block_slices), kept for its bricks.
+struct BlockSlices {
+  int block = -1;
+  __m128i v[4][4];
+};
+#else
+struct BlockSlices {};
+#endif
+
+// Pass 2 for brick b (x in [xs, xe) of the row) whose alphas are not all one value: its alphas
+// looked up from cache (its rows were just read), or its values taken as they are where they
+// decide, and summarised. `range` is its alpha range.
+template <class T>
+void summarise_mixed_brick(const BrickRow<T>& r, int b, int xs, int xe, std::uint16_t range, BlockSlices& cache,
+                           const BrickRowOutput& out) {
+  const std::uint8_t* lut = r.lut;
+  if (!r.partial_rows && xe - xs == 4) {
+#if defined(__SSE2__)
+    // Slice z (16 bytes) is rows 4z .. 4z + 3, 4 alphas each.
+    __m128i v[4];
+    bool have_slices = false;
+    if constexpr (sizeof(T) == 1) {
+      if (r.from_values && b < r.fused) {
+        // Bricks of the fused groups, values as they are: their slices come from the
+        // transpose of their block of 4 (once per block that has a brick to summarise).
+        if (b / 4 != cache.block) {
+          cache.block = b / 4;
+          block_slices(r.rows, 16 * cache.block, cache.v);
+        }
+        for (int z = 0; z < 4; ++z) v[z] = cache.v[b % 4][z];
+        have_slices = true;
+      }
+    }
+    for (int z = 0; z < 4 && !have_slices; ++z) {
+      std::array<int, 4> words;
+      for (int y = 0; y < 4; ++y) {
+        const T* row = r.rows[static_cast<std::size_t>(4 * z + y)] + xs;
+        if constexpr (sizeof(T) == 1) {
+          if (r.from_values) {
+            std::memcpy(&words[static_cast<std::size_t>(y)], row, 4);  // the values, for now
+            continue;
+          }
+        }
+        words[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
+                                                          (static_cast<std::uint32_t>(lut[row[3]]) << 24));
+      }
+      v[z] = _mm_set_epi32(words[3], words[2], words[1], words[0]);
+    }
+    if (r.two_valued) {
+      summarise_two_valued(v, static_cast<std::size_t>(b), out, range, lut[0], lut[1]);
+      return;
+    }
+    // Alphas computed from the values have the range alpha_range gave: the values' min and
+    // max are voxels of this brick, and the table maps [vlo, vhi] onto exactly the alphas
+    // those and the values between them can take here (all of them under identity; lut[0]
+    // iff vlo is 0 and lut[1] iff vhi is not, under two values).
+    summarise_slices(v, static_cast<std::size_t>(b), out, r.from_values ? static_cast<int>(range) : -1);
+    return;
+#else
+    (void)cache;
+    (void)range;
+#endif
+  }
+  std::array<std::uint8_t, 64> a;
+  if (!r.partial_rows && xe - xs == 4) {
+    // 16 rows of 4: row i = y + 4z is a[4i .. 4i + 3].
+    for (int i = 0; i < 16; ++i) {
+      const T* row = r.rows[static_cast<std::size_t>(i)] + xs;
+      std::uint8_t* dst = a.data() + 4 * i;
+      dst[0] = lut[row[0]];
+      dst[1] = lut[row[1]];
+      dst[2] = lut[row[2]];
+      dst[3] = lut[row[3]];
+    }
+  } else {
+    a.fill(0);
+    for (int i = 0; i < r.nrows; ++i) {
+      const T* row = r.rows[static_cast<std::size_t>(i)];
+      std::uint8_t* dst = a.data() + 4 * (i % r.ny) + 16 * (i / r.ny);
+      for (int x = xs; x < xe; ++x) dst[x - xs] = lut[row[x]];
+    }
+  }
+  summarise_brick(a.data(), static_cast<std::size_t>(b), out);
+}
+
 // One brick row, read once. Pass 1 gives each brick's value range: for full rows of 8-bit data
 // 16 bricks at a time in registers (brick_ranges16), else from the element-wise value min and
 // max over the row's (up to) 16 x rows, each brick's the min/max of 4 entries. The transfer
@@ -290,93 +489,18 @@ void summarise_brick(const std::uint8_t* a, std::size_t b, const BrickRowOutput&
 template <class T>
 void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, int bx0, int bx1, int by, int bz,
                    const BrickRowOutput& out) {
-  constexpr int kMaxBricks = 256;
   RUBBLE_ASSERT(bx1 - bx0 <= kMaxBricks && bx0 < bx1, "row_summaries: at most 256 bricks at a time");
-  const glm::ivec3 d = volume.dims();
-  const std::uint8_t* lut = alpha.table().data();
-  const bool two_valued = sizeof(T) == 1 && !alpha.identity() && alpha.two_valued();
-  [[maybe_unused]] const bool from_values = sizeof(T) == 1 && (alpha.identity() || two_valued);
-  const int x0 = bx0 * 4, x1 = std::min(bx1 * 4, d.x), w = x1 - x0;
-  const int y0 = by * 4, y1 = std::min(y0 + 4, d.y), z0 = bz * 4, z1 = std::min(z0 + 4, d.z);
-  const int ny = y1 - y0;
-  // Rows or slices past the volume's edge are padding: alpha 0.
-  const bool partial_rows = ny < 4 || z1 - z0 < 4;
-  std::array<const T*, 16> rows{};
-  int nrows = 0;
-  for (int z = z0; z < z1; ++z)
-    for (int y = y0; y < y1; ++y) rows[static_cast<std::size_t>(nrows++)] = volume.data().data() + volume.index(x0, y, z);
-  const int nb = bx1 - bx0;
-  constexpr int kAheadY = 4;  // one brick row; 8 measured no different
-  // The next brick row's rows (y + 4), which the pass reads after this one: asked for now so
-  // that they arrive while this row is summarised.
-  if (y1 + kAheadY <= d.y)
-    for (int r = 0; r < nrows; ++r)
-      for (int x = 0; x < w * static_cast<int>(sizeof(T)); x += 64)
-        __builtin_prefetch(reinterpret_cast<const char*>(rows[static_cast<std::size_t>(r)] + kAheadY * d.x) + x);
+  BrickRow<T> r = brick_row(volume, alpha, bx0, bx1, by, bz);
+  prefetch_next_brick_row(r, volume.dims());
   std::array<T, kMaxBricks> blo, bhi;
-  // Full rows of 8-bit data, 16 bricks at a time (each brick row read once, in registers):
-  // bricks [0, fused) come with the alpha range of their group of 16, which decides a group
-  // of empty space or solid interior at once.
-  int fused = 0;
   std::array<std::uint16_t, kMaxBricks / 16> group_range;
-#if defined(__SSE2__)
-  if constexpr (sizeof(T) == 1) {
-    if (!partial_rows)
-      for (; 4 * fused + 64 <= w; fused += 16) {
-        unsigned glo, ghi;
-        brick_ranges16(rows, 4 * fused, blo.data() + fused, bhi.data() + fused, glo, ghi);
-        group_range[static_cast<std::size_t>(fused / 16)] = alpha.alpha_range(glo, ghi);
-      }
-  }
-#endif
-  if (fused < nb) {
-    // The rest: the element-wise min/max over the rows, then each brick's of its 4 entries
-    // (padding past x1 is left out).
-    const int xs = 4 * fused, wr = w - xs;
-    std::array<T, 4 * kMaxBricks> mn, mx;
-    bool done = false;
-#if defined(__SSE2__)
-    if constexpr (sizeof(T) == 1) {
-      // A tail of at most 32 values (the x edge of a row of full bricks, e.g. brain's last 5,
-      // menger's 17): one or two 16-byte loads a row instead of a call each. The bytes past w
-      // belong to the next row or slice and are left out by brick_min_max; the last row's
-      // loads must stay inside the volume.
-      // (Compared as offsets: a pointer past the end of the array would be undefined.)
-      const std::size_t last_row = static_cast<std::size_t>(rows[static_cast<std::size_t>(nrows - 1)] - volume.data().data());
-      const int chunks = (wr + 15) / 16;
-      if (chunks <= 2 && last_row + static_cast<std::size_t>(xs + 16 * chunks) <= volume.data().size()) {
-        for (int c = 0; c < chunks; ++c) {
-          const int o = xs + 16 * c;
-          __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[0] + o)), hi = lo;
-          for (int r = 1; r < nrows; ++r) {
-            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rows[static_cast<std::size_t>(r)] + o));
-            lo = _mm_min_epu8(lo, v);
-            hi = _mm_max_epu8(hi, v);
-          }
-          _mm_storeu_si128(reinterpret_cast<__m128i*>(mn.data() + 16 * c), lo);
-          _mm_storeu_si128(reinterpret_cast<__m128i*>(mx.data() + 16 * c), hi);
-        }
-        done = true;
-      }
-    }
-#endif
-    if (!done) {
-      std::copy(rows[0] + xs, rows[0] + w, mn.data());
-      std::copy(rows[0] + xs, rows[0] + w, mx.data());
-      for (int r = 1; r < nrows; ++r) min_max_into(mn.data(), mx.data(), rows[static_cast<std::size_t>(r)] + xs, wr);
-    }
-    brick_min_max(mn.data(), mx.data(), wr, nb - fused, blo.data() + fused, bhi.data() + fused);
-  }
-  std::array<std::uint8_t, 64> a;
-#if defined(__SSE2__)
-  int block = -1;  // the block of 4 bricks whose slices block_v holds
-  __m128i block_v[4][4];
-#endif
+  brick_value_ranges(volume, alpha, r, blo.data(), bhi.data(), group_range.data());
+  BlockSlices cache;
   // Runs of bricks with the same value range (empty space) share one alpha_range lookup.
   T last_lo = blo[0], last_hi = bhi[0];
   std::uint16_t range = alpha.alpha_range(last_lo, last_hi);
-  for (int b = 0; b < nb; ++b) {
-    if (b < fused && b % 16 == 0) {
+  for (int b = 0; b < r.nb; ++b) {
+    if (b < r.fused && b % 16 == 0) {
       const std::uint16_t g = group_range[static_cast<std::size_t>(b / 16)];
       if ((g & 0xffu) == (g >> 8)) {
         // 16 full bricks whose voxels all have alpha `g & 0xff`.
@@ -387,7 +511,7 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
         continue;
       }
     }
-    const int xs = b * 4, xe = std::min(xs + 4, w);
+    const int xs = b * 4, xe = std::min(xs + 4, r.w);
     const T vlo = blo[static_cast<std::size_t>(b)], vhi = bhi[static_cast<std::size_t>(b)];
     if (vlo != last_lo || vhi != last_hi) {
       last_lo = vlo;
@@ -395,74 +519,14 @@ void row_summaries(const voxel::DenseVolume<T>& volume, const AlphaLut& alpha, i
       range = alpha.alpha_range(vlo, vhi);
     }
     const unsigned alo = range & 0xffu, ahi = range >> 8;
-    const bool partial = partial_rows || xe - xs < 4;
+    const bool partial = r.partial_rows || xe - xs < 4;
     if (alo == ahi && (alo == 0 || !partial)) {
       // Every voxel has alpha `alo` (a brick at the edge only when that is 0, like its padding).
       out.sums[b] = 64u * alo;
       if (out.ranges) out.ranges[b] = static_cast<std::uint16_t>(alo | (alo << 8));
       continue;
     }
-    if (!partial) {
-#if defined(__SSE2__)
-      // Slice z (16 bytes) is rows 4z .. 4z + 3, 4 alphas each.
-      __m128i v[4];
-      bool have_slices = false;
-      if constexpr (sizeof(T) == 1) {
-        if (from_values && b < fused) {
-          // Bricks of the fused groups, values as they are: their slices come from the
-          // transpose of their block of 4 (once per block that has a brick to summarise).
-          if (b / 4 != block) {
-            block = b / 4;
-            block_slices(rows, 16 * block, block_v);
-          }
-          for (int z = 0; z < 4; ++z) v[z] = block_v[b % 4][z];
-          have_slices = true;
-        }
-      }
-      for (int z = 0; z < 4 && !have_slices; ++z) {
-        std::array<int, 4> words;
-        for (int y = 0; y < 4; ++y) {
-          const T* row = rows[static_cast<std::size_t>(4 * z + y)] + xs;
-          if constexpr (sizeof(T) == 1) {
-            if (from_values) {
-              std::memcpy(&words[static_cast<std::size_t>(y)], row, 4);  // the values, for now
-              continue;
-            }
-          }
-          words[static_cast<std::size_t>(y)] = static_cast<int>(lut[row[0]] | (lut[row[1]] << 8) | (lut[row[2]] << 16) |
-                                                            (static_cast<std::uint32_t>(lut[row[3]]) << 24));
-        }
-        v[z] = _mm_set_epi32(words[3], words[2], words[1], words[0]);
-      }
-      if (two_valued) {
-        summarise_two_valued(v, static_cast<std::size_t>(b), out, range, lut[0], lut[1]);
-        continue;
-      }
-      // Alphas computed from the values have the range alpha_range gave: the values' min and
-      // max are voxels of this brick, and the table maps [vlo, vhi] onto exactly the alphas
-      // those and the values between them can take here (all of them under identity; lut[0]
-      // iff vlo is 0 and lut[1] iff vhi is not, under two values).
-      summarise_slices(v, static_cast<std::size_t>(b), out, from_values ? static_cast<int>(range) : -1);
-      continue;
-#endif
-      // 16 rows of 4: row r = y + 4z is a[4r .. 4r + 3].
-      for (int r = 0; r < 16; ++r) {
-        const T* row = rows[static_cast<std::size_t>(r)] + xs;
-        std::uint8_t* dst = a.data() + 4 * r;
-        dst[0] = lut[row[0]];
-        dst[1] = lut[row[1]];
-        dst[2] = lut[row[2]];
-        dst[3] = lut[row[3]];
-      }
-    } else {
-      a.fill(0);
-      for (int r = 0; r < nrows; ++r) {
-        const T* row = rows[static_cast<std::size_t>(r)];
-        std::uint8_t* dst = a.data() + 4 * (r % ny) + 16 * (r / ny);
-        for (int x = xs; x < xe; ++x) dst[x - xs] = lut[row[x]];
-      }
-    }
-    summarise_brick(a.data(), static_cast<std::size_t>(b), out);
+    summarise_mixed_brick(r, b, xs, xe, range, cache, out);
   }
 }
 

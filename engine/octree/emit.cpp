@@ -237,6 +237,126 @@ bool OctreeBuilder::emit_next_level(OctreeEmission& e, const AlphaReader& reader
   return step == EmitStep::LevelDone;
 }
 
+namespace {
+
+// Whether a cell of `cell_size` voxels at `cell` misses the voxels changed since the previous
+// octree (all of it when nothing changed).
+bool cell_unchanged(glm::ivec3 cell, int cell_size, const voxel::DirtyBox& dirty) {
+  const glm::ivec3 lo = cell * cell_size;
+  return dirty.empty() || glm::any(glm::greaterThanEqual(lo, dirty.max)) ||
+         glm::any(glm::lessThanEqual(lo + cell_size, dirty.min));
+}
+
+// Node j (of level d starting at `begin`) as node `old` of the previous octree was, nothing
+// under its cell having changed: the node copied and its old children queued (at the brick
+// level, its brick copied).
+void copy_unchanged_node(OctreeEmission& e, std::uint32_t begin, std::uint32_t j, std::uint32_t old, int d,
+                         bool brick_level) {
+  Octree& out = e.octree;
+  const Octree& prev = *e.previous;
+  const glm::ivec3 cell = e.cells[j - begin];
+  const Node& o = prev.nodes[old];
+  const bool leaf = e.old_leaf[j - begin] != 0;
+  Node& node = out.nodes[j];
+  node.child_mask = o.child_mask;
+  node.leaf_mask = o.leaf_mask;
+  node.first_child = brick_level ? kNoBrick : 0;
+  if (d == 0) out.root_subdivided = !leaf;
+  else if (leaf) mark_leaf_child(out, e.parents[j - begin], e.octants[j - begin]);
+  if (leaf) return;
+  if (brick_level) {
+    if (o.first_child != kNoBrick) {
+      node.first_child = static_cast<std::uint32_t>(out.bricks.size());
+      out.bricks.push_back(prev.bricks[o.first_child]);
+    }
+    return;
+  }
+  node.first_child = static_cast<std::uint32_t>(out.nodes.size());
+  const std::uint8_t mask = o.child_mask, leaves = o.leaf_mask;
+  std::uint32_t oc = o.first_child;
+  for (int i = 0; i < 8; ++i) {
+    if (!(mask & bit8(i))) continue;
+    Node child;
+    child.average = prev.nodes[oc].average;
+    out.nodes.push_back(child);
+    e.next_cells.push_back(cell * 2 + octant_offset(i));
+    e.next_parents.push_back(j);
+    e.next_octants.push_back(static_cast<std::uint8_t>(i));
+    e.next_old_index.push_back(oc++);
+    e.next_old_leaf.push_back((leaves & bit8(i)) ? 1 : 0);
+  }
+}
+
+// The children of a decided, subdivided node j (cell `cell`) appended as the next level's
+// nodes, in octant order, with their averages from `sums` (cells of 2^child_shift voxels) and,
+// re-emitting, the same children in the previous octree (old_node: the node there, if it was
+// subdivided).
+void push_children(OctreeEmission& e, std::uint32_t j, glm::ivec3 cell, std::uint8_t child_mask,
+                   const std::array<std::uint64_t, 8>& sums, int child_shift, const Node* old_node) {
+  Octree& out = e.octree;
+  for (int i = 0; i < 8; ++i) {
+    if (!(child_mask & bit8(i))) continue;
+    Node child;
+    child.average = average_unorm16_pow2(sums[static_cast<std::size_t>(i)], child_shift);
+    out.nodes.push_back(child);
+    e.next_cells.push_back(cell * 2 + octant_offset(i));
+    e.next_parents.push_back(j);
+    e.next_octants.push_back(static_cast<std::uint8_t>(i));
+    if (e.previous) {
+      if (old_node && (old_node->child_mask & bit8(i))) {
+        const int rank = __builtin_popcount(old_node->child_mask & (bit8(i) - 1u));
+        e.next_old_index.push_back(old_node->first_child + static_cast<std::uint32_t>(rank));
+        e.next_old_leaf.push_back((old_node->leaf_mask & bit8(i)) ? 1 : 0);
+      } else {
+        e.next_old_index.push_back(OctreeEmission::kNoOld);
+        e.next_old_leaf.push_back(0);
+      }
+    }
+  }
+}
+
+// Level d is written: the next level's nodes become the current ones.
+void start_next_level(OctreeEmission& e, int d) {
+  Octree& out = e.octree;
+  out.level_begin.push_back(static_cast<std::uint32_t>(out.nodes.size()));
+  out.ready_level = d + 1;
+  std::swap(e.cells, e.next_cells);
+  std::swap(e.parents, e.next_parents);
+  std::swap(e.octants, e.next_octants);
+  std::swap(e.old_index, e.next_old_index);
+  std::swap(e.old_leaf, e.next_old_leaf);
+  e.next_cells.clear();
+  e.next_parents.clear();
+  e.next_octants.clear();
+  e.next_old_index.clear();
+  e.next_old_leaf.clear();
+}
+
+}  // namespace
+
+void OctreeBuilder::decide_brick_level(OctreeEmission& e, const AlphaReader& reader, int d) const {
+  const Octree& out = e.octree;
+  const std::uint32_t begin = out.level_begin[static_cast<std::size_t>(d)];
+  const std::uint32_t end = out.level_begin[static_cast<std::size_t>(d) + 1];
+  constexpr std::uint32_t kPrefetchAhead = 8;
+  e.decided.resize(end - begin);
+  parallel_for(0, static_cast<int>(end - begin), 512, [&](int first, int last) {
+    for (int i = first; i < last; ++i) {
+      // The kept summaries of a brick level node are cache misses (bricks at places the row
+      // order of the voxel pass did not leave in cache): ask for them some nodes ahead.
+      if (rule_ == SubdivisionRule::Exact && i + static_cast<int>(kPrefetchAhead) < last)
+        prefetch_brick(e.cells[static_cast<std::size_t>(i) + kPrefetchAhead]);
+      const glm::ivec3 cell = e.cells[static_cast<std::size_t>(i)];
+      if (rule_ == SubdivisionRule::Exact) {
+        e.decided[static_cast<std::size_t>(i)] = decide_brick(d, cell);
+        continue;
+      }
+      const NodeDecision dec = decide(d, cell, true, reader);
+      e.decided[static_cast<std::size_t>(i)] = {dec.brick, dec.exists, dec.leaf_mask, dec.subdivided, dec.needs_brick};
+    }
+  });
+}
+
 EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, std::uint32_t max_nodes) const {
   RUBBLE_PROFILE_SCOPE("octree.emit");
   Octree& out = e.octree;
@@ -248,34 +368,14 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   const std::uint32_t end = out.level_begin[static_cast<std::size_t>(d) + 1];
   const int child_shift = d < max_level_ ? 3 * (max_level_ - d - 1) : 0;  // child cells hold 2^child_shift voxels
 
-  std::vector<glm::ivec3>& next_cells = e.next_cells;
-  std::vector<std::uint32_t>& next_parents = e.next_parents;
-  std::vector<std::uint8_t>& next_octants = e.next_octants;
   const std::uint32_t stop = end - begin - e.cursor > max_nodes ? begin + e.cursor + max_nodes : end;
   const Octree* prev = e.previous.get();
   const int cell_size = 1 << (max_level_ - d);
   // The brick level's decisions (most of the nodes, each reading its brick's kept bits at a
   // place the breadth-first order does not predict) in parallel, when the level goes whole.
   constexpr std::uint32_t kParallelNodes = 2048;
-  constexpr std::uint32_t kPrefetchAhead = 8;
-  const bool decided = e.parallel && brick_level && !prev && e.cursor == 0 && stop == end && end - begin >= kParallelNodes;
-  if (decided) {
-    e.decided.resize(end - begin);
-    parallel_for(0, static_cast<int>(end - begin), 512, [&](int first, int last) {
-      for (int i = first; i < last; ++i) {
-        // The kept summaries of a brick level node are cache misses (bricks at places the row
-        // order of the voxel pass did not leave in cache): ask for them some nodes ahead.
-        if (rule_ == SubdivisionRule::Exact && i + static_cast<int>(kPrefetchAhead) < last)
-          prefetch_brick(e.cells[static_cast<std::size_t>(i) + kPrefetchAhead]);
-        const glm::ivec3 cell = e.cells[static_cast<std::size_t>(i)];
-        if (rule_ == SubdivisionRule::Exact) {
-          e.decided[static_cast<std::size_t>(i)] = decide_brick(d, cell);
-          continue;
-        }
-        const NodeDecision dec = decide(d, cell, true, reader);
-        e.decided[static_cast<std::size_t>(i)] = {dec.brick, dec.exists, dec.leaf_mask, dec.subdivided, dec.needs_brick};
-      }
-    });
+  if (e.parallel && brick_level && !prev && e.cursor == 0 && stop == end && end - begin >= kParallelNodes) {
+    decide_brick_level(e, reader, d);
     // The brick level is the last: the tree is complete once it is written.
     write_decided_bricks(out, begin, e.decided, e.parents, e.octants);
     e.cursor = 0;
@@ -285,44 +385,9 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
   for (std::uint32_t j = begin + e.cursor; j < stop; ++j) {
     const glm::ivec3 cell = e.cells[j - begin];
     const std::uint32_t old = prev ? e.old_index[j - begin] : OctreeEmission::kNoOld;
-    if (old != OctreeEmission::kNoOld) {
-      const glm::ivec3 lo = cell * cell_size;
-      const bool clean = e.dirty.empty() || glm::any(glm::greaterThanEqual(lo, e.dirty.max)) ||
-                         glm::any(glm::lessThanEqual(lo + cell_size, e.dirty.min));
-      if (clean) {
-        // Nothing under this cell changed: copy the node and queue its old children.
-        const Node& o = prev->nodes[old];
-        const bool leaf = e.old_leaf[j - begin] != 0;
-        Node& node = out.nodes[j];
-        node.child_mask = o.child_mask;
-        node.leaf_mask = o.leaf_mask;
-        node.first_child = brick_level ? kNoBrick : 0;
-        if (d == 0) out.root_subdivided = !leaf;
-        else if (leaf) mark_leaf_child(out, e.parents[j - begin], e.octants[j - begin]);
-        if (leaf) continue;
-        if (brick_level) {
-          if (o.first_child != kNoBrick) {
-            node.first_child = static_cast<std::uint32_t>(out.bricks.size());
-            out.bricks.push_back(prev->bricks[o.first_child]);
-          }
-          continue;
-        }
-        node.first_child = static_cast<std::uint32_t>(out.nodes.size());
-        const std::uint8_t mask = o.child_mask, leaves = o.leaf_mask;
-        std::uint32_t oc = o.first_child;
-        for (int i = 0; i < 8; ++i) {
-          if (!(mask & bit8(i))) continue;
-          Node child;
-          child.average = prev->nodes[oc].average;
-          out.nodes.push_back(child);
-          next_cells.push_back(cell * 2 + octant_offset(i));
-          next_parents.push_back(j);
-          next_octants.push_back(static_cast<std::uint8_t>(i));
-          e.next_old_index.push_back(oc++);
-          e.next_old_leaf.push_back((leaves & bit8(i)) ? 1 : 0);
-        }
-        continue;
-      }
+    if (old != OctreeEmission::kNoOld && cell_unchanged(cell, cell_size, e.dirty)) {
+      copy_unchanged_node(e, begin, j, old, d, brick_level);
+      continue;
     }
     const NodeDecision dec = decide(d, cell, brick_level, reader);
     Node& node = out.nodes[j];
@@ -336,8 +401,6 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     }
     if (!dec.subdivided) continue;
     node.child_mask = dec.exists;
-    const std::array<std::uint64_t, 8>& sums = dec.sums;
-
     if (brick_level) {
       // The children are the brick's 2^3 sub-cells (level L-1); theirs are its voxels.
       write_brick_node(out, node, dec);
@@ -345,28 +408,10 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     }
     // Level d + 1 follows level d in the array, children in octant order.
     node.first_child = static_cast<std::uint32_t>(out.nodes.size());
-    const std::uint8_t child_mask = node.child_mask;  // `node` dangles once children are pushed
     // The same children in the previous octree, if this node existed there and was subdivided.
     const Node* old_node = (prev && old != OctreeEmission::kNoOld && !e.old_leaf[j - begin]) ? &prev->nodes[old] : nullptr;
-    for (int i = 0; i < 8; ++i) {
-      if (!(child_mask & bit8(i))) continue;
-      Node child;
-      child.average = average_unorm16_pow2(sums[static_cast<std::size_t>(i)], child_shift);
-      out.nodes.push_back(child);
-      next_cells.push_back(cell * 2 + octant_offset(i));
-      next_parents.push_back(j);
-      next_octants.push_back(static_cast<std::uint8_t>(i));
-      if (prev) {
-        if (old_node && (old_node->child_mask & bit8(i))) {
-          const int rank = __builtin_popcount(old_node->child_mask & (bit8(i) - 1u));
-          e.next_old_index.push_back(old_node->first_child + static_cast<std::uint32_t>(rank));
-          e.next_old_leaf.push_back((old_node->leaf_mask & bit8(i)) ? 1 : 0);
-        } else {
-          e.next_old_index.push_back(OctreeEmission::kNoOld);
-          e.next_old_leaf.push_back(0);
-        }
-      }
-    }
+    // By value: `node` dangles once children are pushed.
+    push_children(e, j, cell, node.child_mask, dec.sums, child_shift, old_node);
   }
   e.cursor = stop - begin;
   if (stop < end) return EmitStep::Partial;
@@ -375,18 +420,7 @@ EmitStep OctreeBuilder::emit_step(OctreeEmission& e, const AlphaReader& reader, 
     out.complete = true;
     return EmitStep::Complete;
   }
-  out.level_begin.push_back(static_cast<std::uint32_t>(out.nodes.size()));
-  out.ready_level = d + 1;
-  std::swap(e.cells, next_cells);
-  std::swap(e.parents, next_parents);
-  std::swap(e.octants, next_octants);
-  std::swap(e.old_index, e.next_old_index);
-  std::swap(e.old_leaf, e.next_old_leaf);
-  next_cells.clear();
-  next_parents.clear();
-  next_octants.clear();
-  e.next_old_index.clear();
-  e.next_old_leaf.clear();
+  start_next_level(e, d);
   return EmitStep::LevelDone;
 }
 

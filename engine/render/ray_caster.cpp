@@ -183,10 +183,8 @@ bool draws_from_brick_grid(const RenderObject& o, const RenderSettings& settings
          o.octree->has_brick_grid() && std::min(settings.draw_level, o.draw_level) >= o.octree->depth();
 }
 
-}  // namespace
-
-Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
-                               const RenderSettings& settings) {
+// Each object's volume suits the mode and the caster has what it reads.
+Result<void> check_objects(std::span<const RenderObject> objects, const RenderSettings& settings) {
   for (const RenderObject& o : objects) {
     RUBBLE_ASSERT(o.volume != nullptr, "RenderObject without a volume");
     const bool material = o.volume->kind() == VolumeKind::Material;
@@ -199,54 +197,150 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   }
   if (settings.traversal == Traversal::OctreeV1 && (settings.mode != RenderMode::Solid || settings.surface_boxes))
     return make_error("the first octree caster (octree-v1) draws solid mode from the proxy box only");
+  return success();
+}
+
+// One object drawn as its surface boxes.
+struct BoxDraw {
+  std::size_t object;
+  int first, count;  // its boxes in the buffer
+  float distance2;   // of its centre from the eye
+  glm::vec3 eye_voxel;
+};
+
+// Surface boxes: which objects get them, nearest object first and each object's boxes
+// nearest first (by centre), all in one buffer: (min, size_log2), (node, level, filled, faces).
+struct SurfaceBoxPlan {
+  std::vector<BoxDraw> draws;
+  std::vector<bool> boxed;  // per object: drawn as its boxes
+  std::vector<glm::ivec4> staging;
+};
+
+SurfaceBoxPlan plan_surface_boxes(const Camera& camera, std::span<const RenderObject> objects,
+                                  const RenderSettings& settings) {
+  SurfaceBoxPlan plan;
+  plan.boxed.assign(objects.size(), false);
+  if (!settings.surface_boxes || settings.mode != RenderMode::Solid || settings.traversal != Traversal::Octree)
+    return plan;
+  std::vector<std::pair<float, std::uint32_t>> order;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const RenderObject& o = objects[i];
+    const glm::vec3 eye = glm::vec3(glm::inverse(o.model) * glm::vec4(camera.eye, 1.0f));
+    if (!use_surface_boxes(o, camera, settings, eye)) continue;
+    const std::vector<SurfaceBox>& boxes = o.octree->surface_boxes();
+    order.clear();
+    for (std::uint32_t b = 0; b < boxes.size(); ++b) {
+      const glm::vec3 d = glm::vec3(boxes[b].min) + 0.5f * float(1 << boxes[b].size_log2) - eye;
+      order.emplace_back(glm::dot(d, d), b);
+    }
+    std::sort(order.begin(), order.end());
+    const int first = static_cast<int>(plan.staging.size() / 2);
+    for (const auto& [d2, b] : order) {
+      const SurfaceBox& sb = boxes[b];
+      plan.staging.emplace_back(sb.min, sb.size_log2);
+      plan.staging.emplace_back(static_cast<int>(sb.node), sb.level, sb.filled ? 1 : 0, static_cast<int>(sb.faces));
+    }
+    const glm::vec3 centre = glm::vec3(o.model * glm::vec4(0.5f * glm::vec3(o.octree->dims()), 1.0f)) - camera.eye;
+    plan.draws.push_back({i, first, static_cast<int>(boxes.size()), glm::dot(centre, centre), eye});
+    plan.boxed[i] = true;
+  }
+  std::sort(plan.draws.begin(), plan.draws.end(),
+            [](const BoxDraw& a, const BoxDraw& b) { return a.distance2 < b.distance2; });
+  return plan;
+}
+
+// What every object of one image is drawn with.
+struct FrameView {
+  const Camera& camera;
+  const RenderSettings& settings;
+  glm::mat4 view_proj;
+  WindowRays rays;
+};
+
+// Makes `p` current with the frame's uniforms.
+void use_frame(ShaderProgram* p, const FrameView& f) {
+  const RenderSettings& settings = f.settings;
+  p->use();
+  p->set("u_view_proj", f.view_proj);
+  p->set("u_camera_world", f.camera.eye);
+  p->set("u_max_steps", settings.max_steps);
+  p->set("u_light_dir", glm::normalize(settings.light_dir));
+  p->set("u_ambient", settings.ambient);
+  p->set("u_background", settings.background);
+  p->set("u_step", settings.step);
+  p->set("u_iso", settings.iso_value);
+  p->set("u_iso_colour", settings.iso_colour);
+  p->set("u_block_colour", settings.block_colour);
+}
+
+// The object's uniforms and textures. `tight`: the octree casters from the proxy box cast in
+// the box of the object's occupied cells (solid mode: when it draws at their level or deeper).
+void set_object(ShaderProgram* p, const RenderObject& o, bool tight, const FrameView& f) {
+  const RenderSettings& settings = f.settings;
+  const glm::mat4 inv_model = glm::inverse(o.model);
+  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(o.model));
+  const glm::mat4 clip = f.view_proj * o.model;
+  p->set("u_model", o.model);
+  p->set("u_inv_model", inv_model);
+  p->set("u_normal_matrix", normal_matrix);
+  const glm::vec3 eye_obj(inv_model * glm::vec4(f.camera.eye, 1.0f));
+  p->set("u_eye_obj", eye_obj);
+  const glm::mat3 to_obj(inv_model);
+  p->set("u_ray_dx", to_obj * f.rays.dx);
+  p->set("u_ray_dy", to_obj * f.rays.dy);
+  p->set("u_ray_base", to_obj * f.rays.base);
+  p->set("u_clip_z", glm::vec4(clip[0][2], clip[1][2], clip[2][2], clip[3][2]));
+  p->set("u_clip_w", glm::vec4(clip[0][3], clip[1][3], clip[2][3], clip[3][3]));
+  const glm::vec3 light = glm::normalize(settings.light_dir);
+  p->set("u_axis_diffuse", glm::vec3(glm::dot(glm::normalize(normal_matrix[0]), light),
+                                     glm::dot(glm::normalize(normal_matrix[1]), light),
+                                     glm::dot(glm::normalize(normal_matrix[2]), light)));
+  p->set("u_dims", o.volume->dims());
+  const bool occupied = tight && casts_in_occupied_cells(o, settings);
+  p->set("u_box_min", occupied ? o.octree->occupied_min() : glm::ivec3(0));
+  p->set("u_box_max", occupied ? o.octree->occupied_max() : o.volume->dims());
+  p->set("u_diag_slabs", diagonal_slabs_from_eye(occupied ? o.octree : nullptr, eye_obj));
+  p->set("u_window_lo", o.volume->window_lo());
+  p->set("u_window_hi", o.volume->window_hi());
+  glBindTextureUnit(0, o.volume->volume_texture());
+  glBindTextureUnit(1, o.volume->lookup_texture());
+  if (settings.traversal == Traversal::BruteForce) return;
+  const GpuOctree& t = *o.octree;
+  RUBBLE_ASSERT(t.dims() == o.volume->dims(), "octree and volume of an object differ in dims");
+  p->set("u_oct_max_level", t.max_level());
+  p->set("u_oct_depth", t.depth());
+  p->set("u_oct_draw_level", std::min(settings.draw_level, o.draw_level));
+  p->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
+  p->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
+  p->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
+  p->set("u_oct_grid_level", t.grid_level());
+  glBindTextureUnit(2, t.node_texture());
+  glBindTextureUnit(3, t.brick_texture());
+  glBindTextureUnit(4, t.grid_texture());
+  glBindTextureUnit(5, t.brick_grid_texture());
+  if (settings.traversal == Traversal::OctreeV1) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());
+  }
+}
+
+}  // namespace
+
+Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::span<const RenderObject> objects,
+                               const RenderSettings& settings) {
+  RUBBLE_TRY_VOID(check_objects(objects, settings));
   RUBBLE_TRY(ShaderProgram* prog, program({settings.mode, settings.traversal, false, false, settings.count_steps, false}));
 
-  // Surface boxes: which objects get them, nearest object first and each object's boxes
-  // nearest first (by centre), all in one buffer: (min, size_log2), (node, level, filled, 0).
-  struct BoxDraw {
-    std::size_t object;
-    int first, count;      // its boxes in the buffer
-    float distance2;           // of its centre from the eye
-    glm::vec3 eye_voxel;
-  };
-  std::vector<BoxDraw> box_draws;
-  std::vector<bool> boxed(objects.size(), false);
+  const SurfaceBoxPlan boxes = plan_surface_boxes(camera, objects, settings);
   ShaderProgram* box_prog = nullptr;
-  if (settings.surface_boxes && settings.mode == RenderMode::Solid && settings.traversal == Traversal::Octree) {
-    std::vector<glm::ivec4> staging;
-    std::vector<std::pair<float, std::uint32_t>> order;
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      const RenderObject& o = objects[i];
-      const glm::vec3 eye = glm::vec3(glm::inverse(o.model) * glm::vec4(camera.eye, 1.0f));
-      if (!use_surface_boxes(o, camera, settings, eye)) continue;
-      const std::vector<SurfaceBox>& boxes = o.octree->surface_boxes();
-      order.clear();
-      for (std::uint32_t b = 0; b < boxes.size(); ++b) {
-        const glm::vec3 d = glm::vec3(boxes[b].min) + 0.5f * float(1 << boxes[b].size_log2) - eye;
-        order.emplace_back(glm::dot(d, d), b);
-      }
-      std::sort(order.begin(), order.end());
-      const int first = static_cast<int>(staging.size() / 2);
-      for (const auto& [d2, b] : order) {
-        const SurfaceBox& sb = boxes[b];
-        staging.emplace_back(sb.min, sb.size_log2);
-        staging.emplace_back(static_cast<int>(sb.node), sb.level, sb.filled ? 1 : 0, static_cast<int>(sb.faces));
-      }
-      const glm::vec3 centre = glm::vec3(o.model * glm::vec4(0.5f * glm::vec3(o.octree->dims()), 1.0f)) - camera.eye;
-      box_draws.push_back({i, first, static_cast<int>(boxes.size()), glm::dot(centre, centre), eye});
-      boxed[i] = true;
+  if (!boxes.draws.empty()) {
+    RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, false, settings.count_steps, false}));
+    const std::size_t bytes = boxes.staging.size() * sizeof(glm::ivec4);
+    if (bytes > box_buffer_bytes_) {
+      box_buffer_bytes_ = std::max(bytes, 2 * box_buffer_bytes_);
+      glNamedBufferData(box_buffer_, static_cast<GLsizeiptr>(box_buffer_bytes_), nullptr, GL_STREAM_DRAW);
     }
-    if (!box_draws.empty()) {
-      RUBBLE_TRY(box_prog, program({settings.mode, settings.traversal, true, false, settings.count_steps, false}));
-      std::sort(box_draws.begin(), box_draws.end(),
-                [](const BoxDraw& a, const BoxDraw& b) { return a.distance2 < b.distance2; });
-      const std::size_t bytes = staging.size() * sizeof(glm::ivec4);
-      if (bytes > box_buffer_bytes_) {
-        box_buffer_bytes_ = std::max(bytes, 2 * box_buffer_bytes_);
-        glNamedBufferData(box_buffer_, static_cast<GLsizeiptr>(box_buffer_bytes_), nullptr, GL_STREAM_DRAW);
-      }
-      glNamedBufferSubData(box_buffer_, 0, static_cast<GLsizeiptr>(bytes), staging.data());
-    }
+    glNamedBufferSubData(box_buffer_, 0, static_cast<GLsizeiptr>(bytes), boxes.staging.data());
   }
 
   target.bind_and_clear(settings.background);
@@ -258,77 +352,14 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   glDisable(GL_BLEND);
   glBindVertexArray(vao_);
   glBindImageTexture(0, target.step_texture(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
-  auto use = [&](ShaderProgram* p) {
-    p->use();
-    p->set("u_view_proj", view_proj);
-    p->set("u_camera_world", camera.eye);
-    p->set("u_max_steps", settings.max_steps);
-    p->set("u_light_dir", glm::normalize(settings.light_dir));
-    p->set("u_ambient", settings.ambient);
-    p->set("u_background", settings.background);
-    p->set("u_step", settings.step);
-    p->set("u_iso", settings.iso_value);
-    p->set("u_iso_colour", settings.iso_colour);
-    p->set("u_block_colour", settings.block_colour);
-  };
-  const WindowRays rays = window_rays(camera, target.width(), target.height());
-  // `tight`: the octree casters from the proxy box cast in the box of the object's occupied
-  // cells (solid mode: when it draws at their level or deeper).
-  auto set_object = [&](ShaderProgram* p, const RenderObject& o, bool tight) {
-    const glm::mat4 inv_model = glm::inverse(o.model);
-    const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(o.model));
-    const glm::mat4 clip = view_proj * o.model;
-    p->set("u_model", o.model);
-    p->set("u_inv_model", inv_model);
-    p->set("u_normal_matrix", normal_matrix);
-    const glm::vec3 eye_obj(inv_model * glm::vec4(camera.eye, 1.0f));
-    p->set("u_eye_obj", eye_obj);
-    const glm::mat3 to_obj(inv_model);
-    p->set("u_ray_dx", to_obj * rays.dx);
-    p->set("u_ray_dy", to_obj * rays.dy);
-    p->set("u_ray_base", to_obj * rays.base);
-    p->set("u_clip_z", glm::vec4(clip[0][2], clip[1][2], clip[2][2], clip[3][2]));
-    p->set("u_clip_w", glm::vec4(clip[0][3], clip[1][3], clip[2][3], clip[3][3]));
-    const glm::vec3 light = glm::normalize(settings.light_dir);
-    p->set("u_axis_diffuse", glm::vec3(glm::dot(glm::normalize(normal_matrix[0]), light),
-                                       glm::dot(glm::normalize(normal_matrix[1]), light),
-                                       glm::dot(glm::normalize(normal_matrix[2]), light)));
-    p->set("u_dims", o.volume->dims());
-    const bool occupied = tight && casts_in_occupied_cells(o, settings);
-    p->set("u_box_min", occupied ? o.octree->occupied_min() : glm::ivec3(0));
-    p->set("u_box_max", occupied ? o.octree->occupied_max() : o.volume->dims());
-    p->set("u_diag_slabs", diagonal_slabs_from_eye(occupied ? o.octree : nullptr, eye_obj));
-    p->set("u_window_lo", o.volume->window_lo());
-    p->set("u_window_hi", o.volume->window_hi());
-    glBindTextureUnit(0, o.volume->volume_texture());
-    glBindTextureUnit(1, o.volume->lookup_texture());
-    if (settings.traversal != Traversal::BruteForce) {
-      const GpuOctree& t = *o.octree;
-      RUBBLE_ASSERT(t.dims() == o.volume->dims(), "octree and volume of an object differ in dims");
-      p->set("u_oct_max_level", t.max_level());
-      p->set("u_oct_depth", t.depth());
-      p->set("u_oct_draw_level", std::min(settings.draw_level, o.draw_level));
-      p->set("u_oct_root_subdivided", t.root_subdivided() ? 1 : 0);
-      p->set("u_oct_uses_bricks", t.uses_bricks() ? 1 : 0);
-      p->set("u_oct_root_filled", t.root_filled() ? 1 : 0);
-      p->set("u_oct_grid_level", t.grid_level());
-      glBindTextureUnit(2, t.node_texture());
-      glBindTextureUnit(3, t.brick_texture());
-      glBindTextureUnit(4, t.grid_texture());
-      glBindTextureUnit(5, t.brick_grid_texture());
-      if (settings.traversal == Traversal::OctreeV1) {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.node_buffer());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, t.brick_buffer());
-      }
-    }
-  };
+  const FrameView frame{camera, settings, view_proj, window_rays(camera, target.width(), target.height())};
   if (box_prog != nullptr) {
     // surface_boxes.vert emits only the hull faces towards the eye: no culling.
     glDisable(GL_CULL_FACE);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, box_buffer_);
-    use(box_prog);
-    for (const BoxDraw& d : box_draws) {
-      set_object(box_prog, objects[d.object], false);
+    use_frame(box_prog, frame);
+    for (const BoxDraw& d : boxes.draws) {
+      set_object(box_prog, objects[d.object], false, frame);
       box_prog->set("u_eye_voxel", d.eye_voxel);
       glDrawArrays(GL_TRIANGLES, 18 * d.first, 18 * d.count);
     }
@@ -343,7 +374,7 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
   // The variants by (slabs, brick grid), each looked up at the first object that needs it.
   ShaderProgram* variants[2][2] = {{prog, nullptr}, {nullptr, nullptr}};
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    if (boxed[i]) continue;
+    if (boxes.boxed[i]) continue;
     const RenderObject& o = objects[i];
     const bool slabs = octree_caster && casts_in_occupied_cells(o, settings) && o.octree->diagonal_slabs_pay();
     const bool brick_grid = draws_from_brick_grid(o, settings);
@@ -351,9 +382,9 @@ Result<void> RayCaster::render(RenderTarget& target, const Camera& camera, std::
     if (p == nullptr) {
       RUBBLE_TRY(p, program({settings.mode, settings.traversal, false, slabs, settings.count_steps, brick_grid}));
     }
-    if (p != current) use(p);
+    if (p != current) use_frame(p, frame);
     current = p;
-    set_object(p, o, octree_caster);
+    set_object(p, o, octree_caster, frame);
     glDrawArrays(GL_TRIANGLES, 0, 36);
   }
   // The step image is read back with glGetTextureImage after the draws.

@@ -140,32 +140,30 @@ glm::ivec3 surface_point(const voxel::DenseVolume<T>& v, const AlphaLut& lut, Rn
   return d / 2;
 }
 
+// Builds of rubble and the peers: a warm-up, then `repeats` and at least kMinTimedMs of them.
+constexpr double kMinTimedMs = 20.0;
+
+// The whole tree by the production builder's rule.
+BuildSettings full_build(const Context& ctx) { return {-1, 0.0f, ctx.rule}; }
+
+// What the later sections reuse of the builder rows: rubble's tree and its build time, and the
+// octant builder's time.
+struct BuilderRuns {
+  Octree tree;
+  double rubble_ms = 0.0, octants_ms = 0.0;
+};
+
+// The builder rows: the study's four, rubble's (warm and from memory), its octant builder, the
+// GPU's and the two peers', each with its fraction of the read bandwidth.
 template <class T>
-OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, const voxel::DenseVolume<T>& volume, const AlphaLut& lut) {
+BuilderRuns bench_builders(const Context& ctx, const voxel::DenseVolume<T>& volume, const AlphaLut& lut,
+                           const std::vector<std::uint8_t>& alpha, bool big, OctreeVolumeResult& out) {
   const glm::ivec3 dims = volume.dims();
-  const int L = max_level_for(dims);
-  const bool big = volume.voxel_count() > (1u << 22);
   const int repeats = ctx.opt.repeats;
   const int seed_repeats = big ? 1 : std::max(1, repeats / 2);
-  OctreeVolumeResult out;
-  out.name = name;
-  out.dims = dims;
-  const auto alpha = alpha_of(volume, lut);
-  std::size_t nonempty = 0;
-  for (auto a : alpha) nonempty += a > 0 ? 1 : 0;
-  out.nonempty_fraction = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
-  std::fprintf(stderr, "bench octree: %s %s ...\n", name.c_str(), voxel::dims_string(dims).c_str());
-  out.volume_bytes = volume.voxel_count() * sizeof(T);
-  {
-    const ReadPass pass = measure_read_pass(out.volume_bytes, repeats);
-    out.read_pass_ms = pass.cold_ms;
-    out.read_pass_warm_ms = pass.warm_ms;
-    out.bandwidth_gbs = pass.gbs;
-  }
-
-  // --- builders ------------------------------------------------------------------------------
+  BuilderRuns runs;
   std::vector<OctreeBuilderRow>& builders = out.builders;
-  const BuildSettings full{-1, 0.0f, ctx.rule};
+  const BuildSettings full = full_build(ctx);
   // The seed builders are the study's, whatever the rule of the rubble rows.
   const BuildSettings seed_full{-1, 0.0f, SubdivisionRule::Study};
   for (SeedBuilder b : {SeedBuilder::BfsRecursive, SeedBuilder::BfsQueue, SeedBuilder::Dfs, SeedBuilder::Octants}) {
@@ -173,11 +171,9 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
     const double ms = median_ms(seed_repeats, [&] { seed = build_seed_octree(volume, lut, seed_full, b); });
     builders.push_back({seed_builder_name(b), b == SeedBuilder::Octants ? 9 : 1, seed.depth, ms, seed.node_count, seed.bytes(), {}, {}, 0.0, {}, {}});
   }
-  // Builds of rubble and the peers: a warm-up, then `repeats` and at least kMinTimedMs of them.
-  constexpr double kMinTimedMs = 20.0;
-  Octree tree;
-  const double rubble_ms = warm_median_ms(repeats, kMinTimedMs, [&] { tree = build_octree(volume, lut, full); });
-  builders.push_back({"rubble", ctx.threads, tree.depth, rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes(),
+  Octree& tree = runs.tree;
+  runs.rubble_ms = warm_median_ms(repeats, kMinTimedMs, [&] { tree = build_octree(volume, lut, full); });
+  builders.push_back({"rubble", ctx.threads, tree.depth, runs.rubble_ms, tree.nodes.size() + tree.bricks.size(), tree.bytes(),
                       static_cast<double>(tree.bytes()) / static_cast<double>(volume.voxel_count()), tree.bricks.size(), 0.0, {}, {}});
   {
     // The same build from memory: the volume evicted from cache before each repeat.
@@ -190,8 +186,8 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
     builders.back().cold_bandwidth_fraction = out.read_pass_ms / median(cold);
   }
   Octree octants_tree;
-  const double octants_ms = warm_median_ms(repeats, kMinTimedMs, [&] { octants_tree = build_octree_octants(volume, lut, full); });
-  builders.push_back({"rubble-octants", 8, octants_tree.depth, octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(),
+  runs.octants_ms = warm_median_ms(repeats, kMinTimedMs, [&] { octants_tree = build_octree_octants(volume, lut, full); });
+  builders.push_back({"rubble-octants", 8, octants_tree.depth, runs.octants_ms, octants_tree.nodes.size() + octants_tree.bricks.size(),
                       octants_tree.bytes(), {}, {}, 0.0, {}, {}});
   // The same exact tree generated on the GPU from the volume's texture (issue 15, part 3).
   if (ctx.opt.gpu && ctx.rule == SubdivisionRule::Exact)
@@ -212,24 +208,34 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   }
 
   for (OctreeBuilderRow& b : builders) b.bandwidth_fraction = b.median_ms > 0 ? out.read_pass_ms / b.median_ms : 0.0;
+  return runs;
+}
 
-  // --- the exact rule against the study's: build time and what each decodes to ---------------
-  const auto errors = error_per_depth(volume, lut, tree);
+// The exact rule against the study's: build time and what each decodes to.
+template <class T>
+void bench_rules(const Context& ctx, const voxel::DenseVolume<T>& volume, const AlphaLut& lut, const BuilderRuns& runs,
+                 const std::vector<DepthError>& errors, OctreeVolumeResult& out) {
+  const int repeats = ctx.opt.repeats;
   double rule_ms[2] = {0.0, 0.0};
   for (SubdivisionRule rule : {SubdivisionRule::Exact, SubdivisionRule::Study}) {
     Octree t;
     const BuildSettings s{-1, 0.0f, rule};
-    const double ms = rule == ctx.rule ? rubble_ms : warm_median_ms(repeats, kMinTimedMs, [&] { t = build_octree(volume, lut, s); });
-    if (rule == ctx.rule) t = tree;
+    const double ms = rule == ctx.rule ? runs.rubble_ms : warm_median_ms(repeats, kMinTimedMs, [&] { t = build_octree(volume, lut, s); });
+    if (rule == ctx.rule) t = runs.tree;
     rule_ms[static_cast<int>(rule)] = ms;
     const std::uint64_t wrong = (rule == ctx.rule ? errors : error_per_depth(volume, lut, t)).back().misclassified_voxels;
     out.rules.push_back({subdivision_rule_name(rule), ms, t.nodes.size() + t.bricks.size(), t.bytes(), wrong,
                          static_cast<double>(wrong) / static_cast<double>(volume.voxel_count())});
   }
   out.exact_over_study_ms = rule_ms[1] > 0 ? rule_ms[0] / rule_ms[1] : 0.0;
+}
 
-  // --- error and time per depth ----------------------------------------------------------------
-  for (int d = 0; d <= L; ++d) {
+// Error and time per depth, rubble's against the study's depth-first builder.
+template <class T>
+void bench_depths(const Context& ctx, const voxel::DenseVolume<T>& volume, const AlphaLut& lut,
+                  const std::vector<DepthError>& errors, OctreeVolumeResult& out) {
+  const int repeats = ctx.opt.repeats;
+  for (int d = 0; d <= max_level_for(volume.dims()); ++d) {
     Octree t;
     const double ms = warm_median_ms(repeats, kMinTimedMs, [&] { t = build_octree(volume, lut, {d, 0.0f, ctx.rule}); });
     SeedOctree s;
@@ -237,15 +243,20 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
     out.per_depth.push_back({d, ms, t.nodes.size() + t.bricks.size(), errors[static_cast<std::size_t>(d)].alpha_mae,
                              errors[static_cast<std::size_t>(d)].misclassified_fraction, seed_ms, s.node_count});
   }
+}
 
-  // --- craters: incremental update against a full rebuild --------------------------------------
+// Craters: an incremental update, edited in place, against a full rebuild.
+template <class T>
+void bench_craters(const Context& ctx, const voxel::DenseVolume<T>& volume, const AlphaLut& lut, OctreeVolumeResult& out) {
+  const int repeats = ctx.opt.repeats;
+  const BuildSettings full = full_build(ctx);
   Rng rng(77);
   for (float radius : {4.0f, 8.0f}) {
     std::vector<double> pyramid_ms, emit_ms, rebuild_ms, written, uploaded;
     bool identical = true;
     for (int rep = 0; rep < std::max(3, repeats); ++rep) {
       voxel::DenseVolume<T> v = volume;
-      OctreeBuilder builder(dims, full);
+      OctreeBuilder builder(volume.dims(), full);
       const VolumeAlphaReader<T> reader(v, lut);
       builder.compute_all(reader);
       Octree updated = builder.emit(reader);  // edited in place below: the copy the game keeps
@@ -271,8 +282,14 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
                           median(rebuild_ms), identical, static_cast<std::size_t>(median(written)),
                           static_cast<std::size_t>(median(uploaded))});
   }
+}
 
-  // --- progressive builds ------------------------------------------------------------------------
+// Progressive builds: on the main thread in a budget a frame, on a dedicated worker, on the
+// pool, and the octant builder.
+template <class T>
+void bench_progressive(const Context& ctx, const voxel::DenseVolume<T>& volume, const AlphaLut& lut, double octants_ms,
+                       OctreeVolumeResult& out) {
+  const BuildSettings full = full_build(ctx);
   auto snapshot = std::make_shared<const voxel::DenseVolume<T>>(volume);
   auto lut_ptr = std::make_shared<const AlphaLut>(lut);
   auto make_reader = [&] { return std::make_shared<SnapshotAlphaReader<T>>(snapshot, lut_ptr); };
@@ -316,8 +333,13 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
                                scheduler.threads(), {}, first_level, full_ms, {}, {}, {}, {}});
   }
   out.progressive.push_back({"octants", 8, {}, octants_ms, octants_ms, {}, {}, {}, {}});
+}
 
-  // --- rotation adaptation -----------------------------------------------------------------------
+// Rotation adaptation: rotating node centres against rebuilding, with its gaps and overlaps.
+template <class T>
+void bench_rotation(const Context& ctx, const voxel::DenseVolume<T>& volume, const AlphaLut& lut, bool big,
+                    OctreeVolumeResult& out) {
+  const BuildSettings full = full_build(ctx);
   if (!big || ctx.opt.quick) {
     const std::vector<float> angles = ctx.opt.quick ? std::vector<float>{5, 45} : std::vector<float>{1, 5, 10, 15, 30, 45, 60, 90};
     for (float a : angles) {
@@ -325,6 +347,34 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
       out.rotation.push_back({a, r.rotate_ms, r.rebuild_ms, r.gap_fraction, r.overlap_fraction, r.leaves});
     }
   }
+}
+
+template <class T>
+OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, const voxel::DenseVolume<T>& volume, const AlphaLut& lut) {
+  const glm::ivec3 dims = volume.dims();
+  const bool big = volume.voxel_count() > (1u << 22);
+  OctreeVolumeResult out;
+  out.name = name;
+  out.dims = dims;
+  const auto alpha = alpha_of(volume, lut);
+  std::size_t nonempty = 0;
+  for (auto a : alpha) nonempty += a > 0 ? 1 : 0;
+  out.nonempty_fraction = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
+  std::fprintf(stderr, "bench octree: %s %s ...\n", name.c_str(), voxel::dims_string(dims).c_str());
+  out.volume_bytes = volume.voxel_count() * sizeof(T);
+  {
+    const ReadPass pass = measure_read_pass(out.volume_bytes, ctx.opt.repeats);
+    out.read_pass_ms = pass.cold_ms;
+    out.read_pass_warm_ms = pass.warm_ms;
+    out.bandwidth_gbs = pass.gbs;
+  }
+  const BuilderRuns runs = bench_builders(ctx, volume, lut, alpha, big, out);
+  const auto errors = error_per_depth(volume, lut, runs.tree);
+  bench_rules(ctx, volume, lut, runs, errors, out);
+  bench_depths(ctx, volume, lut, errors, out);
+  bench_craters(ctx, volume, lut, out);
+  bench_progressive(ctx, volume, lut, runs.octants_ms, out);
+  bench_rotation(ctx, volume, lut, big, out);
   return out;
 }
 

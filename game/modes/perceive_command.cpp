@@ -116,127 +116,132 @@ int fail(const std::string& message) {
   return 1;
 }
 
-int run_perceive(const PerceiveOptions& o) {
-  if (!pseudonymous(o.participant))
-    return fail("--participant must be a pseudonymous code of 1 to 32 letters, digits, '-' or '_' (such as P07), "
-                "never a name or an e-mail address; got '" + o.participant + "'");
+// What the options name, each checked: the observer, the experiment, the seed, the size.
+struct SessionInputs {
   std::optional<ObserverParams> observer;
+  Experiment experiment;
+  std::uint64_t seed = 0;
+  glm::ivec2 size{0};
+};
+
+Result<SessionInputs> check_inputs(const PerceiveOptions& o) {
+  if (!pseudonymous(o.participant))
+    return make_error("--participant must be a pseudonymous code of 1 to 32 letters, digits, '-' or '_' (such as P07), "
+                      "never a name or an e-mail address; got '" + o.participant + "'");
+  SessionInputs in;
   if (!o.observer.empty()) {
-    auto p = parse_observer(o.observer);
-    if (!p) return fail(p.error().message);
-    observer = p.value();
+    RUBBLE_TRY(in.observer, parse_observer(o.observer));
   }
-  if (o.headless && !observer) return fail("--headless needs --simulate-observer: a person needs a window to answer");
+  if (o.headless && !in.observer) return make_error("--headless needs --simulate-observer: a person needs a window to answer");
   if (!o.headless && !display_available())
-    return fail("no display to open the session's window on (set DISPLAY, use xvfb-run, or run a simulated observer "
-                "with --headless)");
-  auto experiment_file = find_experiment(o.experiment);
-  if (!experiment_file) return fail(experiment_file.error().message);
-  auto experiment = load_experiment(experiment_file.value());
-  if (!experiment) return fail(experiment.error().message);
-  const Experiment& e = experiment.value();
+    return make_error("no display to open the session's window on (set DISPLAY, use xvfb-run, or run a simulated "
+                      "observer with --headless)");
+  RUBBLE_TRY(const std::filesystem::path experiment_file, find_experiment(o.experiment));
+  RUBBLE_TRY(in.experiment, load_experiment(experiment_file));
   // --seed was checked by its validator.
-  const std::uint64_t seed = o.seed.empty() ? e.seed : parse_unsigned(o.seed).value_or(e.seed);
-  const auto size = parse_size(o.size);
-  if (!size) return fail(size.error().message);
+  in.seed = o.seed.empty() ? in.experiment.seed : parse_unsigned(o.seed).value_or(in.experiment.seed);
+  RUBBLE_TRY(in.size, parse_size(o.size));
+  return in;
+}
 
-  auto player = StimulusPlayer::create(e, data_dir_from(o.data_dir), o.threads);
-  if (!player) return fail(player.error().message);
+// The session's folder, locked (one process at a time), and its two files' paths; session.json
+// read and checked.
+struct SessionFolder {
+  FolderLock lock;
+  std::filesystem::path dir, csv, session_json;
+  nlohmann::json sessions;
+};
 
-  // Everything is checked before any file of the session is made or touched: the folder (one
-  // process at a time), trials.csv (Rubble's, and this session's rows when resuming) and
-  // session.json. A refusal leaves every file as it was.
+Result<SessionFolder> open_session_folder(const PerceiveOptions& o) {
   const std::filesystem::path dir(o.out);
   std::error_code ec;
   if (o.resume && !std::filesystem::is_directory(dir, ec))
-    return fail("--resume: " + dir.string() + " does not exist, so there is no session to resume; leave --resume "
-                "out to start it, or check --out");
+    return make_error("--resume: " + dir.string() + " does not exist, so there is no session to resume; leave --resume "
+                      "out to start it, or check --out");
   std::filesystem::create_directories(dir, ec);
-  if (ec) return fail("cannot make " + dir.string() + ": " + ec.message());
-  auto lock = FolderLock::acquire(dir, "a perception session");
-  if (!lock) return fail(lock.error().message);
-  const std::filesystem::path csv = dir / "trials.csv";
-  const std::filesystem::path session_json = dir / "session.json";
-  if (std::filesystem::is_symlink(csv, ec) || std::filesystem::is_symlink(session_json, ec))
-    return fail(dir.string() + ": trials.csv or session.json is a symbolic link; a session writes only its own files "
-                "(nothing was written)");
-  auto sessions = read_session_json(session_json);
-  if (!sessions) return fail(sessions.error().message);
+  if (ec) return make_error("cannot make " + dir.string() + ": " + ec.message());
+  RUBBLE_TRY(FolderLock lock, FolderLock::acquire(dir, "a perception session"));
+  SessionFolder f{std::move(lock), dir, dir / "trials.csv", dir / "session.json", {}};
+  if (std::filesystem::is_symlink(f.csv, ec) || std::filesystem::is_symlink(f.session_json, ec))
+    return make_error(dir.string() + ": trials.csv or session.json is a symbolic link; a session writes only its own "
+                      "files (nothing was written)");
+  RUBBLE_TRY(f.sessions, read_session_json(f.session_json));
+  return f;
+}
 
-  SessionPlan plan(e, o.participant, o.session, seed);
-  std::optional<std::uint64_t> cut;
-  int restored = 0, mine = 0, others = 0;
+// This session's rows of trials.csv replayed into the plan (none when the file is new); a
+// session with rows needs --resume, --resume a session with rows.
+struct RestoredTrials {
+  std::optional<std::uint64_t> cut;  // where a cut-off last line starts, to be dropped
+  int restored = 0;
+};
+
+Result<RestoredTrials> restore_trials(const PerceiveOptions& o, const Experiment& e, const SessionFolder& f,
+                                      SessionPlan& plan) {
+  RestoredTrials rt;
+  const std::filesystem::path& csv = f.csv;
+  std::error_code ec;
+  int mine = 0, others = 0;
   if (std::filesystem::exists(csv, ec)) {
-    auto file = read_trial_file(csv);
-    if (!file) return fail(file.error().message);
-    for (const TrialRow& r : file->rows) (r.participant_id == o.participant && r.session_id == o.session ? mine : others)++;
+    RUBBLE_TRY(const TrialFile file, read_trial_file(csv));
+    for (const TrialRow& r : file.rows) (r.participant_id == o.participant && r.session_id == o.session ? mine : others)++;
     if (mine > 0 && !o.resume)
-      return fail(csv.string() + " already holds " + std::to_string(mine) + " trials of participant " + o.participant +
-                  " session " + std::to_string(o.session) + ": pass --resume to continue it, or another --session");
-    if (file->dropped_partial) {
+      return make_error(csv.string() + " already holds " + std::to_string(mine) + " trials of participant " +
+                        o.participant + " session " + std::to_string(o.session) +
+                        ": pass --resume to continue it, or another --session");
+    if (file.dropped_partial) {
       std::printf("perceive: %s ended in a cut-off line (a trial that never finished); it is dropped\n", csv.c_str());
-      cut = file->complete_bytes;
+      rt.cut = file.complete_bytes;
     }
-    auto applied = restore_session(plan, e, file->rows, o.participant, o.session);
-    if (!applied) return fail(applied.error().message);
-    restored = applied.value();
+    RUBBLE_TRY(rt.restored, restore_session(plan, e, file.rows, o.participant, o.session));
   }
   if (o.resume && !std::filesystem::exists(csv, ec))
-    return fail("--resume: " + dir.string() + " holds no trials.csv, so there is nothing to resume; check --out, or "
-                "leave --resume out to start the session (nothing was written)");
+    return make_error("--resume: " + f.dir.string() + " holds no trials.csv, so there is nothing to resume; check --out, "
+                      "or leave --resume out to start the session (nothing was written)");
   if (o.resume && mine == 0)
-    return fail("--resume: " + csv.string() + " holds no trials of participant " + o.participant + " session " +
-                std::to_string(o.session) + (others > 0 ? " (only " + std::to_string(others) + " of other participants or sessions)" : "") +
-                ", so there is nothing to resume; check --participant, --session and --out, or leave --resume out "
-                "to start it (nothing was written)");
-  if (o.resume) std::printf("perceive: resumed after %d trials (%d completed)\n", restored, plan.completed());
-  if (plan.finished()) {
-    std::printf("perceive: participant %s session %d is already complete (%d trials)\n", o.participant.c_str(), o.session,
-                plan.trials_shown());
-    return 0;
-  }
+    return make_error("--resume: " + csv.string() + " holds no trials of participant " + o.participant + " session " +
+                      std::to_string(o.session) +
+                      (others > 0 ? " (only " + std::to_string(others) + " of other participants or sessions)" : "") +
+                      ", so there is nothing to resume; check --participant, --session and --out, or leave --resume "
+                      "out to start it (nothing was written)");
+  return rt;
+}
 
+// Rendering: a window for a person (fed the --keys script); headless only when pictures were
+// asked for.
+Result<PerceiveScreens> open_screens(const PerceiveOptions& o, glm::ivec2 size) {
   std::deque<std::string> keys;
-  {
-    std::stringstream ks(o.keys);
-    for (std::string k; std::getline(ks, k, ',');)
-      if (!k.empty()) keys.push_back(k);
-  }
-  // Rendering: a window for a person; headless only when pictures were asked for.
+  std::stringstream ks(o.keys);
+  for (std::string k; std::getline(ks, k, ',');)
+    if (!k.empty()) keys.push_back(k);
+  if (!o.headless) return PerceiveScreens::create_window(size.x, size.y, keys, o.screenshots);
   PerceiveScreens screens = PerceiveScreens::headless();
-  if (!o.headless) {
-    auto w = PerceiveScreens::create_window(size->x, size->y, keys, o.screenshots);
-    if (!w) return fail(w.error().message);
-    screens = std::move(w.value());
-  } else if (!o.screenshots.empty()) {
+  if (!o.screenshots.empty()) {
     render::GlContextSettings gs;
-    gs.width = size->x;
-    gs.height = size->y;
+    gs.width = size.x;
+    gs.height = size.y;
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");  // Ctrl-C is ours (interrupt.hpp), not SDL's
-    auto r = Renderer::create(gs);
-    if (!r) return fail(r.error().message);
-    screens.renderer() = std::move(r.value());
+    RUBBLE_TRY(screens.renderer(), Renderer::create(gs));
   }
-  // In a window SDL turns Ctrl-C into a quit event (the session stops as with Esc); headless
-  // runs stop at the next trial on SIGINT or SIGTERM.
-  if (!screens.windowed()) install_interrupt_handlers();
+  return screens;
+}
 
-  // The first file the session makes, once everything above was checked.
-  auto log = TrialLog::open(csv, cut);
-  if (!log) return fail(log.error().message);
-
+// This run's entry in session.json, as it starts.
+nlohmann::json run_entry(const PerceiveOptions& o, const SessionInputs& in, PerceiveScreens& screens,
+                         const SessionPlan& plan, int restored) {
+  const Experiment& e = in.experiment;
   nlohmann::json run = {{"run_id", unique_run_id()},
                         {"resumed", o.resume},
                         {"participant_id", o.participant},
                         {"session_id", o.session},
                         {"build", "rubble 0.1.0 (" __DATE__ ")"},
                         {"experiment", {{"name", e.name}, {"file", e.source.string()}}},
-                        {"seed", seed},
-                        {"observer", observer_label(observer)},
+                        {"seed", in.seed},
+                        {"observer", observer_label(in.observer)},
                         {"viewing_distance_cm", o.viewing_distance_cm > 0 ? nlohmann::json(o.viewing_distance_cm) : nlohmann::json()},
                         {"display", {{"window", screens.windowed()},
-                                     {"width", size->x},
-                                     {"height", size->y},
+                                     {"width", in.size.x},
+                                     {"height", in.size.y},
                                      {"refresh_hz", screens.refresh_hz() > 0 ? nlohmann::json(screens.refresh_hz()) : nlohmann::json()},
                                      {"gl_renderer", screens.renderer() ? screens.renderer()->context().renderer() : std::string()}}},
                         {"latin_square_row", plan.latin_square_row()},
@@ -246,7 +251,146 @@ int run_perceive(const PerceiveOptions& o) {
                         {"ended_utc", nullptr},
                         {"end", "running"}};
   for (const int c : plan.condition_order()) run["condition_order"].push_back(e.conditions[static_cast<std::size_t>(c)].id);
-  if (auto ok = write_session_json(session_json, sessions.value(), run); !ok) return fail(ok.error().message);
+  return run;
+}
+
+// How one trial's showing ended: both intervals played, the participant stopped, or an error.
+enum class Shown { Both, Stopped };
+
+// Plays the trial's two intervals into results[0..1], the late one `delay_frames` slow. The
+// first trial's late interval, a few frames into its refinement, is kept as a picture.
+Result<Shown> play_intervals(const Experiment& e, const TrialSpec& t, const Condition& c, const StimulusPlayer& player,
+                             PerceiveScreens& screens, bool& kept_interval, IntervalResult (&results)[2]) {
+  for (int i = 0; i < 2; ++i) {
+    const int delay = t.target_interval == i + 1 ? t.delay_frames : 0;
+    Result<std::unique_ptr<Game>> game = make_error("not loaded");
+    const bool go = screens.fixation(e.fixation_ms, [&] { game = player.prepare(c, delay, std::move(screens.renderer())); },
+                                     t.trial_index == 0 && i == 0 ? "fixation.png" : nullptr);
+    if (!game) return game.error();
+    if (!go) {
+      screens.renderer() = game.value()->release_renderer();
+      return Shown::Stopped;
+    }
+    Game& g = *game.value();
+    const auto present = [&] { return screens.present_game_frame(g); };
+    const auto on_frame = [&](Game& played, int f) {
+      if (!kept_interval && delay == t.delay_frames && f == e.lead_frames + delay / 3) {
+        screens.keep_game_frame(played, "interval.png");
+        kept_interval = true;
+      }
+    };
+    RUBBLE_TRY(results[i], player.play(g, c, screens.renderer(), screens.windowed() ? StimulusPlayer::Present(present)
+                                                                                   : StimulusPlayer::Present(), on_frame));
+    if (screens.stop_requested()) return Shown::Stopped;
+  }
+  return Shown::Both;
+}
+
+// Why a trial is excluded (empty: it counts). Only what a person watches can hitch: headless
+// frames are timed and kept, never excluded.
+std::string exclusion_reason(const Experiment& e, const TrialSpec& t, bool windowed, const IntervalResult& late,
+                             const IntervalResult& prompt, double max_ms) {
+  if (windowed && max_ms > e.max_frame_ms) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "over budget: a %.1f ms frame (limit %.1f ms)", max_ms, e.max_frame_ms);
+    return buf;
+  }
+  if (prompt.refining_frames != 0 || late.refining_frames != t.delay_frames)
+    return "delay shown differs from the one asked for";
+  return {};
+}
+
+// What one trial's row of trials.csv holds besides its staircase step and answer.
+struct TrialRecord {
+  const TrialSpec& t;
+  const Condition& c;
+  const IntervalResult& late;
+  Answer answer;
+  bool correct = false;
+  double max_ms = 0.0;
+  std::string excluded;
+  StaircaseStep step;
+  double value_before = 0.0;
+};
+
+TrialRow trial_row(const PerceiveOptions& o, const std::optional<ObserverParams>& observer, const StimulusPlayer& player,
+                   const TrialRecord& r) {
+  TrialRow row;
+  row.participant_id = o.participant;
+  row.session_id = o.session;
+  row.trial_index = r.t.trial_index;
+  row.condition_id = r.c.id;
+  row.staircase_id = staircase_name(r.t.staircase);
+  row.is_catch = r.t.is_catch;
+  row.seed = r.t.seed;
+  row.scene = player.scene().name;
+  row.delay_frames_requested = r.t.delay_frames;
+  row.delay_frames_shown = r.late.refining_frames;
+  row.target_interval = r.t.target_interval;
+  row.response = r.answer.interval;
+  row.correct = r.correct;
+  row.rt_ms = r.answer.rt_ms;
+  row.max_frame_ms_in_stimulus = r.max_ms;
+  row.excluded_reason = r.excluded;
+  row.reversal = r.step.reversal;
+  row.step_frames = r.step.after - r.step.before;
+  row.staircase_value = r.value_before;
+  row.block = r.t.block;
+  row.presentation = std::string(presentation_name(r.c.presentation));
+  row.levels = r.c.levels;
+  row.observer = observer_label(observer);
+  row.time_utc = utc_now();
+  return row;
+}
+
+void print_staircase_ends(const Experiment& e, const SessionPlan& plan) {
+  for (const int ci : plan.condition_order()) {
+    const auto& s = plan.staircases(ci);
+    std::printf("perceive: %-24s high: %d trials, %d reversals, ends at %.1f frames; low: %d trials, %d reversals, "
+                "ends at %.1f frames\n",
+                e.conditions[static_cast<std::size_t>(ci)].id.c_str(), s[0].trials(), s[0].reversals(), s[0].value(),
+                s[1].trials(), s[1].reversals(), s[1].value());
+  }
+}
+
+int run_perceive(const PerceiveOptions& o) {
+  auto inputs = check_inputs(o);
+  if (!inputs) return fail(inputs.error().message);
+  const SessionInputs& in = inputs.value();
+  const Experiment& e = in.experiment;
+  const std::optional<ObserverParams>& observer = in.observer;
+  auto player = StimulusPlayer::create(e, data_dir_from(o.data_dir), o.threads);
+  if (!player) return fail(player.error().message);
+
+  // Everything is checked before any file of the session is made or touched: the folder (one
+  // process at a time), trials.csv (Rubble's, and this session's rows when resuming) and
+  // session.json. A refusal leaves every file as it was.
+  auto folder = open_session_folder(o);
+  if (!folder) return fail(folder.error().message);
+  SessionFolder& f = folder.value();
+  SessionPlan plan(e, o.participant, o.session, in.seed);
+  auto restored = restore_trials(o, e, f, plan);
+  if (!restored) return fail(restored.error().message);
+  if (o.resume) std::printf("perceive: resumed after %d trials (%d completed)\n", restored->restored, plan.completed());
+  if (plan.finished()) {
+    std::printf("perceive: participant %s session %d is already complete (%d trials)\n", o.participant.c_str(), o.session,
+                plan.trials_shown());
+    return 0;
+  }
+
+  auto opened = open_screens(o, in.size);
+  if (!opened) return fail(opened.error().message);
+  PerceiveScreens& screens = opened.value();
+  // In a window SDL turns Ctrl-C into a quit event (the session stops as with Esc); headless
+  // runs stop at the next trial on SIGINT or SIGTERM.
+  if (!screens.windowed()) install_interrupt_handlers();
+
+  // The first file the session makes, once everything above was checked.
+  auto log = TrialLog::open(f.csv, restored->cut);
+  if (!log) return fail(log.error().message);
+
+  nlohmann::json run = run_entry(o, in, screens, plan, restored->restored);
+  if (auto ok = write_session_json(f.session_json, f.sessions, run); !ok) return fail(ok.error().message);
 
   const auto finish = [&](const std::string& end, int code) {
     run["ended_utc"] = utc_now();
@@ -254,10 +398,10 @@ int run_perceive(const PerceiveOptions& o) {
     run["trials_shown"] = plan.trials_shown();
     run["trials_completed"] = plan.completed();
     run["interrupted"] = interrupted();
-    const Result<void> written = write_session_json(session_json, sessions.value(), run);
+    const Result<void> written = write_session_json(f.session_json, f.sessions, run);
     if (!written) return fail(written.error().message);
-    std::printf("perceive: %s; %d trials in %s, session in %s\n", end.c_str(), plan.trials_shown(), csv.c_str(),
-                session_json.c_str());
+    std::printf("perceive: %s; %d trials in %s, session in %s\n", end.c_str(), plan.trials_shown(), f.csv.c_str(),
+                f.session_json.c_str());
     return code;
   };
 
@@ -274,31 +418,9 @@ int run_perceive(const PerceiveOptions& o) {
     const Condition& c = e.conditions[static_cast<std::size_t>(t.condition)];
     if (t.rest_before && !screens.message("A short rest", "Take a break; go on when you are ready.")) return finish("stopped", 0);
     IntervalResult results[2];
-    for (int i = 0; i < 2; ++i) {
-      const int delay = t.target_interval == i + 1 ? t.delay_frames : 0;
-      Result<std::unique_ptr<Game>> game = make_error("not loaded");
-      const bool go = screens.fixation(e.fixation_ms, [&] { game = player->prepare(c, delay, std::move(screens.renderer())); },
-                                       t.trial_index == 0 && i == 0 ? "fixation.png" : nullptr);
-      if (!game) return fail(game.error().message);
-      if (!go) {
-        screens.renderer() = game.value()->release_renderer();
-        return finish("stopped", 0);
-      }
-      Game& g = *game.value();
-      const auto present = [&] { return screens.present_game_frame(g); };
-      // The first trial's late interval, a few frames into its refinement, is kept as a picture.
-      const auto on_frame = [&](Game& played, int f) {
-        if (!kept_interval && delay == t.delay_frames && f == e.lead_frames + delay / 3) {
-          screens.keep_game_frame(played, "interval.png");
-          kept_interval = true;
-        }
-      };
-      auto r = player->play(g, c, screens.renderer(), screens.windowed() ? StimulusPlayer::Present(present)
-                                                                          : StimulusPlayer::Present(), on_frame);
-      if (!r) return fail(r.error().message);
-      results[i] = r.value();
-      if (screens.stop_requested()) return finish("stopped", 0);
-    }
+    const Result<Shown> shown = play_intervals(e, t, c, player.value(), screens, kept_interval, results);
+    if (!shown) return fail(shown.error().message);
+    if (shown.value() == Shown::Stopped) return finish("stopped", 0);
     const IntervalResult& late = results[t.target_interval - 1];
     const IntervalResult& prompt = results[2 - t.target_interval];
     Answer a;
@@ -313,43 +435,11 @@ int run_perceive(const PerceiveOptions& o) {
     out.response = a.interval;
     out.correct = a.interval == t.target_interval;
     const double max_ms = std::max(late.max_frame_ms, prompt.max_frame_ms);
-    std::string excluded;
-    // Only what a person watches can hitch: headless frames are timed and kept, never excluded.
-    if (screens.windowed() && max_ms > e.max_frame_ms) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "over budget: a %.1f ms frame (limit %.1f ms)", max_ms, e.max_frame_ms);
-      excluded = buf;
-    } else if (prompt.refining_frames != 0 || late.refining_frames != t.delay_frames) {
-      excluded = "delay shown differs from the one asked for";
-    }
+    const std::string excluded = exclusion_reason(e, t, screens.windowed(), late, prompt, max_ms);
     out.excluded = !excluded.empty();
     const double value_before = plan.staircases(t.condition)[static_cast<std::size_t>(t.staircase)].value();
     const StaircaseStep step = plan.record(t, out);
-    TrialRow row;
-    row.participant_id = o.participant;
-    row.session_id = o.session;
-    row.trial_index = t.trial_index;
-    row.condition_id = c.id;
-    row.staircase_id = staircase_name(t.staircase);
-    row.is_catch = t.is_catch;
-    row.seed = t.seed;
-    row.scene = player->scene().name;
-    row.delay_frames_requested = t.delay_frames;
-    row.delay_frames_shown = late.refining_frames;
-    row.target_interval = t.target_interval;
-    row.response = a.interval;
-    row.correct = out.correct;
-    row.rt_ms = a.rt_ms;
-    row.max_frame_ms_in_stimulus = max_ms;
-    row.excluded_reason = excluded;
-    row.reversal = step.reversal;
-    row.step_frames = step.after - step.before;
-    row.staircase_value = value_before;
-    row.block = t.block;
-    row.presentation = std::string(presentation_name(c.presentation));
-    row.levels = c.levels;
-    row.observer = observer_label(observer);
-    row.time_utc = utc_now();
+    const TrialRow row = trial_row(o, observer, player.value(), {t, c, late, a, out.correct, max_ms, excluded, step, value_before});
     if (auto ok = log->append(row); !ok) return fail(ok.error().message + " (the session stops: its answers could not be saved)");
     ++shown_this_run;
     if (!excluded.empty()) std::printf("perceive: trial %d excluded (%s); it is shown again\n", t.trial_index, excluded.c_str());
@@ -366,13 +456,7 @@ int run_perceive(const PerceiveOptions& o) {
                   plan.condition_order().size(), c.id.c_str());
   }
   screens.message("Thank you", "The session is complete.");
-  for (const int ci : plan.condition_order()) {
-    const auto& s = plan.staircases(ci);
-    std::printf("perceive: %-24s high: %d trials, %d reversals, ends at %.1f frames; low: %d trials, %d reversals, "
-                "ends at %.1f frames\n",
-                e.conditions[static_cast<std::size_t>(ci)].id.c_str(), s[0].trials(), s[0].reversals(), s[0].value(),
-                s[1].trials(), s[1].reversals(), s[1].value());
-  }
+  print_staircase_ends(e, plan);
   return finish("completed", 0);
 }
 

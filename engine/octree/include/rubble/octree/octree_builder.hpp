@@ -153,6 +153,9 @@ class OctreeBuilder {
   // The same for an existing node of the brick level d = L-2 under the exact rule, from the
   // kept summaries alone (no sums: the brick level's children carry no averages of their own).
   OctreeEmission::BrickDecision decide_brick(int d, glm::ivec3 cell) const;
+  // Every node of brick level d decided over the pool into e.decided (a whole level, no
+  // previous octree).
+  void decide_brick_level(OctreeEmission& e, const AlphaReader& reader, int d) const;
   // A subdivided brick-level node, either rule: its sub-cells' leaf bits and brick word from
   // which sub-cells exist, which are uniform and the brick's voxel bits.
   OctreeEmission::BrickDecision subdivided_brick(std::uint8_t exists, std::uint8_t uniform, std::uint64_t voxels) const;
