@@ -33,12 +33,17 @@ if(RUBBLE_BUILD_TESTS)
   endfunction()
 
   include(GoogleTest)
-  add_subdirectory(unit)
-  add_subdirectory(integration)
-  add_subdirectory(game)
-  add_subdirectory(stability)
-  add_subdirectory(octree)
-  add_subdirectory(render)
+  # One folder per engine module and per game room, as the source is laid out; labels (unit,
+  # stability, render, integration, slow) select the kinds.
+  foreach(room core voxel octree physics render scenes runtime perception replay modes)
+    add_subdirectory(${room})
+  endforeach()
+
+  # No include in engine/ or game/ goes up the stack (docs/architecture.md).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME Layering.NoIncludeGoesUpTheStack
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Layering.NoIncludeGoesUpTheStack PROPERTIES LABELS unit)
 endif()
 
 if(RUBBLE_BUILD_FUZZERS)

@@ -13,7 +13,7 @@ rubble_add_module(render
   PRIVATE_DEPENDS PkgConfig::EPOXY SDL2::SDL2)
 
 # GL, SDL and stb headers are third-party: never compiled with our warnings.
-target_include_directories(rubble_render SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS} /usr/include/stb)
+target_include_directories(rubble_render SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS} ${RUBBLE_STB_INCLUDE_DIR})
 set_source_files_properties(stb_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 # Shaders are read at run time from the source tree (RUBBLE_SHADER_DIR overrides).

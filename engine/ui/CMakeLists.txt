@@ -9,4 +9,4 @@ rubble_add_module(ui
           render_panel.cpp background_drag.cpp transfer_function_panel.cpp animation_panel.cpp
   DEPENDS rubble::core rubble::render
   PRIVATE_DEPENDS PkgConfig::IMGUI SDL2::SDL2 ${CMAKE_DL_LIBS})
-target_include_directories(rubble_ui SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS} /usr/include/imgui)
+target_include_directories(rubble_ui SYSTEM PRIVATE ${SDL2_INCLUDE_DIRS} ${RUBBLE_IMGUI_INCLUDE_DIR})

@@ -4,13 +4,11 @@ find_library(OPENVDB_LIBRARY openvdb REQUIRED)
 pkg_check_modules(IMATH REQUIRED IMPORTED_TARGET Imath)
 add_library(rubble_vdb_peers STATIC vdb_peers.cpp)
 target_link_libraries(rubble_vdb_peers PUBLIC glm::glm PRIVATE rubble::core ${OPENVDB_LIBRARY} PkgConfig::IMATH TBB::tbb)
+target_include_directories(rubble_vdb_peers PRIVATE ${RUBBLE_GAME_DIR})
 rubble_set_warnings(rubble_vdb_peers)
 
-add_library(rubble_bench STATIC bench_octree.cpp bench_octree_gpu.cpp bench_physics.cpp bench_render.cpp replay_report.cpp line_plot.cpp
-                         replay_run.cpp error_tracker.cpp replay_command.cpp bench_suite.cpp)
-target_include_directories(rubble_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# stb_easy_font (the plots' text) is third-party: a system include, never compiled with our warnings.
-target_include_directories(rubble_bench SYSTEM PRIVATE /usr/include/stb)
+add_library(rubble_bench STATIC bench_octree.cpp bench_octree_gpu.cpp bench_physics.cpp bench_render.cpp bench_suite.cpp)
+target_include_directories(rubble_bench PUBLIC ${RUBBLE_GAME_DIR})
 target_link_libraries(rubble_bench PUBLIC CLI11::CLI11 rubble::render nlohmann_json::nlohmann_json
-                                   PRIVATE rubble_runtime rubble_options rubble_vdb_peers TBB::tbb)
+                                   PRIVATE rubble_replay rubble_runtime rubble_cli rubble_vdb_peers TBB::tbb)
 rubble_set_warnings(rubble_bench)

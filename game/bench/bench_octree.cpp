@@ -15,13 +15,13 @@
 #include <thread>
 
 #include "rubble/core/stats.hpp"
-#include "benchmarks.hpp"
-#include "bench_octree_gpu.hpp"
-#include "interrupt.hpp"
-#include "json_file.hpp"
-#include "octree_results.hpp"
-#include "options.hpp"
-#include "volume_files.hpp"
+#include "bench/benchmarks.hpp"
+#include "bench/bench_octree_gpu.hpp"
+#include "cli/interrupt.hpp"
+#include "runtime/json_file.hpp"
+#include "bench/octree_results.hpp"
+#include "cli/options.hpp"
+#include "scenes/volume_files.hpp"
 #include "rubble/core/rng.hpp"
 #include "rubble/octree/build.hpp"
 #include "rubble/octree/build_scheduler.hpp"
@@ -34,9 +34,9 @@
 #include "rubble/voxel/edits.hpp"
 #include "rubble/voxel/procedural.hpp"
 #include "rubble/voxel/vox_io.hpp"
-#include "vdb_peers.hpp"
+#include "bench/vdb_peers.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 namespace {
 
 using nlohmann::json;
@@ -45,7 +45,7 @@ using namespace rubble::octree;
 struct BenchOptions {
   std::string json_path;
   std::vector<std::string> inputs;
-  RawOptions raw;  // the .raw format of the --input files
+  cli::RawOptions raw;  // the .raw format of the --input files
   int repeats = 5;
   int threads = 0;
   bool quick = false;
@@ -386,9 +386,9 @@ int run_bench_octree(const BenchOptions& opt) {
   Context ctx{opt, threads, opt.rule};
   // Ctrl-C / SIGTERM: the volume being measured finishes, the rest are skipped, and the JSON
   // keeps the volumes so far with "interrupted": true.
-  install_interrupt_handlers();
+  cli::install_interrupt_handlers();
   auto wanted = [&](const std::string& n) {
-    return !interrupted() &&
+    return !cli::interrupted() &&
            (opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), n) != opt.only.end());
   };
   json root;
@@ -412,7 +412,7 @@ int run_bench_octree(const BenchOptions& opt) {
     run("bonsai", [] { return voxel::make_bonsai(256); });
     run("sphere", [] { return voxel::make_solid_sphere(256); });
   }
-  const auto testdata = data_dir_from(opt.data_dir);
+  const auto testdata = cli::data_dir_from(opt.data_dir);
   auto vox_model = [&](const std::string& name, const std::string& file) {
     if (!wanted(name)) return true;
     auto vox = voxel::load_vox(testdata / "vox" / file);
@@ -439,10 +439,10 @@ int run_bench_octree(const BenchOptions& opt) {
     }
   }
   for (const std::string& input : opt.inputs) {
-    if (interrupted()) break;
-    const RawOverrides raw = opt.raw.overrides();
+    if (cli::interrupted()) break;
+    const scenes::RawOverrides raw = opt.raw.overrides();
     const std::string name = std::filesystem::path(input).filename().string();
-    if (is_vox_path(input)) {
+    if (scenes::is_vox_path(input)) {
       auto vox = voxel::load_vox(input);
       if (!vox) {
         std::fprintf(stderr, "rubble bench octree: %s\n", vox.error().message.c_str());
@@ -450,7 +450,7 @@ int run_bench_octree(const BenchOptions& opt) {
       }
       volumes.push_back(bench_volume(ctx, name, vox->models[0].indices, solid));
     } else {
-      auto format = raw_format_for(input, raw);
+      auto format = scenes::raw_format_for(input, raw);
       if (!format) {
         std::fprintf(stderr, "rubble bench octree: %s\n", format.error().message.c_str());
         return 1;
@@ -471,13 +471,13 @@ int run_bench_octree(const BenchOptions& opt) {
   }
   root["volumes"] = json::array();
   for (const OctreeVolumeResult& v : volumes) root["volumes"].push_back(to_json(v));
-  root["interrupted"] = interrupted();
-  if (interrupted())
-    std::printf("\nbench octree: interrupted by signal %d; keeping the %zu volumes measured\n", interrupt_signal(),
+  root["interrupted"] = cli::interrupted();
+  if (cli::interrupted())
+    std::printf("\nbench octree: interrupted by signal %d; keeping the %zu volumes measured\n", cli::interrupt_signal(),
                 volumes.size());
-  const int status = interrupted() ? interrupted_exit_code() : 0;
+  const int status = cli::interrupted() ? cli::interrupted_exit_code() : 0;
   if (!opt.json_path.empty()) {
-    if (auto ok = write_json_file(opt.json_path, root); !ok) {
+    if (auto ok = runtime::write_json_file(opt.json_path, root); !ok) {
       std::fprintf(stderr, "rubble bench octree: %s\n", ok.error().message.c_str());
       return 1;
     }
@@ -493,16 +493,16 @@ void register_bench_octree_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand("octree", "Octree builds against the 2011 builders and NanoVDB/OpenVDB");
   cmd->add_option("--json", opt->json_path, "Write the results as JSON here");
   cmd->add_option("--input", opt->inputs, "Also benchmark this volume (.vox or .raw)")->check(CLI::ExistingFile);
-  add_raw_options(cmd, opt->raw);
+  cli::add_raw_options(cmd, opt->raw);
   cmd->add_option("--repeats", opt->repeats, "Repeats per timing (median reported)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(integer_in(1, kMaxThreads));
+  cmd->add_option("--threads", opt->threads, "Threads for the pool (default: all hardware threads)")->check(cli::integer_in(1, cli::kMaxThreads));
   cmd->add_option("--only", opt->only, "Only these built-in volumes (nucleon fuel bonsai sphere menger monu1 brain)")
       ->check(CLI::IsMember({"nucleon", "fuel", "bonsai", "sphere", "menger", "monu1", "brain"}));
   cmd->add_flag("--quick", opt->quick, "Small volumes only (for tests)");
   cmd->add_flag("!--no-gpu", opt->gpu, "No rubble-gpu row (the octree generated by compute shaders)");
-  add_rule_option(cmd, opt->rule);
-  add_data_option(cmd, opt->data_dir);
-  cmd->callback([opt] { exit_code() = run_bench_octree(*opt); });
+  cli::add_rule_option(cmd, opt->rule);
+  cli::add_data_option(cmd, opt->data_dir);
+  cmd->callback([opt] { cli::exit_code() = run_bench_octree(*opt); });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -1,10 +1,10 @@
-#include "bench_octree_gpu.hpp"
+#include "bench/bench_octree_gpu.hpp"
 
 #include <cstdio>
 #include <memory>
 #include <vector>
 
-#include "interrupt.hpp"
+#include "cli/interrupt.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
@@ -15,7 +15,7 @@
 #include "rubble/voxel/edits.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 namespace {
 
 struct Gpu {
@@ -37,7 +37,7 @@ Gpu* gpu() {
     g.context = std::move(c).value();
     // SDL may have put its own SIGINT/SIGTERM handlers in (interrupt.hpp): Ctrl-C must still
     // end the benchmark after the volume it is measuring.
-    install_interrupt_handlers();
+    cli::install_interrupt_handlers();
     auto b = render::GpuOctreeBuilder::create();
     if (!b) {
       std::fprintf(stderr, "bench octree: no rubble-gpu rows: %s\n", b.error().message.c_str());
@@ -138,4 +138,4 @@ template std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::Volume16
                                                            const octree::Octree&, int,
                                                            std::optional<OctreeGpuBuild>&);
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

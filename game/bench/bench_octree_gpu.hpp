@@ -8,12 +8,12 @@
 #include <optional>
 #include <string>
 
-#include "octree_results.hpp"
+#include "bench/octree_results.hpp"
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/octree.hpp"
 #include "rubble/voxel/dense_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 
 // The row, or nullopt (with a message on stderr) when no GL 4.5 context can be made. The
 // volume's texture upload is not timed: the builder starts from a volume already on the GPU.
@@ -22,4 +22,4 @@ std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::DenseVolume<T>& v
                                                   const octree::Octree& cpu_tree, int repeats,
                                                   std::optional<OctreeGpuBuild>& details);
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -1,4 +1,4 @@
-#include "bench_physics.hpp"
+#include "bench/bench_physics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,19 +13,19 @@
 
 #include <glm/geometric.hpp>
 
-#include "benchmarks.hpp"
+#include "bench/benchmarks.hpp"
 #include "rubble/core/stats.hpp"
-#include "interrupt.hpp"
-#include "json_file.hpp"
-#include "options.hpp"
-#include "physics_results.hpp"
+#include "cli/interrupt.hpp"
+#include "runtime/json_file.hpp"
+#include "cli/options.hpp"
+#include "bench/physics_results.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/physics/islands.hpp"
 #include "rubble/physics/scenarios.hpp"
 #include "rubble/voxel/dense_volume.hpp"
 #include "rubble/voxel/edits.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 namespace {
 
 using namespace rubble::physics;
@@ -273,7 +273,7 @@ std::vector<PhysicsSettingRow> run_table(const BenchOptions& opt) {
       s.substeps = hz / 60;
       s.solver_iterations = it;
       for (const std::string& name : opt.scenarios) {
-        if (interrupted()) return rows;
+        if (cli::interrupted()) return rows;
         PhysicsSettingRow m = run_scenario(*find_stability_scenario(name), s, opt);
         m.hz = hz;
         m.iterations = it;
@@ -309,7 +309,7 @@ void run_fracture(const BenchOptions& opt, PhysicsCosts& out) {
               "dims", "boxes", "connectivity_ms", "shape_rebuild_ms");
   for (glm::ivec3 dims : {glm::ivec3(60, 10, 6), glm::ivec3(64, 16, 4), glm::ivec3(128, 32, 8),
                           glm::ivec3(256, 64, 8)}) {
-    if (interrupted()) return;
+    if (cli::interrupted()) return;
     const PhysicsFractureRow& f = out.fracture.emplace_back(fracture_case(dims, opt.seed));
     std::printf("%10llu %12s %8zu %16.3f %17.3f  (pieces %zu)\n", static_cast<unsigned long long>(f.voxels),
                 voxel::dims_string(f.dims).c_str(), f.shape_boxes, f.connectivity_ms, f.shape_rebuild_ms, f.pieces);
@@ -320,7 +320,7 @@ void run_fracture(const BenchOptions& opt, PhysicsCosts& out) {
               "case", "voxels", "boxes", "pieces", "find_islands", "local_pass", "visited", "conn_loc", "conn_all",
               "shape_inc", "shape_all");
   for (const LocalFractureCase& c : local_fracture_cases()) {
-    if (interrupted()) return;
+    if (cli::interrupted()) return;
     const PhysicsLocalFractureRow& f = out.fracture_local.emplace_back(local_fracture_case(c, opt.seed));
     std::printf("%-44s %8llu %6zu %6zu | %13.3f %11.4f %8llu | %9.4f %9.3f | %9.3f %9.3f\n", f.name.c_str(),
                 static_cast<unsigned long long>(f.voxels), f.shape_boxes, f.pieces, f.find_islands_ms,
@@ -337,7 +337,7 @@ void run_peers(const BenchOptions& opt, PhysicsCosts& out) {
   struct PeerSetting { int hz, it; };
   for (const char* name : {"bullet_pyramid_1240", "bullet_3008_boxes"})
     for (PeerSetting ps : {PeerSetting{60, 5}, PeerSetting{240, 10}}) {
-      if (interrupted()) return;
+      if (cli::interrupted()) return;
       WorldSettings s;
       s.substeps = ps.hz / 60;
       s.solver_iterations = ps.it;
@@ -363,21 +363,21 @@ int run(const BenchOptions& opt) {
   result.seconds_per_scenario = opt.seconds;
   result.seed = opt.seed;
   result.bullet = "Debian libbullet 3.24, single precision";
-  install_interrupt_handlers();  // Ctrl-C stops at the next row and keeps the rows so far
+  cli::install_interrupt_handlers();  // Ctrl-C stops at the next row and keeps the rows so far
   result.settings = run_table(opt);
-  if (!opt.table_only && !interrupted()) {
+  if (!opt.table_only && !cli::interrupted()) {
     PhysicsCosts& costs = result.costs.emplace();
     run_targets(opt, costs);
     run_fracture(opt, costs);
     run_peers(opt, costs);
   }
-  result.interrupted = interrupted();
+  result.interrupted = cli::interrupted();
   if (result.interrupted)
     std::printf("\nrubble bench physics: interrupted by signal %d; keeping the rows measured so far\n",
-                interrupt_signal());
-  const int status = result.interrupted ? interrupted_exit_code() : 0;
+                cli::interrupt_signal());
+  const int status = result.interrupted ? cli::interrupted_exit_code() : 0;
   if (opt.json_path.empty()) return status;
-  if (auto ok = write_json_file(opt.json_path, to_json(result)); !ok) {
+  if (auto ok = runtime::write_json_file(opt.json_path, to_json(result)); !ok) {
     std::cerr << "rubble bench physics: " << ok.error().message << "\n";
     return 1;
   }
@@ -393,8 +393,8 @@ void register_bench_physics_command(CLI::App& bench) {
       "physics", "Physics work-precision table, fracture costs and Bullet peer scenes");
   cmd->add_option("--json", opt->json_path, "Write the results as JSON to this file");
   cmd->add_option("--seconds", opt->seconds, "Simulated seconds per scenario and setting")
-      ->check(finite_in(0.1, 60.0));
-  cmd->add_option("--seed", opt->seed, "Scene seed")->check(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
+      ->check(cli::finite_in(0.1, 60.0));
+  cmd->add_option("--seed", opt->seed, "Scene seed")->check(cli::unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_flag("--quick", opt->quick, "Only 60 and 240 Hz at 10 iterations");
   cmd->add_option("--rates", opt->rates, "Internal rates in Hz (multiples of 60)")
       ->check(CLI::IsMember({60, 120, 180, 240, 300, 360, 420, 480, 600, 960}));
@@ -403,7 +403,7 @@ void register_bench_physics_command(CLI::App& bench) {
   for (const NamedScenario& s : stability_scenarios()) names.emplace_back(s.name);
   cmd->add_option("--scenarios", opt->scenarios, "Stability scenarios for the table, by name")->check(CLI::IsMember(names));
   cmd->add_flag("--table-only", opt->table_only, "Only the work-precision table");
-  cmd->callback([opt] { exit_code() = run(*opt); });
+  cmd->callback([opt] { cli::exit_code() = run(*opt); });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -6,8 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
-namespace rubble::game {
+namespace rubble::bench {
 
 void register_bench_physics_command(CLI::App& bench);
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -17,14 +17,14 @@
 #include <utility>
 #include <vector>
 
-#include "benchmarks.hpp"
-#include "interrupt.hpp"
-#include "json_file.hpp"
-#include "options.hpp"
-#include "render_results.hpp"
-#include "scene.hpp"
-#include "static_objects.hpp"
-#include "volume_files.hpp"
+#include "bench/benchmarks.hpp"
+#include "cli/interrupt.hpp"
+#include "runtime/json_file.hpp"
+#include "cli/options.hpp"
+#include "bench/render_results.hpp"
+#include "scenes/scene.hpp"
+#include "runtime/static_objects.hpp"
+#include "scenes/volume_files.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/rng.hpp"
 #include "rubble/render/camera.hpp"
@@ -38,7 +38,7 @@
 #include "rubble/render/render_target.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 namespace {
 
 struct BenchOptions {
@@ -263,13 +263,13 @@ Result<RenderCaseRow> run_case(const BenchCase& bc, const BenchOptions& o, glm::
       const std::filesystem::path dir(o.images_dir);
       const std::string stem = bc.name + "_" + std::to_string(size.x) + "x" + std::to_string(size.y);
       // A picture that cannot be written fails the run (exit 1 with the file and the reason).
-      RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_octree.png"), images[0]));
-      RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_bruteforce.png"), images[1]));
+      RUBBLE_TRY_VOID(runtime::write_png_file(dir / (stem + "_octree.png"), images[0]));
+      RUBBLE_TRY_VOID(runtime::write_png_file(dir / (stem + "_bruteforce.png"), images[1]));
       if (solid) {
-        RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_surface.png"), images[2]));
-        RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_octree_v1.png"), images[3]));
+        RUBBLE_TRY_VOID(runtime::write_png_file(dir / (stem + "_surface.png"), images[2]));
+        RUBBLE_TRY_VOID(runtime::write_png_file(dir / (stem + "_octree_v1.png"), images[3]));
       }
-      if (!cpu_image.rgba.empty()) RUBBLE_TRY_VOID(write_png_file(dir / (stem + "_cpu.png"), cpu_image));
+      if (!cpu_image.rgba.empty()) RUBBLE_TRY_VOID(runtime::write_png_file(dir / (stem + "_cpu.png"), cpu_image));
     }
   }
   RenderCaseRow r;
@@ -321,8 +321,8 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
   cases.push_back(solid_case("solid_64", make_rock(64, 64)));
   cases.push_back(solid_case("solid_256", make_rock(256, 256)));
 
-  const std::filesystem::path data = data_dir_from(o.data_dir);
-  RUBBLE_TRY(LoadedVolume brain, load_volume_file(data / "raw" / "mni152_gm_197x233x189_u8.raw.gz", {}));
+  const std::filesystem::path data = cli::data_dir_from(o.data_dir);
+  RUBBLE_TRY(scenes::LoadedVolume brain, scenes::load_volume_file(data / "raw" / "mni152_gm_197x233x189_u8.raw.gz", {}));
   const glm::ivec3 brain_dims = brain.dims();
   const auto brain_volume = std::make_shared<const voxel::ScalarVolume>(std::move(*brain.scalar));
   for (render::RenderMode mode : {render::RenderMode::Volume, render::RenderMode::Isosurface}) {
@@ -330,7 +330,7 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
     bc.name = mode == render::RenderMode::Volume ? "brain_volume" : "brain_iso";
     bc.mode = mode;
     bc.scalar = brain_volume;
-    bc.tf = default_scan_transfer_function(8);
+    bc.tf = scenes::default_scan_transfer_function(8);
     bc.iso = 128.0f / 255.0f;
     bc.scene_radius = 0.5f * glm::length(glm::vec3(brain_dims));
     bc.object_volume = {0};
@@ -345,7 +345,7 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
     bc.name = mode == render::RenderMode::Volume ? "field256_volume" : "field256_iso";
     bc.mode = mode;
     bc.scalar = field;
-    bc.tf = default_scan_transfer_function(8);
+    bc.tf = scenes::default_scan_transfer_function(8);
     bc.iso = 128.0f / 255.0f;
     bc.scene_radius = 0.5f * glm::length(glm::vec3(256.0f));
     bc.object_volume = {0};
@@ -357,7 +357,7 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
   BenchCase props;
   props.name = "props_100";
   for (const char* file : {"chr_knight.vox", "chr_sword.vox", "deer.vox", "teapot.vox", "monu0.vox"}) {
-    RUBBLE_TRY(LoadedVolume v, load_volume_file(data / "vox" / file, {}));
+    RUBBLE_TRY(scenes::LoadedVolume v, scenes::load_volume_file(data / "vox" / file, {}));
     props.materials.push_back(std::move(*v.material));
   }
   Rng rng(100);
@@ -375,13 +375,13 @@ Result<std::vector<BenchCase>> make_cases(const BenchOptions& o) {
 
   // The courtyard scene as the game places it (many objects, boxes that overlap), orbited from
   // its own camera; no CPU caster (the GPU casters are what it compares).
-  RUBBLE_TRY(Scene courtyard, make_scene("courtyard", data));
+  RUBBLE_TRY(scenes::Scene courtyard, scenes::make_scene("courtyard", data));
   BenchCase yard;
   yard.name = "courtyard";
   yard.cpu = false;
-  for (SceneObject& obj : courtyard.objects) {
+  for (scenes::SceneObject& obj : courtyard.objects) {
     yard.object_volume.push_back(yard.materials.size());
-    yard.models.push_back(placed_model(obj));
+    yard.models.push_back(runtime::placed_model(obj));
     yard.materials.push_back(std::move(obj.volume));
   }
   yard.target = courtyard.camera.target;
@@ -420,7 +420,7 @@ int run_bench(const BenchOptions& o) {
     sizes.emplace_back(o.width, o.height);
   } else {
     for (const std::string& text : o.sizes) {
-      auto size = parse_size(text);
+      auto size = cli::parse_size(text);
       if (!size) {
         std::fprintf(stderr, "rubble bench render: --sizes: %s\n", size.error().message.c_str());
         return 1;
@@ -436,7 +436,7 @@ int run_bench(const BenchOptions& o) {
   auto caster = render::RayCaster::create();
   if (!caster) return 1;
   // After the GL context (SDL's own handlers come with it): Ctrl-C stops at the next case.
-  install_interrupt_handlers();
+  cli::install_interrupt_handlers();
   const render::TimingMethod method = render::timing_method_for(*context.value());
   auto cases = make_cases(o);
   if (!cases) {
@@ -461,7 +461,7 @@ int run_bench(const BenchOptions& o) {
   for (const BenchCase& bc : cases.value()) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), bc.name) == o.only.end()) continue;
     for (glm::ivec2 size : sizes) {
-      if (interrupted()) break;
+      if (cli::interrupted()) break;
       auto r = run_case(bc, o, size, caster.value(), method);
       if (!r) {
         std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
@@ -471,18 +471,18 @@ int run_bench(const BenchOptions& o) {
       print_case(result.cases.back());
     }
   }
-  result.interrupted = interrupted();
+  result.interrupted = cli::interrupted();
   if (result.interrupted)
-    std::printf("rubble bench render: interrupted by signal %d; keeping the %zu cases drawn\n", interrupt_signal(),
+    std::printf("rubble bench render: interrupted by signal %d; keeping the %zu cases drawn\n", cli::interrupt_signal(),
                 result.cases.size());
   if (!o.json_path.empty()) {
-    if (auto ok = write_json_file(o.json_path, to_json(result)); !ok) {
+    if (auto ok = runtime::write_json_file(o.json_path, to_json(result)); !ok) {
       std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
       return 1;
     }
     std::printf("wrote %s\n", o.json_path.c_str());
   }
-  return result.interrupted ? interrupted_exit_code() : 0;
+  return result.interrupted ? cli::interrupted_exit_code() : 0;
 }
 
 }  // namespace
@@ -502,11 +502,11 @@ void register_bench_render_command(CLI::App& bench) {
   cmd->add_option("--frames", opt->frames, "camera positions per case")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_flag("--no-cpu", opt->skip_cpu, "skip the CPU ray caster");
   cmd->add_option("--cases", opt->only, "only these cases (names as in the table), comma-separated")->delimiter(',');
-  add_data_option(cmd, opt->data_dir);
+  cli::add_data_option(cmd, opt->data_dir);
   cmd->callback([opt, width, height] {
     opt->one_size = width->count() > 0 || height->count() > 0;
-    exit_code() = run_bench(*opt);
+    cli::exit_code() = run_bench(*opt);
   });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

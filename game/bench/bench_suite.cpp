@@ -12,16 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks.hpp"
-#include "interrupt.hpp"
-#include "options.hpp"
-#include "replay_file.hpp"
-#include "replay_report.hpp"
-#include "replay_run.hpp"
+#include "bench/benchmarks.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/options.hpp"
+#include "scenes/replay_file.hpp"
+#include "replay/replay_report.hpp"
+#include "replay/replay_run.hpp"
 #include "rubble/core/file.hpp"
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 namespace {
 
 struct SuiteOptions {
@@ -32,7 +32,7 @@ struct SuiteOptions {
 
 struct SuiteRow {
   std::string replay, pacing, strategy, dir;
-  ReplaySummary s;
+  replay::ReplaySummary s;
 };
 
 std::string fmt(const char* f, double v) {
@@ -42,9 +42,9 @@ std::string fmt(const char* f, double v) {
 }
 
 // The folder under DIR/replays of one run's report.
-std::string run_name(const std::filesystem::path& replay, Pacing pacing, RebuildStrategy strategy) {
-  return replay.stem().string() + "-" + (pacing == Pacing::Paced ? "paced" : "timedemo") + "-" +
-         std::string(strategy_name(strategy));
+std::string run_name(const std::filesystem::path& replay, replay::Pacing pacing, runtime::RebuildStrategy strategy) {
+  return replay.stem().string() + "-" + (pacing == replay::Pacing::Paced ? "paced" : "timedemo") + "-" +
+         std::string(runtime::strategy_name(strategy));
 }
 
 // How a benchmark run by the suite ended.
@@ -77,13 +77,13 @@ int run_suite(const SuiteOptions& o) {
     return 1;
   }
   std::vector<std::filesystem::path> replays;
-  for (const auto& e : std::filesystem::directory_iterator(default_assets_dir() / "replays"))
+  for (const auto& e : std::filesystem::directory_iterator(scenes::default_assets_dir() / "replays"))
     if (e.path().extension() == ".jsonl") replays.push_back(e.path());
   std::sort(replays.begin(), replays.end());
   if (o.quick)  // CI: the demo and the viewer (a physics scene and the study's clip sweep)
     std::erase_if(replays, [](const auto& p) { return p.stem() != "demo" && p.stem() != "viewer"; });
-  const std::vector<Pacing> pacings = o.quick ? std::vector<Pacing>{Pacing::Timedemo} : std::vector<Pacing>{Pacing::Paced, Pacing::Timedemo};
-  const std::vector<RebuildStrategy> strategies{RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
+  const std::vector<replay::Pacing> pacings = o.quick ? std::vector<replay::Pacing>{replay::Pacing::Timedemo} : std::vector<replay::Pacing>{replay::Pacing::Paced, replay::Pacing::Timedemo};
+  const std::vector<runtime::RebuildStrategy> strategies{runtime::RebuildStrategy::KeepComplete, runtime::RebuildStrategy::Incremental, runtime::RebuildStrategy::Study};
   const std::size_t total = replays.size() * pacings.size() * strategies.size() + 3;
   // One suite at a time in DIR; the earlier suite's set (report.md, its marker, first; the
   // benchmarks' tables and JSON; the reports of the runs this suite makes) is cleared before
@@ -104,9 +104,9 @@ int run_suite(const SuiteOptions& o) {
         return 1;
       }
     for (const auto& replay : replays)
-      for (const Pacing pacing : pacings)
-        for (const RebuildStrategy strategy : strategies)
-          if (auto ok = clear_replay_report(dir / "replays" / run_name(replay, pacing, strategy)); !ok) {
+      for (const replay::Pacing pacing : pacings)
+        for (const runtime::RebuildStrategy strategy : strategies)
+          if (auto ok = replay::clear_replay_report(dir / "replays" / run_name(replay, pacing, strategy)); !ok) {
             std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
             return 1;
           }
@@ -115,43 +115,43 @@ int run_suite(const SuiteOptions& o) {
   std::vector<SuiteRow> rows;
   // Ctrl-C / SIGTERM: the run in progress stops at its next tick, the rest are skipped, and the
   // report says so (installed before any game starts SDL, which then leaves them alone).
-  install_interrupt_handlers();
+  cli::install_interrupt_handlers();
   bool stopped = false;
   for (const auto& replay : replays) {
-    for (const Pacing pacing : pacings) {
-      for (const RebuildStrategy strategy : strategies) {
-        if (interrupted()) break;
-        const std::string pace = pacing == Pacing::Paced ? "paced" : "timedemo";
+    for (const replay::Pacing pacing : pacings) {
+      for (const runtime::RebuildStrategy strategy : strategies) {
+        if (cli::interrupted()) break;
+        const std::string pace = pacing == replay::Pacing::Paced ? "paced" : "timedemo";
         const std::string name = run_name(replay, pacing, strategy);
         std::printf("[%zu/%zu] replay %s, %s, %s\n", ++step, total, replay.stem().string().c_str(), pace.c_str(),
-                    std::string(strategy_name(strategy)).c_str());
+                    std::string(runtime::strategy_name(strategy)).c_str());
         std::fflush(stdout);
-        auto scene = load_replay_scene(replay, data_dir_from(o.data_dir));
+        auto scene = scenes::load_replay_scene(replay, cli::data_dir_from(o.data_dir));
         if (!scene) {
           std::fprintf(stderr, "rubble bench suite: %s\n", scene.error().message.c_str());
           return 1;
         }
-        ReplayPlayOptions p;
+        replay::ReplayPlayOptions p;
         p.pacing = pacing;
         p.threads = o.threads;
         p.strategy = strategy;
-        p.octree_budget = scene.value().replay.octree_budget > 0 ? scene.value().replay.octree_budget : kDefaultOctreeBudget;
+        p.octree_budget = scene.value().replay.octree_budget > 0 ? scene.value().replay.octree_budget : replay::kDefaultOctreeBudget;
         p.render = !o.quick;
-        p.measure_error = p.render && pacing == Pacing::Timedemo;  // the extra renders would break the pacing
-        p.compare_octrees = strategy_name(strategy) == scene.value().replay.strategy;
-        p.stop = [] { return interrupted(); };
-        auto play = play_replay(std::move(scene).value(), p);
+        p.measure_error = p.render && pacing == replay::Pacing::Timedemo;  // the extra renders would break the pacing
+        p.compare_octrees = runtime::strategy_name(strategy) == scene.value().replay.strategy;
+        p.stop = [] { return cli::interrupted(); };
+        auto play = replay::play_replay(std::move(scene).value(), p);
         if (!play) {
           std::fprintf(stderr, "rubble bench suite: %s: %s\n", replay.string().c_str(), play.error().message.c_str());
           return 1;
         }
-        const ReplayRun run = replay_run_of(play.value(), replay.string(), pacing, 30);
-        if (auto ok = write_replay_report(run, dir / "replays" / name); !ok) {
+        const replay::ReplayRun run = replay::replay_run_of(play.value(), replay.string(), pacing, 30);
+        if (auto ok = replay::write_replay_report(run, dir / "replays" / name); !ok) {
           std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
           return 1;
         }
-        rows.push_back({replay.stem().string(), pace, std::string(strategy_name(strategy)), "replays/" + name,
-                        summarise_replay(run)});
+        rows.push_back({replay.stem().string(), pace, std::string(runtime::strategy_name(strategy)), "replays/" + name,
+                        replay::summarise_replay(run)});
       }
     }
   }
@@ -165,14 +165,14 @@ int run_suite(const SuiteOptions& o) {
                                    {"physics", "--quick --seconds 0.1 --table-only"}}
               : std::vector<Bench>{{"octree", ""}, {"render", ""}, {"physics", ""}};
   std::vector<std::string> failed;
-  stopped = interrupted();
+  stopped = cli::interrupted();
   for (const Bench& b : benches) {
     if (stopped) break;
     std::printf("[%zu/%zu] bench %s %s\n", ++step, total, b.name, b.args.c_str());
     std::fflush(stdout);
     const BenchEnd end = run_benchmark(dir, b.name, b.args);
     if (end == BenchEnd::Failed) failed.push_back(b.name);
-    stopped = end == BenchEnd::Interrupted || interrupted();
+    stopped = end == BenchEnd::Interrupted || cli::interrupted();
   }
 
   std::string md = "# Rubble benchmark suite\n\n";
@@ -220,7 +220,7 @@ int run_suite(const SuiteOptions& o) {
   if (stopped) {
     // A Ctrl-C at the terminal may have reached only the benchmark running then (std::system
     // ignores SIGINT here meanwhile): its exit status told us, and it is taken as SIGINT.
-    const int signal = interrupted() ? interrupt_signal() : SIGINT;
+    const int signal = cli::interrupted() ? cli::interrupt_signal() : SIGINT;
     std::fprintf(stderr, "rubble bench suite: interrupted by signal %d after %zu of %zu steps\n", signal, step, total);
     return 128 + signal;
   }
@@ -238,9 +238,9 @@ void register_bench_suite_command(CLI::App& bench) {
   CLI::App* suite = bench.add_subcommand("suite", "Every shipped replay (paced, timedemo, each strategy) and every benchmark, one report");
   suite->add_option("--report", o->report_dir, "Where report.md and everything it links go")->capture_default_str();
   suite->add_flag("--quick", o->quick, "CI: two replays, timedemo, no renderer, small benchmarks");
-  add_threads_option(suite, o->threads, "Octree worker threads (0: cores - 1)");
-  add_data_option(suite, o->data_dir);
-  suite->callback([o] { exit_code() = run_suite(*o); });
+  cli::add_threads_option(suite, o->threads, "Octree worker threads (0: cores - 1)");
+  cli::add_data_option(suite, o->data_dir);
+  suite->callback([o] { cli::exit_code() = run_suite(*o); });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

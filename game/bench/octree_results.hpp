@@ -10,9 +10,9 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optional_json.hpp"
+#include "replay/optional_json.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 
 // The rubble-gpu row's own fields (bench_octree_gpu.hpp): the GL renderer it ran on, both
 // timings (median_ms is the fenced wall time) and whether the tree read back is the CPU's.
@@ -115,7 +115,7 @@ struct OctreeVolumeResult {
 
 inline nlohmann::json to_json(const OctreeVolumeResult& v) {
   using nlohmann::json;
-  using detail::optional_json;
+  using replay::optional_json;
   json out;
   out["name"] = v.name;
   out["dims"] = {v.dims.x, v.dims.y, v.dims.z};
@@ -174,4 +174,4 @@ inline nlohmann::json to_json(const OctreeVolumeResult& v) {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -11,9 +11,9 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optional_json.hpp"
+#include "replay/optional_json.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 
 // One stability scenario under one internal rate x solver iterations.
 struct PhysicsSettingRow {
@@ -93,7 +93,7 @@ struct PhysicsBenchResult {
 
 inline nlohmann::json to_json(const PhysicsBenchResult& r) {
   using nlohmann::json;
-  using detail::optional_json;
+  using replay::optional_json;
   auto dims_json = [](glm::ivec3 d) { return json{d.x, d.y, d.z}; };
   json out;
   out["seconds_per_scenario"] = r.seconds_per_scenario;
@@ -138,4 +138,4 @@ inline nlohmann::json to_json(const PhysicsBenchResult& r) {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -10,9 +10,9 @@
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
-#include "optional_json.hpp"
+#include "replay/optional_json.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 
 // Mean ray-marching steps per ray that entered a box, per renderer.
 struct RenderStepsPerRay {
@@ -60,7 +60,7 @@ struct RenderBenchResult {
 
 inline nlohmann::json to_json(const RenderBenchResult& r) {
   using nlohmann::json;
-  using detail::optional_json;
+  using replay::optional_json;
   json out;
   out["renderer"] = r.renderer;
   out["gl_version"] = r.gl_version;
@@ -93,4 +93,4 @@ inline nlohmann::json to_json(const RenderBenchResult& r) {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

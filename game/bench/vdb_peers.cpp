@@ -1,4 +1,4 @@
-#include "vdb_peers.hpp"
+#include "bench/vdb_peers.hpp"
 
 #include <nanovdb/util/GridBuilder.h>
 #include <openvdb/openvdb.h>
@@ -6,7 +6,7 @@
 
 #include "rubble/core/clock.hpp"
 
-namespace rubble::game {
+namespace rubble::bench {
 
 PeerBuild nanovdb_grid_builder(const std::vector<std::uint8_t>& alpha, glm::ivec3 d) {
   PeerBuild r;
@@ -43,4 +43,4 @@ PeerBuild openvdb_copy_from_dense(const std::vector<std::uint8_t>& alpha, glm::i
   return r;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace rubble::game {
+namespace rubble::bench {
 
 struct PeerBuild {
   double ms = 0.0;          // one build
@@ -20,4 +20,4 @@ struct PeerBuild {
 PeerBuild nanovdb_grid_builder(const std::vector<std::uint8_t>& alpha, glm::ivec3 dims);
 PeerBuild openvdb_copy_from_dense(const std::vector<std::uint8_t>& alpha, glm::ivec3 dims);
 
-}  // namespace rubble::game
+}  // namespace rubble::bench

@@ -1,11 +1,11 @@
-#include "info_command.hpp"
+#include "modes/info_command.hpp"
 
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
-#include "json_file.hpp"
-#include "options.hpp"
+#include "modes/commands.hpp"
+#include "runtime/json_file.hpp"
+#include "cli/options.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,7 +17,7 @@
 #include "rubble/voxel/volume_stats.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 using nlohmann::json;
@@ -128,8 +128,8 @@ Result<Description> describe_vox(const std::filesystem::path& path) {
   return Description{std::move(j), text.str()};
 }
 
-Result<Description> describe_raw(const std::filesystem::path& path, const RawOverrides& raw) {
-  RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
+Result<Description> describe_raw(const std::filesystem::path& path, const scenes::RawOverrides& raw) {
+  RUBBLE_TRY(const voxel::RawFormat format, scenes::raw_format_for(path, raw));
   RUBBLE_TRY(const voxel::ScalarVolume volume, voxel::load_raw(path, format));
   const voxel::VolumeStats s = voxel::compute_stats(volume);
   const glm::ivec3 d = voxel::dims_of(volume);
@@ -160,12 +160,12 @@ Result<Description> describe_raw(const std::filesystem::path& path, const RawOve
 
 }  // namespace
 
-Result<Description> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw) {
-  if (is_vox_path(path)) return describe_vox(path);
+Result<Description> describe_volume_file(const std::filesystem::path& path, const scenes::RawOverrides& raw) {
+  if (scenes::is_vox_path(path)) return describe_vox(path);
   return describe_raw(path, raw);
 }
 
-int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json_out) {
+int run_info(const std::vector<std::string>& files, const scenes::RawOverrides& raw, bool json_out) {
   int failures = 0;
   json all = json::array();  // --json on several files: one array, in the order given
   for (const std::string& f : files) {
@@ -178,33 +178,33 @@ int run_info(const std::vector<std::string>& files, const RawOverrides& raw, boo
     if (!json_out)
       std::cout << d.value().text << (files.size() > 1 ? "\n" : "");
     else if (files.size() == 1)
-      std::cout << json_text(d.value().data);
+      std::cout << runtime::json_text(d.value().data);
     else
       all.push_back(std::move(d).value().data);
   }
-  if (json_out && files.size() > 1) std::cout << json_text(all);
+  if (json_out && files.size() > 1) std::cout << runtime::json_text(all);
   return failures == 0 ? 0 : 1;
 }
 
 void register_info_command(CLI::App& app) {
   struct Options {
     std::vector<std::string> files;
-    RawOptions raw;
+    cli::RawOptions raw;
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* info = app.add_subcommand("info", "Print what a volume file (.vox, .raw, .raw.gz) holds");
   info->add_option("files", opt->files, "Volume files")->required()->check(CLI::ExistingFile);
-  add_raw_options(info, opt->raw);
+  cli::add_raw_options(info, opt->raw);
   info->add_flag("--json", opt->json, "Print JSON instead of text");
   info->callback([opt, info] {
-    if (auto ok = check_options_apply(*info, opt->files); !ok) {
+    if (auto ok = cli::check_options_apply(*info, opt->files); !ok) {
       std::fprintf(stderr, "rubble info: %s\n", ok.error().message.c_str());
-      exit_code() = 1;
+      cli::exit_code() = 1;
       return;
     }
-    exit_code() = run_info(opt->files, opt->raw.overrides(), opt->json);
+    cli::exit_code() = run_info(opt->files, opt->raw.overrides(), opt->json);
   });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

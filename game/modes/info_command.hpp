@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "rubble/core/result.hpp"
-#include "volume_files.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 // What `info` says about one file: as JSON and as text.
 struct Description {
@@ -19,11 +19,11 @@ struct Description {
 };
 
 // Picks the format from the extension (.vox, else .raw) and describes the file.
-Result<Description> describe_volume_file(const std::filesystem::path& path, const RawOverrides& raw);
+Result<Description> describe_volume_file(const std::filesystem::path& path, const scenes::RawOverrides& raw);
 
 // Describes each file to stdout (errors to stderr); 0 if all could be read, else 1. With `json`,
 // one object for one file, one array of them for several.
-int run_info(const std::vector<std::string>& files, const RawOverrides& raw, bool json);
+int run_info(const std::vector<std::string>& files, const scenes::RawOverrides& raw, bool json);
 
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

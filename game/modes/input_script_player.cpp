@@ -1,10 +1,10 @@
-#include "input_script_player.hpp"
+#include "modes/input_script_player.hpp"
 
 #include <SDL.h>
 
 #include <cstring>
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 int button_index(const std::string& name) { return name == "left" ? 0 : name == "right" ? 1 : 2; }
@@ -14,11 +14,11 @@ Uint8 sdl_button(int index) {
 
 }  // namespace
 
-Result<InputScriptPlayer> InputScriptPlayer::create(InputScript script, void* sdl_window) {
+Result<InputScriptPlayer> InputScriptPlayer::create(cli::InputScript script, void* sdl_window) {
   InputScriptPlayer p;
-  for (const ScriptedInput& e : script.events) {
+  for (const cli::ScriptedInput& e : script.events) {
     int key = 0;
-    if (e.kind == ScriptedInput::Kind::KeyDown || e.kind == ScriptedInput::Kind::KeyUp) {
+    if (e.kind == cli::ScriptedInput::Kind::KeyDown || e.kind == cli::ScriptedInput::Kind::KeyUp) {
       key = SDL_GetKeyFromName(e.name.c_str());
       if (key == SDLK_UNKNOWN)
         return make_error("input script line ", e.line, ": SDL knows no key '", e.name,
@@ -33,9 +33,9 @@ Result<InputScriptPlayer> InputScriptPlayer::create(InputScript script, void* sd
 }
 
 void InputScriptPlayer::push(std::uint64_t frame, ui::ImGuiLayer* imgui, std::vector<std::string>& screenshots) {
-  using Kind = ScriptedInput::Kind;
+  using Kind = cli::ScriptedInput::Kind;
   while (next_ < script_.events.size() && script_.events[next_].frame <= frame) {
-    const ScriptedInput& in = script_.events[next_];
+    const cli::ScriptedInput& in = script_.events[next_];
     const int key = keys_[next_];
     ++next_;
     SDL_Event e;
@@ -110,4 +110,4 @@ void InputScriptPlayer::push(std::uint64_t frame, ui::ImGuiLayer* imgui, std::ve
   if (imgui != nullptr) imgui->set_scripted_pointer(x_, y_, buttons_[0], buttons_[1], buttons_[2]);
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "input_script.hpp"
+#include "cli/input_script.hpp"
 #include "rubble/ui/imgui_layer.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 class InputScriptPlayer {
  public:
   // Fails naming the line of a key name SDL does not know.
-  static Result<InputScriptPlayer> create(InputScript script, void* sdl_window);
+  static Result<InputScriptPlayer> create(cli::InputScript script, void* sdl_window);
 
   // Pushes the events of `frame` (call once per frame, before the frame polls its events);
   // `screenshots` gets the file names of that frame's screenshot events.
@@ -25,7 +25,7 @@ class InputScriptPlayer {
   std::uint64_t last_frame() const { return script_.last_frame(); }
 
  private:
-  InputScript script_;
+  cli::InputScript script_;
   std::vector<int> keys_;  // SDL_Keycode of each key event (0 for others)
   void* window_ = nullptr;
   std::uint32_t window_id_ = 0;
@@ -34,4 +34,4 @@ class InputScriptPlayer {
   bool buttons_[3] = {false, false, false};
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -4,20 +4,20 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.hpp"
-#include "options.hpp"
+#include "modes/commands.hpp"
+#include "cli/options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/octree/build.hpp"
-#include "view_octree.hpp"
-#include "volume_files.hpp"
+#include "modes/view_octree.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 struct OctreeBuildOptions {
   std::string file;
-  RawOptions raw;
+  cli::RawOptions raw;
   std::string tf_file;
   std::string out;
   octree::SubdivisionRule rule = octree::SubdivisionRule::Exact;
@@ -33,10 +33,10 @@ int run_octree_build(const OctreeBuildOptions& o) {
   };
   if (auto ok = check_outputs_distinct({{"--out", o.out}}, {{"the volume", o.file}, {"--tf", o.tf_file}}); !ok)
     return fail(ok.error().message);
-  auto loaded = load_volume_file(o.file, o.raw.overrides(), o.model);
+  auto loaded = scenes::load_volume_file(o.file, o.raw.overrides(), o.model);
   if (!loaded) return fail(loaded.error().message);
-  const LoadedVolume& volume = loaded.value();
-  voxel::TransferFunction tf = volume.scalar ? scan_defaults(*volume.scalar).tf : default_scan_transfer_function(8);
+  const scenes::LoadedVolume& volume = loaded.value();
+  voxel::TransferFunction tf = volume.scalar ? scenes::scan_defaults(*volume.scalar).tf : scenes::default_scan_transfer_function(8);
   if (!o.tf_file.empty()) {
     auto read = voxel::load_transfer_function(o.tf_file);
     if (!read) return fail(read.error().message);
@@ -65,21 +65,21 @@ void register_octree_command(CLI::App& app) {
   auto opt = std::make_shared<OctreeBuildOptions>();
   CLI::App* cmd = octree_cmd->add_subcommand("build", "Build a volume file's octree and save it (.rbo)");
   cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
-  add_raw_options(cmd, opt->raw);
+  cli::add_raw_options(cmd, opt->raw);
   cmd->add_option("--tf", opt->tf_file, "transfer function JSON (default: over the values the data holds)");
-  cmd->add_option("--model", opt->model, ".vox: model index")->check(integer_in(0, 1 << 20))->capture_default_str();
-  cmd->add_option("--depth", opt->depth, "maximum depth (default: the full depth)")->check(integer_in(0, 16));
-  cmd->add_option("--threshold", opt->threshold, "alpha threshold, 0..1")->check(finite_in(0.0, 1.0))->capture_default_str();
-  add_rule_option(cmd, opt->rule);
+  cmd->add_option("--model", opt->model, ".vox: model index")->check(cli::integer_in(0, 1 << 20))->capture_default_str();
+  cmd->add_option("--depth", opt->depth, "maximum depth (default: the full depth)")->check(cli::integer_in(0, 16));
+  cmd->add_option("--threshold", opt->threshold, "alpha threshold, 0..1")->check(cli::finite_in(0.0, 1.0))->capture_default_str();
+  cli::add_rule_option(cmd, opt->rule);
   cmd->add_option("--out", opt->out, "octree file to write (.rbo)")->required();
   cmd->callback([opt, cmd] {
-    if (auto ok = check_options_apply(*cmd, {opt->file}); !ok) {
+    if (auto ok = cli::check_options_apply(*cmd, {opt->file}); !ok) {
       std::fprintf(stderr, "rubble octree build: %s\n", ok.error().message.c_str());
-      exit_code() = 1;
+      cli::exit_code() = 1;
       return;
     }
-    exit_code() = run_octree_build(*opt);
+    cli::exit_code() = run_octree_build(*opt);
   });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -15,23 +15,23 @@
 #include <SDL.h>
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
-#include "interrupt.hpp"
-#include "experiment.hpp"
-#include "json_file.hpp"
-#include "options.hpp"
-#include "perceive_screens.hpp"
-#include "perceive_stimulus.hpp"
-#include "play_command.hpp"
+#include "modes/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "perception/experiment.hpp"
+#include "runtime/json_file.hpp"
+#include "cli/options.hpp"
+#include "modes/perceive_screens.hpp"
+#include "modes/perceive_stimulus.hpp"
+#include "modes/play_command.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/voxel/json_parse.hpp"
-#include "scene.hpp"
-#include "session_plan.hpp"
-#include "session_restore.hpp"
-#include "simulated_observer.hpp"
-#include "trial_log.hpp"
+#include "scenes/scene.hpp"
+#include "perception/session_plan.hpp"
+#include "perception/session_restore.hpp"
+#include "perception/simulated_observer.hpp"
+#include "perception/trial_log.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 using namespace rubble::perception;
@@ -108,7 +108,7 @@ Result<void> write_session_json(const std::filesystem::path& path, nlohmann::jso
       replaced = true;
     }
   if (!replaced) runs.push_back(run);
-  return write_json_file(path, doc);
+  return runtime::write_json_file(path, doc);
 }
 
 int fail(const std::string& message) {
@@ -136,11 +136,11 @@ int run_perceive(const PerceiveOptions& o) {
   if (!experiment) return fail(experiment.error().message);
   const Experiment& e = experiment.value();
   // --seed was checked by its validator.
-  const std::uint64_t seed = o.seed.empty() ? e.seed : parse_unsigned(o.seed).value_or(e.seed);
-  const auto size = parse_size(o.size);
+  const std::uint64_t seed = o.seed.empty() ? e.seed : cli::parse_unsigned(o.seed).value_or(e.seed);
+  const auto size = cli::parse_size(o.size);
   if (!size) return fail(size.error().message);
 
-  auto player = StimulusPlayer::create(e, data_dir_from(o.data_dir), o.threads);
+  auto player = StimulusPlayer::create(e, cli::data_dir_from(o.data_dir), o.threads);
   if (!player) return fail(player.error().message);
 
   // Everything is checked before any file of the session is made or touched: the folder (one
@@ -213,13 +213,13 @@ int run_perceive(const PerceiveOptions& o) {
     gs.width = size->x;
     gs.height = size->y;
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");  // Ctrl-C is ours (interrupt.hpp), not SDL's
-    auto r = Renderer::create(gs);
+    auto r = runtime::Renderer::create(gs);
     if (!r) return fail(r.error().message);
     screens.renderer() = std::move(r.value());
   }
   // In a window SDL turns Ctrl-C into a quit event (the session stops as with Esc); headless
   // runs stop at the next trial on SIGINT or SIGTERM.
-  if (!screens.windowed()) install_interrupt_handlers();
+  if (!screens.windowed()) cli::install_interrupt_handlers();
 
   // The first file the session makes, once everything above was checked.
   auto log = TrialLog::open(csv, cut);
@@ -253,7 +253,7 @@ int run_perceive(const PerceiveOptions& o) {
     run["end"] = end;
     run["trials_shown"] = plan.trials_shown();
     run["trials_completed"] = plan.completed();
-    run["interrupted"] = interrupted();
+    run["interrupted"] = cli::interrupted();
     const Result<void> written = write_session_json(session_json, sessions.value(), run);
     if (!written) return fail(written.error().message);
     std::printf("perceive: %s; %d trials in %s, session in %s\n", end.c_str(), plan.trials_shown(), csv.c_str(),
@@ -268,15 +268,15 @@ int run_perceive(const PerceiveOptions& o) {
   bool kept_interval = false;
   while (!plan.finished()) {
     if (o.max_trials >= 0 && shown_this_run >= o.max_trials) return finish("paused after --max-trials", 0);
-    if (interrupted())
-      return finish("interrupted by signal " + std::to_string(interrupt_signal()), interrupted_exit_code());
+    if (cli::interrupted())
+      return finish("interrupted by signal " + std::to_string(cli::interrupt_signal()), cli::interrupted_exit_code());
     const TrialSpec t = plan.next();
     const Condition& c = e.conditions[static_cast<std::size_t>(t.condition)];
     if (t.rest_before && !screens.message("A short rest", "Take a break; go on when you are ready.")) return finish("stopped", 0);
     IntervalResult results[2];
     for (int i = 0; i < 2; ++i) {
       const int delay = t.target_interval == i + 1 ? t.delay_frames : 0;
-      Result<std::unique_ptr<Game>> game = make_error("not loaded");
+      Result<std::unique_ptr<runtime::Game>> game = make_error("not loaded");
       const bool go = screens.fixation(e.fixation_ms, [&] { game = player->prepare(c, delay, std::move(screens.renderer())); },
                                        t.trial_index == 0 && i == 0 ? "fixation.png" : nullptr);
       if (!game) return fail(game.error().message);
@@ -284,10 +284,10 @@ int run_perceive(const PerceiveOptions& o) {
         screens.renderer() = game.value()->release_renderer();
         return finish("stopped", 0);
       }
-      Game& g = *game.value();
+      runtime::Game& g = *game.value();
       const auto present = [&] { return screens.present_game_frame(g); };
       // The first trial's late interval, a few frames into its refinement, is kept as a picture.
-      const auto on_frame = [&](Game& played, int f) {
+      const auto on_frame = [&](runtime::Game& played, int f) {
         if (!kept_interval && delay == t.delay_frames && f == e.lead_frames + delay / 3) {
           screens.keep_game_frame(played, "interval.png");
           kept_interval = true;
@@ -386,25 +386,25 @@ void register_perceive_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--participant", opt->participant, "the participant's pseudonymous code (letters, digits, - and _)")
       ->required();
-  cmd->add_option("--session", opt->session, "the session number")->check(integer_in(1, 1000))->capture_default_str();
+  cmd->add_option("--session", opt->session, "the session number")->check(cli::integer_in(1, 1000))->capture_default_str();
   cmd->add_option("--out", opt->out, "the folder for trials.csv and session.json")->required();
   cmd->add_flag("--resume", opt->resume, "continue the session from its last completed trial in DIR/trials.csv");
   cmd->add_option("--simulate-observer", opt->observer,
                   "a model observer answers: threshold=T,slope=B,lapse=L[,seed=S] (frames; Weibull, guess rate 0.5)");
   cmd->add_flag("--headless", opt->headless, "no window and no waiting (needs --simulate-observer)");
   cmd->add_option("--seed", opt->seed, "the session's seed (default: the experiment's)")
-      ->check(unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
+      ->check(cli::unsigned_in(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--viewing-distance-cm", opt->viewing_distance_cm, "the eye-to-screen distance measured by the researcher")
-      ->check(finite_in(1.0, 1000.0));
+      ->check(cli::finite_in(1.0, 1000.0));
   cmd->add_option("--size", opt->size, "window size WIDTHxHEIGHT")->capture_default_str();
-  add_data_option(cmd, opt->data_dir);
-  add_threads_option(cmd, opt->threads, "octree worker threads (0: hardware threads - 1)");
+  cli::add_data_option(cmd, opt->data_dir);
+  cli::add_threads_option(cmd, opt->threads, "octree worker threads (0: hardware threads - 1)");
   cmd->add_option("--screenshots", opt->screenshots,
                   "keep pictures of the instruction screen, a fixation mark, an interval and the prompt in DIR");
   cmd->add_option("--keys", opt->keys, "a key script fed to the window (space,1,2,left,right,esc; comma-separated)");
   cmd->add_option("--max-trials", opt->max_trials, "stop after this many trials (resume later with --resume)")
-      ->check(integer_in(0, 100000));
-  cmd->callback([opt] { exit_code() = run_perceive(*opt); });
+      ->check(cli::integer_in(0, 100000));
+  cmd->callback([opt] { cli::exit_code() = run_perceive(*opt); });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

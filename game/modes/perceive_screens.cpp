@@ -1,15 +1,15 @@
-#include "perceive_screens.hpp"
+#include "modes/perceive_screens.hpp"
 
 #include <SDL.h>
 
 #include <cstdio>
 #include <thread>
 
-#include "json_file.hpp"
+#include "runtime/json_file.hpp"
 #include "rubble/core/log.hpp"
 #include "rubble/ui/message_screen.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -45,7 +45,7 @@ Result<PerceiveScreens> PerceiveScreens::create_window(int width, int height, st
   gs.height = height;
   gs.headless = false;
   gs.title = "Rubble: perception session";
-  RUBBLE_TRY(s.renderer_, Renderer::create(gs));
+  RUBBLE_TRY(s.renderer_, runtime::Renderer::create(gs));
   s.context_ = &s.renderer_->context();
   RUBBLE_TRY(s.imgui_, ui::ImGuiLayer::create(*s.context_));
   s.script_ = std::move(key_script);
@@ -90,7 +90,7 @@ void PerceiveScreens::keep(const render::Image& image, const char* name) const {
   if (name == nullptr || screenshots_.empty()) return;
   std::error_code ec;
   std::filesystem::create_directories(screenshots_, ec);
-  if (auto ok = write_png_file(screenshots_ / name, image); !ok) log_warning("perceive: ", ok.error().message);
+  if (auto ok = runtime::write_png_file(screenshots_ / name, image); !ok) log_warning("perceive: ", ok.error().message);
 }
 
 void PerceiveScreens::keep_window(const char* name) {
@@ -165,7 +165,7 @@ Answer PerceiveScreens::ask(const char* screenshot) {
   }
 }
 
-double PerceiveScreens::present_game_frame(Game& game) {
+double PerceiveScreens::present_game_frame(runtime::Game& game) {
   if (poll() == Key::Stop) stop_ = true;
   const auto before = last_present_;
   game.show_image();
@@ -174,9 +174,9 @@ double PerceiveScreens::present_game_frame(Game& game) {
   return std::chrono::duration<double, std::milli>(last_present_ - before).count();
 }
 
-void PerceiveScreens::keep_game_frame(const Game& game, const char* name) {
+void PerceiveScreens::keep_game_frame(const runtime::Game& game, const char* name) {
   if (name == nullptr || screenshots_.empty()) return;
   if (auto image = game.screenshot()) keep(image.value(), name);
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -13,11 +13,11 @@
 #include <optional>
 #include <string>
 
-#include "game.hpp"
-#include "renderer.hpp"
+#include "runtime/game.hpp"
+#include "runtime/renderer.hpp"
 #include "rubble/ui/imgui_layer.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 struct Answer {
   int interval = 0;    // 1 or 2; 0: the session was stopped (Esc or the window closed)
@@ -35,7 +35,7 @@ class PerceiveScreens {
   ~PerceiveScreens();
 
   bool windowed() const { return imgui_ != nullptr; }
-  std::unique_ptr<Renderer>& renderer() { return renderer_; }
+  std::unique_ptr<runtime::Renderer>& renderer() { return renderer_; }
 
   // Text until Space (false: stopped with Esc or by closing the window).
   bool message(const std::string& title, const std::string& text, const char* screenshot = nullptr);
@@ -46,9 +46,9 @@ class PerceiveScreens {
   // Window mode: shows the frame the game drew and waits for the next 60 Hz tick; returns the
   // time since the previous present in ms (what the viewer saw as the frame's duration).
   // (The renderer is the game's while it plays.)
-  double present_game_frame(Game& game);
+  double present_game_frame(runtime::Game& game);
   // Keeps the game's picture of this frame as DIR/name (when --screenshots was given).
-  void keep_game_frame(const Game& game, const char* name);
+  void keep_game_frame(const runtime::Game& game, const char* name);
   bool stop_requested() const { return stop_; }
   double refresh_hz() const { return refresh_hz_; }
 
@@ -62,7 +62,7 @@ class PerceiveScreens {
   void keep_window(const char* name);
   void keep(const render::Image& image, const char* name) const;
 
-  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<runtime::Renderer> renderer_;
   // The window's context: it lives with the renderer, which is lent to each interval's Game.
   render::GlContext* context_ = nullptr;
   std::unique_ptr<ui::ImGuiLayer> imgui_;
@@ -73,4 +73,4 @@ class PerceiveScreens {
   bool stop_ = false;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -1,8 +1,8 @@
-#include "perceive_stimulus.hpp"
+#include "modes/perceive_stimulus.hpp"
 
 #include "rubble/core/clock.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 namespace {
 constexpr double kTickHz = 60.0;
@@ -14,7 +14,7 @@ Result<StimulusPlayer> StimulusPlayer::create(const perception::Experiment& e, c
   std::filesystem::path named(e.scene);
   const std::filesystem::path beside = e.source.parent_path() / named;
   if (!named.is_absolute() && !e.source.empty() && std::filesystem::is_regular_file(beside)) named = beside;
-  RUBBLE_TRY(Scene scene, make_scene(named.string(), data_dir));
+  RUBBLE_TRY(scenes::Scene scene, scenes::make_scene(named.string(), data_dir));
   scene.shots.clear();
   scene.blasts.clear();
   scene.carves.clear();
@@ -23,7 +23,7 @@ Result<StimulusPlayer> StimulusPlayer::create(const perception::Experiment& e, c
   // every trial would be excluded (its delay never appears) until the session stopped.
   if (const std::string problem = scene.clip_problem(e.event.object, scene.needs_physics()); !problem.empty())
     return make_error(e.source.string(), ": event.clip.object: ", problem);
-  scene.clips = {ScriptedClip{e.lead_frames * (1.0 / kTickHz), e.event.object, e.event.axis, e.event.percent}};
+  scene.clips = {scenes::ScriptedClip{e.lead_frames * (1.0 / kTickHz), e.event.object, e.event.axis, e.event.percent}};
   scene.duration_s = e.interval_frames() * (1.0 / kTickHz);
   StimulusPlayer p;
   p.experiment_ = &e;
@@ -32,9 +32,9 @@ Result<StimulusPlayer> StimulusPlayer::create(const perception::Experiment& e, c
   return p;
 }
 
-Result<std::unique_ptr<Game>> StimulusPlayer::prepare(const perception::Condition& c, int delay_frames,
-                                                      std::unique_ptr<Renderer> renderer) const {
-  GameSettings s;
+Result<std::unique_ptr<runtime::Game>> StimulusPlayer::prepare(const perception::Condition& c, int delay_frames,
+                                                      std::unique_ptr<runtime::Renderer> renderer) const {
+  runtime::GameSettings s;
   s.render = renderer != nullptr;
   s.window = false;  // a window, when there is one, comes with the renderer
   s.octree_threads = octree_threads_;
@@ -43,13 +43,13 @@ Result<std::unique_ptr<Game>> StimulusPlayer::prepare(const perception::Conditio
   s.refinement.delay_frames = delay_frames;
   s.refinement.levels = c.levels;
   s.refinement.blend = c.presentation == perception::Presentation::Blend;
-  return Game::create(scene_, s, std::move(renderer));
+  return runtime::Game::create(scene_, s, std::move(renderer));
 }
 
-Result<IntervalResult> StimulusPlayer::play(Game& game, const perception::Condition& c,
-                                            std::unique_ptr<Renderer>& renderer, const Present& present,
-                                            const std::function<void(Game&, int)>& on_frame) const {
-  const SceneCamera& cam = scene_.camera;
+Result<IntervalResult> StimulusPlayer::play(runtime::Game& game, const perception::Condition& c,
+                                            std::unique_ptr<runtime::Renderer>& renderer, const Present& present,
+                                            const std::function<void(runtime::Game&, int)>& on_frame) const {
+  const scenes::SceneCamera& cam = scene_.camera;
   IntervalResult r;
   const int frames = experiment_->interval_frames();
   for (int f = 0; f < frames; ++f) {
@@ -72,4 +72,4 @@ Result<IntervalResult> StimulusPlayer::play(Game& game, const perception::Condit
   return r;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -7,11 +7,11 @@
 #include <functional>
 #include <memory>
 
-#include "experiment.hpp"
-#include "game.hpp"
-#include "renderer.hpp"
+#include "perception/experiment.hpp"
+#include "runtime/game.hpp"
+#include "runtime/renderer.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 struct IntervalResult {
   int frames = 0;
@@ -27,21 +27,21 @@ class StimulusPlayer {
 
   // Loads one interval (the scene as it starts) with the renderer, when there is one: taken
   // here and handed back by play().
-  Result<std::unique_ptr<Game>> prepare(const perception::Condition& condition, int delay_frames,
-                                        std::unique_ptr<Renderer> renderer) const;
+  Result<std::unique_ptr<runtime::Game>> prepare(const perception::Condition& condition, int delay_frames,
+                                        std::unique_ptr<runtime::Renderer> renderer) const;
   // Plays it. With a renderer each frame is drawn and `present` shows it (window: swap and wait
   // for the next 60 Hz tick) and returns the frame's duration in ms; without one, frames run as
   // fast as they go and are timed on the CPU. `on_frame` sees each frame once drawn.
   using Present = std::function<double()>;
-  Result<IntervalResult> play(Game& game, const perception::Condition& condition, std::unique_ptr<Renderer>& renderer,
-                              const Present& present, const std::function<void(Game&, int frame)>& on_frame = {}) const;
-  const Scene& scene() const { return scene_; }
+  Result<IntervalResult> play(runtime::Game& game, const perception::Condition& condition, std::unique_ptr<runtime::Renderer>& renderer,
+                              const Present& present, const std::function<void(runtime::Game&, int frame)>& on_frame = {}) const;
+  const scenes::Scene& scene() const { return scene_; }
 
  private:
   StimulusPlayer() = default;
   const perception::Experiment* experiment_ = nullptr;
-  Scene scene_;  // with the event in its script
+  scenes::Scene scene_;  // with the event in its script
   int octree_threads_ = 0;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -1,4 +1,4 @@
-#include "play_command.hpp"
+#include "modes/play_command.hpp"
 
 #include <SDL_hints.h>
 
@@ -8,19 +8,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands.hpp"
-#include "options.hpp"
-#include "game.hpp"
-#include "interrupt.hpp"
-#include "json_file.hpp"
-#include "renderer.hpp"
-#include "play_window.hpp"
-#include "replay_run.hpp"
+#include "modes/commands.hpp"
+#include "cli/options.hpp"
+#include "runtime/game.hpp"
+#include "cli/interrupt.hpp"
+#include "runtime/json_file.hpp"
+#include "runtime/renderer.hpp"
+#include "modes/play_window.hpp"
+#include "replay/replay_run.hpp"
+#include "scenes/scene_content_hash.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 int fail(const std::string& message) {
@@ -29,9 +30,9 @@ int fail(const std::string& message) {
 }
 
 // The headline of a run, for people, from the game's own counters.
-void print_summary(const Game& game) {
-  const OctreeSyncStats& o = game.octrees().stats();
-  const GameCounters& g = game.counters();
+void print_summary(const runtime::Game& game) {
+  const runtime::OctreeSyncStats& o = game.octrees().stats();
+  const runtime::GameCounters& g = game.counters();
   const std::vector<double> frames(o.edit_to_complete_frames.begin(), o.edit_to_complete_frames.end());
   const std::vector<double> first(o.create_to_first_level_frames.begin(), o.create_to_first_level_frames.end());
   std::printf("\n%s", game.costs().table().c_str());
@@ -49,7 +50,7 @@ void print_summary(const Game& game) {
                 static_cast<unsigned long long>(w->counters().debris_islands), g.max_bodies, g.max_voxel_objects);
   else
     std::printf("game: nothing in this scene moves, so no physics world was created\n");
-  if (const Renderer* r = game.renderer())
+  if (const runtime::Renderer* r = game.renderer())
     std::printf("renderer: %s, GPU time by %s%s\n", game.gl_context()->renderer().c_str(),
                 render::timing_method_name(r->timing_method()),
                 game.gl_context()->is_software() ? " (a software rasteriser: render.gpu is CPU work on the same cores)" : "");
@@ -83,7 +84,7 @@ Result<void> check_play_outputs(const PlayOptions& o) {
   return check_outputs_distinct(outputs, inputs);
 }
 
-int run_headless(Game& game, const PlayOptions& o, int frames) {
+int run_headless(runtime::Game& game, const PlayOptions& o, int frames) {
   const std::filesystem::path out = o.out;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -93,10 +94,10 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
   if (!lock) return fail(lock.error().message);
   remove_previous_run(out);
   const std::string run_id = unique_run_id();
-  install_interrupt_handlers();
+  cli::install_interrupt_handlers();
   const int every = std::max(1, frames / 8);
   int done = 0;
-  for (int i = 0; i < frames && !interrupted(); ++i) {
+  for (int i = 0; i < frames && !cli::interrupted(); ++i) {
     if (auto ok = game.frame(1.0 / 60.0); !ok) return fail(ok.error().message);
     done = i + 1;
     if (!o.quiet && ((i + 1) % every == 0 || i + 1 == frames)) {
@@ -107,10 +108,10 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
       std::fflush(stdout);
     }
   }
-  const bool stopped = interrupted();
+  const bool stopped = cli::interrupted();
   if (stopped)
     std::printf("rubble play: interrupted by signal %d after %d of %d frames; writing what it has\n",
-                interrupt_signal(), done, frames);
+                cli::interrupt_signal(), done, frames);
   nlohmann::json report = game.report_json();
   report["run_id"] = run_id;
   report["seed"] = game.scene().replay.seed;
@@ -125,21 +126,21 @@ int run_headless(Game& game, const PlayOptions& o, int frames) {
   } else if (game.has_renderer()) {
     auto image = game.screenshot();
     if (!image) return fail(image.error().message);
-    if (auto ok = write_png_file(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
+    if (auto ok = runtime::write_png_file(out / "screenshot.png", image.value()); !ok) return fail(ok.error().message);
     written.push_back("screenshot.png");
   }
-  const std::string table = (stopped ? str("interrupted by signal ", interrupt_signal(), " after ", done, " of ", frames,
+  const std::string table = (stopped ? str("interrupted by signal ", cli::interrupt_signal(), " after ", done, " of ", frames,
                                            " frames: the figures are those frames'\n")
                                      : std::string()) +
                             game.costs().table();
-  if (auto ok = write_text_file(out / "cost.txt", table); !ok) return fail(ok.error().message);
+  if (auto ok = runtime::write_text_file(out / "cost.txt", table); !ok) return fail(ok.error().message);
   written.push_back("cost.txt");
   for (const std::string& name : written) files[name] = std::filesystem::file_size(out / name, ec);
   report["files"] = files;
-  if (auto ok = write_json_file(out / "cost.json", report); !ok) return fail(ok.error().message);
+  if (auto ok = runtime::write_json_file(out / "cost.json", report); !ok) return fail(ok.error().message);
   if (files.contains("screenshot.png")) std::printf("wrote %s\n", (out / "screenshot.png").string().c_str());
   std::printf("wrote %s and %s\n", (out / "cost.json").string().c_str(), (out / "cost.txt").string().c_str());
-  return stopped ? interrupted_exit_code() : 0;
+  return stopped ? cli::interrupted_exit_code() : 0;
 }
 
 }  // namespace
@@ -154,7 +155,7 @@ bool display_available() {
 
 int run_play(const PlayOptions& o) {
   if (o.list_scenes) {
-    for (const SceneInfo& s : scene_list()) std::printf("%-10s %s\n", s.name.c_str(), s.description.c_str());
+    for (const scenes::SceneInfo& s : scenes::scene_list()) std::printf("%-10s %s\n", s.name.c_str(), s.description.c_str());
     return 0;
   }
   if (o.window && (o.headless || o.no_render)) return fail("--window cannot be combined with --headless or --no-render");
@@ -162,8 +163,8 @@ int run_play(const PlayOptions& o) {
     return fail("--window: no display to open a window on ($DISPLAY and $WAYLAND_DISPLAY are unset, or "
                 "SDL_VIDEODRIVER=offscreen); leave --window out for a headless run");
   if (auto ok = check_play_outputs(o); !ok) return fail(ok.error().message);
-  const std::filesystem::path data = data_dir_from(o.data_dir);
-  auto scene = make_scene(o.scene, data);
+  const std::filesystem::path data = cli::data_dir_from(o.data_dir);
+  auto scene = scenes::make_scene(o.scene, data);
   if (!scene) return fail(scene.error().message);
 
   bool window = !o.no_render && !o.headless && (o.window || display_available());
@@ -173,18 +174,18 @@ int run_play(const PlayOptions& o) {
   // installs them again, for the fallback from a window that did not open).
   if (!window) {
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
-    install_interrupt_handlers();
+    cli::install_interrupt_handlers();
   }
   const int frames = o.frames >= 0 ? o.frames : static_cast<int>(scene.value().duration_s * 60.0 + 0.5);
   if (!o.size.empty())
-    if (auto size = parse_size(o.size); !size) return fail(size.error().message);
+    if (auto size = cli::parse_size(o.size); !size) return fail(size.error().message);
   if (!window && (o.replay || !o.input_script.empty()))
     std::printf("rubble play: %s is for a window; a headless run always plays the scene's script\n",
                 o.replay ? "--replay" : "--input-script");
-  auto create = [&](Scene s, std::unique_ptr<Renderer> renderer) -> Result<std::unique_ptr<Game>> {
-    auto size = parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
+  auto create = [&](scenes::Scene s, std::unique_ptr<runtime::Renderer> renderer) -> Result<std::unique_ptr<runtime::Game>> {
+    auto size = cli::parse_size(o.size.empty() ? (window ? "800x500" : "320x240") : o.size);
     if (!size) return size.error();
-    GameSettings gs;
+    runtime::GameSettings gs;
     gs.render = !o.no_render;
     gs.window = window;
     gs.resizable_window = window;
@@ -194,11 +195,11 @@ int run_play(const PlayOptions& o) {
     // A person playing shoots for themselves; the scene's script plays with --replay (and always
     // headless, where it is the run).
     gs.scripted_events = !window || o.replay;
-    gs.caster = caster_from_name(o.renderer).value_or(Caster::Octree);  // checked by the option
-    return Game::create(std::move(s), gs, std::move(renderer));
+    gs.caster = runtime::caster_from_name(o.renderer).value_or(runtime::Caster::Octree);  // checked by the option
+    return runtime::Game::create(std::move(s), gs, std::move(renderer));
   };
-  auto start = [&](Scene s) { return create(std::move(s), nullptr); };
-  const std::string scene_hash = o.record.empty() ? std::string() : scene_content_hash(scene.value());
+  auto start = [&](scenes::Scene s) { return create(std::move(s), nullptr); };
+  const std::string scene_hash = o.record.empty() ? std::string() : scenes::scene_content_hash(scene.value());
   auto game = start(std::move(scene).value());
   if (!game && window && !o.window) {
     // A display was found but the game did not start in a window (most often: no GL 4.5
@@ -206,7 +207,7 @@ int run_play(const PlayOptions& o) {
     // went wrong fails again there and is reported.
     std::printf("rubble play: could not start in a window (%s); trying headless\n", game.error().message.c_str());
     window = false;
-    auto again = make_scene(o.scene, data);
+    auto again = scenes::make_scene(o.scene, data);
     if (!again) return fail(again.error().message);
     game = start(std::move(again).value());
   }
@@ -215,32 +216,32 @@ int run_play(const PlayOptions& o) {
   game.value()->debug_view.octree_level = o.octree_level;
   if (!o.quiet) {
     // The first line says what the scene made the game create (and so what the run pays for).
-    const Game& g = *game.value();
+    const runtime::Game& g = *game.value();
     std::printf("%s\n", g.created().line().c_str());
     std::printf("rubble play: scene '%s'%s%s%s, %s", g.scene().name.c_str(), g.scene().description.empty() ? "" : " (",
                 g.scene().description.c_str(), g.scene().description.empty() ? "" : ")",
                 window ? "in a window" : o.no_render ? "no renderer" : "headless");
     if (g.has_renderer())
       std::printf(", %dx%d, drawn by the %s caster", g.renderer()->width(), g.renderer()->height(),
-                  caster_name(g.renderer()->caster()));
+                  runtime::caster_name(g.renderer()->caster()));
     std::printf("\n");
   }
-  GameStarter starter{[&](const std::string& name) { return make_scene(name, data); }, create};
+  GameStarter starter{[&](const std::string& name) { return scenes::make_scene(name, data); }, create};
   const int status = window ? run_window(game.value(), o, starter) : run_headless(*game.value(), o, frames);
   if (status != 0 || o.record.empty()) return status;
   // The session as a replay: its events (the scripted ones and the player's), with the checks
   // a replay of them sees.
-  ReplayHeader h;
+  scenes::ReplayHeader h;
   h.scene = o.scene;
   h.seed = game.value()->scene().replay.seed;
   h.ticks = static_cast<std::int64_t>(game.value()->simulation().loop().total_steps());
   h.build = "rubble 0.1.0 (" __DATE__ ")";
   h.scene_hash = scene_hash;
-  h.strategy = std::string(strategy_name(RebuildStrategy::KeepComplete));
-  h.octree_budget = kDefaultOctreeBudget;
-  ReplayPlayOptions how;
+  h.strategy = std::string(runtime::strategy_name(runtime::RebuildStrategy::KeepComplete));
+  h.octree_budget = replay::kDefaultOctreeBudget;
+  replay::ReplayPlayOptions how;
   how.threads = o.threads;
-  auto written = write_recording(h, game.value()->played(), data, how, o.record);
+  auto written = replay::write_recording(h, game.value()->played(), data, how, o.record);
   if (!written) return fail("--record: " + written.error().message);
   std::printf("recorded %s: %zu shots, %zu blasts, %zu camera moves, %zu checks over %lld ticks\n", o.record.c_str(),
               written.value().shots.size(), written.value().blasts.size(), written.value().camera_moves.size(),
@@ -254,14 +255,14 @@ void register_play_command(CLI::App& app) {
   play->add_option("--scene", opt->scene, "Scene to run: a shipped scene's name (--list-scenes) or a scene file (.json)")
       ->capture_default_str();
   play->add_flag("--list-scenes", opt->list_scenes, "List the scenes and exit");
-  add_data_option(play, opt->data_dir);
+  cli::add_data_option(play, opt->data_dir);
   play->add_option("--out", opt->out, "Headless: where screenshot.png, cost.json and cost.txt go")->capture_default_str();
   play->add_option("--size", opt->size, "Image size WIDTHxHEIGHT (default 320x240 headless, 800x500 in a window)");
   play->add_option("--frames", opt->frames,
                    "Frames to run (default: the scene's length headless; a window runs until closed and, with "
                    "--frames, saves window.png at the end)")
-      ->check(integer_in(0, 1000000));
-  add_threads_option(play, opt->threads, "Octree worker threads (0: cores - 1)");
+      ->check(cli::integer_in(0, 1000000));
+  cli::add_threads_option(play, opt->threads, "Octree worker threads (0: cores - 1)");
   play->add_flag("--headless", opt->headless, "Never open a window");
   play->add_flag("--window", opt->window, "Open a window (fails without a display)");
   play->add_flag("--no-render", opt->no_render, "No renderer at all: simulation and octrees only");
@@ -274,13 +275,13 @@ void register_play_command(CLI::App& app) {
                    "Window: play this scripted input sequence (keys, mouse, screenshots; see docs/game.md)")
       ->check(CLI::ExistingFile);
   play->add_option("--octree-level", opt->octree_level, "Draw the nodes of this octree level (the 2011 study's view)")
-      ->check(integer_in(0, 12));
+      ->check(cli::integer_in(0, 12));
   play->add_option("--renderer", opt->renderer,
                    "The caster that draws the game: octree (GPU, the default), bruteforce (GPU marcher) or cpu "
                    "(CPU octree caster; debug lines drawn over it)")
       ->check(CLI::IsMember({"octree", "bruteforce", "cpu"}))
       ->capture_default_str();
-  play->callback([opt] { exit_code() = run_play(*opt); });
+  play->callback([opt] { cli::exit_code() = run_play(*opt); });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

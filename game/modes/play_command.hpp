@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace rubble::game {
+namespace rubble::modes {
 
 struct PlayOptions {
   std::string scene = "demo";
@@ -34,4 +34,4 @@ int run_play(const PlayOptions& options);
 // A display to open a window on ($DISPLAY or $WAYLAND_DISPLAY, and not the offscreen driver).
 bool display_available();
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

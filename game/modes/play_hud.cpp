@@ -1,8 +1,8 @@
-#include "play_hud.hpp"
+#include "modes/play_hud.hpp"
 
 #include <imgui.h>
 
-namespace rubble::game {
+namespace rubble::modes {
 
 const std::vector<std::string>& play_controls() {
   static const std::vector<std::string> lines{
@@ -13,7 +13,7 @@ const std::vector<std::string>& play_controls() {
   return lines;
 }
 
-nlohmann::json inspection_json(const std::optional<ObjectInspection>& o) {
+nlohmann::json inspection_json(const std::optional<runtime::ObjectInspection>& o) {
   if (!o) return nullptr;
   return {{"name", o->name},         {"kind", o->kind},   {"dims", {o->dims.x, o->dims.y, o->dims.z}},
           {"voxels", o->voxels},     {"nodes", o->nodes}, {"bytes", o->bytes},
@@ -23,7 +23,7 @@ nlohmann::json inspection_json(const std::optional<ObjectInspection>& o) {
           {"complete", o->complete},               {"builds", o->builds}};
 }
 
-void inspector_panel(const std::optional<ObjectInspection>& o, bool centred) {
+void inspector_panel(const std::optional<runtime::ObjectInspection>& o, bool centred) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   if (centred)
     ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, 8.0f), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.0f));
@@ -54,7 +54,7 @@ void inspector_panel(const std::optional<ObjectInspection>& o, bool centred) {
   ImGui::End();
 }
 
-std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,
+std::string play_hud(const runtime::Game& game, const runtime::PlayerTools& tools, const HudState& state,
                      const std::vector<std::string>& scenes) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   if (state.first_person) {  // the crosshair: what the tools aim at
@@ -72,10 +72,10 @@ std::string play_hud(const Game& game, const PlayerTools& tools, const HudState&
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
                    ImGuiWindowFlags_NoNav);
   ImGui::TextUnformatted(tools.hud_line(game).c_str());
-  const DebrisStats& d = game.debris();
+  const runtime::DebrisStats& d = game.debris();
   ImGui::Text("%s%s%s camera  |  debris %zu/%zu  grenades %zu  bodies %zu", state.paused ? "PAUSED  " : "",
               state.slow_motion ? "SLOW x0.25  " : "", state.first_person ? "first-person" : "orbit", d.live,
-              DebrisParticles::kCap, tools.grenades_live(), game.counters().max_bodies);
+              runtime::DebrisParticles::kCap, tools.grenades_live(), game.counters().max_bodies);
   if (!state.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "%s", state.message.c_str());
   if (state.first_person && !state.mouse_captured) ImGui::TextUnformatted("pointer free: Tab to look around again");
   std::string picked;
@@ -94,4 +94,4 @@ std::string play_hud(const Game& game, const PlayerTools& tools, const HudState&
   return picked;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "game.hpp"
-#include "object_inspection.hpp"
-#include "player_tools.hpp"
+#include "runtime/game.hpp"
+#include "runtime/object_inspection.hpp"
+#include "runtime/player_tools.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 struct HudState {
   bool first_person = true;
@@ -23,17 +23,17 @@ struct HudState {
 };
 
 // Draws the HUD; returns the name of a scene picked in its list this frame, or "".
-std::string play_hud(const Game& game, const PlayerTools& tools, const HudState& state,
+std::string play_hud(const runtime::Game& game, const runtime::PlayerTools& tools, const HudState& state,
                      const std::vector<std::string>& scenes);
 
 // The object inspector (I): what the crosshair (or pointer) rests on, or a line saying nothing;
 // at the top right, or (centred) at the top middle, between the viewer's panels.
-void inspector_panel(const std::optional<ObjectInspection>& object, bool centred = false);
+void inspector_panel(const std::optional<runtime::ObjectInspection>& object, bool centred = false);
 
 // The inspected object as the window modes' state files report it (null: none).
-nlohmann::json inspection_json(const std::optional<ObjectInspection>& object);
+nlohmann::json inspection_json(const std::optional<runtime::ObjectInspection>& object);
 
 // The controls, one line each ("WASD: walk"), for the HUD's help and the console.
 const std::vector<std::string>& play_controls();
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

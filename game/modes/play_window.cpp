@@ -1,4 +1,4 @@
-#include "play_window.hpp"
+#include "modes/play_window.hpp"
 
 #include <SDL.h>
 
@@ -14,19 +14,19 @@
 #include <glm/trigonometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "first_person.hpp"
-#include "input_script_player.hpp"
-#include "json_file.hpp"
-#include "object_inspection.hpp"
-#include "play_hud.hpp"
-#include "player_tools.hpp"
-#include "renderer.hpp"
+#include "runtime/first_person.hpp"
+#include "modes/input_script_player.hpp"
+#include "runtime/json_file.hpp"
+#include "runtime/object_inspection.hpp"
+#include "modes/play_hud.hpp"
+#include "runtime/player_tools.hpp"
+#include "runtime/renderer.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/ui/frame_costs_panel.hpp"
 #include "rubble/ui/imgui_layer.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 constexpr double kSlowMotion = 0.25;
@@ -38,10 +38,10 @@ struct Orbit {
   render::Camera camera() const { return render::Camera::orbit(target, radius, azimuth, elevation, distance * radius); }
 };
 
-Orbit orbit_of(const SceneCamera& c) { return {c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance}; }
+Orbit orbit_of(const scenes::SceneCamera& c) { return {c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance}; }
 
 // The first-person view as an orbit around a point 3 m ahead, so --record keeps it.
-SceneCamera scene_camera_of(const FirstPersonCamera& fp, float radius) {
+scenes::SceneCamera scene_camera_of(const runtime::FirstPersonCamera& fp, float radius) {
   const glm::vec3 f = fp.forward();
   constexpr float kAhead = 3.0f;
   return {fp.eye() + f * kAhead, radius, glm::degrees(std::atan2(-f.x, -f.z)), glm::degrees(std::asin(-f.y)),
@@ -68,10 +68,10 @@ void last_phases(const FrameProfiler& profiler, std::vector<ui::PhaseTime>& out)
 // Everything the window adds to a game: cameras, tools, keys, pause, the overlay's state.
 class PlayWindow {
  public:
-  PlayWindow(std::unique_ptr<Game>& game, const PlayOptions& options, const GameStarter& starter,
+  PlayWindow(std::unique_ptr<runtime::Game>& game, const PlayOptions& options, const GameStarter& starter,
              ui::ImGuiLayer& imgui, std::optional<InputScriptPlayer> script)
       : game_(game), options_(options), starter_(starter), imgui_(imgui), script_(std::move(script)) {
-    for (const SceneInfo& s : scene_list()) scenes_.push_back(s.name);
+    for (const scenes::SceneInfo& s : scenes::scene_list()) scenes_.push_back(s.name);
     view_.collision_shapes = options.shapes;
     view_.show_octree_level = options.octree_level >= 0;
     if (options.octree_level >= 0) view_.octree_level = options.octree_level;
@@ -82,10 +82,10 @@ class PlayWindow {
   int run();
 
  private:
-  Game& game() { return *game_; }
+  runtime::Game& game() { return *game_; }
   void reset_cameras() {
     orbit_ = orbit_of(game().scene().camera);
-    fp_ = FirstPersonCamera::from(orbit_.camera());
+    fp_ = runtime::FirstPersonCamera::from(orbit_.camera());
     noted_ = game().scene().camera;
   }
   void capture(bool on) {
@@ -102,22 +102,22 @@ class PlayWindow {
   void restart(const std::string& scene);
   nlohmann::json state_json() const;
 
-  std::unique_ptr<Game>& game_;
+  std::unique_ptr<runtime::Game>& game_;
   const PlayOptions& options_;
   const GameStarter& starter_;
   ui::ImGuiLayer& imgui_;
   std::optional<InputScriptPlayer> script_;
   std::vector<std::string> scenes_, screenshots_;
   Orbit orbit_{};
-  FirstPersonCamera fp_;
-  SceneCamera noted_;
-  PlayerTools tools_;
+  runtime::FirstPersonCamera fp_;
+  scenes::SceneCamera noted_;
+  runtime::PlayerTools tools_;
   HudState hud_;
-  MoveKeys keys_;
+  runtime::MoveKeys keys_;
   ui::ViewControls view_;
   bool inspector_open_ = false;
-  std::optional<ObjectInspection> inspected_, last_inspected_;
-  InspectionCache inspection_cache_;
+  std::optional<runtime::ObjectInspection> inspected_, last_inspected_;
+  runtime::InspectionCache inspection_cache_;
   bool running_ = true, captured_ = false, dragging_ = false, left_held_ = false, minimised_ = false;
   int mouse_x_ = 0, mouse_y_ = 0;
   std::string pending_restart_;
@@ -146,17 +146,17 @@ void PlayWindow::key_down(SDL_Keycode key) {
         running_ = false;
       break;
     case SDLK_TAB: capture(!captured_); break;
-    case SDLK_1: tools_.tool = PlayerTool::Gun; break;
-    case SDLK_2: tools_.tool = PlayerTool::Grenade; break;
-    case SDLK_3: tools_.tool = PlayerTool::Brush; break;
-    case SDLK_4: tools_.tool = PlayerTool::Grab; break;
+    case SDLK_1: tools_.tool = runtime::PlayerTool::Gun; break;
+    case SDLK_2: tools_.tool = runtime::PlayerTool::Grenade; break;
+    case SDLK_3: tools_.tool = runtime::PlayerTool::Brush; break;
+    case SDLK_4: tools_.tool = runtime::PlayerTool::Grab; break;
     case SDLK_r: pending_restart_ = game().scene().name; break;
     case SDLK_p: view_.paused = !view_.paused; break;
     case SDLK_t: hud_.slow_motion = !hud_.slow_motion; break;
     case SDLK_i: inspector_open_ = !inspector_open_; break;
     case SDLK_c:
       hud_.first_person = !hud_.first_person;
-      if (hud_.first_person) fp_ = FirstPersonCamera::from(game().camera);
+      if (hud_.first_person) fp_ = runtime::FirstPersonCamera::from(game().camera);
       capture(hud_.first_person);
       break;
     case SDLK_b:
@@ -263,12 +263,12 @@ void PlayWindow::input() {
   tools_.update(game(), aim_ray());
   if (inspector_open_) {
     const render::Ray r = aim_ray();
-    inspected_ = inspect_at(game(), r.origin, r.direction, 100.0f, &inspection_cache_);
+    inspected_ = runtime::inspect_at(game(), r.origin, r.direction, 100.0f, &inspection_cache_);
     if (inspected_) last_inspected_ = inspected_;
   }
   // The player's view is part of a recorded session (play --record).
-  const SceneCamera now = hud_.first_person ? scene_camera_of(fp_, orbit_.radius)
-                                            : SceneCamera{orbit_.target, orbit_.radius, orbit_.azimuth, orbit_.elevation,
+  const scenes::SceneCamera now = hud_.first_person ? scene_camera_of(fp_, orbit_.radius)
+                                            : scenes::SceneCamera{orbit_.target, orbit_.radius, orbit_.azimuth, orbit_.elevation,
                                                           orbit_.distance};
   if (now.target != noted_.target || now.azimuth_degrees != noted_.azimuth_degrees ||
       now.elevation_degrees != noted_.elevation_degrees || now.distance != noted_.distance) {
@@ -287,12 +287,12 @@ void PlayWindow::draw_ui() {
   cpu_history_.assign(cpu.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(cpu.size(), 240)), cpu.end());
   ui::FrameTotals totals;
   totals.frames = f.size();
-  for (; counted_frames_ < f.size(); ++counted_frames_) over_budget_ += f[counted_frames_] > kFrameBudgetMs;  // new frames only
+  for (; counted_frames_ < f.size(); ++counted_frames_) over_budget_ += f[counted_frames_] > runtime::kFrameBudgetMs;  // new frames only
   totals.over_budget = over_budget_;
   totals.dropped_ms = dropped_ms_;
   totals.last_stall_ms = frames_ - stall_frame_ < 180 ? last_stall_ms_ : 0.0;  // shown for 3 s
   imgui_.begin_frame();
-  ui::frame_costs_panel(phases_, kFrameBudgetMs, frame_history_, cpu_history_, totals);
+  ui::frame_costs_panel(phases_, runtime::kFrameBudgetMs, frame_history_, cpu_history_, totals);
   ui::view_panel(view_);
   hud_.paused = view_.paused;
   hud_.mouse_captured = captured_;
@@ -312,7 +312,7 @@ void PlayWindow::present() {
     std::filesystem::create_directories(out, ec);
     const render::Image im = game().gl_context()->read_window();
     for (const std::string& name : screenshots_) {
-      if (auto ok = write_png_file(out / name, im); ok)
+      if (auto ok = runtime::write_png_file(out / name, im); ok)
         std::printf("wrote %s\n", (out / name).string().c_str());
       else
         write_failure_ = ok.error().message;
@@ -367,7 +367,7 @@ nlohmann::json PlayWindow::state_json() const {
 }
 
 int PlayWindow::run() {
-  FrameHooks hooks;
+  runtime::FrameHooks hooks;
   hooks.input = [this] { input(); };
   hooks.ui = [this] { draw_ui(); };
   hooks.present = [this] { present(); };
@@ -398,8 +398,8 @@ int PlayWindow::run() {
     const double spent_ms = ns_to_ms(now_ns() - now);
     if (minimised_)
       SDL_Delay(50);
-    else if (spent_ms < kFrameBudgetMs)
-      SDL_Delay(static_cast<Uint32>(kFrameBudgetMs - spent_ms));
+    else if (spent_ms < runtime::kFrameBudgetMs)
+      SDL_Delay(static_cast<Uint32>(runtime::kFrameBudgetMs - spent_ms));
     ++frames_;
     if (script_ && script_->done() && options_.frames < 0 && frames_ > script_->last_frame() + 1) running_ = false;
   }
@@ -410,7 +410,7 @@ int PlayWindow::run() {
   std::printf("%s", game().costs().table().c_str());
   nlohmann::json report = game().report_json();
   report["window"] = state_json();
-  if (auto ok = write_json_file(out / "cost.json", report); !ok) write_failure_ = ok.error().message;
+  if (auto ok = runtime::write_json_file(out / "cost.json", report); !ok) write_failure_ = ok.error().message;
   if (!write_failure_.empty()) {
     std::fprintf(stderr, "rubble play: %s\n", write_failure_.c_str());
     return 1;
@@ -421,7 +421,7 @@ int PlayWindow::run() {
 
 }  // namespace
 
-int run_window(std::unique_ptr<Game>& game, const PlayOptions& options, const GameStarter& starter) {
+int run_window(std::unique_ptr<runtime::Game>& game, const PlayOptions& options, const GameStarter& starter) {
   auto layer = ui::ImGuiLayer::create(*game->gl_context());
   if (!layer) {
     std::fprintf(stderr, "rubble play: %s\n", layer.error().message.c_str());
@@ -429,7 +429,7 @@ int run_window(std::unique_ptr<Game>& game, const PlayOptions& options, const Ga
   }
   std::optional<InputScriptPlayer> script;
   if (!options.input_script.empty()) {
-    auto parsed = load_input_script(options.input_script);
+    auto parsed = cli::load_input_script(options.input_script);
     if (!parsed) {
       std::fprintf(stderr, "rubble play: --input-script: %s\n", parsed.error().message.c_str());
       return 1;
@@ -448,4 +448,4 @@ int run_window(std::unique_ptr<Game>& game, const PlayOptions& options, const Ga
   return window.run();
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

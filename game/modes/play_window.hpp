@@ -8,22 +8,24 @@
 #include <memory>
 #include <string>
 
-#include "game.hpp"
-#include "play_command.hpp"
+#include "runtime/game.hpp"
+#include "modes/play_command.hpp"
 
-namespace rubble::game {
-
+namespace rubble::runtime {
 class Renderer;
+}
+
+namespace rubble::modes {
 
 // Makes the game of a scene on the window's renderer (restart, the scene picker). The scene
 // is loaded first: a scene that does not load leaves the running game as it is.
 struct GameStarter {
-  std::function<Result<Scene>(const std::string& scene)> load;
-  std::function<Result<std::unique_ptr<Game>>(Scene scene, std::unique_ptr<Renderer> renderer)> create;
+  std::function<Result<scenes::Scene>(const std::string& scene)> load;
+  std::function<Result<std::unique_ptr<runtime::Game>>(scenes::Scene scene, std::unique_ptr<runtime::Renderer> renderer)> create;
 };
 
 // Runs until the window closes (or --frames); `game` is the game running at the end (a restart
 // replaces it). Writes the cost report, with the window's own state, to options.out on exit.
-int run_window(std::unique_ptr<Game>& game, const PlayOptions& options, const GameStarter& starter);
+int run_window(std::unique_ptr<runtime::Game>& game, const PlayOptions& options, const GameStarter& starter);
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -5,10 +5,10 @@
 #include <sstream>
 #include <vector>
 
-#include "volume_files.hpp"
-#include "commands.hpp"
-#include "json_file.hpp"
-#include "options.hpp"
+#include "scenes/volume_files.hpp"
+#include "modes/commands.hpp"
+#include "runtime/json_file.hpp"
+#include "cli/options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/render/camera.hpp"
@@ -24,13 +24,13 @@
 #include "rubble/voxel/volume_stats.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 namespace {
 
 struct RenderOptions {
   std::string file;
-  RawOptions raw;
+  cli::RawOptions raw;
   std::string mode;  // empty: solid for .vox, volume for .raw
   std::string renderer = "octree";
   octree::SubdivisionRule rule = octree::SubdivisionRule::Exact;
@@ -48,10 +48,10 @@ struct RenderOptions {
 
 // The ranges --camera and --rotate take (elevation as a scene file's camera, -90..90 here since
 // the camera handles looking straight down).
-constexpr NumberField kCameraFields[] = {{"azimuth", {-360.0, 360.0}},
+constexpr cli::NumberField kCameraFields[] = {{"azimuth", {-360.0, 360.0}},
                                          {"elevation", {-90.0, 90.0}},
                                          {"distance", {0.0, 1000.0, true}}};
-constexpr NumberField kRotateFields[] = {{"x", {-360.0, 360.0}}, {"y", {-360.0, 360.0}}, {"z", {-360.0, 360.0}}};
+constexpr cli::NumberField kRotateFields[] = {{"x", {-360.0, 360.0}}, {"y", {-360.0, 360.0}}, {"z", {-360.0, 360.0}}};
 
 int run_render(const RenderOptions& o) {
   auto fail = [](const std::string& message) {
@@ -60,16 +60,16 @@ int run_render(const RenderOptions& o) {
   };
   if (auto ok = check_outputs_distinct({{"--out", o.out}}, {{"the volume", o.file}, {"--tf", o.tf_file}}); !ok)
     return fail(ok.error().message);
-  const RawOverrides raw = o.raw.overrides();
-  auto camera_args = parse_number_list(o.camera, "--camera", kCameraFields);
+  const scenes::RawOverrides raw = o.raw.overrides();
+  auto camera_args = cli::parse_number_list(o.camera, "--camera", kCameraFields);
   if (!camera_args) return fail(camera_args.error().message);
-  auto rotation = parse_number_list(o.rotate, "--rotate", kRotateFields);
+  auto rotation = cli::parse_number_list(o.rotate, "--rotate", kRotateFields);
   if (!rotation) return fail(rotation.error().message);
-  auto size = parse_size(o.size);
+  auto size = cli::parse_size(o.size);
   if (!size) return fail(size.error().message);
 
   // No --mode: what the file type can show (a .raw has no palette for solid mode).
-  const std::string mode = !o.mode.empty() ? o.mode : is_vox_path(o.file) ? "solid" : "volume";
+  const std::string mode = !o.mode.empty() ? o.mode : scenes::is_vox_path(o.file) ? "solid" : "volume";
   render::RenderSettings settings;
   settings.mode = mode == "solid" ? render::RenderMode::Solid
                   : mode == "volume" ? render::RenderMode::Volume
@@ -79,9 +79,9 @@ int run_render(const RenderOptions& o) {
   settings.step = o.step;
   if (o.level >= 0) settings.draw_level = o.level;
 
-  auto loaded = load_volume_file(o.file, raw, o.model);
+  auto loaded = scenes::load_volume_file(o.file, raw, o.model);
   if (!loaded) return fail(loaded.error().message);
-  LoadedVolume& volume = loaded.value();
+  scenes::LoadedVolume& volume = loaded.value();
   if (settings.mode == render::RenderMode::Solid && !volume.material)
     return fail("solid mode draws palette-indexed models (.vox); use --mode volume or iso for " + o.file);
   if (settings.mode != render::RenderMode::Solid && !volume.scalar)
@@ -91,9 +91,9 @@ int run_render(const RenderOptions& o) {
   // Without --tf and --iso the window and the iso value come from the values the data holds.
   // (A plain struct and a flag: GCC 12 -O3 takes the fields of an optional for uninitialised.)
   const bool scan = volume.scalar.has_value();
-  ScanDefaults defaults;
-  if (scan) defaults = scan_defaults(*volume.scalar);
-  voxel::TransferFunction tf = scan ? defaults.tf : default_scan_transfer_function(bits);
+  scenes::ScanDefaults defaults;
+  if (scan) defaults = scenes::scan_defaults(*volume.scalar);
+  voxel::TransferFunction tf = scan ? defaults.tf : scenes::default_scan_transfer_function(bits);
   if (!o.tf_file.empty()) {
     auto loaded_tf = voxel::load_transfer_function(o.tf_file);
     if (!loaded_tf) return fail(loaded_tf.error().message);
@@ -166,7 +166,7 @@ int run_render(const RenderOptions& o) {
     if (auto ok = caster->render(target, camera, {&object, 1}, settings); !ok) return fail(ok.error().message);
     steps = target.step_stats(static_cast<std::uint32_t>(settings.max_steps));
   }
-  if (auto ok = write_png_file(o.out, image); !ok) return fail(ok.error().message);
+  if (auto ok = runtime::write_png_file(o.out, image); !ok) return fail(ok.error().message);
   std::printf("rendered %s (%s) in %s mode with the %s ray caster, %dx%d -> %s\n", o.file.c_str(),
               voxel::dims_string(dims).c_str(), mode.c_str(), o.renderer.c_str(), size->x, size->y, o.out.c_str());
   if (scan)
@@ -186,7 +186,7 @@ void register_render_command(CLI::App& app) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render one volume file headless to a PNG");
   cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz)")->required()->check(CLI::ExistingFile);
-  add_raw_options(cmd, opt->raw);
+  cli::add_raw_options(cmd, opt->raw);
   cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw); default: by the file's type")
       ->check(CLI::IsMember({"solid", "volume", "iso"}));
   cmd->add_option("--renderer", opt->renderer, "octree (GPU), bruteforce (GPU marcher), cpu (CPU octree caster)")
@@ -199,21 +199,21 @@ void register_render_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "PNG to write")->capture_default_str();
   cmd->add_option("--tf", opt->tf_file, "transfer function JSON (volume mode)");
   cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: the middle of the values it holds)")
-      ->check(finite_in(0.0, 65535.0));
-  cmd->add_option("--model", opt->model, ".vox: model index")->check(integer_in(0, 1 << 20))->capture_default_str();
-  add_rule_option(cmd, opt->rule);
+      ->check(cli::finite_in(0.0, 65535.0));
+  cmd->add_option("--model", opt->model, ".vox: model index")->check(cli::integer_in(0, 1 << 20))->capture_default_str();
+  cli::add_rule_option(cmd, opt->rule);
   cmd->add_option("--level", opt->level, "octree: deepest level to draw (coarser levels as blocks)")
-      ->check(integer_in(0, 16));
+      ->check(cli::integer_in(0, 16));
   cmd->add_option("--max-steps", opt->max_steps, "step cap per ray")->check(CLI::Range(1, 1 << 20))->capture_default_str();
-  cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(finite_in(0.05, 8.0))->capture_default_str();
+  cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(cli::finite_in(0.05, 8.0))->capture_default_str();
   cmd->callback([opt, cmd] {
-    if (auto ok = check_options_apply(*cmd, {opt->file}); !ok) {
+    if (auto ok = cli::check_options_apply(*cmd, {opt->file}); !ok) {
       std::fprintf(stderr, "rubble render: %s\n", ok.error().message.c_str());
-      exit_code() = 1;
+      cli::exit_code() = 1;
       return;
     }
-    exit_code() = run_render(*opt);
+    cli::exit_code() = run_render(*opt);
   });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

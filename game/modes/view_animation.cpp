@@ -1,4 +1,4 @@
-#include "view_animation.hpp"
+#include "modes/view_animation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include "rubble/octree/alpha_lut.hpp"
 #include "rubble/octree/octree_file.hpp"
 #include "rubble/voxel/animation.hpp"
-#include "view_octree.hpp"
+#include "modes/view_octree.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 octree::OctreeSource mask_source(const voxel::Volume8& mask) {
@@ -19,7 +19,7 @@ octree::OctreeSource mask_source(const voxel::Volume8& mask) {
 
 }  // namespace
 
-ViewAnimation::ViewAnimation(std::vector<LoadedVolume> frames)
+ViewAnimation::ViewAnimation(std::vector<scenes::LoadedVolume> frames)
     : frames_(std::move(frames)), masks_(frames_.size()), trees_(frames_.size()) {}
 ViewAnimation::~ViewAnimation() = default;
 ViewAnimation::ViewAnimation(ViewAnimation&&) noexcept = default;
@@ -99,26 +99,26 @@ int next_animation_frame(int current, int frames, float fps, double elapsed_ms, 
   return static_cast<int>((static_cast<long long>(current) + steps) % frames);
 }
 
-Result<std::vector<LoadedVolume>> load_volume_frames(const std::filesystem::path& path, const RawOverrides& raw) {
-  std::vector<LoadedVolume> frames;
-  if (is_vox_path(path)) {
+Result<std::vector<scenes::LoadedVolume>> load_volume_frames(const std::filesystem::path& path, const scenes::RawOverrides& raw) {
+  std::vector<scenes::LoadedVolume> frames;
+  if (scenes::is_vox_path(path)) {
     RUBBLE_TRY(const voxel::VoxFile file, voxel::load_vox(path));
     for (voxel::MaterialVolume& m : voxel::vox_frames(file, path.filename().string())) {
-      LoadedVolume v;
+      scenes::LoadedVolume v;
       v.material = std::move(m);
       frames.push_back(std::move(v));
     }
     if (frames.empty()) return make_error(path.string(), ": has no models");
     return frames;
   }
-  RUBBLE_TRY(const voxel::RawFormat format, raw_format_for(path, raw));
+  RUBBLE_TRY(const voxel::RawFormat format, scenes::raw_format_for(path, raw));
   RUBBLE_TRY(voxel::ScalarAnimation anim, voxel::load_raw_sequence(path, format));
   for (voxel::ScalarVolume& s : anim.frames) {
-    LoadedVolume v;
+    scenes::LoadedVolume v;
     v.scalar = std::move(s);
     frames.push_back(std::move(v));
   }
   return frames;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -13,23 +13,23 @@
 #include "rubble/core/result.hpp"
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/octree.hpp"
-#include "volume_files.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 // What the render octree of a frame is built from (the viewer's mode, transfer function, iso
 // value and clip applied to it).
-using FrameMask = std::function<std::shared_ptr<const voxel::Volume8>(const LoadedVolume&)>;
+using FrameMask = std::function<std::shared_ptr<const voxel::Volume8>(const scenes::LoadedVolume&)>;
 
 class ViewAnimation {
  public:
-  explicit ViewAnimation(std::vector<LoadedVolume> frames);
+  explicit ViewAnimation(std::vector<scenes::LoadedVolume> frames);
   ~ViewAnimation();
   ViewAnimation(ViewAnimation&&) noexcept;
   ViewAnimation& operator=(ViewAnimation&&) noexcept;
 
   std::size_t size() const { return frames_.size(); }
-  const LoadedVolume& frame(std::size_t i) const { return frames_.at(i); }
+  const scenes::LoadedVolume& frame(std::size_t i) const { return frames_.at(i); }
 
   // Each frame's mask from `mask_of` (after a change of mode, transfer function, iso value or
   // clip); drops every tree and cancels the builds under way.
@@ -51,7 +51,7 @@ class ViewAnimation {
   Result<int> load(const std::filesystem::path& dir);
 
  private:
-  std::vector<LoadedVolume> frames_;
+  std::vector<scenes::LoadedVolume> frames_;
   std::vector<std::shared_ptr<const voxel::Volume8>> masks_;  // what each tree is built from
   std::vector<std::shared_ptr<const octree::Octree>> trees_;
   std::unique_ptr<octree::BuildScheduler> scheduler_;
@@ -67,6 +67,6 @@ std::filesystem::path frame_octree_path(const std::filesystem::path& dir, std::s
 
 // The frames of FILE: every model of a .vox, or the numbered .raw files from FILE on
 // (frame_000.raw, frame_001.raw, ...; voxel::load_raw_sequence).
-Result<std::vector<LoadedVolume>> load_volume_frames(const std::filesystem::path& path, const RawOverrides& raw);
+Result<std::vector<scenes::LoadedVolume>> load_volume_frames(const std::filesystem::path& path, const scenes::RawOverrides& raw);
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -4,19 +4,19 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.hpp"
-#include "input_script.hpp"
-#include "options.hpp"
-#include "view_animation.hpp"
-#include "view_window.hpp"
-#include "volume_files.hpp"
+#include "modes/commands.hpp"
+#include "cli/input_script.hpp"
+#include "cli/options.hpp"
+#include "modes/view_animation.hpp"
+#include "modes/view_window.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 struct ViewOptions {
   std::string file;
-  RawOptions raw;
+  cli::RawOptions raw;
   std::string mode;
   std::string tf_file;
   std::string builder = "rubble";
@@ -39,7 +39,7 @@ int run_view(const ViewOptions& o) {
     std::fprintf(stderr, "rubble view: %s\n", message.c_str());
     return 1;
   };
-  auto size = parse_size(o.size);
+  auto size = cli::parse_size(o.size);
   if (!size) return fail(size.error().message);
   ViewSetup setup;
   setup.file = o.file;
@@ -66,7 +66,7 @@ int run_view(const ViewOptions& o) {
     std::printf("animation: %zu frames at %g a second\n", setup.animation.size(), static_cast<double>(o.fps));
   } else {
     if (!o.frame_octrees.empty()) return fail("--frame-octrees needs --animate");
-    auto loaded = load_volume_file(o.file, o.raw.overrides(), o.model);
+    auto loaded = scenes::load_volume_file(o.file, o.raw.overrides(), o.model);
     if (!loaded) return fail(loaded.error().message);
     setup.volume = std::move(loaded.value());
   }
@@ -77,7 +77,7 @@ int run_view(const ViewOptions& o) {
   if (setup.mode != "solid" && !scalar)
     return fail("--mode " + setup.mode + " draws scalar volumes (.raw); use --mode solid for " + o.file);
   if (scalar) {
-    const ScanDefaults d = scan_defaults(*setup.volume.scalar);
+    const scenes::ScanDefaults d = scenes::scan_defaults(*setup.volume.scalar);
     setup.tf = d.tf;
     setup.iso = d.iso;
     setup.value_min = d.min;
@@ -88,7 +88,7 @@ int run_view(const ViewOptions& o) {
     std::printf("values %u..%u: iso %g%s\n", d.min, d.max, setup.iso,
                 o.tf_file.empty() ? ", transfer function over that range" : "");
   } else {
-    setup.tf = default_scan_transfer_function(8);
+    setup.tf = scenes::default_scan_transfer_function(8);
   }
   if (!o.tf_file.empty()) {
     auto tf = voxel::load_transfer_function(o.tf_file);
@@ -96,7 +96,7 @@ int run_view(const ViewOptions& o) {
     setup.tf = tf.value();
   }
   if (!o.input_script.empty()) {
-    auto script = load_input_script(o.input_script);
+    auto script = cli::load_input_script(o.input_script);
     if (!script) return fail(script.error().message);
     setup.script = std::move(script.value());
   }
@@ -117,15 +117,15 @@ void register_view_command(CLI::App& app) {
   auto opt = std::make_shared<ViewOptions>();
   CLI::App* cmd = app.add_subcommand("view", "The 2011 study's volume viewer: a window with octree and rendering controls");
   cmd->add_option("file", opt->file, "Volume file (.vox, .raw, .raw.gz); optional with --octree")->check(CLI::ExistingFile);
-  add_raw_options(cmd, opt->raw);
+  cli::add_raw_options(cmd, opt->raw);
   cmd->add_option("--mode", opt->mode, "solid (.vox), volume or iso (.raw); default: by the file's type")
       ->check(CLI::IsMember({"solid", "volume", "iso"}));
   cmd->add_option("--iso", opt->iso, "iso value in the data's units (default: the middle of the values it holds)")
-      ->check(finite_in(0.0, 65535.0));
+      ->check(cli::finite_in(0.0, 65535.0));
   cmd->add_option("--tf", opt->tf_file, "transfer function JSON (default: over the values the data holds)");
-  cmd->add_option("--model", opt->model, ".vox: model index")->check(integer_in(0, 1 << 20))->capture_default_str();
+  cmd->add_option("--model", opt->model, ".vox: model index")->check(cli::integer_in(0, 1 << 20))->capture_default_str();
   cmd->add_option("--depth", opt->depth, "the octree panel's maximum depth (default: the volume's full depth)")
-      ->check(integer_in(0, 16));
+      ->check(cli::integer_in(0, 16));
   cmd->add_option("--builder", opt->builder, "the octree panel's builder")
       ->check(CLI::IsMember({"seed-bfs-recursive", "seed-bfs-queue", "seed-dfs", "seed-octants", "rubble", "rubble-octants"}))
       ->capture_default_str();
@@ -136,7 +136,7 @@ void register_view_command(CLI::App& app) {
   cmd->add_flag("--animate", opt->animate,
                "play FILE as an animation: every model of a .vox, or the numbered .raw files from FILE on "
                "(frame_000.raw, frame_001.raw, ...)");
-  cmd->add_option("--fps", opt->fps, "--animate: frames a second")->check(finite_in(1.0, 30.0))->capture_default_str();
+  cmd->add_option("--fps", opt->fps, "--animate: frames a second")->check(cli::finite_in(1.0, 30.0))->capture_default_str();
   cmd->add_option("--frame-octrees", opt->frame_octrees,
                   "--animate: start with the frames' octrees saved in this folder (the Animation panel's "
                   "\"save octrees\" writes OUT/animation)")
@@ -144,24 +144,24 @@ void register_view_command(CLI::App& app) {
   cmd->add_option("--tf-dir", opt->tf_dir, "where the transfer-function editor saves and loads NAME.json")
       ->capture_default_str();
   cmd->add_option("--size", opt->size, "window WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--input-script", opt->input_script, "play this input script (format: game/modes/input_script.hpp)")
+  cmd->add_option("--input-script", opt->input_script, "play this input script (format: game/cli/input_script.hpp)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--frames", opt->frames, "stop after this many frames (default: when the window closes)")
-      ->check(integer_in(1, 1 << 30));
+      ->check(cli::integer_in(1, 1 << 30));
   cmd->add_option("--out", opt->out, "folder for the script's screenshots and view_state.json")->capture_default_str();
   cmd->callback([opt, cmd] {
     // With no FILE (a saved octree on its own) no option has a file to apply to.
-    Result<void> ok = opt->file.empty() ? success() : check_options_apply(*cmd, {opt->file});
+    Result<void> ok = opt->file.empty() ? success() : cli::check_options_apply(*cmd, {opt->file});
     // --animate plays every model of a .vox: one --model would be ignored.
     if (ok && opt->animate && cmd->count("--model") > 0)
       ok = make_error("--model picks one model to view; --animate plays every model of the file");
     if (!ok) {
       std::fprintf(stderr, "rubble view: %s\n", ok.error().message.c_str());
-      exit_code() = 1;
+      cli::exit_code() = 1;
       return;
     }
-    exit_code() = run_view(*opt);
+    cli::exit_code() = run_view(*opt);
   });
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

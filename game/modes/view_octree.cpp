@@ -1,4 +1,4 @@
-#include "view_octree.hpp"
+#include "modes/view_octree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "rubble/octree/inspect.hpp"
 #include "rubble/render/render_octree.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 constexpr const char* kBuilders[] = {"seed-bfs-recursive", "seed-bfs-queue", "seed-dfs", "seed-octants",
@@ -19,7 +19,7 @@ constexpr octree::SeedBuilder kSeedBuilders[] = {octree::SeedBuilder::BfsRecursi
                                                  octree::SeedBuilder::Dfs, octree::SeedBuilder::Octants};
 
 template <class F>
-auto with_volume(const LoadedVolume& v, F&& f) {
+auto with_volume(const scenes::LoadedVolume& v, F&& f) {
   if (v.material) return f(v.material->indices);
   return std::visit([&](const auto& vol) { return f(vol); }, *v.scalar);
 }
@@ -49,13 +49,13 @@ void add_seed_level(render::DebugLines& lines, const octree::SeedNode& n, int le
 
 std::span<const char* const> view_builder_names() { return kBuilders; }
 
-octree::AlphaLut view_alpha_lut(const LoadedVolume& volume, const voxel::TransferFunction& tf) {
+octree::AlphaLut view_alpha_lut(const scenes::LoadedVolume& volume, const voxel::TransferFunction& tf) {
   if (volume.material) return octree::AlphaLut::solid8();
   return voxel::bit_depth(*volume.scalar) == 16 ? octree::AlphaLut::from_transfer_function16(tf)
                                                 : octree::AlphaLut::from_transfer_function8(tf);
 }
 
-PanelOctree build_panel_octree(const LoadedVolume& volume, const octree::AlphaLut& lut, int index, int depth,
+PanelOctree build_panel_octree(const scenes::LoadedVolume& volume, const octree::AlphaLut& lut, int index, int depth,
                                float threshold) {
   PanelOctree out;
   index = std::clamp(index, 0, static_cast<int>(std::size(kBuilders)) - 1);
@@ -83,11 +83,11 @@ PanelOctree build_panel_octree(const LoadedVolume& volume, const octree::AlphaLu
   return out;
 }
 
-octree::OctreeSource octree_source(const LoadedVolume& volume, const octree::AlphaLut& lut) {
+octree::OctreeSource octree_source(const scenes::LoadedVolume& volume, const octree::AlphaLut& lut) {
   return {with_volume(volume, [](const auto& vol) { return octree::volume_hash(vol); }), lut.hash()};
 }
 
-Result<PanelOctree> load_panel_octree(const std::string& path, const LoadedVolume& volume,
+Result<PanelOctree> load_panel_octree(const std::string& path, const scenes::LoadedVolume& volume,
                                       const octree::AlphaLut& lut) {
   const std::int64_t start = now_ns();
   RUBBLE_TRY(octree::Octree tree, octree::load_octree(path, octree_source(volume, lut)));
@@ -139,7 +139,7 @@ std::size_t add_panel_level(render::DebugLines& lines, const PanelOctree& built,
   return count;
 }
 
-std::shared_ptr<const voxel::Volume8> render_mask(const LoadedVolume& volume, render::RenderMode mode,
+std::shared_ptr<const voxel::Volume8> render_mask(const scenes::LoadedVolume& volume, render::RenderMode mode,
                                                   const voxel::TransferFunction& tf, float iso_normalised) {
   if (volume.material) {
     auto mask = std::make_shared<voxel::Volume8>(volume.material->indices);
@@ -155,8 +155,8 @@ std::unique_ptr<octree::ProgressiveBuild> start_render_build(std::shared_ptr<con
   return std::make_unique<octree::ProgressiveBuild>(std::move(reader), octree::BuildSettings{});
 }
 
-LoadedVolume clipped_along_x(const LoadedVolume& volume, float percent) {
-  LoadedVolume out = volume;
+scenes::LoadedVolume clipped_along_x(const scenes::LoadedVolume& volume, float percent) {
+  scenes::LoadedVolume out = volume;
   const int cut = std::clamp(static_cast<int>(std::floor(percent / 100.0f * static_cast<float>(volume.dims().x))), 0,
                              volume.dims().x);
   if (cut == 0) return out;
@@ -167,4 +167,4 @@ LoadedVolume clipped_along_x(const LoadedVolume& volume, float percent) {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -19,9 +19,9 @@
 #include "rubble/octree/seed_octree.hpp"
 #include "rubble/render/debug_lines.hpp"
 #include "rubble/render/ray_caster.hpp"
-#include "volume_files.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 // The builders the panel offers, by the names `rubble bench octree` prints.
 std::span<const char* const> view_builder_names();
@@ -40,25 +40,25 @@ struct PanelOctree {
 
 // The alpha each voxel has for the octree: the transfer function's for scalars, solid where a
 // palette index is set for .vox models.
-octree::AlphaLut view_alpha_lut(const LoadedVolume& volume, const voxel::TransferFunction& tf);
+octree::AlphaLut view_alpha_lut(const scenes::LoadedVolume& volume, const voxel::TransferFunction& tf);
 
 // Builds with builder `index` of view_builder_names() (the seed builders under the study's
 // rule, Rubble's under the exact rule, as bench octree does), timed.
-PanelOctree build_panel_octree(const LoadedVolume& volume, const octree::AlphaLut& lut, int index, int depth,
+PanelOctree build_panel_octree(const scenes::LoadedVolume& volume, const octree::AlphaLut& lut, int index, int depth,
                                float threshold);
 
 // What identifies the data a saved octree (.rbo) was built from: the volume as shown and the
 // alpha table, so that loading a file made for other data is refused.
-octree::OctreeSource octree_source(const LoadedVolume& volume, const octree::AlphaLut& lut);
+octree::OctreeSource octree_source(const scenes::LoadedVolume& volume, const octree::AlphaLut& lut);
 
 // A saved octree as the panel's, checked against `volume` and `lut`; its load time as build_ms.
-Result<PanelOctree> load_panel_octree(const std::string& path, const LoadedVolume& volume,
+Result<PanelOctree> load_panel_octree(const std::string& path, const scenes::LoadedVolume& volume,
                                       const octree::AlphaLut& lut);
 
 // A saved octree shown without the volume it was made from (`rubble view --octree F.rbo`): the
 // voxels its leaves draw, as a one-colour solid volume, and the tree itself as the panel's.
 struct OctreeOnly {
-  LoadedVolume volume;
+  scenes::LoadedVolume volume;
   PanelOctree panel;
 };
 // At most kMaxOctreeOnlyVoxels voxels (dims x * y * z): the volume drawn from it is dense.
@@ -70,7 +70,7 @@ std::size_t add_panel_level(render::DebugLines& lines, const PanelOctree& built,
 
 // The mask the render octree is built from in `mode`: palette occupancy (solid) or the voxels
 // the transfer function makes visible / that reach the iso value, dilated by one voxel.
-std::shared_ptr<const voxel::Volume8> render_mask(const LoadedVolume& volume, render::RenderMode mode,
+std::shared_ptr<const voxel::Volume8> render_mask(const scenes::LoadedVolume& volume, render::RenderMode mode,
                                                   const voxel::TransferFunction& tf, float iso_normalised);
 
 // A progressive build of the render octree over `mask` (kept alive by the build).
@@ -78,6 +78,6 @@ std::unique_ptr<octree::ProgressiveBuild> start_render_build(std::shared_ptr<con
 
 // The volume with the voxels whose x is below `percent` of its width cleared (the study's clip
 // deformation along x); 0 gives a copy.
-LoadedVolume clipped_along_x(const LoadedVolume& volume, float percent);
+scenes::LoadedVolume clipped_along_x(const scenes::LoadedVolume& volume, float percent);
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -1,13 +1,13 @@
-#include "view_panel_build.hpp"
+#include "modes/view_panel_build.hpp"
 
 #include "rubble/core/clock.hpp"
 #include "rubble/octree/alpha_reader.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 // A reader over the snapshot's voxels that keeps the snapshot alive (aliasing shared_ptrs).
-std::shared_ptr<const octree::AlphaReader> snapshot_reader(const std::shared_ptr<const LoadedVolume>& v,
+std::shared_ptr<const octree::AlphaReader> snapshot_reader(const std::shared_ptr<const scenes::LoadedVolume>& v,
                                                            const std::shared_ptr<const octree::AlphaLut>& lut) {
   if (v->material)
     return std::make_shared<octree::SnapshotAlphaReader<std::uint8_t>>(
@@ -28,7 +28,7 @@ PanelOctreeBuilder::~PanelOctreeBuilder() {
   if (progressive_) progressive_->cancel();
 }
 
-void PanelOctreeBuilder::start(PanelBuildMode mode, std::shared_ptr<const LoadedVolume> volume,
+void PanelOctreeBuilder::start(PanelBuildMode mode, std::shared_ptr<const scenes::LoadedVolume> volume,
                                std::shared_ptr<const octree::AlphaLut> lut, int builder, int depth, float threshold) {
   if (thread_.valid()) abandoned_.push_back(std::move(thread_));
   if (progressive_) progressive_->cancel();
@@ -85,4 +85,4 @@ std::optional<PanelOctree> PanelOctreeBuilder::poll(std::int64_t deadline_ns) {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -12,9 +12,9 @@
 #include <memory>
 #include <optional>
 
-#include "view_octree.hpp"
+#include "modes/view_octree.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 enum class PanelBuildMode { AtOnce, OneThread, FrameTime };
 const char* panel_build_mode_name(PanelBuildMode mode);  // "at-once", "one-thread", "frame-time"
@@ -22,7 +22,7 @@ const char* panel_build_mode_name(PanelBuildMode mode);  // "at-once", "one-thre
 class PanelOctreeBuilder {
  public:
   ~PanelOctreeBuilder();
-  void start(PanelBuildMode mode, std::shared_ptr<const LoadedVolume> volume, std::shared_ptr<const octree::AlphaLut> lut,
+  void start(PanelBuildMode mode, std::shared_ptr<const scenes::LoadedVolume> volume, std::shared_ptr<const octree::AlphaLut> lut,
              int builder, int depth, float threshold);
   // Runs a frame-time build until `deadline_ns`; the finished octree, once, when there is one.
   std::optional<PanelOctree> poll(std::int64_t deadline_ns);
@@ -37,4 +37,4 @@ class PanelOctreeBuilder {
   int frames_ = 0;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

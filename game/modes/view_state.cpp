@@ -1,6 +1,6 @@
-#include "view_state.hpp"
+#include "modes/view_state.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelState& o, const ui::RenderPanelState& v,
                                const ui::TransferFunctionPanelState& tf, const ui::WidgetRects& widgets) {
@@ -61,4 +61,4 @@ nlohmann::json view_state_json(const ViewStateReport& r, const ui::OctreePanelSt
   return j;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

@@ -13,7 +13,7 @@
 #include "rubble/ui/transfer_function_panel.hpp"
 #include "rubble/ui/widget_rects.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 struct ViewStateReport {
   std::string file;
@@ -35,4 +35,4 @@ nlohmann::json view_state_json(const ViewStateReport& report, const ui::OctreePa
                                const ui::RenderPanelState& render, const ui::TransferFunctionPanelState& tf,
                                const ui::WidgetRects& widgets);
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

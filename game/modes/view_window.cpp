@@ -1,4 +1,4 @@
-#include "view_window.hpp"
+#include "modes/view_window.hpp"
 
 #include <SDL.h>
 #include <imgui.h>
@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "input_script_player.hpp"
-#include "json_file.hpp"
+#include "modes/input_script_player.hpp"
+#include "runtime/json_file.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
@@ -26,13 +26,13 @@
 #include "rubble/ui/imgui_layer.hpp"
 #include "rubble/ui/transfer_function_panel.hpp"
 #include "rubble/octree/rotation.hpp"
-#include "play_hud.hpp"
-#include "view_animation.hpp"
-#include "view_octree.hpp"
-#include "view_panel_build.hpp"
-#include "view_state.hpp"
+#include "modes/play_hud.hpp"
+#include "modes/view_animation.hpp"
+#include "modes/view_octree.hpp"
+#include "modes/view_panel_build.hpp"
+#include "modes/view_state.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 namespace {
 
 constexpr const char* kModeNames[3] = {"solid", "volume", "iso"};
@@ -74,7 +74,7 @@ class Viewer {
   void adopt_animation_tree();
   void use_render_tree(std::shared_ptr<const octree::Octree> tree);
   bool hits_volume(float px, float py) const;
-  ObjectInspection inspection() const;
+  runtime::ObjectInspection inspection() const;
   void measure_rotation_adaptation();
   void draw_on_cpu(render::RenderSettings rs, int ready_level);
   void init_transfer_function_panel();
@@ -92,7 +92,7 @@ class Viewer {
     return render::Camera::orbit(glm::vec3(0.0f), radius, 35.0f, 20.0f, 2.2f * radius);
   }
   // What a frame's render octree is built from, as the render octree of the frame shown.
-  std::shared_ptr<const voxel::Volume8> frame_mask(const LoadedVolume& frame) const {
+  std::shared_ptr<const voxel::Volume8> frame_mask(const scenes::LoadedVolume& frame) const {
     return render_mask(clipped_along_x(frame, panel_.clip_percent), kModes[panel_.mode], s_.tf, iso_normalised());
   }
   float iso_normalised() const {
@@ -106,7 +106,7 @@ class Viewer {
   render::RayCaster caster_;
   render::DebugLines lines_;
   render::RenderTarget target_;
-  LoadedVolume shown_;  // the volume after the clip
+  scenes::LoadedVolume shown_;  // the volume after the clip
   octree::AlphaLut lut_ = octree::AlphaLut::solid8();
   render::GpuVolume gpu_volume_;
   render::GpuOctree gpu_tree_;
@@ -166,7 +166,7 @@ Result<void> Viewer::start() {
   }
   if (s_.octree_file.empty()) {
     // The first tree at once, whatever the mode: the window opens with a readout.
-    panel_builder_.start(PanelBuildMode::AtOnce, std::make_shared<const LoadedVolume>(shown_),
+    panel_builder_.start(PanelBuildMode::AtOnce, std::make_shared<const scenes::LoadedVolume>(shown_),
                          std::make_shared<const octree::AlphaLut>(lut_), octree_.builder, octree_.depth, octree_.threshold);
     if (auto built = panel_builder_.poll(0)) finish_panel_octree(std::move(*built));
     return success();
@@ -317,7 +317,7 @@ void Viewer::start_animation() {
   anim_panel_.frames = static_cast<int>(anim_->size());
   anim_panel_.fps = s_.fps;
   if (!s_.frame_octrees.empty()) {
-    anim_->set_masks([this](const LoadedVolume& f) { return frame_mask(f); });
+    anim_->set_masks([this](const scenes::LoadedVolume& f) { return frame_mask(f); });
     if (auto n = anim_->load(s_.frame_octrees); n) {
       anim_panel_.octrees_from = "loaded from " + s_.frame_octrees;
       std::printf("animation: %d octrees loaded from %s\n", n.value(), s_.frame_octrees.c_str());
@@ -333,7 +333,7 @@ void Viewer::start_animation() {
 // After a change of what the frames' trees hold (mode, transfer function, iso value, clip).
 void Viewer::rebuild_animation_octrees() {
   if (!anim_) return;
-  anim_->set_masks([this](const LoadedVolume& f) { return frame_mask(f); });
+  anim_->set_masks([this](const scenes::LoadedVolume& f) { return frame_mask(f); });
   anim_->build_ahead(static_cast<std::size_t>(anim_panel_.current));
   anim_panel_.octrees_from = "built on the pool";
 }
@@ -397,7 +397,7 @@ void Viewer::reupload_volume() {
 }
 
 void Viewer::rebuild_panel_octree() {
-  panel_builder_.start(static_cast<PanelBuildMode>(octree_.build_mode), std::make_shared<const LoadedVolume>(shown_),
+  panel_builder_.start(static_cast<PanelBuildMode>(octree_.build_mode), std::make_shared<const scenes::LoadedVolume>(shown_),
                        std::make_shared<const octree::AlphaLut>(lut_), octree_.builder, octree_.depth, octree_.threshold);
   octree_.building = panel_builder_.busy();
 }
@@ -527,7 +527,7 @@ Result<void> Viewer::frame(std::vector<std::string>& screenshots) {
   imgui_->end_frame();
   for (const std::string& name : screenshots) {
     const std::filesystem::path png = std::filesystem::path(s_.out) / name;
-    RUBBLE_TRY_VOID(write_png_file(png, context_->read_window()));
+    RUBBLE_TRY_VOID(runtime::write_png_file(png, context_->read_window()));
     std::printf("wrote %s\n", png.string().c_str());
   }
   context_->swap();
@@ -564,8 +564,8 @@ bool Viewer::hits_volume(float px, float py) const {
   return t0 <= t1;
 }
 
-ObjectInspection Viewer::inspection() const {
-  ObjectInspection o;
+runtime::ObjectInspection Viewer::inspection() const {
+  runtime::ObjectInspection o;
   o.name = std::filesystem::path(s_.file).filename().string();
   if (anim_) o.name += str(" frame ", anim_panel_.current);
   o.kind = "volume";
@@ -670,10 +670,10 @@ int run_view_window(ViewSetup setup) {
   // A scripted or limited run leaves the viewer's state for whoever drove it.
   if (player || frame_limit >= 0) {
     const std::filesystem::path json = std::filesystem::path(out) / "view_state.json";
-    if (auto ok = write_json_file(json, viewer.state(frames, all_shots)); !ok) return fail(ok.error().message);
+    if (auto ok = runtime::write_json_file(json, viewer.state(frames, all_shots)); !ok) return fail(ok.error().message);
     std::printf("wrote %s\n", json.string().c_str());
   }
   return 0;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

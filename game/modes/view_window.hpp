@@ -12,15 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "input_script.hpp"
-#include "view_octree.hpp"
-#include "volume_files.hpp"
+#include "cli/input_script.hpp"
+#include "modes/view_octree.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::modes {
 
 struct ViewSetup {
   std::string file;
-  LoadedVolume volume;
+  scenes::LoadedVolume volume;
   voxel::TransferFunction tf;
   double iso = 0.0;                      // data units
   std::uint32_t value_min = 0, value_max = 255;
@@ -30,11 +30,11 @@ struct ViewSetup {
   std::string octree_file;               // start with this saved octree as the panel's (.rbo)
   std::optional<PanelOctree> octree_only;  // --octree without FILE: the tree, `volume` its voxels
   // An animation (more than one frame): `volume` is frames[0]; the Animation panel plays them.
-  std::vector<LoadedVolume> animation;
+  std::vector<scenes::LoadedVolume> animation;
   float fps = 8.0f;
   std::string frame_octrees;             // start with the frames' octrees from this folder
   int width = 800, height = 500;
-  std::optional<InputScript> script;
+  std::optional<cli::InputScript> script;
   int frames = -1;                       // -1: until the window closes
   std::string out = "out/view";
   std::string tf_dir = "assets/tf";      // where the editor saves and loads NAME.json
@@ -42,4 +42,4 @@ struct ViewSetup {
 
 int run_view_window(ViewSetup setup);
 
-}  // namespace rubble::game
+}  // namespace rubble::modes

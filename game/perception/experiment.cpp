@@ -1,17 +1,17 @@
-#include "experiment.hpp"
+#include "perception/experiment.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 
-#include "json_reader.hpp"
-#include "scene.hpp"
+#include "scenes/json_reader.hpp"
+#include "scenes/scene.hpp"
 #include "rubble/core/file.hpp"
 
 namespace rubble::perception {
 namespace {
 
-using game::JsonReader;
+using scenes::JsonReader;
 using nlohmann::json;
 
 Result<StaircaseRules> read_rules(const JsonReader& r, const json& s, const std::string& path, double start) {
@@ -65,7 +65,7 @@ Result<Condition> read_condition(const JsonReader& r, const json& c, const std::
 std::string_view presentation_name(Presentation p) { return p == Presentation::Pop ? "pop" : "blend"; }
 
 Result<Experiment> parse_experiment(std::string_view text, std::string_view source) {
-  RUBBLE_TRY(const json doc, game::json_read::parse_json(text, source));
+  RUBBLE_TRY(const json doc, scenes::json_read::parse_json(text, source));
   const JsonReader r(source);
   // A scene file (the stimulus an experiment names) is the likeliest wrong file: say so.
   if (doc.is_object() && doc.contains("objects") && !doc.contains("event"))
@@ -112,7 +112,7 @@ Result<Experiment> parse_experiment(std::string_view text, std::string_view sour
   RUBBLE_TRY(e.low, read_rules(r, s, "staircase", low));
   RUBBLE_TRY(const json* conditions, r.required(doc, "", "conditions"));
   if (!conditions->is_array() || conditions->empty() || conditions->size() > 64)
-    return r.fail("conditions", "expected an array of 1 to 64 conditions, got ", game::json_read::shown(*conditions));
+    return r.fail("conditions", "expected an array of 1 to 64 conditions, got ", scenes::json_read::shown(*conditions));
   for (std::size_t i = 0; i < conditions->size(); ++i) {
     const std::string path = "conditions[" + std::to_string(i) + "]";
     RUBBLE_TRY(Condition c, read_condition(r, (*conditions)[i], path));
@@ -126,7 +126,7 @@ Result<Experiment> parse_experiment(std::string_view text, std::string_view sour
 std::vector<std::string> experiment_names() {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(game::default_assets_dir() / "experiments", ec))
+  for (const auto& entry : std::filesystem::directory_iterator(scenes::default_assets_dir() / "experiments", ec))
     if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
@@ -135,12 +135,12 @@ std::vector<std::string> experiment_names() {
 Result<std::filesystem::path> find_experiment(const std::string& name) {
   const std::filesystem::path file(name);
   if (std::filesystem::is_regular_file(file)) return file;
-  const std::filesystem::path shipped = game::default_assets_dir() / "experiments" / (name + ".json");
+  const std::filesystem::path shipped = scenes::default_assets_dir() / "experiments" / (name + ".json");
   if (!name.empty() && name.find('/') == std::string::npos && std::filesystem::is_regular_file(shipped)) return shipped;
   std::string known;
   for (const std::string& n : experiment_names()) known += (known.empty() ? "" : ", ") + n;
   return make_error("--experiment: '", name, "' is neither an experiment file nor a shipped experiment (experiments: ",
-                    known.empty() ? "none found" : known, ", in ", (game::default_assets_dir() / "experiments").string(),
+                    known.empty() ? "none found" : known, ", in ", (scenes::default_assets_dir() / "experiments").string(),
                     "; set $RUBBLE_ASSETS to move them)");
 }
 

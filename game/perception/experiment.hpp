@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "rubble/core/result.hpp"
-#include "staircase.hpp"
+#include "perception/staircase.hpp"
 
 namespace rubble::perception {
 

@@ -1,4 +1,4 @@
-#include "session_plan.hpp"
+#include "perception/session_plan.hpp"
 
 #include <algorithm>
 #include <array>

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment.hpp"
-#include "staircase.hpp"
+#include "perception/experiment.hpp"
+#include "perception/staircase.hpp"
 
 namespace rubble::perception {
 

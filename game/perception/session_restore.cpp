@@ -1,4 +1,4 @@
-#include "session_restore.hpp"
+#include "perception/session_restore.hpp"
 
 #include <cmath>
 

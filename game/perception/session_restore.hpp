@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "rubble/core/result.hpp"
-#include "session_plan.hpp"
-#include "trial_log.hpp"
+#include "perception/session_plan.hpp"
+#include "perception/trial_log.hpp"
 
 namespace rubble::perception {
 

@@ -1,4 +1,4 @@
-#include "simulated_observer.hpp"
+#include "perception/simulated_observer.hpp"
 
 #include <charconv>
 #include <cmath>

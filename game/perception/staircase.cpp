@@ -1,4 +1,4 @@
-#include "staircase.hpp"
+#include "perception/staircase.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "trial_log.hpp"
+#include "perception/trial_log.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

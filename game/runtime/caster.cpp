@@ -1,6 +1,6 @@
-#include "caster.hpp"
+#include "runtime/caster.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 const char* caster_name(Caster caster) {
   switch (caster) {
@@ -17,4 +17,4 @@ std::optional<Caster> caster_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

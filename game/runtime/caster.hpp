@@ -4,7 +4,7 @@
 #include <optional>
 #include <string_view>
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 // The octree traversal (what the game ships), the 2011 study's brute-force marcher over the 3D
 // textures, or the CPU ray caster over the CPU octrees. All three draw the same picture, so a
@@ -13,4 +13,4 @@ enum class Caster { Octree, BruteForce, Cpu };
 const char* caster_name(Caster caster);  // "octree", "bruteforce", "cpu"
 std::optional<Caster> caster_from_name(std::string_view name);
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,4 +1,4 @@
-#include "cost_report.hpp"
+#include "runtime/cost_report.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "rubble/core/stats.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 SeriesSummary summarise(const std::vector<double>& values) {
   SeriesSummary s;
@@ -125,4 +125,4 @@ std::string CostReport::table() const {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

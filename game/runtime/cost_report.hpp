@@ -16,7 +16,7 @@
 
 #include "rubble/core/profile.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 inline constexpr double kFrameBudgetMs = 1000.0 / 60.0;
 
@@ -57,4 +57,4 @@ class CostReport {
   std::uint64_t dropped_samples_ = 0;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

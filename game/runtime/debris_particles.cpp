@@ -1,10 +1,10 @@
-#include "debris_particles.hpp"
+#include "runtime/debris_particles.hpp"
 
 #include <algorithm>
 
 #include <glm/vec4.hpp>
 
-namespace rubble::game {
+namespace rubble::runtime {
 namespace {
 
 // A small, fast generator (splitmix64): the scatter of debris has no need for more.
@@ -68,4 +68,4 @@ void DebrisParticles::clear() {
   stats_.live = 0;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

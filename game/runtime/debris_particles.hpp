@@ -14,7 +14,7 @@
 #include "rubble/physics/physics_world.hpp"
 #include "rubble/render/debug_lines.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct DebrisStats {
   std::uint64_t spawned = 0;  // particles made
@@ -49,4 +49,4 @@ class DebrisParticles {
   std::uint64_t rng_ = 0x9e3779b97f4a7c15ull;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,4 +1,4 @@
-#include "first_person.hpp"
+#include "runtime/first_person.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 FirstPersonCamera FirstPersonCamera::from(const render::Camera& view) {
   FirstPersonCamera c;
@@ -66,4 +66,4 @@ render::Camera FirstPersonCamera::camera() const {
   return c;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -10,7 +10,7 @@
 
 #include "rubble/render/camera.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct MoveKeys {
   bool forward = false, back = false, left = false, right = false, jump = false, crouch = false;
@@ -41,4 +41,4 @@ struct FirstPersonCamera {
   render::Camera camera() const;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,4 +1,4 @@
-#include "game.hpp"
+#include "runtime/game.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,15 +7,15 @@
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/stats.hpp"
-#include "renderer.hpp"
+#include "runtime/renderer.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/hash.hpp"
 #include "rubble/render/gpu_timer.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 namespace {
 
-physics::SimulationSettings simulation_settings(const Scene& scene, const GameSettings& settings) {
+physics::SimulationSettings simulation_settings(const scenes::Scene& scene, const GameSettings& settings) {
   physics::SimulationSettings s;
   s.loop.policy = settings.overrun;
   s.projectile_damage_radius = scene.damage_radius;
@@ -31,7 +31,7 @@ constexpr double kProjectileLifetime = 1.5;  // s: a shot that hit nothing by th
 
 }  // namespace
 
-Game::Game(Scene scene, const GameSettings& settings)
+Game::Game(scenes::Scene scene, const GameSettings& settings)
     : scene_(std::move(scene)),
       settings_(settings),
       profiler_(240, 512),
@@ -43,7 +43,7 @@ Game::Game(Scene scene, const GameSettings& settings)
           {scene_.settings.octree_max_depth, scene_.settings.octree_threshold},
           settings.strategy,
           settings.octree_units_per_tick}) {
-  const SceneCamera& c = scene_.camera;
+  const scenes::SceneCamera& c = scene_.camera;
   camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
 }
 
@@ -52,11 +52,11 @@ Game::~Game() {
   octrees_.wait_idle();
 }
 
-Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& settings) {
+Result<std::unique_ptr<Game>> Game::create(scenes::Scene scene, const GameSettings& settings) {
   return create(std::move(scene), settings, nullptr);
 }
 
-Result<std::unique_ptr<Game>> Game::create(Scene scene, const GameSettings& settings,
+Result<std::unique_ptr<Game>> Game::create(scenes::Scene scene, const GameSettings& settings,
                                            std::unique_ptr<Renderer> renderer) {
   std::unique_ptr<Game> g(new Game(std::move(scene), settings));
   if (settings.render && renderer) {
@@ -83,9 +83,9 @@ Result<void> Game::load() {
     if (scene_.ground) w->add_ground_plane(0.0);
     bodies_ = std::make_unique<PhysicsVolumes>(*w);
   }
-  for (SceneObject& o : scene_.objects) {
+  for (scenes::SceneObject& o : scene_.objects) {
     // Without physics nothing can move or break: every object is static, and no world is made.
-    if (w == nullptr || o.kind == ObjectKind::Static) {
+    if (w == nullptr || o.kind == scenes::ObjectKind::Static) {
       if (w != nullptr)
         if (auto ok = w->add_scenery(o.volume.indices, o.voxel_size, o.position, yaw(o.yaw_degrees)); !ok)
           return make_error("scene '", scene_.name, "': ", o.volume.name, ": ", ok.error().message);
@@ -98,8 +98,8 @@ Result<void> Game::load() {
     d.density = o.density;
     d.orientation = yaw(o.yaw_degrees);
     d.position = o.position;
-    d.linear_velocity = o.kind == ObjectKind::Prop ? o.velocity : glm::vec3(0.0f);
-    d.is_static = o.kind == ObjectKind::Wall;
+    d.linear_velocity = o.kind == scenes::ObjectKind::Prop ? o.velocity : glm::vec3(0.0f);
+    d.is_static = o.kind == scenes::ObjectKind::Wall;
     d.anchor = o.anchor;
     auto h = w->add_voxel_body(std::move(d));
     if (!h) return make_error("scene '", scene_.name, "': ", h.error().message);
@@ -151,7 +151,7 @@ void Game::run_script() {
   const double t = scene_time();
   if (simulation_.has_world()) {
     while (next_shot_ < scene_.shots.size() && scene_.shots[next_shot_].time_s <= t) {
-      const ScriptedShot& s = scene_.shots[next_shot_++];
+      const scenes::ScriptedShot& s = scene_.shots[next_shot_++];
       fire(s.from, s.velocity);
       played_.shots.back().to = s.to;  // as the replay named it
       played_.shots.back().speed = s.speed;
@@ -163,13 +163,13 @@ void Game::run_script() {
   }
   while (next_clip_ < scene_.clips.size() && scene_.clips[next_clip_].time_s <= t) apply_clip(scene_.clips[next_clip_++]);
   while (next_camera_ < scene_.camera_moves.size() && scene_.camera_moves[next_camera_].time_s <= t) {
-    const SceneCamera& c = scene_.camera_moves[next_camera_++].camera;
+    const scenes::SceneCamera& c = scene_.camera_moves[next_camera_++].camera;
     camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
     played_.camera_moves.push_back({t, c});
   }
 }
 
-void Game::apply_carve(const ScriptedCarve& carve) {
+void Game::apply_carve(const scenes::ScriptedCarve& carve) {
   physics::PhysicsWorld& w = simulation_.world();
   ++counters_.carves;
   played_.carves.push_back({scene_time(), carve.point, carve.radius});
@@ -185,7 +185,7 @@ void Game::apply_carve(const ScriptedCarve& carve) {
   }
 }
 
-void Game::apply_clip(const ScriptedClip& clip) {
+void Game::apply_clip(const scenes::ScriptedClip& clip) {
   const auto i = statics_.find(clip.object);
   if (!i) return;  // the replay parser checked the name against the scene
   ++counters_.clips;
@@ -193,7 +193,7 @@ void Game::apply_clip(const ScriptedClip& clip) {
   statics_.clip(*i, clip.axis, clip.percent);
 }
 
-void Game::apply_blast(const ScriptedBlast& blast) {
+void Game::apply_blast(const scenes::ScriptedBlast& blast) {
   physics::PhysicsWorld& w = simulation_.world();
   ++counters_.blasts;
   played_.blasts.push_back({scene_time(), blast.point, blast.radius, blast.impulse});
@@ -541,4 +541,4 @@ nlohmann::json Game::report_json() const {
   return j;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

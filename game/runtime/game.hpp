@@ -20,27 +20,27 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "caster.hpp"
-#include "cost_report.hpp"
-#include "debris_particles.hpp"
-#include "object_octrees.hpp"
-#include "object_registry.hpp"
-#include "physics_volumes.hpp"
-#include "refinement_schedule.hpp"
-#include "static_objects.hpp"
+#include "runtime/caster.hpp"
+#include "runtime/cost_report.hpp"
+#include "runtime/debris_particles.hpp"
+#include "runtime/object_octrees.hpp"
+#include "runtime/object_registry.hpp"
+#include "runtime/physics_volumes.hpp"
+#include "runtime/refinement_schedule.hpp"
+#include "runtime/static_objects.hpp"
 #include "rubble/core/profile.hpp"
 #include "rubble/physics/simulation.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/image.hpp"
 #include "rubble/render/ray_caster.hpp"
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 
 namespace rubble::render {
 class GlContext;
 }
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class Renderer;
 class GpuObjects;
@@ -135,10 +135,10 @@ class Game {
  public:
   // Fails when the renderer cannot start (no display for a window, no GL 4.5, a shader that
   // does not build) or a scene object is refused by the physics world.
-  static Result<std::unique_ptr<Game>> create(Scene scene, const GameSettings& settings);
+  static Result<std::unique_ptr<Game>> create(scenes::Scene scene, const GameSettings& settings);
   // The same with the renderer (window or headless context) of an earlier Game, taken with
   // release_renderer(): a session of many short runs keeps one window. Null: made as usual.
-  static Result<std::unique_ptr<Game>> create(Scene scene, const GameSettings& settings,
+  static Result<std::unique_ptr<Game>> create(scenes::Scene scene, const GameSettings& settings,
                                               std::unique_ptr<Renderer> renderer);
   // Hands the renderer over (its objects dropped); the game draws no more.
   std::unique_ptr<Renderer> release_renderer();
@@ -152,7 +152,7 @@ class Game {
   // Scene time: fixed steps run x step length.
   double scene_time() const;
   bool finished() const { return scene_time() >= scene_.duration_s; }
-  const Scene& scene() const { return scene_; }
+  const scenes::Scene& scene() const { return scene_; }
   bool has_physics() const { return simulation_.has_world(); }
   bool has_renderer() const { return renderer_ != nullptr; }
   const Renderer* renderer() const { return renderer_.get(); }
@@ -209,14 +209,14 @@ class Game {
   // Every shot, blast, carve, clip and scripted camera move the game has run so far, scripted
   // or the player's, at the scene time it ran (what `record` writes); only the event lists are
   // filled.
-  const Scene& played() const { return played_; }
+  const scenes::Scene& played() const { return played_; }
   // The scene's scripted events (shots, blasts, carves, clips, camera moves) not run yet.
   std::size_t script_left() const {
     return scene_.shots.size() - next_shot_ + scene_.blasts.size() - next_blast_ + scene_.carves.size() - next_carve_ +
            scene_.clips.size() - next_clip_ + scene_.camera_moves.size() - next_camera_;
   }
   // The player moved the camera (window mode): noted in played() at this scene time.
-  void note_camera(const SceneCamera& c) { played_.camera_moves.push_back({scene_time(), c}); }
+  void note_camera(const scenes::SceneCamera& c) { played_.camera_moves.push_back({scene_time(), c}); }
   // The object events of the last frame (creations, edits, removals), in order.
   std::span<const ObjectEvent> frame_events() const { return object_events_; }
   // The voxel objects drawn last frame.
@@ -225,12 +225,12 @@ class Game {
   bool refining() const { return refining_; }
 
  private:
-  Game(Scene scene, const GameSettings& settings);
+  Game(scenes::Scene scene, const GameSettings& settings);
   Result<void> load();
   void run_script();
-  void apply_blast(const ScriptedBlast& blast);
-  void apply_carve(const ScriptedCarve& carve);
-  void apply_clip(const ScriptedClip& clip);
+  void apply_blast(const scenes::ScriptedBlast& blast);
+  void apply_carve(const scenes::ScriptedCarve& carve);
+  void apply_clip(const scenes::ScriptedClip& clip);
   void expire_projectiles();
   void sync_octrees();
   Result<void> render_frame();
@@ -243,7 +243,7 @@ class Game {
     double fired_at = 0.0;
   };
 
-  Scene scene_;
+  scenes::Scene scene_;
   GameSettings settings_;
   FrameProfiler profiler_;
   CostReport costs_;
@@ -255,7 +255,7 @@ class Game {
   std::unique_ptr<PhysicsVolumes> bodies_;  // the world's voxel bodies, with a world
   std::vector<ObjectEvent> object_events_;  // reused each frame
   std::size_t loaded_bodies_ = 0;           // voxel bodies the scene put in the world
-  Scene played_;
+  scenes::Scene played_;
   std::size_t next_shot_ = 0, next_blast_ = 0, next_carve_ = 0, next_clip_ = 0, next_camera_ = 0;
   std::vector<LiveProjectile> projectiles_;
   std::vector<physics::BodyHandle> scratch_bodies_;
@@ -271,4 +271,4 @@ class Game {
   double debris_time_s_ = 0.0;  // the scene time the particles were last moved to
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

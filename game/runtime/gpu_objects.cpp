@@ -1,11 +1,11 @@
-#include "gpu_objects.hpp"
+#include "runtime/gpu_objects.hpp"
 
 #include <algorithm>
 #include <cstring>
 
 #include "rubble/core/profile.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 namespace {
 
 // Index of the first element where the two differ (the shorter size if one is a prefix).
@@ -66,4 +66,4 @@ const GpuObject* GpuObjects::find(ObjectId object) const {
   return it == objects_.end() ? nullptr : &it->second;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -7,11 +7,11 @@
 #include <span>
 #include <unordered_map>
 
-#include "object_octrees.hpp"
+#include "runtime/object_octrees.hpp"
 #include "rubble/render/gpu_octree.hpp"
 #include "rubble/render/gpu_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct GpuObject {
   render::GpuVolume volume;
@@ -48,4 +48,4 @@ class GpuObjects {
   GpuUploadStats stats_;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

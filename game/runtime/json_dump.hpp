@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 inline std::string json_text(const nlohmann::json& value) {
   return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

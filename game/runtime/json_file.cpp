@@ -1,11 +1,11 @@
-#include "json_file.hpp"
+#include "runtime/json_file.hpp"
 
 #include <cstdint>
 #include <vector>
 
 #include "rubble/core/file.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 namespace {
 
 Result<void> make_parent(const std::filesystem::path& path) {
@@ -36,4 +36,4 @@ Result<void> write_png_file(const std::filesystem::path& path, const render::Ima
   return render::write_png(path, image);  // encoded in memory, written by the checked writer
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

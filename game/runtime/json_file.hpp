@@ -11,15 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "json_dump.hpp"
+#include "runtime/json_dump.hpp"
 #include "rubble/core/result.hpp"
 #include "rubble/render/image.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 // Every JSON the program prints or writes is json_text(value) (json_dump.hpp).
 Result<void> write_json_file(const std::filesystem::path& path, const nlohmann::json& value);
 Result<void> write_text_file(const std::filesystem::path& path, const std::string& text);
 Result<void> write_png_file(const std::filesystem::path& path, const render::Image& image);
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

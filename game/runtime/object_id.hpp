@@ -8,7 +8,7 @@
 
 #include "rubble/voxel/dirty_box.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct ObjectId {
   std::uint32_t index = std::numeric_limits<std::uint32_t>::max();
@@ -32,4 +32,4 @@ struct ObjectEvent {
   std::uint64_t version = 0;  // the volume's edit version after the change
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,8 +1,8 @@
-#include "object_inspection.hpp"
+#include "runtime/object_inspection.hpp"
 
 #include <algorithm>
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const physics::BodyHandle* body,
                                         InspectionCache* cache) {
@@ -55,4 +55,4 @@ std::optional<ObjectInspection> inspect_at(const Game& game, glm::vec3 from, glm
   return inspect(game, *id, &hit->body, cache);
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -10,9 +10,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "game.hpp"
+#include "runtime/game.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct ObjectInspection {
   std::string name;
@@ -48,4 +48,4 @@ std::optional<ObjectInspection> inspect_at(const Game& game, glm::vec3 from, glm
 std::optional<ObjectInspection> inspect(const Game& game, ObjectId id, const physics::BodyHandle* body,
                                         InspectionCache* cache = nullptr);
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

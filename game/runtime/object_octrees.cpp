@@ -1,4 +1,4 @@
-#include "object_octrees.hpp"
+#include "runtime/object_octrees.hpp"
 
 #include <algorithm>
 #include <thread>
@@ -6,18 +6,18 @@
 #include "rubble/core/clock.hpp"
 #include "rubble/core/profile.hpp"
 #include "rubble/octree/alpha_reader.hpp"
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 std::string_view strategy_name(RebuildStrategy s) {
   const auto i = static_cast<std::size_t>(s);
-  return i < kRebuildStrategyNames.size() ? kRebuildStrategyNames[i] : kRebuildStrategyNames[0];
+  return i < scenes::kRebuildStrategyNames.size() ? scenes::kRebuildStrategyNames[i] : scenes::kRebuildStrategyNames[0];
 }
 
 std::optional<RebuildStrategy> strategy_from_name(std::string_view name) {
-  for (std::size_t i = 0; i < kRebuildStrategyNames.size(); ++i)
-    if (name == kRebuildStrategyNames[i]) return static_cast<RebuildStrategy>(i);
+  for (std::size_t i = 0; i < scenes::kRebuildStrategyNames.size(); ++i)
+    if (name == scenes::kRebuildStrategyNames[i]) return static_cast<RebuildStrategy>(i);
   return std::nullopt;
 }
 
@@ -343,4 +343,4 @@ std::shared_ptr<const octree::Octree> ObjectOctrees::shown(ObjectId object) cons
   return it == objects_.end() ? nullptr : it->second.shown;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -20,11 +20,11 @@
 
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/octree_builder.hpp"
-#include "object_id.hpp"
-#include "work_unit_runner.hpp"
+#include "runtime/object_id.hpp"
+#include "runtime/work_unit_runner.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 // One object's octree (and the snapshot it was built from) ready to be shown.
 struct OctreePublication {
@@ -202,4 +202,4 @@ class ObjectOctrees {
   OctreeSyncStats stats_;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,10 +1,10 @@
-#include "object_registry.hpp"
+#include "runtime/object_registry.hpp"
 
 #include <algorithm>
 
 #include "rubble/core/assert.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 std::unordered_map<VolumeSource::Key, std::uint32_t>& ObjectRegistry::keys_of(const VolumeSource& source) {
   for (auto& [s, keys] : by_source_)
@@ -75,4 +75,4 @@ std::optional<ObjectId> ObjectRegistry::find(const VolumeSource& source, VolumeS
   return std::nullopt;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

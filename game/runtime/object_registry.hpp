@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "object_id.hpp"
-#include "volume_source.hpp"
+#include "runtime/object_id.hpp"
+#include "runtime/volume_source.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class ObjectRegistry {
  public:
@@ -51,4 +51,4 @@ class ObjectRegistry {
   std::size_t living_ = 0;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,8 +1,8 @@
-#include "physics_volumes.hpp"
+#include "runtime/physics_volumes.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace rubble::game {
+namespace rubble::runtime {
 namespace {
 
 ObjectEvent::Kind kind_of(physics::VolumeEvent::Kind k) {
@@ -35,4 +35,4 @@ std::optional<glm::mat4> PhysicsVolumes::model(Key key) const {
   return glm::scale(m, glm::vec3(world_.voxel_size(h)));
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

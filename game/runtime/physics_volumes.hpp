@@ -4,9 +4,9 @@
 // body's handle as key; the world itself knows nothing of ObjectIds.
 
 #include "rubble/physics/physics_world.hpp"
-#include "volume_source.hpp"
+#include "runtime/volume_source.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class PhysicsVolumes final : public VolumeSource {
  public:
@@ -25,4 +25,4 @@ class PhysicsVolumes final : public VolumeSource {
   physics::PhysicsWorld& world_;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,4 +1,4 @@
-#include "player_tools.hpp"
+#include "runtime/player_tools.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
-namespace rubble::game {
+namespace rubble::runtime {
 namespace {
 
 constexpr float kShotSpeed = 300.0f;     // m/s, as the scripted shots
@@ -183,4 +183,4 @@ nlohmann::json PlayerTools::to_json(const Game& game) const {
           {"drops", c.drops},              {"holding", holding()}};
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

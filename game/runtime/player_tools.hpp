@@ -13,10 +13,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "game.hpp"
+#include "runtime/game.hpp"
 #include "rubble/render/camera.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 enum class PlayerTool : std::uint8_t { Gun, Grenade, Brush, Grab };
 const char* tool_name(PlayerTool tool);
@@ -64,4 +64,4 @@ class PlayerTools {
   PlayerToolCounters counters_;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -11,7 +11,7 @@
 
 #include <algorithm>
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct DrawnLevels {
   int level = 0;          // the level drawn (the whole image when weight_next is 0)
@@ -48,4 +48,4 @@ struct RefinementSchedule {
   }
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

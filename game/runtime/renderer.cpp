@@ -1,4 +1,4 @@
-#include "renderer.hpp"
+#include "runtime/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "rubble/core/profile.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 std::vector<std::string> Renderer::program_names() const {
   std::vector<std::string> names = caster_->program_names();
@@ -75,4 +75,4 @@ void Renderer::blit_to_window() {
   target_->blit_to_default(w > 0 ? w : target_->width(), h > 0 ? h : target_->height());
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -7,8 +7,8 @@
 #include <optional>
 #include <span>
 
-#include "caster.hpp"
-#include "gpu_objects.hpp"
+#include "runtime/caster.hpp"
+#include "runtime/gpu_objects.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/debug_lines.hpp"
 #include "rubble/render/gl_context.hpp"
@@ -17,7 +17,7 @@
 #include "rubble/render/ray_caster.hpp"
 #include "rubble/render/render_target.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class Renderer {
  public:
@@ -64,4 +64,4 @@ class Renderer {
   Caster drawn_by_ = Caster::Octree;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,4 +1,4 @@
-#include "static_objects.hpp"
+#include "runtime/static_objects.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -6,16 +6,16 @@
 #include "rubble/core/assert.hpp"
 #include "rubble/voxel/edits.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
-glm::mat4 placed_model(const SceneObject& o) {
+glm::mat4 placed_model(const scenes::SceneObject& o) {
   const glm::dquat yaw = glm::angleAxis(glm::radians(o.yaw_degrees), glm::dvec3(0.0, 1.0, 0.0));
   glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(o.position));
   m = m * glm::mat4_cast(glm::quat(yaw));
   return glm::scale(m, glm::vec3(o.voxel_size));
 }
 
-void StaticObjects::add(SceneObject object) {
+void StaticObjects::add(scenes::SceneObject object) {
   const glm::mat4 m = placed_model(object);
   objects_.push_back({std::move(object), m});
 }
@@ -53,4 +53,4 @@ std::optional<glm::mat4> StaticObjects::model(Key key) const {
   return objects_[key].model;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

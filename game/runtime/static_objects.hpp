@@ -9,17 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "scene.hpp"
-#include "volume_source.hpp"
+#include "scenes/scene.hpp"
+#include "runtime/volume_source.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class StaticObjects final : public VolumeSource {
  public:
   // Keeps the object (its voxels are moved in) and announces it at the next take_events().
-  void add(SceneObject object);
+  void add(scenes::SceneObject object);
   std::size_t size() const { return objects_.size(); }
-  const SceneObject& object(std::size_t i) const { return objects_[i].object; }
+  const scenes::SceneObject& object(std::size_t i) const { return objects_[i].object; }
   // The object of that name, or none.
   std::optional<std::size_t> find(const std::string& name) const;
   // Empties the first `percent` of object `i` along `axis` (voxel::clip_along_axis) and
@@ -32,7 +32,7 @@ class StaticObjects final : public VolumeSource {
 
  private:
   struct Stored {
-    SceneObject object;
+    scenes::SceneObject object;
     glm::mat4 model{1.0f};
   };
   std::vector<Stored> objects_;
@@ -41,6 +41,6 @@ class StaticObjects final : public VolumeSource {
 };
 
 // Voxel coordinates -> world for an object placed by its low corner and a yaw about +y.
-glm::mat4 placed_model(const SceneObject& object);
+glm::mat4 placed_model(const scenes::SceneObject& object);
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -10,10 +10,10 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "object_id.hpp"
+#include "runtime/object_id.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class VolumeSource {
  public:
@@ -34,4 +34,4 @@ class VolumeSource {
   virtual std::optional<glm::mat4> model(Key key) const = 0;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,11 +1,11 @@
-#include "work_unit_runner.hpp"
+#include "runtime/work_unit_runner.hpp"
 
 #include <algorithm>
 
 #include "rubble/core/assert.hpp"
 #include "rubble/core/clock.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 WorkUnitRunner::WorkUnitRunner(int threads) {
   RUBBLE_ASSERT(threads >= 1, "WorkUnitRunner needs at least one thread");
@@ -67,4 +67,4 @@ void WorkUnitRunner::work() {
   }
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -14,7 +14,7 @@
 
 #include "rubble/octree/progressive_build.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 class WorkUnitRunner {
  public:
@@ -52,4 +52,4 @@ class WorkUnitRunner {
   std::vector<std::thread> workers_;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -17,9 +17,9 @@
 
 #include "rubble/core/result.hpp"
 #include "rubble/voxel/json_parse.hpp"
-#include "scene_file.hpp"
+#include "scenes/scene_file.hpp"
 
-namespace rubble::game::json_read {
+namespace rubble::scenes::json_read {
 
 using nlohmann::json;
 
@@ -198,8 +198,8 @@ inline Result<json> parse_json(std::string_view text, std::string_view source) {
   return voxel::parse_json_text(text, source);  // the one JSON reader: errors, never throws; no duplicate keys
 }
 
-}  // namespace rubble::game::json_read
+}  // namespace rubble::scenes::json_read
 
-namespace rubble::game {
+namespace rubble::scenes {
 using json_read::JsonReader;
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -1,4 +1,4 @@
-#include "replay_file.hpp"
+#include "scenes/replay_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/file.hpp"
-#include "scene_file.hpp"
+#include "scenes/scene_file.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 namespace {
 
 using json = nlohmann::ordered_json;
@@ -134,4 +134,4 @@ std::string replay_text(const ReplayHeader& h, const Scene& e) {
   return out;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "rubble/core/result.hpp"
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 // The scene the replay's header names (a shipped scene, or a scene file relative to the
 // replay's folder), with the replay's events and checks instead of its own.
@@ -31,4 +31,4 @@ std::string replay_text(const ReplayHeader& header, const Scene& events);
 // A hash as a check line writes it: 16 lower-case hex digits.
 std::string hash_hex(std::uint64_t hash);
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

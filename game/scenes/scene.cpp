@@ -1,4 +1,4 @@
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,10 +7,10 @@
 
 #include "rubble/core/file.hpp"
 #include "rubble/voxel/json_parse.hpp"
-#include "scene_file.hpp"
-#include "volume_files.hpp"
+#include "scenes/scene_file.hpp"
+#include "scenes/volume_files.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 bool Scene::needs_physics() const {
   if (!shots.empty() || !blasts.empty() || !carves.empty()) return true;
@@ -108,4 +108,4 @@ std::filesystem::path default_assets_dir() {
 #endif
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -19,7 +19,7 @@
 #include "rubble/voxel/dirty_box.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 // prop: a dynamic body. wall: static and destructible; pieces that lose the anchor fall.
 // static: never moves or breaks (scenery; drawn, and collided with when there is physics).
@@ -176,4 +176,4 @@ std::filesystem::path default_data_dir();
 // Where the shipped assets (scenes/, replays/) are: $RUBBLE_ASSETS, else the checkout's assets/.
 std::filesystem::path default_assets_dir();
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -5,7 +5,7 @@
 // [SECTION] Scenes
 // [SECTION] Replays
 
-#include "scene_file.hpp"
+#include "scenes/scene_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,10 +21,10 @@
 #include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/transfer_function.hpp"
 #include "rubble/voxel/vox_io.hpp"
-#include "json_reader.hpp"
-#include "scene_generators.hpp"
+#include "scenes/json_reader.hpp"
+#include "scenes/scene_generators.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 namespace {
 
 using nlohmann::json;
@@ -609,4 +609,4 @@ Result<void> load_replay(const std::filesystem::path& path, Scene& scene) {
   return parse_replay(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path.string(), scene);
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -11,9 +11,9 @@
 #include <string_view>
 
 #include "rubble/core/result.hpp"
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 // Where a scene file's relative paths are looked up.
 struct ScenePaths {
@@ -46,4 +46,4 @@ Result<Scene> load_vox_scene(const std::filesystem::path& path, float voxel_size
 Result<void> parse_replay(std::string_view text, std::string_view source, Scene& scene);
 Result<void> load_replay(const std::filesystem::path& path, Scene& scene);
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -1,9 +1,9 @@
-#include "scene_generators.hpp"
+#include "scenes/scene_generators.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace rubble::game {
+namespace rubble::scenes {
 namespace {
 
 voxel::MaterialVolume empty_volume(glm::ivec3 dims, std::string name) {
@@ -115,4 +115,4 @@ voxel::MaterialVolume building(glm::ivec3 dims, int wall, int storey, std::strin
   return m;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -8,7 +8,7 @@
 
 #include "rubble/voxel/material_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 // Bricks of 8 x 4 voxels (plus mortar), every other course shifted by half a brick, two
 // shades so the courses read at a distance. `dims` must be positive.
@@ -29,4 +29,4 @@ voxel::MaterialVolume barrel(int n, int height, bool hollow, std::string name);
 // `storey` voxels, window openings on every side, a door on the -z side; hollow inside.
 voxel::MaterialVolume building(glm::ivec3 dims, int wall, int storey, std::string name);
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -1,11 +1,11 @@
-#include "volume_files.hpp"
+#include "scenes/volume_files.hpp"
 
 #include <cctype>
 
 #include "rubble/voxel/volume_stats.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 bool is_vox_path(const std::filesystem::path& path) {
   const std::string name = path.filename().string();
@@ -94,4 +94,4 @@ ScanDefaults scan_defaults(const voxel::ScalarVolume& volume) {
   return d;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

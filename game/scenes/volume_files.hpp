@@ -14,7 +14,7 @@
 #include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/transfer_function.hpp"
 
-namespace rubble::game {
+namespace rubble::scenes {
 
 // The one test of a file's type, for every mode (info, render, bench octree, scenes): a name
 // ending in .vox, in any case (X.VOX too), is MagicaVoxel; anything else is read as a .raw.
@@ -57,4 +57,4 @@ struct ScanDefaults {
 };
 ScanDefaults scan_defaults(const voxel::ScalarVolume& volume);
 
-}  // namespace rubble::game
+}  // namespace rubble::scenes

@@ -1,4 +1,4 @@
-// Fuzzes the command-line value parsers every mode shares (game/modes/options.hpp): whole-text
+// Fuzzes the command-line value parsers every mode shares (game/cli/options.hpp): whole-text
 // numbers and integers, ranges, --size, and the named lists (--camera). A value they accept
 // must be what the range promises: finite, inside it; nothing may crash or throw.
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <string>
 #include <string_view>
 
-#include "options.hpp"
+#include "cli/options.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace rubble::game;
+  using namespace rubble::cli;
   const std::string text(reinterpret_cast<const char*>(data), size);
   const NumberRange unit{0.0, 1.0};
   if (number_problem(text, unit).empty()) {

@@ -1,13 +1,13 @@
-// Fuzzes the input-script parser (game/modes/input_script.hpp): any bytes give a script or an
+// Fuzzes the input-script parser (game/cli/input_script.hpp): any bytes give a script or an
 // Error naming a line, never a crash; a script that parses keeps its promises (frame order,
 // frames and coordinates inside their bounds, screenshot names without a folder).
 #include <cstdint>
 #include <string>
 
-#include "input_script.hpp"
+#include "cli/input_script.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace rubble::game;
+  using namespace rubble::cli;
   const std::string text(reinterpret_cast<const char*>(data), size);
   auto s = parse_input_script(text, "fuzz.txt");
   if (!s) {

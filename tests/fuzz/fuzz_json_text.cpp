@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "json_dump.hpp"
+#include "runtime/json_dump.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   j["pieces"] = list;
-  const std::string text = rubble::game::json_text(j);
+  const std::string text = rubble::runtime::json_text(j);
   const auto back = nlohmann::json::parse(text, nullptr, false);
   if (back.is_discarded()) __builtin_trap();
   return 0;

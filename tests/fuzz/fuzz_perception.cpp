@@ -5,10 +5,10 @@
 #include <string>
 #include <string_view>
 
-#include "experiment.hpp"
-#include "session_plan.hpp"
-#include "simulated_observer.hpp"
-#include "trial_log.hpp"
+#include "perception/experiment.hpp"
+#include "perception/session_plan.hpp"
+#include "perception/simulated_observer.hpp"
+#include "perception/trial_log.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rubble::perception;

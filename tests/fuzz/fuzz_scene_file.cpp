@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "scene_file.hpp"
+#include "scenes/scene_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace rubble::game;
+  using namespace rubble::scenes;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const SceneLimits limits{.max_objects = 64, .max_generated_axis = 64, .max_voxels = std::uint64_t{1} << 20};
   (void)parse_scene(text, "fuzz.json", {FUZZ_SCENE_DIR, FUZZ_SCENE_DIR}, limits);

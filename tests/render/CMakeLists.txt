@@ -37,21 +37,3 @@ add_test(NAME render_bench_smoke
 set_tests_properties(render_cli_solid_vox render_cli_iso_raw render_cli_rejects_solid_raw render_bench_smoke
   PROPERTIES LABELS render ENVIRONMENT
   "SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-
-# The game's whole frame, headless. Here the two exit-time llvmpipe blocks of lsan.supp show as
-# "<unknown module>" (as in the rubble binary), which no suppression can match, so leak checks
-# are off for this binary (ASan and UBSan stay on); the game's own code is leak-checked without
-# GL in rubble_game_tests.
-rubble_add_test(rubble_game_render_tests render
-  SOURCES game_render_test.cpp
-  DEPENDS rubble_runtime)
-# Every shipped scene to the end of its session, drawn by each caster: slow (about a minute).
-rubble_add_slow_test(render_game_pictures rubble_game_pictures_tests render
-  SOURCES game_pictures_test.cpp
-  DEPENDS rubble_runtime)
-set_tests_properties(render_game_pictures PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=offscreen")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/game_render_test_env.cmake
-  "foreach(t IN LISTS rubble_game_render_tests_TESTS)\n"
-  "  set_tests_properties(\${t} PROPERTIES ENVIRONMENT \"SDL_VIDEODRIVER=offscreen;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1\")\n"
-  "endforeach()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/game_render_test_env.cmake)

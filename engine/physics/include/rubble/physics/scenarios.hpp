@@ -1,5 +1,5 @@
 #pragma once
-// Scenes shared by the stability suite (tests/stability) and `rubble bench physics`, so the
+// Scenes shared by the stability suite (tests/physics) and `rubble bench physics`, so the
 // benchmark measures exactly what the tests judge. Lengths in metres, y up, ground at y = 0.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // WorldSettings: how a PhysicsWorld steps. The defaults are the ones the stability suite
-// (tests/stability) passes with; docs/physics.md says why each was chosen.
+// (tests/physics) passes with; docs/physics.md says why each was chosen.
 
 #include <glm/vec3.hpp>
 
