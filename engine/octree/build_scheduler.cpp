@@ -1,97 +1,53 @@
 #include "rubble/octree/build_scheduler.hpp"
 
 #include <algorithm>
-#include <thread>
 
-#include "rubble/core/parallel.hpp"
-
-#if !defined(__SANITIZE_THREAD__)
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-#endif
+#include "rubble/core/assert.hpp"
+#include "rubble/core/clock.hpp"
 
 namespace rubble::octree {
 
-#if defined(__SANITIZE_THREAD__)
-// Under ThreadSanitizer the pool is plain worker threads (see rubble/core/parallel.hpp).
-struct BuildScheduler::Impl {
-  explicit Impl(int) {}
-};
-#else
-struct BuildScheduler::Impl {
-  // No slot reserved for the main thread: it only submits and collects, the workers build.
-  // Jobs are enqueued, never executed: task_arena::execute would make the main thread wait
-  // for a free slot, i.e. for a worker to finish a whole build.
-  explicit Impl(int threads) : arena(threads, 0) {
-    // oneTBB runs at most cores - 1 workers unless told otherwise; only ever raise the limit
-    // (the smallest of several global_controls wins).
-    const int hw = static_cast<int>(std::thread::hardware_concurrency());
-    if (threads + 1 > hw)
-      more_workers = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                           static_cast<std::size_t>(threads + 1));
-  }
-  std::unique_ptr<tbb::global_control> more_workers;
-  tbb::task_arena arena;
-};
-#endif
-
-BuildScheduler::BuildScheduler(Backend backend, int threads) : backend_(backend) {
-  const int hw = static_cast<int>(std::thread::hardware_concurrency());
-  threads_ = backend_ == Backend::DedicatedThread ? 1 : (threads > 0 ? threads : std::max(1, hw - 1));
-  if (backend_ == Backend::DedicatedThread || parallel_uses_std_threads()) {
-    for (int i = 0; i < threads_; ++i) workers_.emplace_back([this] { dedicated_loop(); });
-    return;
-  }
-  impl_ = std::make_unique<Impl>(threads_);
+BuildScheduler::BuildScheduler(Backend backend, int threads, OctreeBudget octree_budget)
+    : octree_budget_(octree_budget) {
+  const bool dedicated = backend == Backend::DedicatedThread && !budgeted();
+  threads_ = dedicated ? 1 : (threads > 0 ? threads : default_worker_threads());
+  workers_ = std::make_unique<WorkerPool>(dedicated ? WorkerPool::Kind::DedicatedThreads : WorkerPool::Kind::Pool,
+                                          threads_);
 }
 
 BuildScheduler::~BuildScheduler() {
   {
     std::lock_guard lock(mutex_);
-    stopping_ = true;
     for (Job& j : queue_) j.build->cancel();
     for (Job& j : running_) j.build->cancel();
   }
-  changed_.notify_all();
-  for (auto& w : workers_) w.join();
-  // Enqueued pool tasks touch this scheduler until their very last statement.
-  while (pool_tasks_.load(std::memory_order_acquire) > 0) std::this_thread::yield();
+  workers_.reset();  // every task has returned: nothing touches this scheduler any more
 }
 
 void BuildScheduler::submit(std::uint64_t object_id, std::shared_ptr<ProgressiveBuild> build, float screen_size,
                             std::int64_t edit_time_ns) {
   RUBBLE_ASSERT(build != nullptr, "BuildScheduler::submit needs a build");
+  wait_tick();
   {
     std::lock_guard lock(mutex_);
-    // A new edit makes every older build of this object stale.
+    // A new edit makes every older build of this object stale. One that is already complete
+    // (under a budget: in an earlier tick, not yet collected) is not: it is delivered.
     for (auto it = queue_.begin(); it != queue_.end();) {
-      if (it->object_id == object_id) {
+      if (it->object_id == object_id && !it->build->done()) {
         it->build->cancel();
         ++cancelled_;
-        --in_flight_;
+        if (!budgeted()) --in_flight_;
         it = queue_.erase(it);
       } else {
         ++it;
       }
     }
-    // A running build that is already complete is not stale: it is delivered, and the caller
-    // decides by its version.
     for (Job& j : running_)
       if (j.object_id == object_id && !j.build->done()) j.build->cancel();
     queue_.push_back({object_id, std::move(build), screen_size, edit_time_ns});
-    ++in_flight_;
+    if (!budgeted()) ++in_flight_;
   }
-  if (!impl_) {
-    changed_.notify_all();
-    return;
-  }
-#if !defined(__SANITIZE_THREAD__)
-  pool_tasks_.fetch_add(1, std::memory_order_relaxed);
-  impl_->arena.enqueue([this] {
-    run_one();
-    pool_tasks_.fetch_sub(1, std::memory_order_release);  // last touch of `this`
-  });
-#endif
+  if (!budgeted()) workers_->enqueue([this] { run_one(); });
 }
 
 void BuildScheduler::run_one() {
@@ -122,32 +78,119 @@ void BuildScheduler::run_one() {
   changed_.notify_all();
 }
 
-void BuildScheduler::dedicated_loop() {
-  for (;;) {
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-      if (stopping_) return;
-    }
-    run_one();
-  }
-}
-
 std::vector<BuildScheduler::Finished> BuildScheduler::collect() {
+  if (budgeted()) return collect_budgeted();
   std::lock_guard lock(mutex_);
   std::vector<Finished> out;
   out.swap(finished_);
   return out;
 }
 
-void BuildScheduler::wait_idle() {
+std::vector<BuildScheduler::Finished> BuildScheduler::collect_budgeted() {
+  wait_tick();
+  std::lock_guard lock(mutex_);
+  nodes_built_last_tick_ = 0;
+  for (const TickJob& j : tick_) {
+    const auto latest = j.build->latest();
+    const std::size_t now = latest ? latest->nodes.size() : 0;
+    nodes_built_last_tick_ += now > j.nodes_at_start ? now - j.nodes_at_start : 0;
+  }
+  tick_.clear();
+  tick_done_ = 0;
+  // By object, then in submission order: the same order on every run.
+  std::stable_sort(queue_.begin(), queue_.end(), [](const Job& a, const Job& b) { return a.object_id < b.object_id; });
+  std::vector<Finished> out;
+  for (auto it = queue_.begin(); it != queue_.end();) {
+    if (it->build->done()) {
+      out.push_back({it->object_id, it->build});
+    } else if (it->build->cancelled()) {
+      ++cancelled_;
+    } else {
+      ++it;
+      continue;
+    }
+    it = queue_.erase(it);
+  }
+  return out;
+}
+
+void BuildScheduler::start_tick() {
+  if (!budgeted()) return;
+  wait_tick();
+  {
+    std::lock_guard lock(mutex_);
+    tick_.clear();
+    tick_done_ = 0;
+    // Largest on screen first, then by object, then oldest: the budget's share goes the same
+    // way every run.
+    std::vector<const Job*> live;
+    for (const Job& j : queue_)
+      if (!j.build->done() && !j.build->cancelled()) live.push_back(&j);
+    if (live.empty()) return;
+    std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) { return a->object_id < b->object_id; });
+    std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) { return a->screen_size > b->screen_size; });
+    const std::uint32_t budget = octree_budget_;
+    const std::size_t n = std::min<std::size_t>(live.size(), budget);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t share = budget / static_cast<std::uint32_t>(n) + (i < budget % n ? 1u : 0u);
+      const auto latest = live[i]->build->latest();
+      tick_.push_back({live[i]->build, share, latest ? latest->nodes.size() : 0});
+    }
+  }
+  for (std::size_t i = 0; i < tick_.size(); ++i) workers_->enqueue([this, i] { run_tick_job(i); });
+}
+
+void BuildScheduler::run_tick_job(std::size_t i) {
+  ProgressiveBuild& build = *tick_[i].build;  // tick_ stays as it is until wait_tick() returns
+  const std::uint32_t units = tick_[i].units;
+  const std::int64_t t0 = now_ns();
+  const std::uint64_t before = build.units_done();
+  for (std::uint32_t u = 0; u < units && build.step(); ++u) {
+  }
+  const std::uint64_t ran = build.units_done() - before;
+  const std::int64_t spent = now_ns() - t0;
+  std::lock_guard lock(mutex_);
+  units_run_ += ran;
+  busy_ns_ += spent;
+  if (++tick_done_ == tick_.size()) changed_.notify_all();
+}
+
+void BuildScheduler::wait_tick() {
+  if (!budgeted()) return;
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return in_flight_ == 0; });
+  changed_.wait(lock, [this] { return tick_done_ == tick_.size(); });
+}
+
+void BuildScheduler::wait_idle() {
+  if (!budgeted()) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return in_flight_ == 0; });
+    return;
+  }
+  wait_tick();
+  // No tick runs: the builds are the calling thread's until the next start_tick().
+  std::vector<std::shared_ptr<ProgressiveBuild>> live;
+  {
+    std::lock_guard lock(mutex_);
+    for (const Job& j : queue_)
+      if (!j.build->cancelled()) live.push_back(j.build);
+  }
+  for (const auto& b : live) b->run_to_completion();
 }
 
 std::size_t BuildScheduler::cancelled_count() const {
   std::lock_guard lock(mutex_);
   return cancelled_;
+}
+
+std::uint64_t BuildScheduler::units_run() const {
+  std::lock_guard lock(mutex_);
+  return units_run_;
+}
+
+double BuildScheduler::busy_ms() const {
+  std::lock_guard lock(mutex_);
+  return ns_to_ms(busy_ns_);
 }
 
 }  // namespace rubble::octree

@@ -7,7 +7,7 @@
 
 #include "octree_math.hpp"
 #include "rubble/core/profile.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 
 namespace rubble::octree {
 namespace {

@@ -8,7 +8,7 @@
 #include "rubble/core/parallel.hpp"
 #include "rubble/core/profile.hpp"
 #include "octree_math.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 
 namespace rubble::octree {
 namespace {

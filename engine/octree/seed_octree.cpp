@@ -137,6 +137,8 @@ SeedOctree build_seed_octree(const voxel::DenseVolume<T>& volume, const AlphaLut
     case SeedBuilder::Dfs: build_dfs(ctx, tree.root.get()); break;
     case SeedBuilder::Octants: {
       expand(ctx, *tree.root);
+      // The study's own thread model, which this builder measures: one thread per root octant
+      // beside the calling one (9 in all), not the pool (core/parallel.hpp).
       std::vector<std::thread> workers;
       for (auto& c : tree.root->children)
         if (c) workers.emplace_back([&ctx, node = c.get()] { build_dfs(ctx, node); });

@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "rubble/core/parallel.hpp"
 #include "rubble/render/octree_lookup.hpp"
 
 namespace rubble::render {
@@ -145,21 +144,16 @@ struct Placements {
   }
 };
 
-// Runs pixel(x, y) -> steps over every pixel, rows handed out to `threads` workers (the
-// calling thread one of them), and sums the steps into `steps` (optional).
+// Runs pixel(x, y) -> steps over every pixel, rows shared out on the pool to at most `threads`
+// workers (the calling thread one of them; <= 0: the pool's), and sums the steps into `steps`
+// (optional).
 template <class PixelFn>
 void run_rows(int width, int height, int threads, const RenderSettings& settings, StepStats* steps, PixelFn pixel) {
   std::vector<std::uint32_t> ray_steps(static_cast<std::size_t>(width) * height, 0);
-  std::atomic<int> next_row{0};
-  auto work = [&] {
-    for (int y = next_row++; y < height; y = next_row++)
+  parallel_for_limited(threads, 0, height, 1, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
       for (int x = 0; x < width; ++x) ray_steps[static_cast<std::size_t>(y) * width + x] = pixel(x, y);
-  };
-  const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  });
   if (steps == nullptr) return;
   *steps = {};
   double sum = 0.0;

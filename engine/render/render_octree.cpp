@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 
 namespace rubble::render {
 namespace {

@@ -11,7 +11,7 @@
 #include "rubble/render/gpu_octree_builder.hpp"
 #include "rubble/render/gpu_timer.hpp"
 #include "rubble/render/gpu_volume.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/voxel/edits.hpp"
 #include "rubble/voxel/material_volume.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "renderer.hpp"
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/inspect.hpp"
 
 namespace rubble::game {

@@ -30,18 +30,19 @@ struct ReplayOptions {
   bool headless = false, paced = false, timedemo = false, verify = false, no_render = false, quiet = false;
   bool measure_error = false;
   int threads = 0, warmup = 30;
-  std::uint32_t budget = 0;
+  octree::OctreeBudget octree_budget = 0;  // 0: the replay's (octree_budget_or_default)
 };
 
 // One play of the replay with `strategy`, its progress on one line.
-Result<ReplayPlay> play_once(const ReplayOptions& o, RebuildStrategy strategy, std::uint32_t budget, bool compare_octrees) {
+Result<ReplayPlay> play_once(const ReplayOptions& o, RebuildStrategy strategy, octree::OctreeBudget octree_budget,
+                              bool compare_octrees) {
   RUBBLE_TRY(Scene scene, load_replay_scene(o.file, data_dir_from(o.data_dir)));
   RUBBLE_TRY(const glm::ivec2 size, parse_size(o.size));
   ReplayPlayOptions p;
   p.pacing = o.paced ? Pacing::Paced : Pacing::Timedemo;
   p.threads = o.threads;
   p.strategy = strategy;
-  p.octree_budget = budget;
+  p.octree_budget = octree_budget;
   p.render = !o.no_render;
   p.size = size;
   p.measure_error = o.measure_error;
@@ -112,7 +113,8 @@ int run_replay(const ReplayOptions& o) {
   const ReplayHeader& h = header_only.replay;
   // The checks hold for the strategy and budget they were recorded with.
   const RebuildStrategy recorded = strategy_from_name(h.strategy).value_or(RebuildStrategy::KeepComplete);
-  const std::uint32_t budget = o.budget > 0 ? o.budget : h.octree_budget > 0 ? h.octree_budget : kDefaultOctreeBudget;
+  const octree::OctreeBudget octree_budget = octree::octree_budget_or_default(o.octree_budget, h.octree_budget);
+  const octree::OctreeBudget recorded_budget = octree::octree_budget_or_default(octree::kUnboundedOctreeBudget, h.octree_budget);
   std::vector<RebuildStrategy> strategies;
   if (o.strategy == "all")
     strategies = {RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};
@@ -121,7 +123,7 @@ int run_replay(const ReplayOptions& o) {
   std::string names;
   for (RebuildStrategy s : strategies) names += (names.empty() ? "" : ", ") + std::string(strategy_name(s));
   std::printf("rubble replay: %s (scene '%s', %lld ticks), %s, octree budget %u units a tick, %s %s%s\n", o.file.c_str(),
-              h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo", budget,
+              h.scene.c_str(), static_cast<long long>(h.ticks), o.paced ? "paced at 60 Hz" : "timedemo", octree_budget,
               strategies.size() > 1 ? "strategies" : "strategy", names.c_str(), o.no_render ? ", no renderer" : "");
   // Ctrl-C / SIGTERM end the play at the next tick; what it has is reported, marked
   // interrupted. Installed before the game starts SDL, which then leaves them alone.
@@ -129,8 +131,8 @@ int run_replay(const ReplayOptions& o) {
   std::vector<ReplayPlay> plays;
   for (RebuildStrategy s : strategies) {
     if (interrupted()) break;
-    const bool comparable = s == recorded && budget == (h.octree_budget > 0 ? h.octree_budget : kDefaultOctreeBudget);
-    auto play = play_once(o, s, budget, comparable);
+    const bool comparable = s == recorded && octree_budget == recorded_budget;
+    auto play = play_once(o, s, octree_budget, comparable);
     if (!play) return fail("replay", play.error().message);
     plays.push_back(std::move(play).value());
   }
@@ -179,7 +181,7 @@ int run_replay(const ReplayOptions& o) {
 struct RecordOptions {
   std::string scene = "demo", out, from, data_dir, strategy = "keep-complete";
   std::int64_t ticks = -1;
-  std::uint32_t budget = kDefaultOctreeBudget;
+  octree::OctreeBudget octree_budget = octree::kDefaultOctreeBudget;
   int threads = 0;
 };
 
@@ -196,12 +198,12 @@ int run_record(const RecordOptions& o) {
   h.build = "rubble 0.1.0 (" __DATE__ ")";
   h.scene_hash = scene_content_hash(scene.value());
   h.strategy = o.strategy;
-  h.octree_budget = o.budget;
+  h.octree_budget = o.octree_budget;
   ReplayPlayOptions p;
   p.render = false;
   p.threads = o.threads;
   p.strategy = strategy_from_name(o.strategy).value();
-  p.octree_budget = o.budget;
+  p.octree_budget = o.octree_budget;
   p.ticks = o.ticks;
   auto session = play_replay(std::move(scene).value(), p);
   if (!session) return fail("record", session.error().message);
@@ -229,8 +231,9 @@ void register_replay_commands(CLI::App& app) {
                      "Rebuild strategy: keep-complete, incremental, study, or all (one run each; default: the "
                      "replay's)")
       ->check(CLI::IsMember({"keep-complete", "incremental", "study", "all"}));
-  replay->add_option("--octree-budget", r->budget, "Octree work units per tick (default: the replay's, else " +
-                                                       std::to_string(kDefaultOctreeBudget) + ")")
+  replay->add_option("--octree-budget", r->octree_budget,
+                     "Octree work units per tick (default: the replay's, else " +
+                         std::to_string(octree::kDefaultOctreeBudget) + ")")
       ->check(CLI::PositiveNumber);
   replay->add_option("--report", r->report_dir, "Write summary.json, frames.csv, plots and report.md here");
   replay->add_flag("--verify", r->verify, "Exit 3 unless every check line matches (names the first tick and subsystem)");
@@ -249,7 +252,7 @@ void register_replay_commands(CLI::App& app) {
   record->add_option("--from", c->from, "Re-record another replay's events (and its scene) instead")->check(CLI::ExistingFile);
   record->add_option("--out", c->out, "The replay to write (.jsonl)")->required();
   record->add_option("--ticks", c->ticks, "Length (default: the scene's or the replay's)")->check(integer_in(1, kMaxReplayTicks));
-  record->add_option("--octree-budget", c->budget, "Octree work units per tick the checks hold for")
+  record->add_option("--octree-budget", c->octree_budget, "Octree work units per tick the checks hold for")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   record->add_option("--strategy", c->strategy, "Rebuild strategy the checks hold for")

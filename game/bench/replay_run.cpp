@@ -30,7 +30,7 @@ Result<ReplayPlay> play_replay(Scene scene, const ReplayPlayOptions& o) {
   gs.height = o.size.y;
   gs.octree_threads = o.threads;
   gs.strategy = o.strategy;
-  gs.octree_units_per_tick = o.octree_budget;
+  gs.octree_budget = o.octree_budget;
   RUBBLE_TRY(play.game, Game::create(std::move(scene), gs));
   Game& game = *play.game;
   ErrorTracker tracker({.images = o.render});

@@ -20,19 +20,13 @@
 
 namespace rubble::game {
 
-// Work units (ProgressiveSettings: about 8K voxels, 4K cells or 256 nodes each) the octree
-// jobs get a tick unless told otherwise: about 1 ms of one core here (a unit took 4 to 11 us in
-// the courtyard and viewer replays, 2026-12-15, docs/replay.md), so it fits a 60 Hz frame with
-// room to spare, and a large object still takes frames to rebuild (the strategies differ).
-inline constexpr std::uint32_t kDefaultOctreeBudget = 96;
-
 enum class Pacing { Timedemo, Paced };  // as fast as it goes, or at 60 Hz against the frame budget
 
 struct ReplayPlayOptions {
   Pacing pacing = Pacing::Timedemo;
   int threads = 0;                       // octree workers (0: hardware threads - 1)
   RebuildStrategy strategy = RebuildStrategy::KeepComplete;
-  std::uint32_t octree_budget = kDefaultOctreeBudget;
+  octree::OctreeBudget octree_budget = octree::kDefaultOctreeBudget;
   bool render = true;
   glm::ivec2 size{320, 240};
   std::int64_t ticks = -1;               // -1: the replay's (else the scene's duration)

@@ -8,7 +8,7 @@
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "view_octree.hpp"
 #include "volume_files.hpp"
 

@@ -237,7 +237,7 @@ int run_play(const PlayOptions& o) {
   h.build = "rubble 0.1.0 (" __DATE__ ")";
   h.scene_hash = scene_hash;
   h.strategy = std::string(strategy_name(RebuildStrategy::KeepComplete));
-  h.octree_budget = kDefaultOctreeBudget;
+  h.octree_budget = octree::kDefaultOctreeBudget;
   ReplayPlayOptions how;
   how.threads = o.threads;
   auto written = write_recording(h, game.value()->played(), data, how, o.record);

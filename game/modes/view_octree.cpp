@@ -6,7 +6,7 @@
 
 #include "rubble/core/clock.hpp"
 #include "rubble/octree/alpha_reader.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/inspect.hpp"
 #include "rubble/render/render_octree.hpp"
 

@@ -42,7 +42,9 @@ void PanelOctreeBuilder::start(PanelBuildMode mode, std::shared_ptr<const Loaded
       ready_ = build_panel_octree(*volume, *lut, builder, depth, threshold);
       break;
     case PanelBuildMode::OneThread:
-      // The snapshot and the table travel with the thread: the viewer may clip meanwhile.
+      // The study's "one thread" mode, what this panel mode shows: a thread of its own, not the
+      // pool (core/parallel.hpp). The snapshot and the table travel with the thread: the viewer
+      // may clip meanwhile.
       thread_ = std::async(std::launch::async, [volume, lut, builder, depth, threshold] {
         return build_panel_octree(*volume, *lut, builder, depth, threshold);
       });

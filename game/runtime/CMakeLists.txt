@@ -1,7 +1,7 @@
 # The runtime: the frame loop (Game), object octrees, GPU objects, the renderer and the cost
 # report, as a library so the tests drive the same code the program runs. It includes neither
 # the modes nor the benchmarks.
-add_library(rubble_runtime STATIC work_unit_runner.cpp replay_checks.cpp object_registry.cpp static_objects.cpp physics_volumes.cpp object_octrees.cpp
+add_library(rubble_runtime STATIC replay_checks.cpp object_registry.cpp static_objects.cpp physics_volumes.cpp object_octrees.cpp
                                   gpu_objects.cpp caster.cpp renderer.cpp game.cpp cost_report.cpp json_file.cpp
                                   debris_particles.cpp player_tools.cpp first_person.cpp
                                   object_inspection.cpp)

@@ -42,7 +42,7 @@ Game::Game(Scene scene, const GameSettings& settings)
           settings.octree_threads > 0 ? settings.octree_threads : scene_.settings.octree_workers,
           {scene_.settings.octree_max_depth, scene_.settings.octree_threshold},
           settings.strategy,
-          settings.octree_units_per_tick}) {
+          settings.octree_budget}) {
   const SceneCamera& c = scene_.camera;
   camera = render::Camera::orbit(c.target, c.radius, c.azimuth_degrees, c.elevation_degrees, c.distance * c.radius);
 }

@@ -54,7 +54,7 @@ struct GameSettings {
   octree::BuildScheduler::Backend octree_backend = octree::BuildScheduler::Backend::Pool;
   RebuildStrategy strategy = RebuildStrategy::KeepComplete;
   // Replays: octree work counted in units per tick instead of wall time (ObjectOctreesSettings).
-  std::uint32_t octree_units_per_tick = 0;
+  octree::OctreeBudget octree_budget = octree::kUnboundedOctreeBudget;
   OverrunPolicy overrun = OverrunPolicy::DropTime;
   bool debug_lines = true;   // tracers, ground grid
   // Every octree build finishes inside the frame that queued it (perception stimuli: what is

@@ -1,23 +1,9 @@
 #include "gpu_objects.hpp"
 
-#include <algorithm>
-#include <cstring>
-
 #include "rubble/core/profile.hpp"
+#include "rubble/octree/inspect.hpp"
 
 namespace rubble::game {
-namespace {
-
-// Index of the first element where the two differ (the shorter size if one is a prefix).
-template <class T>
-std::size_t first_difference(const std::vector<T>& a, const std::vector<T>& b) {
-  const std::size_t n = std::min(a.size(), b.size());
-  std::size_t i = 0;
-  while (i < n && std::memcmp(&a[i], &b[i], sizeof(T)) == 0) ++i;
-  return i;
-}
-
-}  // namespace
 
 void GpuObjects::apply(std::span<const OctreePublication> publications, std::span<const ObjectId> removed) {
   RUBBLE_PROFILE_SCOPE("gpu.upload");
@@ -47,9 +33,9 @@ void GpuObjects::apply(std::span<const OctreePublication> publications, std::spa
     } else if (o.uploaded && o.uploaded->complete && p.octree->complete && o.octree.fits(*p.octree)) {
       // An edit: nodes before the first one that differs are where they were (the layout is
       // breadth-first, so a change moves only what comes after it); send the rest.
-      const std::size_t nodes = first_difference(o.uploaded->nodes, p.octree->nodes);
-      const std::size_t bricks = first_difference(o.uploaded->bricks, p.octree->bricks);
-      o.octree.update_range(*p.octree, nodes, p.octree->nodes.size() - nodes, bricks, p.octree->bricks.size() - bricks);
+      const octree::UploadRange r = octree::upload_range(*o.uploaded, *p.octree);
+      o.octree.update_range(*p.octree, r.first_node, p.octree->nodes.size() - r.first_node, r.first_brick,
+                            p.octree->bricks.size() - r.first_brick);
       ++stats_.octree_range_updates;
     } else {
       o.octree.upload(*p.octree);

@@ -1,7 +1,6 @@
 #include "object_octrees.hpp"
 
 #include <algorithm>
-#include <thread>
 
 #include "rubble/core/clock.hpp"
 #include "rubble/core/profile.hpp"
@@ -28,19 +27,12 @@ ObjectOctrees::ObjectOctrees(const ObjectOctreesSettings& settings)
     : settings_(settings),
       build_settings_(settings.build),
       solid_alpha_(std::make_shared<const octree::AlphaLut>(octree::AlphaLut::solid8())) {
-  if (settings.units_per_tick > 0) {
-    const int hw = static_cast<int>(std::thread::hardware_concurrency());
-    runner_ = std::make_unique<WorkUnitRunner>(settings.threads > 0 ? settings.threads : std::max(1, hw - 1));
-  } else {
-    scheduler_ = std::make_unique<octree::BuildScheduler>(settings.backend, settings.threads);
-  }
+  scheduler_ = std::make_unique<octree::BuildScheduler>(settings.backend, settings.threads, settings.octree_budget);
 }
 
-ObjectOctrees::~ObjectOctrees() {
-  if (runner_) runner_->wait();
-}
+ObjectOctrees::~ObjectOctrees() = default;
 
-int ObjectOctrees::threads() const { return runner_ ? runner_->threads() : scheduler_->threads(); }
+int ObjectOctrees::threads() const { return scheduler_->threads(); }
 
 std::vector<std::uint64_t> ObjectOctrees::sorted_keys() const {
   std::vector<std::uint64_t> keys;
@@ -53,7 +45,7 @@ std::vector<std::uint64_t> ObjectOctrees::sorted_keys() const {
 void ObjectOctrees::schedule(std::span<const ObjectEvent> events, const VolumeLookup& volumes,
                              std::uint64_t frame, const ScreenSize& screen_size) {
   RUBBLE_PROFILE_SCOPE("octree.schedule");
-  if (runner_) runner_->wait();  // the tick's units are done: builds can be looked at
+  scheduler_->wait_tick();  // the tick's units are done: builds can be looked at
   const std::int64_t now = now_ns();
   dirty_keys_.clear();
   for (const ObjectEvent& e : events) {
@@ -138,13 +130,8 @@ void ObjectOctrees::submit(Tracked& t, const voxel::MaterialVolume& volume, floa
   // complete one is still delivered.
   stats_.builds_superseded += static_cast<std::uint64_t>(
       std::count_if(t.in_flight.begin(), t.in_flight.end(), [](const InFlight& f) { return !f.build->done(); }));
-  if (scheduler_) {
-    const std::int64_t edit_time = t.edits_unshown.empty() ? now_ns() : t.edits_unshown.front().time_ns;
-    scheduler_->submit(t.object.key(), build, priority, edit_time);
-  } else {
-    for (InFlight& f : t.in_flight)
-      if (!f.build->done()) f.build->cancel();  // as the scheduler does: the older build is stale
-  }
+  const std::int64_t edit_time = t.edits_unshown.empty() ? now_ns() : t.edits_unshown.front().time_ns;
+  scheduler_->submit(t.object.key(), build, priority, edit_time);
   std::erase_if(t.in_flight, [](const InFlight& f) { return f.build->cancelled() && !f.build->done(); });
   InFlight f{std::move(build), snapshot, priority};
   f.submitted_ns = now_ns();
@@ -226,16 +213,19 @@ std::span<const OctreePublication> ObjectOctrees::collect(std::uint64_t frame) {
   publications_.clear();
   removed_.swap(removed_pending_);
   removed_pending_.clear();
-  if (runner_) {
-    collect_budgeted(frame);
-  } else {
-    for (const octree::BuildScheduler::Finished& f : scheduler_->collect()) {
-      auto it = objects_.find(f.object_id);
-      if (it == objects_.end()) continue;  // destroyed while it was built
-      take_finished(it->second, f.build, frame);
-    }
-    publish_partial_levels(frame);
+  const std::vector<octree::BuildScheduler::Finished> finished = scheduler_->collect();
+  if (settings_.octree_budget > 0) {
+    stats_.nodes_built_per_frame.push_back(scheduler_->nodes_built_last_tick());
+    stats_.work_units = scheduler_->units_run();
+    stats_.work_ms = scheduler_->busy_ms();
   }
+  for (const octree::BuildScheduler::Finished& f : finished) {
+    auto it = objects_.find(f.object_id);
+    if (it == objects_.end()) continue;  // destroyed while it was built
+    take_finished(it->second, f.build, frame);
+  }
+  publish_partial_levels(frame);
+  scheduler_->start_tick();  // after the last look at the builds this frame
   // One order whatever finished first: a replay's frames are the same on every run.
   std::stable_sort(publications_.begin(), publications_.end(),
                    [](const OctreePublication& a, const OctreePublication& b) { return a.object.key() < b.object.key(); });
@@ -265,64 +255,7 @@ void ObjectOctrees::publish_partial_levels(std::uint64_t frame) {
   }
 }
 
-void ObjectOctrees::collect_budgeted(std::uint64_t frame) {
-  runner_->wait();
-  std::uint64_t nodes = 0;
-  for (const auto& [build, before] : tick_nodes_) {
-    const auto latest = build->latest();
-    const std::size_t now = latest ? latest->nodes.size() : 0;
-    nodes += now > before ? now - before : 0;
-  }
-  tick_nodes_.clear();
-  stats_.nodes_built_per_frame.push_back(nodes);
-  stats_.work_units = runner_->units_run();
-  stats_.work_ms = runner_->busy_ms();
-  for (const std::uint64_t k : sorted_keys()) {
-    Tracked& t = objects_.at(k);
-    std::vector<std::shared_ptr<octree::ProgressiveBuild>> done;
-    for (const InFlight& f : t.in_flight)
-      if (f.build->done()) done.push_back(f.build);
-    for (const auto& b : done) take_finished(t, b, frame);
-  }
-  publish_partial_levels(frame);
-  start_budgeted_tick();
-}
-
-void ObjectOctrees::start_budgeted_tick() {
-  struct Candidate {
-    std::shared_ptr<octree::ProgressiveBuild> build;
-    float priority;
-    std::uint64_t key;
-  };
-  std::vector<Candidate> live;
-  for (const std::uint64_t k : sorted_keys())
-    for (const InFlight& f : objects_.at(k).in_flight)
-      if (!f.build->done() && !f.build->cancelled()) live.push_back({f.build, f.priority, k});
-  if (live.empty()) return;
-  // Largest on screen first, then by object: the budget's share goes the same way every run.
-  std::stable_sort(live.begin(), live.end(), [](const Candidate& a, const Candidate& b) { return a.priority > b.priority; });
-  const std::uint32_t budget = settings_.units_per_tick;
-  const std::size_t n = std::min<std::size_t>(live.size(), budget);
-  std::vector<WorkUnitRunner::Job> jobs;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t share = budget / static_cast<std::uint32_t>(n) + (i < budget % n ? 1u : 0u);
-    const auto latest = live[i].build->latest();
-    tick_nodes_.emplace_back(live[i].build, latest ? latest->nodes.size() : 0);
-    jobs.push_back({live[i].build, share});
-  }
-  runner_->start(std::move(jobs));
-}
-
-void ObjectOctrees::wait_idle() {
-  if (scheduler_) {
-    scheduler_->wait_idle();
-    return;
-  }
-  runner_->wait();
-  for (const auto& [k, t] : objects_)
-    for (const InFlight& f : t.in_flight)
-      if (!f.build->cancelled()) f.build->run_to_completion();
-}
+void ObjectOctrees::wait_idle() { scheduler_->wait_idle(); }
 
 void ObjectOctrees::finish(const VolumeLookup& volumes, std::uint64_t frame) {
   wait_idle();

@@ -19,9 +19,8 @@
 #include <vector>
 
 #include "rubble/octree/build_scheduler.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 #include "object_id.hpp"
-#include "work_unit_runner.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
 namespace rubble::game {
@@ -52,9 +51,9 @@ struct ObjectOctreesSettings {
   octree::BuildSettings build;      // every object's octree depth and threshold
   RebuildStrategy strategy = RebuildStrategy::KeepComplete;
   // 0: builds run as fast as the workers go (play). N > 0 (replays): each tick the builds in
-  // flight share N work units, so what is published when depends on the replay alone, never
-  // on the machine, the thread count or the pacing.
-  std::uint32_t units_per_tick = 0;
+  // flight share N work units (BuildScheduler's budget policy), so what is published when
+  // depends on the replay alone, never on the machine, the thread count or the pacing.
+  octree::OctreeBudget octree_budget = octree::kUnboundedOctreeBudget;
 };
 
 // Counters and delays for the cost report.
@@ -129,7 +128,7 @@ class ObjectOctrees {
   std::size_t tracked() const { return objects_.size(); }
   int threads() const;
   RebuildStrategy strategy() const { return settings_.strategy; }
-  std::uint32_t units_per_tick() const { return settings_.units_per_tick; }
+  octree::OctreeBudget octree_budget() const { return settings_.octree_budget; }
   const OctreeSyncStats& stats() const { return stats_; }
 
   // One object's octree as the inspector shows it.
@@ -186,13 +185,9 @@ class ObjectOctrees {
                std::uint64_t frame);
   void publish_partial_levels(std::uint64_t frame);
   std::vector<std::uint64_t> sorted_keys() const;
-  void collect_budgeted(std::uint64_t frame);
-  void start_budgeted_tick();
 
   ObjectOctreesSettings settings_;
-  std::unique_ptr<octree::BuildScheduler> scheduler_;  // null with a work-unit budget
-  std::unique_ptr<WorkUnitRunner> runner_;             // with a work-unit budget
-  std::vector<std::pair<std::shared_ptr<octree::ProgressiveBuild>, std::size_t>> tick_nodes_;  // nodes at tick start
+  std::unique_ptr<octree::BuildScheduler> scheduler_;
   octree::BuildSettings build_settings_;
   std::shared_ptr<const octree::AlphaLut> solid_alpha_;
   std::unordered_map<std::uint64_t, Tracked> objects_;

@@ -97,7 +97,7 @@ struct ReplayHeader {
   // What the checks were recorded with (record writes them): the octree hashes hold for this
   // rebuild strategy and work-unit budget only.
   std::string strategy;
-  std::uint32_t octree_budget = 0;
+  std::uint32_t octree_budget = 0;  // an octree::OctreeBudget; 0: not recorded
 };
 
 struct SceneCamera {

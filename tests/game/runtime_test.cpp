@@ -17,7 +17,7 @@
 #include "static_objects.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/rng.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/physics/scenarios.hpp"
 #include "rubble/voxel/edits.hpp"
 #include "test_support.hpp"
@@ -232,7 +232,7 @@ TEST(ObjectOctrees, AnObjectEditedEveryFrameStillCompletes) {
   auto settings_with = [](std::uint32_t units) {
     ObjectOctreesSettings s;
     s.threads = 1;
-    s.units_per_tick = units;
+    s.octree_budget = units;
     return s;
   };
   // The build's size in units: ticks of one unit each until it is complete.

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "octree_test_volumes.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/inspect.hpp"
 #include "rubble/octree/seed_octree.hpp"
 

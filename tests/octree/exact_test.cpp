@@ -6,10 +6,10 @@
 
 #include "decode_check.hpp"
 #include "octree_test_volumes.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/error_metrics.hpp"
 #include "rubble/octree/inspect.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 #include "rubble/octree/alpha_reader.hpp"
 #include "rubble/octree/progressive_build.hpp"
 #include "symmetric_shapes.hpp"

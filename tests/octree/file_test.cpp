@@ -8,8 +8,8 @@
 
 #include "rubble/core/file.hpp"
 #include "rubble/core/hash.hpp"
-#include "rubble/octree/build.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/full_build.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 #include "rubble/octree/octree_file.hpp"
 #include "rubble/voxel/edits.hpp"
 #include "test_support.hpp"

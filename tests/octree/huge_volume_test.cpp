@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/inspect.hpp"
 
 namespace rubble::octree {

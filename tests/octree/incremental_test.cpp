@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "octree_test_volumes.hpp"
-#include "rubble/octree/build.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/full_build.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 #include "rubble/octree/progressive_build.hpp"
 #include "rubble/voxel/edits.hpp"
 

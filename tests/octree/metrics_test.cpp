@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "octree_test_volumes.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/error_metrics.hpp"
 #include "rubble/octree/rotation.hpp"
 

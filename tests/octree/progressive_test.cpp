@@ -7,7 +7,7 @@
 
 #include "octree_test_volumes.hpp"
 #include "rubble/core/clock.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/progressive_build.hpp"
 
@@ -158,6 +158,51 @@ TEST(BuildScheduler, NewerSubmissionCancelsTheOlder) {
     EXPECT_EQ(scheduler.cancelled_count(), 1u);
   }
   EXPECT_TRUE(met_in_flight) << "the first build always finished before the second was submitted";
+}
+
+// Under a budget each tick's units go to the builds in flight in equal shares, larger on
+// screen first (ties by object), the remainder one each to the first: what each build has done
+// after a tick is set by the budget alone, whatever the thread count.
+TEST(BuildScheduler, ABudgetSharesEachTicksUnitsTheSameWayOnEveryThreadCount) {
+  const AlphaLut lut = ramp();
+  std::vector<voxel::Volume8> volumes;
+  for (int i = 0; i < 4; ++i) volumes.push_back(test::random_blobs({40 + 8 * i, 36, 32}, static_cast<std::uint64_t>(i + 7)));
+  const float screen_size[4] = {1.0f, 3.0f, 2.0f, 3.0f};  // objects 1 and 3 tie: object 1 goes first
+  auto run = [&](int threads) {
+    BuildScheduler scheduler(BuildScheduler::Backend::Pool, threads, 10);
+    EXPECT_EQ(scheduler.octree_budget(), 10u);
+    std::vector<std::shared_ptr<ProgressiveBuild>> builds;
+    for (std::size_t i = 0; i < volumes.size(); ++i) {
+      auto reader = std::make_shared<VolumeAlphaReader<std::uint8_t>>(volumes[i], lut);
+      builds.push_back(std::make_shared<ProgressiveBuild>(reader, BuildSettings{}, ProgressiveSettings{512, 64, 16}));
+      scheduler.submit(i, builds.back(), screen_size[i], 0);
+    }
+    std::vector<std::vector<std::uint64_t>> units;  // per tick, per build
+    std::vector<std::uint64_t> finished_order;
+    for (int tick = 0; tick < 100000 && finished_order.size() < builds.size(); ++tick) {
+      for (const auto& f : scheduler.collect()) finished_order.push_back(f.object_id);
+      scheduler.start_tick();
+      scheduler.wait_tick();
+      std::vector<std::uint64_t> done;
+      for (const auto& b : builds) done.push_back(b->units_done());
+      units.push_back(done);
+    }
+    std::uint64_t total = 0;
+    for (const auto& b : builds) total += b->units_done();
+    EXPECT_EQ(scheduler.units_run(), total);
+    EXPECT_EQ(finished_order.size(), builds.size());
+    for (std::size_t i = 0; i < builds.size(); ++i) {
+      EXPECT_TRUE(builds[i]->done());
+      EXPECT_TRUE(builds[i]->latest()->nodes == build_octree(volumes[i], lut, {}).nodes) << i;
+    }
+    return units;
+  };
+  const auto one = run(1);
+  ASSERT_GT(one.size(), 3u) << "the builds must take several ticks";
+  // First tick: 10 units over 4 builds, by priority 1, 3, 2, 0: 3, 3, 2, 2.
+  EXPECT_EQ(one[0], (std::vector<std::uint64_t>{2, 3, 2, 3}));
+  EXPECT_EQ(one[1], (std::vector<std::uint64_t>{4, 6, 4, 6}));
+  EXPECT_EQ(one, run(2));
 }
 
 }  // namespace

@@ -11,8 +11,8 @@
 
 #include "octree_test_volumes.hpp"
 #include "rubble/octree/alpha_reader.hpp"
-#include "rubble/octree/build.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/full_build.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 
 namespace rubble::octree {
 namespace {

@@ -5,9 +5,9 @@
 
 #include "octree_test_volumes.hpp"
 #include "rubble/core/clock.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/inspect.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 #include "rubble/octree/progressive_build.hpp"
 
 namespace rubble::octree {

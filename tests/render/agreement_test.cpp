@@ -13,7 +13,7 @@
 
 #include "render_support.hpp"
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/render_octree.hpp"
 #include "rubble/voxel/raw_io.hpp"

@@ -5,7 +5,7 @@
 
 #include "render_support.hpp"
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/render/debug_lines.hpp"
 #include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/vox_io.hpp"

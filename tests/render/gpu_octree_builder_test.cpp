@@ -9,7 +9,7 @@
 
 #include "render_support.hpp"
 #include "rubble/core/rng.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/render/gpu_octree_builder.hpp"
 #include "rubble/voxel/edits.hpp"
 #include "rubble/voxel/vox_io.hpp"

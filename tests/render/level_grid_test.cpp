@@ -17,8 +17,8 @@
 
 #include "render_support.hpp"
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/full_build.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 #include "rubble/render/level_grid.hpp"
 #include "rubble/render/gpu_volume.hpp"
 #include "rubble/render/octree_lookup.hpp"

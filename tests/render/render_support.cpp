@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "test_support.hpp"
 
 namespace rubble::test {

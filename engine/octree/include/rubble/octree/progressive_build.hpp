@@ -14,7 +14,7 @@
 #include <mutex>
 #include <vector>
 
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 
 namespace rubble::octree {
 

@@ -5,7 +5,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 
 namespace rubble::octree {
 

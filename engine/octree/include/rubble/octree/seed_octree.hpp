@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/voxel/dense_volume.hpp"
 
 namespace rubble::octree {

@@ -1,6 +1,6 @@
 #pragma once
 // The 2011 study's CPU ray caster, kept as a baseline: one ray per pixel walking the CPU
-// octree with the same cell walk and shading as the GPU programs (solid, volume, iso), on worker threads (which
+// octree with the same cell walk and shading as the GPU programs (solid, volume, iso), on the thread pool (whose workers
 // produce pixels only and never touch GL).
 
 #include <span>

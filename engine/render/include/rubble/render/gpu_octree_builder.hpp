@@ -20,7 +20,7 @@
 
 #include "rubble/core/result.hpp"
 #include "rubble/octree/alpha_lut.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/octree.hpp"
 #include "rubble/render/gl_handle.hpp"
 #include "rubble/render/gpu_octree.hpp"

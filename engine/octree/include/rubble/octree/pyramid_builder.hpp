@@ -1,6 +1,6 @@
 #pragma once
-// OctreeBuilder: the production builder's state, kept between builds so that an edit only
-// recomputes what it touched. It holds an alpha-sum pyramid: dense sums over the cells that
+// OctreeBuilder, the pyramid builder: the production builder's state, kept between builds so
+// that an edit only recomputes what it touched. It holds an alpha-sum pyramid: dense sums over the cells that
 // overlap the volume for levels 0..L-2 (2 bytes per 4^3 brick at level L-2, so even a
 // 1024^3 volume needs only ~38 MB), and under the exact rule each cell's alpha range (min and
 // max, 2 bytes more per cell), which decides uniformity and existence. Nodes are then emitted top-down in breadth-first order
@@ -20,7 +20,7 @@
 
 #include "rubble/core/assert.hpp"
 #include "rubble/octree/alpha_reader.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "rubble/octree/octree.hpp"
 #include "rubble/voxel/dirty_box.hpp"
 

@@ -1,4 +1,6 @@
-#include "rubble/octree/octree_builder.hpp"
+// OctreeBuilder's pyramid: the voxel pass over the bricks and the reductions level by level
+// (emission from it is emit.cpp, in-place edits edit.cpp; progressive_build.cpp cuts them into units).
+#include "rubble/octree/pyramid_builder.hpp"
 
 #include <algorithm>
 #include <array>

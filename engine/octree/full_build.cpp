@@ -1,4 +1,4 @@
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rubble/core/profile.hpp"
-#include "rubble/octree/octree_builder.hpp"
+#include "rubble/octree/pyramid_builder.hpp"
 
 namespace rubble::octree {
 
@@ -80,6 +80,8 @@ Octree build_octree_octants(const voxel::DenseVolume<T>& volume, const AlphaLut&
   }
   const glm::ivec3 n = builder.brick_counts();
   const glm::ivec3 half = (n + 1) / 2;
+  // The study's thread model is what this build measures (against the pool's build_octree):
+  // one std::thread per root octant, not the pool (core/parallel.hpp).
   std::vector<std::thread> workers;
   for (int o = 0; o < 8; ++o) {
     const glm::ivec3 lo(o & 1 ? half.x : 0, o & 2 ? half.y : 0, o & 4 ? half.z : 0);
