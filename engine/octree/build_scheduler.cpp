@@ -129,10 +129,9 @@ void BuildScheduler::start_tick() {
     if (live.empty()) return;
     std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) { return a->object_id < b->object_id; });
     std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) { return a->screen_size > b->screen_size; });
-    const std::uint32_t budget = octree_budget_;
-    const std::size_t n = std::min<std::size_t>(live.size(), budget);
+    const std::size_t n = std::min<std::size_t>(live.size(), octree_budget_);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t share = budget / static_cast<std::uint32_t>(n) + (i < budget % n ? 1u : 0u);
+      const std::uint32_t share = octree_budget_ / static_cast<std::uint32_t>(n) + (i < octree_budget_ % n ? 1u : 0u);
       const auto latest = live[i]->build->latest();
       tick_.push_back({live[i]->build, share, latest ? latest->nodes.size() : 0});
     }
@@ -142,10 +141,10 @@ void BuildScheduler::start_tick() {
 
 void BuildScheduler::run_tick_job(std::size_t i) {
   ProgressiveBuild& build = *tick_[i].build;  // tick_ stays as it is until wait_tick() returns
-  const std::uint32_t units = tick_[i].units;
+  const std::uint32_t share = tick_[i].share;
   const std::int64_t t0 = now_ns();
   const std::uint64_t before = build.units_done();
-  for (std::uint32_t u = 0; u < units && build.step(); ++u) {
+  for (std::uint32_t u = 0; u < share && build.step(); ++u) {
   }
   const std::uint64_t ran = build.units_done() - before;
   const std::int64_t spent = now_ns() - t0;

@@ -103,7 +103,7 @@ class BuildScheduler {
   };
   struct TickJob {
     std::shared_ptr<ProgressiveBuild> build;
-    std::uint32_t units = 0;          // at most this many; fewer if the build completes first
+    std::uint32_t share = 0;          // of the budget: at most this many units, fewer if the build completes first
     std::size_t nodes_at_start = 0;   // of its published octree, for nodes_built_last_tick
   };
   bool budgeted() const { return octree_budget_ > 0; }
