@@ -4,6 +4,7 @@
 
 #include "octree_test_volumes.hpp"
 #include "rubble/octree/full_build.hpp"
+#include "rubble/octree/inspect.hpp"
 #include "rubble/octree/pyramid_builder.hpp"
 #include "rubble/octree/progressive_build.hpp"
 #include "rubble/voxel/edits.hpp"
@@ -133,6 +134,32 @@ struct EditedTree {
 // A crater in a solid block subdivides nodes that were leaves: their sibling groups move to
 // free slots or the end of the array; filling it again empties them (their slots go to the
 // slack), and the next crater reuses those slots instead of growing the array.
+// A re-emitted tree sent as one range (GpuObjects' fallback): everything from the first node
+// and the first brick that differ; copying that range onto the old arrays gives the new ones.
+TEST(OctreeUploadRange, SendsEverythingFromTheFirstDifference) {
+  const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
+  auto v = test::random_blobs({48, 40, 36}, 11);
+  const Octree before = build_octree(v, lut, {});
+  const UploadRange same = upload_range(before, before);
+  EXPECT_EQ(same.first_node, before.nodes.size());
+  EXPECT_EQ(same.first_brick, before.bricks.size());
+  EXPECT_EQ(same.bytes, 0u);
+
+  voxel::carve_sphere(v, glm::vec3(30, 20, 18), 5.0f);
+  const Octree after = build_octree(v, lut, {});
+  const UploadRange r = upload_range(before, after);
+  ASSERT_LT(r.first_node, after.nodes.size());
+  EXPECT_TRUE(std::equal(after.nodes.begin(), after.nodes.begin() + static_cast<std::ptrdiff_t>(r.first_node),
+                         before.nodes.begin()));
+  if (r.first_node < before.nodes.size()) {
+    EXPECT_FALSE(after.nodes[r.first_node] == before.nodes[r.first_node]);
+  }
+  EXPECT_TRUE(std::equal(after.bricks.begin(), after.bricks.begin() + static_cast<std::ptrdiff_t>(r.first_brick),
+                         before.bricks.begin()));
+  EXPECT_EQ(r.bytes, (after.nodes.size() - r.first_node) * sizeof(Node) +
+                         (after.bricks.size() - r.first_brick) * sizeof(std::uint64_t));
+}
+
 TEST(OctreeEdit, GroupsMoveAndFreedSlotsAreReused) {
   const AlphaLut lut = AlphaLut::from_transfer_function8(voxel::TransferFunction::ramp());
   auto v = test::random_blobs({64, 64, 64}, 21, 8);
