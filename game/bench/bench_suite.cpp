@@ -135,7 +135,7 @@ int run_suite(const SuiteOptions& o) {
         p.pacing = pacing;
         p.threads = o.threads;
         p.strategy = strategy;
-        p.octree_budget = octree::octree_budget_or_default(octree::kUnboundedOctreeBudget, scene.value().replay.octree_budget);
+        p.octree_budget = octree::octree_budget_or_default(0, scene.value().replay.octree_budget);
         p.render = !o.quick;
         p.measure_error = p.render && pacing == Pacing::Timedemo;  // the extra renders would break the pacing
         p.compare_octrees = strategy_name(strategy) == scene.value().replay.strategy;

@@ -114,7 +114,7 @@ int run_replay(const ReplayOptions& o) {
   // The checks hold for the strategy and budget they were recorded with.
   const RebuildStrategy recorded = strategy_from_name(h.strategy).value_or(RebuildStrategy::KeepComplete);
   const octree::OctreeBudget octree_budget = octree::octree_budget_or_default(o.octree_budget, h.octree_budget);
-  const octree::OctreeBudget recorded_budget = octree::octree_budget_or_default(octree::kUnboundedOctreeBudget, h.octree_budget);
+  const octree::OctreeBudget recorded_budget = octree::octree_budget_or_default(0, h.octree_budget);
   std::vector<RebuildStrategy> strategies;
   if (o.strategy == "all")
     strategies = {RebuildStrategy::KeepComplete, RebuildStrategy::Incremental, RebuildStrategy::Study};

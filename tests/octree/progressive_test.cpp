@@ -160,6 +160,13 @@ TEST(BuildScheduler, NewerSubmissionCancelsTheOlder) {
   EXPECT_TRUE(met_in_flight) << "the first build always finished before the second was submitted";
 }
 
+TEST(OctreeBudget, TheCommandLinesElseTheReplaysElseTheDefault) {
+  EXPECT_EQ(octree_budget_or_default(5, 7), 5u);
+  EXPECT_EQ(octree_budget_or_default(0, 7), 7u);
+  EXPECT_EQ(octree_budget_or_default(0, 0), kDefaultOctreeBudget);
+  EXPECT_EQ(octree_budget_or_default(5, 0), 5u);
+}
+
 // Under a budget each tick's units go to the builds in flight in equal shares, larger on
 // screen first (ties by object), the remainder one each to the first: what each build has done
 // after a tick is set by the budget alone, whatever the thread count.
