@@ -1,9 +1,9 @@
-#include "gpu_objects.hpp"
+#include "runtime/gpu_objects.hpp"
 
 #include "rubble/core/profile.hpp"
 #include "rubble/octree/inspect.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 void GpuObjects::apply(std::span<const OctreePublication> publications, std::span<const ObjectId> removed) {
   RUBBLE_PROFILE_SCOPE("gpu.upload");
@@ -52,4 +52,4 @@ const GpuObject* GpuObjects::find(ObjectId object) const {
   return it == objects_.end() ? nullptr : &it->second;
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

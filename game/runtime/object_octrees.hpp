@@ -20,10 +20,10 @@
 
 #include "rubble/octree/build_scheduler.hpp"
 #include "rubble/octree/pyramid_builder.hpp"
-#include "object_id.hpp"
+#include "runtime/object_id.hpp"
 #include "rubble/voxel/material_volume.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 // One object's octree (and the snapshot it was built from) ready to be shown.
 struct OctreePublication {
@@ -197,4 +197,4 @@ class ObjectOctrees {
   OctreeSyncStats stats_;
 };
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime
