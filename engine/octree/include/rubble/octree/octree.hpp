@@ -1,6 +1,6 @@
 #pragma once
 // The production octree: linear, pointer-free and GPU-ready. The GPU ray caster reads these
-// arrays as they are (docs/octree-layout.md).
+// arrays as they are (docs/octree.md, "Layout").
 //
 // Geometry. A volume of dims (X, Y, Z) sits in the cube of side P = 2^L, L = ceil(log2(max
 // dim)), anchored at voxel (0, 0, 0); voxels outside the volume are empty. Level d has cells of
