@@ -8,7 +8,7 @@
 #include "cli/options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
-#include "rubble/octree/build.hpp"
+#include "rubble/octree/full_build.hpp"
 #include "modes/view_octree.hpp"
 #include "scenes/volume_files.hpp"
 

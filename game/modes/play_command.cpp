@@ -238,7 +238,7 @@ int run_play(const PlayOptions& o) {
   h.build = "rubble 0.1.0 (" __DATE__ ")";
   h.scene_hash = scene_hash;
   h.strategy = std::string(runtime::strategy_name(runtime::RebuildStrategy::KeepComplete));
-  h.octree_budget = replay::kDefaultOctreeBudget;
+  h.octree_budget = octree::kDefaultOctreeBudget;
   replay::ReplayPlayOptions how;
   how.threads = o.threads;
   auto written = replay::write_recording(h, game.value()->played(), data, how, o.record);
