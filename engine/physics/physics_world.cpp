@@ -269,15 +269,6 @@ void PhysicsWorld::set_velocity(BodyHandle h, glm::vec3 linear, glm::vec3 angula
   b->rigid->activate(true);
 }
 
-void PhysicsWorld::set_pose(BodyHandle h, glm::dvec3 position, glm::dquat orientation) {
-  Body* b = impl_->get(h);
-  if (!b || !b->rigid || b->frozen) return;
-  const btTransform t(bt(orientation), impl_->to_bullet(position));
-  b->rigid->setWorldTransform(t);
-  b->rigid->setInterpolationWorldTransform(t);
-  b->rigid->activate(true);
-}
-
 void PhysicsWorld::apply_impulse(BodyHandle h, glm::vec3 impulse, glm::dvec3 world_point) {
   Body* b = impl_->get(h);
   if (!b || !b->rigid || b->frozen || b->mass <= 0.0) return;
@@ -356,7 +347,6 @@ void PhysicsWorld::reset_max_penetration() {
 }
 
 glm::dvec3 PhysicsWorld::origin() const { return impl_->origin; }
-void PhysicsWorld::set_origin(glm::dvec3 origin) { impl_->rebase(origin); }
 void PhysicsWorld::set_focus(glm::dvec3 focus) {
   const double limit = impl_->settings.rebase_distance;
   if (limit <= 0.0) return;

@@ -18,7 +18,7 @@ void ObjectRegistry::collect(VolumeSource& source, std::vector<ObjectEvent>& out
   auto& keys = keys_of(source);
   for (const VolumeSource::Event& e : scratch_) {
     if (e.kind == ObjectEvent::Kind::Created) {
-      RUBBLE_ASSERT(!keys.contains(e.key), "a volume source created an object twice under one key");
+      RUBBLE_ASSERT(!keys.contains(e.object), "a volume source created an object twice under one key");
       std::uint32_t index;
       if (free_.empty()) {
         index = static_cast<std::uint32_t>(slots_.size());
@@ -29,13 +29,13 @@ void ObjectRegistry::collect(VolumeSource& source, std::vector<ObjectEvent>& out
       }
       Slot& s = slots_[index];
       s.source = &source;
-      s.key = e.key;
-      keys.emplace(e.key, index);
+      s.key = e.object;
+      keys.emplace(e.object, index);
       ++living_;
       out.push_back({e.kind, {index, s.generation}, e.dirty, e.version});
       continue;
     }
-    auto it = keys.find(e.key);
+    auto it = keys.find(e.object);
     if (it == keys.end()) continue;  // not a voxel object of ours (never created)
     Slot& s = slots_[it->second];
     out.push_back({e.kind, {it->second, s.generation}, e.dirty, e.version});

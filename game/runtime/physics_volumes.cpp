@@ -3,22 +3,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace rubble::game {
-namespace {
-
-ObjectEvent::Kind kind_of(physics::VolumeEvent::Kind k) {
-  switch (k) {
-    case physics::VolumeEvent::Kind::Created: return ObjectEvent::Kind::Created;
-    case physics::VolumeEvent::Kind::Edited: return ObjectEvent::Kind::Edited;
-    case physics::VolumeEvent::Kind::Destroyed: break;
-  }
-  return ObjectEvent::Kind::Destroyed;
-}
-
-}  // namespace
 
 void PhysicsVolumes::take_events(std::vector<Event>& out) {
   for (const physics::VolumeEvent& e : world_.volume_events())
-    out.push_back({kind_of(e.kind), key_of(e.body), e.dirty, e.version});
+    out.push_back({e.kind, key_of(e.object), e.dirty, e.version});
   world_.clear_volume_events();
 }
 

@@ -12,10 +12,8 @@ class PhysicsVolumes final : public VolumeSource {
  public:
   explicit PhysicsVolumes(physics::PhysicsWorld& world) : world_(world) {}
 
-  static Key key_of(physics::BodyHandle h) { return (static_cast<Key>(h.generation) << 32) | h.index; }
-  static physics::BodyHandle body_of(Key key) {
-    return {static_cast<std::uint32_t>(key), static_cast<std::uint32_t>(key >> 32)};
-  }
+  static Key key_of(physics::BodyHandle h) { return h.key(); }
+  static physics::BodyHandle body_of(Key key) { return physics::BodyHandle::from_key(key); }
 
   void take_events(std::vector<Event>& out) override;
   const voxel::MaterialVolume* volume(Key key) const override;

@@ -18,12 +18,7 @@ namespace rubble::game {
 class VolumeSource {
  public:
   using Key = std::uint64_t;
-  struct Event {
-    ObjectEvent::Kind kind = ObjectEvent::Kind::Created;
-    Key key = 0;
-    voxel::DirtyBox dirty;
-    std::uint64_t version = 0;
-  };
+  using Event = voxel::VolumeEvent<Key>;  // the object is the source's key
 
   virtual ~VolumeSource() = default;
   // Appends the changes since the last call, in order (an object's Created comes first).

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <thread>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 
 #include "game.hpp"
@@ -93,6 +94,13 @@ class HandSource final : public VolumeSource {
   std::map<Key, voxel::MaterialVolume> volumes_;
   std::vector<Event> events_;
 };
+
+// A body's handle and an object's id share one shape but are two types: the registry is the
+// only way from one to the other.
+static_assert(!std::is_convertible_v<physics::BodyHandle, ObjectId> &&
+                  !std::is_convertible_v<ObjectId, physics::BodyHandle>,
+              "a physics body must never pass for a game object");
+static_assert(!std::is_constructible_v<ObjectId, physics::BodyHandle>);
 
 TEST(ObjectRegistry, IdsAreReusedUnderANewGenerationAndStaleOnesNeverResolve) {
   HandSource a, b;

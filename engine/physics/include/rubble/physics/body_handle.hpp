@@ -3,17 +3,11 @@
 // removed body is recognised as dead instead of reaching a reused slot (no raw pointers across
 // modules).
 
-#include <cstdint>
-#include <limits>
+#include "rubble/core/handle.hpp"
 
 namespace rubble::physics {
 
-struct BodyHandle {
-  std::uint32_t index = std::numeric_limits<std::uint32_t>::max();
-  std::uint32_t generation = 0;
-
-  bool valid() const { return index != std::numeric_limits<std::uint32_t>::max(); }
-  bool operator==(const BodyHandle&) const = default;
-};
+struct BodyTag {};
+using BodyHandle = Handle<BodyTag>;
 
 }  // namespace rubble::physics

@@ -21,6 +21,7 @@
 #include "rubble/physics/world_settings.hpp"
 #include "rubble/voxel/dirty_box.hpp"
 #include "rubble/voxel/material_volume.hpp"
+#include "rubble/voxel/volume_event.hpp"
 
 namespace rubble::physics {
 
@@ -115,13 +116,7 @@ struct FractureReport {
 };
 
 // A change an octree scheduler must hear about: a new object, voxels edited, an object gone.
-struct VolumeEvent {
-  enum class Kind : std::uint8_t { Created, Edited, Destroyed };
-  Kind kind = Kind::Created;
-  BodyHandle body;
-  voxel::DirtyBox dirty;        // Edited: the voxels that changed; Created: the whole volume
-  std::uint64_t version = 0;    // the volume's edit version after the change
-};
+using VolumeEvent = voxel::VolumeEvent<BodyHandle>;
 
 // A projectile touching a voxel object during the last step (the game turns it into damage).
 struct ProjectileHit {
@@ -163,7 +158,6 @@ class PhysicsWorld {
 
   BodyState state(BodyHandle body) const;
   void set_velocity(BodyHandle body, glm::vec3 linear, glm::vec3 angular);
-  void set_pose(BodyHandle body, glm::dvec3 position, glm::dquat orientation);
   void apply_impulse(BodyHandle body, glm::vec3 impulse, glm::dvec3 world_point);
 
   // Carves, pushes, splits off islands, rebuilds shapes (see FractureReport).
@@ -196,7 +190,6 @@ class PhysicsWorld {
   // Origin rebasing: Bullet works in coordinates relative to origin(). set_focus tells the
   // world where the action is; past settings().rebase_distance it rebases to the focus.
   glm::dvec3 origin() const;
-  void set_origin(glm::dvec3 origin);
   void set_focus(glm::dvec3 focus);
 
   // Kinetic + gravitational potential energy of the dynamic bodies (J), gravity along y.
