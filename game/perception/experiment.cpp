@@ -4,14 +4,14 @@
 
 #include <algorithm>
 
-#include "json_reader.hpp"
 #include "scene.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/voxel/json_parse.hpp"
 
 namespace rubble::perception {
 namespace {
 
-using game::JsonReader;
+using voxel::JsonReader;
 using nlohmann::json;
 
 Result<StaircaseRules> read_rules(const JsonReader& r, const json& s, const std::string& path, double start) {
@@ -65,7 +65,7 @@ Result<Condition> read_condition(const JsonReader& r, const json& c, const std::
 std::string_view presentation_name(Presentation p) { return p == Presentation::Pop ? "pop" : "blend"; }
 
 Result<Experiment> parse_experiment(std::string_view text, std::string_view source) {
-  RUBBLE_TRY(const json doc, game::json_read::parse_json(text, source));
+  RUBBLE_TRY(const json doc, voxel::parse_json_text(text, source));
   const JsonReader r(source);
   // A scene file (the stimulus an experiment names) is the likeliest wrong file: say so.
   if (doc.is_object() && doc.contains("objects") && !doc.contains("event"))
@@ -112,7 +112,7 @@ Result<Experiment> parse_experiment(std::string_view text, std::string_view sour
   RUBBLE_TRY(e.low, read_rules(r, s, "staircase", low));
   RUBBLE_TRY(const json* conditions, r.required(doc, "", "conditions"));
   if (!conditions->is_array() || conditions->empty() || conditions->size() > 64)
-    return r.fail("conditions", "expected an array of 1 to 64 conditions, got ", game::json_read::shown(*conditions));
+    return r.fail("conditions", "expected an array of 1 to 64 conditions, got ", voxel::json_read::shown(*conditions));
   for (std::size_t i = 0; i < conditions->size(); ++i) {
     const std::string path = "conditions[" + std::to_string(i) + "]";
     RUBBLE_TRY(Condition c, read_condition(r, (*conditions)[i], path));

@@ -17,11 +17,11 @@
 #include <nlohmann/json.hpp>
 
 #include "rubble/core/file.hpp"
+#include "rubble/voxel/json_parse.hpp"
 #include "rubble/voxel/procedural.hpp"
 #include "rubble/voxel/raw_io.hpp"
 #include "rubble/voxel/transfer_function.hpp"
 #include "rubble/voxel/vox_io.hpp"
-#include "json_reader.hpp"
 #include "scene_generators.hpp"
 
 namespace rubble::game {
@@ -29,11 +29,31 @@ namespace {
 
 using nlohmann::json;
 
-// Checked values are read with JsonReader (json_reader.hpp).
-using Reader = JsonReader;
-using json_read::join;
-using json_read::parse_json;
-using json_read::shown;
+// Checked values are read with JsonReader (rubble/voxel/json_parse.hpp).
+using Reader = voxel::JsonReader;
+using voxel::parse_json_text;
+using voxel::json_read::join;
+using voxel::json_read::shown;
+
+// A file named by the scene at `path`.`key`: absolute, else next to the scene file, else in
+// the data dir.
+Result<std::filesystem::path> named_file(const Reader& r, const json& obj, const std::string& path,
+                                         std::string_view key, const ScenePaths& paths) {
+  RUBBLE_TRY(const std::string name, r.string(obj, path, key));
+  if (name.empty()) return r.fail(Reader::child(path, key), "expected a file name, got an empty string");
+  const std::filesystem::path f(name);
+  if (f.is_absolute()) {
+    if (!std::filesystem::is_regular_file(f)) return r.fail(Reader::child(path, key), "'", name, "' not found");
+    return f;
+  }
+  for (const std::filesystem::path& dir : {paths.scene_dir, paths.data_dir})
+    if (!dir.empty() && std::filesystem::is_regular_file(dir / f)) return dir / f;
+  // The one error where the test data's folder matters, so the hint to move it is here.
+  const bool no_data = !paths.data_dir.empty() && !std::filesystem::is_directory(paths.data_dir);
+  return r.fail(Reader::child(path, key), "'", name, "' not found (looked in ", paths.scene_dir.string(), " and ",
+                paths.data_dir.string(), no_data ? ", which does not exist" : "",
+                "; the test data's folder is set with --data or $RUBBLE_DATA)");
+}
 
 //-----------------------------------------------------------------------------
 // [SECTION] Object sources (vox, raw, generators)
@@ -79,7 +99,7 @@ Result<voxel::TransferFunction> source_tf(const Reader& r, const json& src, cons
     auto ramp = voxel::TransferFunction::ramp();
     return voxel::TransferFunction::from_points(ramp.points(), window);
   }
-  RUBBLE_TRY(const auto file, r.file(src, path, "tf", paths));
+  RUBBLE_TRY(const auto file, named_file(r, src, path, "tf", paths));
   auto tf = voxel::load_transfer_function(file);
   if (!tf) return at_path(r, Reader::child(path, "tf"), tf.error());
   return voxel::TransferFunction::from_points(tf->points(), window);
@@ -101,7 +121,7 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
 
   if (r.find(src, "vox")) {
     RUBBLE_TRY_VOID(r.only_keys(src, path, {"vox", "model"}));
-    RUBBLE_TRY(const auto file, r.file(src, path, "vox", paths));
+    RUBBLE_TRY(const auto file, named_file(r, src, path, "vox", paths));
     auto loaded = voxel::load_vox(file);
     if (!loaded) return at_path(r, Reader::child(path, "vox"), loaded.error());
     const voxel::VoxFile& vox = loaded.value();
@@ -116,7 +136,7 @@ Result<voxel::MaterialVolume> load_source(const Reader& r, const json& src, cons
 
   if (r.find(src, "raw")) {
     RUBBLE_TRY_VOID(r.only_keys(src, path, {"raw", "dims", "bits", "endian", "iso", "tf"}));
-    RUBBLE_TRY(const auto file, r.file(src, path, "raw", paths));
+    RUBBLE_TRY(const auto file, named_file(r, src, path, "raw", paths));
     voxel::RawFormat format;
     RUBBLE_TRY(format.dims, r.dims(src, path, "dims", 4096));
     RUBBLE_TRY(format.bits, r.integer(src, path, "bits", 8, 16));
@@ -301,7 +321,7 @@ Result<std::vector<SceneObject>> parse_object(const Reader& r, const json& o, co
   const std::string spath = Reader::child(path, "source");
   if (vox_scene) {
     RUBBLE_TRY_VOID(r.only_keys(*source, spath, {"vox_scene"}));
-    RUBBLE_TRY(const auto file, r.file(*source, spath, "vox_scene", paths));
+    RUBBLE_TRY(const auto file, named_file(r, *source, spath, "vox_scene", paths));
     auto vox = voxel::load_vox(file);
     if (!vox) return at_path(r, Reader::child(spath, "vox_scene"), vox.error());
     if (auto fits = check_vox_scene_fits(vox.value(), static_cast<std::size_t>(limits.max_objects), limits.max_voxels); !fits)
@@ -369,7 +389,7 @@ Result<SceneSettings> parse_settings(const Reader& r, const json& s, const std::
 
 Result<Scene> parse_scene(std::string_view text, std::string_view source, const ScenePaths& paths,
                           const SceneLimits& limits) {
-  RUBBLE_TRY(const json doc, parse_json(text, source));
+  RUBBLE_TRY(const json doc, parse_json_text(text, source));
   const Reader r(source);
   RUBBLE_TRY_VOID(r.only_keys(doc, "", {"name", "description", "duration_s", "camera", "replay", "ground",
                                         "projectile", "settings", "objects"}));
@@ -416,7 +436,7 @@ Result<Scene> parse_scene(std::string_view text, std::string_view source, const 
       return r.fail(path, "at most ", limits.max_objects, " objects, got ", s.objects.size());
   }
   if (r.find(doc, "replay")) {
-    RUBBLE_TRY(const auto replay, r.file(doc, "", "replay", paths));
+    RUBBLE_TRY(const auto replay, named_file(r, doc, "", "replay", paths));
     RUBBLE_TRY_VOID(load_replay(replay, s));
   }
   return s;
@@ -483,7 +503,7 @@ Result<void> parse_replay(std::string_view text, std::string_view source, Scene&
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     const std::string where = std::string(source) + ":" + std::to_string(line_no);
-    RUBBLE_TRY(const json j, parse_json(line, where));
+    RUBBLE_TRY(const json j, parse_json_text(line, where));
     const Reader r(where);
     if (!header) {
       if (!j.is_object() || !j.contains("rubble_replay"))

@@ -1,7 +1,9 @@
 // Fuzzes the one JSON writer's text (game/runtime/json_dump.hpp) with hostile strings: the
 // input split into keys and values (bytes that are not UTF-8, NULs, control characters,
 // overlong and surrogate encodings), as file names and scene names reach the reports. The text
-// must never throw and must always parse back as JSON.
+// must never throw and must always parse back as JSON. Parsed back with nlohmann's own parser,
+// not the program's reader (rubble/voxel/json_parse.hpp): two keys that differ only in bytes
+// that are not UTF-8 both become U+FFFD, which is valid JSON but a key the reader refuses twice.
 #include <cstdint>
 #include <string>
 
