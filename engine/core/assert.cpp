@@ -7,6 +7,8 @@
 namespace rubble {
 namespace {
 
+// Straight to stderr, not through core/log: the process aborts next, and a programmer error
+// must be seen even when a test has replaced the log's sink.
 void default_assert_handler(const char* expression, const char* message, const char* file,
                             int line) {
   std::fprintf(stderr, "%s:%d: assertion failed: %s\n  %s\n", file, line, expression, message);

@@ -4,7 +4,6 @@
 
 #include <SDL.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <string_view>
 
@@ -14,18 +13,14 @@
 namespace rubble::render {
 namespace {
 
-std::atomic<int> g_high_severity_messages{0};
-
 void GLAPIENTRY on_debug_message(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum severity,
                                  GLsizei length, const GLchar* message, const void* /*user*/) {
   if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
   const std::string_view text(message, length > 0 ? static_cast<std::size_t>(length) : std::string_view(message).size());
-  if (severity == GL_DEBUG_SEVERITY_HIGH || type == GL_DEBUG_TYPE_ERROR) {
-    ++g_high_severity_messages;
-    log_error("GL: ", text);
-  } else {
-    log_warning("GL: ", text);
-  }
+  if (severity == GL_DEBUG_SEVERITY_HIGH || type == GL_DEBUG_TYPE_ERROR)
+    log_error("GL error: ", text);
+  else
+    log_warning("GL warning: ", text);
 }
 
 bool contains(const std::string& haystack, std::string_view needle) {
@@ -119,6 +114,5 @@ Image GlContext::read_window() const {
   return im;
 }
 
-int GlContext::take_error_count() { return g_high_severity_messages.exchange(0); }
 
 }  // namespace rubble::render

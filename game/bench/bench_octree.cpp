@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "rubble/core/log.hpp"
 #include "rubble/core/stats.hpp"
 #include "benchmarks.hpp"
 #include "bench_octree_gpu.hpp"
@@ -154,7 +155,7 @@ OctreeVolumeResult bench_volume(const Context& ctx, const std::string& name, con
   std::size_t nonempty = 0;
   for (auto a : alpha) nonempty += a > 0 ? 1 : 0;
   out.nonempty_fraction = static_cast<double>(nonempty) / static_cast<double>(alpha.size());
-  std::fprintf(stderr, "bench octree: %s %s ...\n", name.c_str(), voxel::dims_string(dims).c_str());
+  log_info("bench octree: ", name, " ", voxel::dims_string(dims), " ...");
   out.volume_bytes = volume.voxel_count() * sizeof(T);
   {
     const ReadPass pass = measure_read_pass(out.volume_bytes, repeats);
@@ -417,7 +418,7 @@ int run_bench_octree(const BenchOptions& opt) {
     if (!wanted(name)) return true;
     auto vox = voxel::load_vox(testdata / "vox" / file);
     if (!vox) {
-      std::fprintf(stderr, "rubble bench octree: %s\n", vox.error().message.c_str());
+      log_error("rubble bench octree: ", vox.error().message);
       return false;
     }
     volumes.push_back(bench_volume(ctx, name, vox->models[0].indices, solid));
@@ -431,7 +432,7 @@ int run_bench_octree(const BenchOptions& opt) {
       const auto path = testdata / "raw" / "mni152_gm_197x233x189_u8.raw.gz";
       auto brain = voxel::load_raw(path, {{197, 233, 189}, glm::vec3(1.0f), 8, voxel::Endian::Little, voxel::Compression::Auto});
       if (!brain) {
-        std::fprintf(stderr, "rubble bench octree: %s\n", brain.error().message.c_str());
+        log_error("rubble bench octree: ", brain.error().message);
         return 1;
       }
       volumes.push_back(bench_volume(ctx, "brain", std::get<voxel::Volume8>(brain.value()), ramp));
@@ -445,19 +446,19 @@ int run_bench_octree(const BenchOptions& opt) {
     if (is_vox_path(input)) {
       auto vox = voxel::load_vox(input);
       if (!vox) {
-        std::fprintf(stderr, "rubble bench octree: %s\n", vox.error().message.c_str());
+        log_error("rubble bench octree: ", vox.error().message);
         return 1;
       }
       volumes.push_back(bench_volume(ctx, name, vox->models[0].indices, solid));
     } else {
       auto format = raw_format_for(input, raw);
       if (!format) {
-        std::fprintf(stderr, "rubble bench octree: %s\n", format.error().message.c_str());
+        log_error("rubble bench octree: ", format.error().message);
         return 1;
       }
       auto vol = voxel::load_raw(input, format.value());
       if (!vol) {
-        std::fprintf(stderr, "rubble bench octree: %s\n", vol.error().message.c_str());
+        log_error("rubble bench octree: ", vol.error().message);
         return 1;
       }
       if (auto* v8 = std::get_if<voxel::Volume8>(&vol.value())) {
@@ -478,7 +479,7 @@ int run_bench_octree(const BenchOptions& opt) {
   const int status = interrupted() ? interrupted_exit_code() : 0;
   if (!opt.json_path.empty()) {
     if (auto ok = write_json_file(opt.json_path, root); !ok) {
-      std::fprintf(stderr, "rubble bench octree: %s\n", ok.error().message.c_str());
+      log_error("rubble bench octree: ", ok.error().message);
       return 1;
     }
     std::printf("\nbench octree: wrote %s (plot: tools/plot_octree.py %s)\n", opt.json_path.c_str(), opt.json_path.c_str());

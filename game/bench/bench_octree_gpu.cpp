@@ -1,11 +1,11 @@
 #include "bench_octree_gpu.hpp"
 
-#include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "interrupt.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
 #include "rubble/render/gpu_octree_builder.hpp"
@@ -31,7 +31,7 @@ Gpu* gpu() {
     tried = true;
     auto c = render::GlContext::create({.width = 16, .height = 16, .headless = true});
     if (!c) {
-      std::fprintf(stderr, "bench octree: no GL context, no rubble-gpu rows: %s\n", c.error().message.c_str());
+      log_warning("bench octree: no GL context, no rubble-gpu rows: ", c.error().message);
       return nullptr;
     }
     g.context = std::move(c).value();
@@ -40,12 +40,12 @@ Gpu* gpu() {
     install_interrupt_handlers();
     auto b = render::GpuOctreeBuilder::create();
     if (!b) {
-      std::fprintf(stderr, "bench octree: no rubble-gpu rows: %s\n", b.error().message.c_str());
+      log_warning("bench octree: no rubble-gpu rows: ", b.error().message);
       g.context.reset();
       return nullptr;
     }
     g.builder.emplace(std::move(b).value());
-    std::fprintf(stderr, "bench octree: rubble-gpu on %s\n", g.context->renderer().c_str());
+    log_info("bench octree: rubble-gpu on ", g.context->renderer());
   }
   return g.context ? &g : nullptr;
 }
@@ -80,7 +80,7 @@ std::optional<OctreeBuilderRow> bench_gpu_builder(const voxel::DenseVolume<T>& v
   // The first build compiles the passes and allocates; not timed.
   auto first = g->builder->build(texture, lut, settings, tree);
   if (!first) {
-    std::fprintf(stderr, "bench octree: rubble-gpu failed: %s\n", first.error().message.c_str());
+    log_error("bench octree: rubble-gpu failed: ", first.error().message);
     return std::nullopt;
   }
   std::vector<double> wall, query;

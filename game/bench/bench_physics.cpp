@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -14,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "benchmarks.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/core/stats.hpp"
 #include "interrupt.hpp"
 #include "json_file.hpp"
@@ -378,7 +378,7 @@ int run(const BenchOptions& opt) {
   const int status = result.interrupted ? interrupted_exit_code() : 0;
   if (opt.json_path.empty()) return status;
   if (auto ok = write_json_file(opt.json_path, to_json(result)); !ok) {
-    std::cerr << "rubble bench physics: " << ok.error().message << "\n";
+    log_error("rubble bench physics: ", ok.error().message);
     return 1;
   }
   std::printf("\nwrote %s\n", opt.json_path.c_str());

@@ -26,6 +26,7 @@
 #include "static_objects.hpp"
 #include "volume_files.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/core/rng.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
@@ -422,7 +423,7 @@ int run_bench(const BenchOptions& o) {
     for (const std::string& text : o.sizes) {
       auto size = parse_size(text);
       if (!size) {
-        std::fprintf(stderr, "rubble bench render: --sizes: %s\n", size.error().message.c_str());
+        log_error("rubble bench render: --sizes: ", size.error().message);
         return 1;
       }
       sizes.push_back(size.value());
@@ -430,7 +431,7 @@ int run_bench(const BenchOptions& o) {
   }
   auto context = render::GlContext::create({.width = sizes[0].x, .height = sizes[0].y, .headless = true});
   if (!context) {
-    std::fprintf(stderr, "rubble bench render: %s\n", context.error().message.c_str());
+    log_error("rubble bench render: ", context.error().message);
     return 1;
   }
   auto caster = render::RayCaster::create();
@@ -440,7 +441,7 @@ int run_bench(const BenchOptions& o) {
   const render::TimingMethod method = render::timing_method_for(*context.value());
   auto cases = make_cases(o);
   if (!cases) {
-    std::fprintf(stderr, "rubble bench render: %s\n", cases.error().message.c_str());
+    log_error("rubble bench render: ", cases.error().message);
     return 1;
   }
   RenderBenchResult result;
@@ -455,7 +456,7 @@ int run_bench(const BenchOptions& o) {
   print_header(result);
   for (const std::string& name : o.only)
     if (std::none_of(cases->begin(), cases->end(), [&](const BenchCase& bc) { return bc.name == name; })) {
-      std::fprintf(stderr, "rubble bench render: --cases: no case named '%s'\n", name.c_str());
+      log_error("rubble bench render: --cases: no case named '", name, "'");
       return 1;
     }
   for (const BenchCase& bc : cases.value()) {
@@ -464,7 +465,7 @@ int run_bench(const BenchOptions& o) {
       if (interrupted()) break;
       auto r = run_case(bc, o, size, caster.value(), method);
       if (!r) {
-        std::fprintf(stderr, "rubble bench render: %s: %s\n", bc.name.c_str(), r.error().message.c_str());
+        log_error("rubble bench render: ", bc.name, ": ", r.error().message);
         return 1;
       }
       result.cases.push_back(std::move(r.value()));
@@ -477,7 +478,7 @@ int run_bench(const BenchOptions& o) {
                 result.cases.size());
   if (!o.json_path.empty()) {
     if (auto ok = write_json_file(o.json_path, to_json(result)); !ok) {
-      std::fprintf(stderr, "rubble bench render: %s\n", ok.error().message.c_str());
+      log_error("rubble bench render: ", ok.error().message);
       return 1;
     }
     std::printf("wrote %s\n", o.json_path.c_str());

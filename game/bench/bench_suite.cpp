@@ -19,6 +19,7 @@
 #include "replay_report.hpp"
 #include "replay_run.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "scene.hpp"
 
 namespace rubble::game {
@@ -73,7 +74,7 @@ int run_suite(const SuiteOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(dir / "replays", ec);
   if (ec) {
-    std::fprintf(stderr, "rubble bench suite: cannot create %s: %s\n", dir.string().c_str(), ec.message().c_str());
+    log_error("rubble bench suite: cannot create ", dir.string(), ": ", ec.message());
     return 1;
   }
   std::vector<std::filesystem::path> replays;
@@ -90,7 +91,7 @@ int run_suite(const SuiteOptions& o) {
   // anything runs, so a suite killed midway leaves no report.md and none of the last one's files.
   auto lock = FolderLock::acquire(dir, "a benchmark suite");
   if (!lock) {
-    std::fprintf(stderr, "rubble bench suite: %s\n", lock.error().message.c_str());
+    log_error("rubble bench suite: ", lock.error().message);
     return 1;
   }
   {
@@ -99,15 +100,14 @@ int run_suite(const SuiteOptions& o) {
       for (const char* ext : {".json", ".txt"}) names.push_back(b + std::string(ext));
     for (const std::string& name : names)
       if (std::filesystem::remove(dir / name, ec); ec) {
-        std::fprintf(stderr, "rubble bench suite: cannot remove the earlier suite's %s: %s\n", (dir / name).string().c_str(),
-                     ec.message().c_str());
+        log_error("rubble bench suite: cannot remove the earlier suite's ", (dir / name).string(), ": ", ec.message());
         return 1;
       }
     for (const auto& replay : replays)
       for (const Pacing pacing : pacings)
         for (const RebuildStrategy strategy : strategies)
           if (auto ok = clear_replay_report(dir / "replays" / run_name(replay, pacing, strategy)); !ok) {
-            std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
+            log_error("rubble bench suite: ", ok.error().message);
             return 1;
           }
   }
@@ -128,7 +128,7 @@ int run_suite(const SuiteOptions& o) {
         std::fflush(stdout);
         auto scene = load_replay_scene(replay, data_dir_from(o.data_dir));
         if (!scene) {
-          std::fprintf(stderr, "rubble bench suite: %s\n", scene.error().message.c_str());
+          log_error("rubble bench suite: ", scene.error().message);
           return 1;
         }
         ReplayPlayOptions p;
@@ -142,12 +142,12 @@ int run_suite(const SuiteOptions& o) {
         p.stop = [] { return interrupted(); };
         auto play = play_replay(std::move(scene).value(), p);
         if (!play) {
-          std::fprintf(stderr, "rubble bench suite: %s: %s\n", replay.string().c_str(), play.error().message.c_str());
+          log_error("rubble bench suite: ", replay.string(), ": ", play.error().message);
           return 1;
         }
         const ReplayRun run = replay_run_of(play.value(), replay.string(), pacing, 30);
         if (auto ok = write_replay_report(run, dir / "replays" / name); !ok) {
-          std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
+          log_error("rubble bench suite: ", ok.error().message);
           return 1;
         }
         rows.push_back({replay.stem().string(), pace, std::string(strategy_name(strategy)), "replays/" + name,
@@ -213,7 +213,7 @@ int run_suite(const SuiteOptions& o) {
     md += " (see their .txt files).\n";
   }
   if (auto ok = write_file_text(dir / "report.md", md); !ok) {
-    std::fprintf(stderr, "rubble bench suite: %s\n", ok.error().message.c_str());
+    log_error("rubble bench suite: ", ok.error().message);
     return 1;
   }
   std::printf("wrote %s\n", (dir / "report.md").string().c_str());
@@ -221,11 +221,11 @@ int run_suite(const SuiteOptions& o) {
     // A Ctrl-C at the terminal may have reached only the benchmark running then (std::system
     // ignores SIGINT here meanwhile): its exit status told us, and it is taken as SIGINT.
     const int signal = interrupted() ? interrupt_signal() : SIGINT;
-    std::fprintf(stderr, "rubble bench suite: interrupted by signal %d after %zu of %zu steps\n", signal, step, total);
+    log_error("rubble bench suite: interrupted by signal ", signal, " after ", step, " of ", total, " steps");
     return 128 + signal;
   }
   if (!failed.empty()) {
-    std::fprintf(stderr, "rubble bench suite: %zu benchmark(s) failed\n", failed.size());
+    log_error("rubble bench suite: ", failed.size(), " benchmark(s) failed");
     return 1;
   }
   return 0;

@@ -15,13 +15,14 @@
 #include "replay_report.hpp"
 #include "replay_run.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "scene_file.hpp"
 
 namespace rubble::game {
 namespace {
 
 int fail(const char* command, const std::string& message) {
-  std::fprintf(stderr, "rubble %s: %s\n", command, message.c_str());
+  log_error("rubble ", command, ": ", message);
   return 1;
 }
 
@@ -151,16 +152,15 @@ int run_replay(const ReplayOptions& o) {
     std::printf("first mismatch: tick %lld, %s hash %s (recorded %s)\n", static_cast<long long>(m.tick), m.subsystem.c_str(),
                 hash_hex(m.got).c_str(), hash_hex(m.expected).c_str());
     if (o.verify) {
-      std::fprintf(stderr, "rubble replay: verify failed: the %s state diverged at tick %lld\n", m.subsystem.c_str(),
-                   static_cast<long long>(m.tick));
+      log_error("rubble replay: verify failed: the ", m.subsystem, " state diverged at tick ", m.tick);
       status = 3;
     }
   } else if (o.verify && main.checks_unreached > 0 && !main.interrupted) {
-    std::fprintf(stderr, "rubble replay: verify failed: %d check line(s) lie after the %lld ticks played\n",
-                 main.checks_unreached, static_cast<long long>(main.ticks));
+    log_error("rubble replay: verify failed: ", main.checks_unreached, " check line(s) lie after the ", main.ticks,
+              " ticks played");
     status = 3;
   } else if (o.verify && main.checks_compared == 0) {
-    std::fprintf(stderr, "rubble replay: --verify: the replay has no check lines (record writes them)\n");
+    log_error("rubble replay: --verify: the replay has no check lines (record writes them)");
     status = 3;
   } else if (o.verify) {
     std::printf("verify: every check matched\n");

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rubble/core/log.hpp"
 #include "rubble/voxel/volume_stats.hpp"
 #include "rubble/voxel/vox_io.hpp"
 
@@ -171,7 +172,7 @@ int run_info(const std::vector<std::string>& files, const RawOverrides& raw, boo
   for (const std::string& f : files) {
     auto d = describe_volume_file(f, raw);
     if (!d) {
-      std::fprintf(stderr, "rubble info: %s\n", d.error().message.c_str());
+      log_error("rubble info: ", d.error().message);
       ++failures;
       continue;
     }
@@ -199,7 +200,7 @@ void register_info_command(CLI::App& app) {
   info->add_flag("--json", opt->json, "Print JSON instead of text");
   info->callback([opt, info] {
     if (auto ok = check_options_apply(*info, opt->files); !ok) {
-      std::fprintf(stderr, "rubble info: %s\n", ok.error().message.c_str());
+      log_error("rubble info: ", ok.error().message);
       exit_code() = 1;
       return;
     }

@@ -8,6 +8,7 @@
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/octree/build.hpp"
 #include "view_octree.hpp"
 #include "volume_files.hpp"
@@ -28,7 +29,7 @@ struct OctreeBuildOptions {
 
 int run_octree_build(const OctreeBuildOptions& o) {
   auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "rubble octree build: %s\n", message.c_str());
+    log_error("rubble octree build: ", message);
     return 1;
   };
   if (auto ok = check_outputs_distinct({{"--out", o.out}}, {{"the volume", o.file}, {"--tf", o.tf_file}}); !ok)
@@ -74,7 +75,7 @@ void register_octree_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "octree file to write (.rbo)")->required();
   cmd->callback([opt, cmd] {
     if (auto ok = check_options_apply(*cmd, {opt->file}); !ok) {
-      std::fprintf(stderr, "rubble octree build: %s\n", ok.error().message.c_str());
+      log_error("rubble octree build: ", ok.error().message);
       exit_code() = 1;
       return;
     }

@@ -24,6 +24,7 @@
 #include "perceive_stimulus.hpp"
 #include "play_command.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/voxel/json_parse.hpp"
 #include "scene.hpp"
 #include "session_plan.hpp"
@@ -112,7 +113,7 @@ Result<void> write_session_json(const std::filesystem::path& path, nlohmann::jso
 }
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "rubble perceive: %s\n", message.c_str());
+  log_error("rubble perceive: ", message);
   return 1;
 }
 

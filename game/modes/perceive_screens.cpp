@@ -90,7 +90,7 @@ void PerceiveScreens::keep(const render::Image& image, const char* name) const {
   if (name == nullptr || screenshots_.empty()) return;
   std::error_code ec;
   std::filesystem::create_directories(screenshots_, ec);
-  if (auto ok = write_png_file(screenshots_ / name, image); !ok) log_warning("perceive: ", ok.error().message);
+  if (auto ok = write_png_file(screenshots_ / name, image); !ok) log_warning("rubble perceive: warning: ", ok.error().message);
 }
 
 void PerceiveScreens::keep_window(const char* name) {

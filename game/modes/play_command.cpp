@@ -17,6 +17,7 @@
 #include "play_window.hpp"
 #include "replay_run.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
 
@@ -24,7 +25,7 @@ namespace rubble::game {
 namespace {
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "rubble play: %s\n", message.c_str());
+  log_error("rubble play: ", message);
   return 1;
 }
 

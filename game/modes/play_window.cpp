@@ -23,6 +23,7 @@
 #include "renderer.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/ui/frame_costs_panel.hpp"
 #include "rubble/ui/imgui_layer.hpp"
 
@@ -326,7 +327,7 @@ void PlayWindow::restart(const std::string& scene) {
   auto loaded = starter_.load(scene);
   if (!loaded) {
     hud_.message = loaded.error().message;
-    std::fprintf(stderr, "rubble play: %s\n", hud_.message.c_str());
+    log_error("rubble play: ", hud_.message);
     return;
   }
   auto next = starter_.create(std::move(loaded).value(), game().release_renderer());
@@ -389,7 +390,7 @@ int PlayWindow::run() {
     const double scale = view_.paused || minimised_ ? 0.0 : hud_.slow_motion ? kSlowMotion : 1.0;
     const double before = game().simulation().loop().total_dropped_seconds();
     if (auto ok = game().frame(last_frame_ms_ * 1e-3 * scale, &hooks); !ok) {
-      std::fprintf(stderr, "rubble play: %s\n", ok.error().message.c_str());
+      log_error("rubble play: ", ok.error().message);
       return 1;
     }
     dropped_ms_ += (game().simulation().loop().total_dropped_seconds() - before) * 1e3;
@@ -412,7 +413,7 @@ int PlayWindow::run() {
   report["window"] = state_json();
   if (auto ok = write_json_file(out / "cost.json", report); !ok) write_failure_ = ok.error().message;
   if (!write_failure_.empty()) {
-    std::fprintf(stderr, "rubble play: %s\n", write_failure_.c_str());
+    log_error("rubble play: ", write_failure_);
     return 1;
   }
   std::printf("wrote %s\n", (out / "cost.json").string().c_str());
@@ -424,19 +425,19 @@ int PlayWindow::run() {
 int run_window(std::unique_ptr<Game>& game, const PlayOptions& options, const GameStarter& starter) {
   auto layer = ui::ImGuiLayer::create(*game->gl_context());
   if (!layer) {
-    std::fprintf(stderr, "rubble play: %s\n", layer.error().message.c_str());
+    log_error("rubble play: ", layer.error().message);
     return 1;
   }
   std::optional<InputScriptPlayer> script;
   if (!options.input_script.empty()) {
     auto parsed = load_input_script(options.input_script);
     if (!parsed) {
-      std::fprintf(stderr, "rubble play: --input-script: %s\n", parsed.error().message.c_str());
+      log_error("rubble play: --input-script: ", parsed.error().message);
       return 1;
     }
     auto player = InputScriptPlayer::create(std::move(parsed).value(), game->gl_context()->sdl_window());
     if (!player) {
-      std::fprintf(stderr, "rubble play: --input-script: %s\n", player.error().message.c_str());
+      log_error("rubble play: --input-script: ", player.error().message);
       return 1;
     }
     script = std::move(player).value();

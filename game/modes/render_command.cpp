@@ -11,6 +11,7 @@
 #include "options.hpp"
 #include "rubble/core/clock.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/gl_context.hpp"
@@ -55,7 +56,7 @@ constexpr NumberField kRotateFields[] = {{"x", {-360.0, 360.0}}, {"y", {-360.0, 
 
 int run_render(const RenderOptions& o) {
   auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "rubble render: %s\n", message.c_str());
+    log_error("rubble render: ", message);
     return 1;
   };
   if (auto ok = check_outputs_distinct({{"--out", o.out}}, {{"the volume", o.file}, {"--tf", o.tf_file}}); !ok)
@@ -112,8 +113,8 @@ int run_render(const RenderOptions& o) {
       return fail(str("--iso ", o.iso, " is above every value in ", o.file, " (", s.min, "..", s.max, ")",
                       settings.mode == render::RenderMode::Isosurface ? ": the isosurface would be empty" : ""));
     if (settings.mode == render::RenderMode::Isosurface && o.iso <= static_cast<double>(s.min))
-      std::fprintf(stderr, "rubble render: warning: --iso %g is at or below every value in %s (%u..%u): the whole box is inside the surface\n",
-                   o.iso, o.file.c_str(), static_cast<unsigned>(s.min), static_cast<unsigned>(s.max));
+      log_warning("rubble render: warning: --iso ", o.iso, " is at or below every value in ", o.file, " (",
+                  static_cast<unsigned>(s.min), "..", static_cast<unsigned>(s.max), "): the whole box is inside the surface");
   }
 
   const glm::ivec3 dims = volume.dims();
@@ -208,7 +209,7 @@ void register_render_command(CLI::App& app) {
   cmd->add_option("--step", opt->step, "volume/iso sample spacing in voxels")->check(finite_in(0.05, 8.0))->capture_default_str();
   cmd->callback([opt, cmd] {
     if (auto ok = check_options_apply(*cmd, {opt->file}); !ok) {
-      std::fprintf(stderr, "rubble render: %s\n", ok.error().message.c_str());
+      log_error("rubble render: ", ok.error().message);
       exit_code() = 1;
       return;
     }

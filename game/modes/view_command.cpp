@@ -10,6 +10,7 @@
 #include "view_animation.hpp"
 #include "view_window.hpp"
 #include "volume_files.hpp"
+#include "rubble/core/log.hpp"
 
 namespace rubble::game {
 namespace {
@@ -36,7 +37,7 @@ struct ViewOptions {
 
 int run_view(const ViewOptions& o) {
   auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "rubble view: %s\n", message.c_str());
+    log_error("rubble view: ", message);
     return 1;
   };
   auto size = parse_size(o.size);
@@ -156,7 +157,7 @@ void register_view_command(CLI::App& app) {
     if (ok && opt->animate && cmd->count("--model") > 0)
       ok = make_error("--model picks one model to view; --animate plays every model of the file");
     if (!ok) {
-      std::fprintf(stderr, "rubble view: %s\n", ok.error().message.c_str());
+      log_error("rubble view: ", ok.error().message);
       exit_code() = 1;
       return;
     }

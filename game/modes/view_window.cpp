@@ -13,6 +13,7 @@
 #include "input_script_player.hpp"
 #include "json_file.hpp"
 #include "rubble/core/clock.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/render/camera.hpp"
 #include "rubble/render/cpu_ray_caster.hpp"
 #include "rubble/render/debug_lines.hpp"
@@ -634,7 +635,7 @@ nlohmann::json Viewer::state(std::uint64_t frames, const std::vector<std::string
 
 int run_view_window(ViewSetup setup) {
   auto fail = [](const std::string& message) {
-    std::fprintf(stderr, "rubble view: %s\n", message.c_str());
+    log_error("rubble view: ", message);
     return 1;
   };
   auto context = render::GlContext::create(

@@ -1,5 +1,5 @@
 rubble_add_test(rubble_core_tests unit
-  SOURCES core_test.cpp profile_test.cpp file_writer_test.cpp handle_test.cpp
+  SOURCES core_test.cpp profile_test.cpp file_writer_test.cpp handle_test.cpp log_test.cpp
   DEPENDS rubble::core)
 
 rubble_add_test(rubble_voxel_tests unit

@@ -1,5 +1,8 @@
 #pragma once
-// Minimal levelled logging to stderr; the sink is replaceable so tests and the UI can capture it.
+// The one way the program reports diagnostics (errors, warnings, progress notes) to the
+// person running it: one line each, written to stderr as given ("rubble render: ..."), so
+// stdout keeps only a mode's real output (tables, JSON). The sink is replaceable so tests can
+// capture what a diagnostic says.
 
 #include <string_view>
 
@@ -7,14 +10,12 @@
 
 namespace rubble {
 
-enum class LogLevel { Debug, Info, Warning, Error };
+enum class LogLevel { Info, Warning, Error };
 
 using LogSink = void (*)(LogLevel level, std::string_view message);
 
 // Installs a sink (nullptr restores stderr); returns the previous one.
 LogSink set_log_sink(LogSink sink);
-// Messages below this level are dropped (default: Info).
-void set_log_level(LogLevel level);
 void log_message(LogLevel level, std::string_view message);
 
 template <class... Args>

@@ -47,8 +47,6 @@ class GlContext {
   // window when headless).
   void* sdl_window() const { return headless_ ? nullptr : window_; }
   void* sdl_gl_context() const { return context_; }
-  // Debug messages of severity high seen since the last call (0 without debug output).
-  int take_error_count();
 
  private:
   GlContext() = default;
