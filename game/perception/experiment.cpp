@@ -1,10 +1,10 @@
-#include "experiment.hpp"
+#include "perception/experiment.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 
-#include "scene.hpp"
+#include "scenes/scene.hpp"
 #include "rubble/core/file.hpp"
 #include "rubble/voxel/json_parse.hpp"
 
@@ -126,7 +126,7 @@ Result<Experiment> parse_experiment(std::string_view text, std::string_view sour
 std::vector<std::string> experiment_names() {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(game::default_assets_dir() / "experiments", ec))
+  for (const auto& entry : std::filesystem::directory_iterator(scenes::default_assets_dir() / "experiments", ec))
     if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
@@ -135,12 +135,12 @@ std::vector<std::string> experiment_names() {
 Result<std::filesystem::path> find_experiment(const std::string& name) {
   const std::filesystem::path file(name);
   if (std::filesystem::is_regular_file(file)) return file;
-  const std::filesystem::path shipped = game::default_assets_dir() / "experiments" / (name + ".json");
+  const std::filesystem::path shipped = scenes::default_assets_dir() / "experiments" / (name + ".json");
   if (!name.empty() && name.find('/') == std::string::npos && std::filesystem::is_regular_file(shipped)) return shipped;
   std::string known;
   for (const std::string& n : experiment_names()) known += (known.empty() ? "" : ", ") + n;
   return make_error("--experiment: '", name, "' is neither an experiment file nor a shipped experiment (experiments: ",
-                    known.empty() ? "none found" : known, ", in ", (game::default_assets_dir() / "experiments").string(),
+                    known.empty() ? "none found" : known, ", in ", (scenes::default_assets_dir() / "experiments").string(),
                     "; set $RUBBLE_ASSETS to move them)");
 }
 

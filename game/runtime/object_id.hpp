@@ -7,7 +7,7 @@
 #include "rubble/core/handle.hpp"
 #include "rubble/voxel/volume_event.hpp"
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 struct ObjectTag {};
 using ObjectId = Handle<ObjectTag>;
@@ -15,4 +15,4 @@ using ObjectId = Handle<ObjectTag>;
 // A change the octree jobs must hear about: a new object, voxels edited, an object gone.
 using ObjectEvent = voxel::VolumeEvent<ObjectId>;
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

@@ -1,8 +1,8 @@
-#include "physics_volumes.hpp"
+#include "runtime/physics_volumes.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace rubble::game {
+namespace rubble::runtime {
 
 void PhysicsVolumes::take_events(std::vector<Event>& out) {
   for (const physics::VolumeEvent& e : world_.volume_events())
@@ -23,4 +23,4 @@ std::optional<glm::mat4> PhysicsVolumes::model(Key key) const {
   return glm::scale(m, glm::vec3(world_.voxel_size(h)));
 }
 
-}  // namespace rubble::game
+}  // namespace rubble::runtime

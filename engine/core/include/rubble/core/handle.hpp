@@ -2,7 +2,7 @@
 // Handle<Tag>: names one thing in a pool by slot index and generation, as Box2D v3's id.h and
 // Jolt's BodyID do. A slot that is reused gets a new generation, so a stale handle is
 // recognised as dead instead of reaching the new occupant. Every kind of thing has its own tag
-// (physics::BodyTag, game::ObjectTag), so one kind's handle never converts into another's.
+// (physics::BodyTag, runtime::ObjectTag), so one kind's handle never converts into another's.
 
 #include <cstdint>
 #include <limits>

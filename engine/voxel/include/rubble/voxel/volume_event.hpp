@@ -2,7 +2,7 @@
 // VolumeEvent<Id>: a change to a voxel object that its octree jobs must hear about (a new
 // object, voxels edited, an object gone). One shape for every owner of voxel objects: the
 // physics world names its bodies (physics::VolumeEvent), a volume source its keys, the game
-// its objects (game::ObjectEvent).
+// its objects (runtime::ObjectEvent).
 
 #include <cstdint>
 
