@@ -18,6 +18,7 @@
 #include "replay/replay_run.hpp"
 #include "scenes/scene_content_hash.hpp"
 #include "rubble/core/file.hpp"
+#include "rubble/core/log.hpp"
 #include "rubble/core/stats.hpp"
 #include "rubble/render/gl_context.hpp"
 
@@ -25,7 +26,7 @@ namespace rubble::modes {
 namespace {
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "rubble play: %s\n", message.c_str());
+  log_error("rubble play: ", message);
   return 1;
 }
 
