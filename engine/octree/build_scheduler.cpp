@@ -127,8 +127,10 @@ void BuildScheduler::start_tick() {
     for (const Job& j : queue_)
       if (!j.build->done() && !j.build->cancelled()) live.push_back(&j);
     if (live.empty()) return;
-    std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) { return a->object_id < b->object_id; });
-    std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) { return a->screen_size > b->screen_size; });
+    std::stable_sort(live.begin(), live.end(), [](const Job* a, const Job* b) {
+      if (a->screen_size != b->screen_size) return a->screen_size > b->screen_size;
+      return a->object_id < b->object_id;
+    });
     const std::size_t n = std::min<std::size_t>(live.size(), octree_budget_);
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t share = octree_budget_ / static_cast<std::uint32_t>(n) + (i < octree_budget_ % n ? 1u : 0u);
